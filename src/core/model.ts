@@ -1,0 +1,132 @@
+/**
+ * The contract between a model and everything that runs it (engine, worker, page, command line).
+ * A model is data (parameters, presets, names) plus a factory that turns validated parameter
+ * values into an OdeSystem whose functions capture those values, so the hot derivative reads
+ * plain numbers from its closure instead of looking them up in a dictionary every call.
+ */
+
+export type ParamValue = number | string;
+export type ParamValues = Record<string, ParamValue>;
+
+export interface ParamSpec {
+  /** Identifier used in the URL, the slider id, `--set name=value` and the tests. */
+  readonly name: string;
+  readonly label: string;
+  /** Unit as printed next to the control; '' for dimensionless. */
+  readonly unit: string;
+  readonly kind: 'number' | 'integer' | 'choice' | 'text';
+  readonly default: ParamValue;
+  /** Inclusive range for number and integer kinds. */
+  readonly min?: number;
+  readonly max?: number;
+  readonly choices?: readonly string[];
+  readonly scale?: 'linear' | 'log';
+  /** Initial conditions are shown in their own group on the page. */
+  readonly group?: 'physical' | 'initial';
+}
+
+export interface Preset {
+  readonly name: string;
+  readonly label: string;
+  /** Values that differ from the defaults; everything else is reset to its default. */
+  readonly values: ParamValues;
+}
+
+/** An observable that should stay constant, possibly only for some parameter values. */
+export interface Invariant {
+  readonly observable: string;
+  conservedWhen?(params: ParamValues): boolean;
+}
+
+/**
+ * A function of the state whose zero crossings matter. The engine locates each crossing on the
+ * dense output of the step in which it happens.
+ * - record: store the crossing (a Poincaré point) and go on;
+ * - stop: end the integration at the crossing;
+ * - jump: `apply` changes the state in place (an impact) and the integration restarts there.
+ */
+export interface CrossingEvent {
+  readonly name: string;
+  /** +1: only upward crossings (negative to positive), -1: only downward, 0: both. */
+  readonly direction: -1 | 0 | 1;
+  readonly action: 'record' | 'stop' | 'jump';
+  /** Names of the values written by `values`, as reported in the event record. */
+  readonly valueNames: readonly string[];
+  value(t: number, y: Float64Array): number;
+  /** Writes the event's reported values (for a jump: after the jump). */
+  values(t: number, y: Float64Array, out: Float64Array): void;
+  /** For jump events: changes y in place. Returns a reason to halt, or null to go on. */
+  apply?(t: number, y: Float64Array): string | null;
+}
+
+export interface OdeSystem {
+  initialState(): Float64Array;
+  /** Must not allocate: it runs in the innermost loop. */
+  derivative(t: number, y: Float64Array, dydt: Float64Array): void;
+  /** Writes the observables, in `observableNames` order. */
+  observe(t: number, y: Float64Array, out: Float64Array): void;
+  readonly events: readonly CrossingEvent[];
+  /** Largest step the adaptive solver may take (e.g. to keep a plot smooth); default unlimited. */
+  readonly maxStep?: number;
+}
+
+export type MethodName = 'rk4' | 'dopri5' | 'dop853';
+
+export interface SolverSettings {
+  method: MethodName;
+  rtol: number;
+  atol: number;
+  /** Step of the fixed-step method (rk4). */
+  dt: number;
+}
+
+export interface RunDefaults {
+  /** Default end time of a command-line run (s). */
+  readonly tEnd: number;
+  /** Default output sampling interval (s). */
+  readonly every: number;
+  readonly solver: SolverSettings;
+}
+
+export interface OdeModel {
+  readonly id: string;
+  readonly title: string;
+  /** Chapter label as in the catalogue, e.g. 'A' or '2'. */
+  readonly chapter: string;
+  readonly chapterTitle: string;
+  readonly summary: string;
+  readonly params: readonly ParamSpec[];
+  readonly presets: readonly Preset[];
+  readonly stateNames: readonly string[];
+  readonly observableNames: readonly string[];
+  readonly invariants: readonly Invariant[];
+  readonly eventNames: readonly string[];
+  readonly defaults: RunDefaults;
+  create(params: ParamValues): OdeSystem;
+  analysis?(params: ParamValues): Record<string, unknown>;
+  /**
+   * Checks that hold between parameters (a ball must start above the floor). Returns a message
+   * naming the parameters and values, or null. Runs after each value passed its own range check.
+   */
+  checkParams?(params: ParamValues): string | null;
+  /** A second, simpler simulation run beside the model for comparison (the naive method). */
+  readonly companion?: Companion;
+}
+
+export interface Companion {
+  readonly title: string;
+  readonly columns: readonly string[];
+  create(params: ParamValues): CompanionRun;
+}
+
+export interface CompanionRun {
+  advanceTo(t: number): void;
+  values(out: Float64Array): void;
+}
+
+/** Reads a numeric parameter that validation has already checked. */
+export function numberParam(params: ParamValues, name: string): number {
+  const value = params[name];
+  if (typeof value !== 'number') throw new Error(`parameter ${name} is not a number`);
+  return value;
+}

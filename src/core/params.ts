@@ -1,0 +1,74 @@
+import type { ParamSpec, ParamValue, ParamValues, Preset } from './model';
+
+/** A rejected input value. The message names the parameter, the value and what is allowed. */
+export class ParamError extends Error {
+  constructor(readonly param: string, readonly rawValue: string, readonly allowed: string) {
+    super(`${param}=${rawValue} is not allowed: ${param} must be ${allowed}`);
+    this.name = 'ParamError';
+  }
+}
+
+export function describeAllowed(spec: ParamSpec): string {
+  switch (spec.kind) {
+    case 'number':
+      return `a number from ${formatBound(spec.min)} to ${formatBound(spec.max)}${spec.unit ? ` ${spec.unit}` : ''}`;
+    case 'integer':
+      return `a whole number from ${formatBound(spec.min)} to ${formatBound(spec.max)}`;
+    case 'choice':
+      return `one of ${(spec.choices ?? []).join(', ')}`;
+    case 'text':
+      return 'text';
+  }
+}
+
+function formatBound(value: number | undefined): string {
+  return value === undefined ? '?' : String(value);
+}
+
+/**
+ * The one place where a parameter value from any boundary (URL, slider, text field, command line)
+ * is checked. Strings are parsed; numbers are range-checked. Throws ParamError.
+ */
+export function parseParam(spec: ParamSpec, raw: string | number): ParamValue {
+  const shown = String(raw);
+  switch (spec.kind) {
+    case 'number':
+    case 'integer': {
+      const text = typeof raw === 'string' ? raw.trim() : '';
+      const value = typeof raw === 'number' ? raw : text === '' ? Number.NaN : Number(text);
+      const min = spec.min ?? -Infinity;
+      const max = spec.max ?? Infinity;
+      if (!Number.isFinite(value) || value < min || value > max) throw new ParamError(spec.name, shown, describeAllowed(spec));
+      if (spec.kind === 'integer' && !Number.isInteger(value)) throw new ParamError(spec.name, shown, describeAllowed(spec));
+      return value;
+    }
+    case 'choice': {
+      const value = String(raw).trim();
+      if (!(spec.choices ?? []).includes(value)) throw new ParamError(spec.name, shown, describeAllowed(spec));
+      return value;
+    }
+    case 'text':
+      return String(raw);
+  }
+}
+
+export function defaultParams(specs: readonly ParamSpec[]): ParamValues {
+  const values: ParamValues = {};
+  for (const spec of specs) values[spec.name] = spec.default;
+  return values;
+}
+
+export function findSpec(specs: readonly ParamSpec[], name: string): ParamSpec | undefined {
+  return specs.find((spec) => spec.name === name);
+}
+
+export function applyPreset(specs: readonly ParamSpec[], preset: Preset): ParamValues {
+  return { ...defaultParams(specs), ...preset.values };
+}
+
+/** Whether `a` and `b` give every parameter the same value. */
+export function sameParams(a: ParamValues, b: ParamValues): boolean {
+  const keys = new Set([...Object.keys(a), ...Object.keys(b)]);
+  for (const key of keys) if (a[key] !== b[key]) return false;
+  return true;
+}

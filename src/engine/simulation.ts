@@ -1,0 +1,300 @@
+import type { CrossingEvent, OdeModel, OdeSystem, ParamValues, SolverSettings } from '../core/model';
+import { ExplicitRungeKutta } from '../solvers/explicitRungeKutta';
+import { crosses, locateRoot } from '../solvers/events';
+import { methods } from '../solvers/methods';
+
+export interface EventRecord {
+  readonly name: string;
+  readonly t: number;
+  readonly values: Record<string, number>;
+}
+
+export interface InvariantDrift {
+  readonly name: string;
+  readonly initial: number;
+  /** Relative drift (I − I0)/|I0| at the reported time (absolute when I0 = 0). */
+  current: number;
+  /** Largest |drift| seen at any sample or reported time. */
+  largest: number;
+  /** False when the parameters break the conservation law (damping, e < 1, ...). */
+  readonly conserved: boolean;
+}
+
+export interface SimulationOptions {
+  readonly solver: SolverSettings;
+  /** Output sampling interval; samples fall on exact multiples of it. 0 = no samples. */
+  readonly every: number;
+  /** The integration never steps past this time. */
+  readonly tEnd?: number;
+  /** Points per step at which event functions are checked for sign changes (≥ 1). */
+  readonly eventSamples?: number;
+}
+
+export type SampleSink = (t: number, state: Float64Array, observables: Float64Array) => void;
+
+export type SimulationStatus = 'running' | 'halted' | 'failed';
+
+/** Jumps closer together than this (relative to t) count as one accumulation (Zeno) streak. */
+const ZENO_SPACING = 1e-9;
+const ZENO_STREAK = 50;
+
+/**
+ * A model, its parameters and a solver: advances in time, samples output at exact times from the
+ * dense output, locates crossing events, applies impacts and tracks the drift of the invariants.
+ * The stepper runs ahead freely; what is reported (state, samples, events) never passes the
+ * requested time, so the trajectory does not depend on how the caller slices time.
+ */
+export class Simulation {
+  readonly system: OdeSystem;
+  readonly stepper: ExplicitRungeKutta;
+  readonly columns: readonly string[];
+  readonly state: Float64Array;
+  readonly observables: Float64Array;
+  readonly drift: InvariantDrift[];
+  t: number;
+  status: SimulationStatus = 'running';
+  message: string | null = null;
+
+  private readonly events: readonly CrossingEvent[];
+  private readonly eventBefore: Float64Array;
+  private readonly eventAfter: Float64Array;
+  private readonly candidateOffsets: Float64Array;
+  private readonly candidateEvents: Int32Array;
+  private readonly probe: Float64Array;
+  private readonly pending: EventRecord[] = [];
+  private readonly driftIndex: Int32Array;
+  private readonly every: number;
+  private readonly t0: number;
+  private readonly tEnd: number;
+  private readonly eventSamples: number;
+  private sampleIndex = 0;
+  private segmentEnd: number;
+  private jumpPending = false;
+  private readonly jumpState: Float64Array;
+  private haltPending: string | null = null;
+  private lastJumpTime = Number.NEGATIVE_INFINITY;
+  private jumpStreak = 0;
+
+  constructor(readonly model: OdeModel, readonly params: ParamValues, options: SimulationOptions) {
+    this.system = model.create(params);
+    const y0 = this.system.initialState();
+    const n = y0.length;
+    const tableau = methods[options.solver.method];
+    this.stepper = new ExplicitRungeKutta(tableau, this.system.derivative, n, {
+      rtol: options.solver.rtol,
+      atol: options.solver.atol,
+      fixedStep: options.solver.dt,
+      ...(this.system.maxStep !== undefined ? { maxStep: this.system.maxStep } : {}),
+    });
+    this.t0 = 0;
+    this.t = 0;
+    this.every = options.every;
+    this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
+    this.eventSamples = Math.max(1, Math.floor(options.eventSamples ?? 4));
+    this.columns = ['t', ...model.stateNames, ...model.observableNames];
+    this.state = new Float64Array(n);
+    this.probe = new Float64Array(n);
+    this.jumpState = new Float64Array(n);
+    this.observables = new Float64Array(model.observableNames.length);
+    this.events = this.system.events;
+    this.eventBefore = new Float64Array(this.events.length);
+    this.eventAfter = new Float64Array(this.events.length);
+    this.candidateOffsets = new Float64Array(this.events.length * this.eventSamples);
+    this.candidateEvents = new Int32Array(this.events.length * this.eventSamples);
+
+    this.stepper.reset(this.t0, y0);
+    this.segmentEnd = this.t0;
+    this.state.set(y0);
+    this.system.observe(this.t0, y0, this.observables);
+    this.driftIndex = Int32Array.from(model.invariants.map((inv) => model.observableNames.indexOf(inv.observable)));
+    this.drift = model.invariants.map((inv, i) => ({
+      name: inv.observable,
+      initial: this.observables[this.driftIndex[i]!]!,
+      current: 0,
+      largest: 0,
+      conserved: inv.conservedWhen ? inv.conservedWhen(params) : true,
+    }));
+    this.evaluateEvents(this.t0, y0, this.eventBefore);
+    if (!allFinite(y0)) this.fail('the initial state is not finite');
+  }
+
+  /**
+   * Advances the reported time to `target` (or to where the run halts), sending each sample due on
+   * the way to `sink`. With a `deadline` (performance.now() value), returns early when time is up;
+   * the reported time then lags the target and the caller's clock should slow down.
+   */
+  advanceTo(target: number, sink?: SampleSink, deadline?: number): void {
+    if (this.status !== 'running') return;
+    const goal = Math.min(target, this.tEnd);
+    for (;;) {
+      const limit = Math.min(this.segmentEnd, goal);
+      this.emitSamples(limit, sink);
+      if (this.segmentEnd >= goal) {
+        this.report(goal);
+        return;
+      }
+      if (this.haltPending !== null) {
+        this.report(this.segmentEnd);
+        this.status = 'halted';
+        this.message = this.haltPending;
+        return;
+      }
+      if (deadline !== undefined && performance.now() > deadline) {
+        this.report(this.segmentEnd);
+        return;
+      }
+      if (this.jumpPending) {
+        this.jumpPending = false;
+        this.stepper.restart(this.segmentEnd, this.jumpState);
+        this.evaluateEvents(this.segmentEnd, this.jumpState, this.eventBefore);
+      }
+      if (!this.stepper.step(this.tEnd)) {
+        this.report(this.stepper.t);
+        this.fail(this.stepper.failure ?? 'the solver stopped');
+        return;
+      }
+      this.segmentEnd = this.stepper.t;
+      if (this.events.length > 0) this.detectEvents();
+    }
+  }
+
+  /** Events reported since the last call, in time order. */
+  drainEvents(): EventRecord[] {
+    return this.pending.splice(0, this.pending.length);
+  }
+
+  get stats(): { steps: number; rejected: number; evaluations: number } {
+    const { steps, rejected, evaluations } = this.stepper;
+    return { steps, rejected, evaluations };
+  }
+
+  private report(time: number): void {
+    this.t = time;
+    if (time === this.stepper.t && !this.jumpPending) this.state.set(this.stepper.y);
+    else this.stepper.denseAt(time, this.state);
+    this.system.observe(time, this.state, this.observables);
+    this.updateDrift();
+    if (!allFinite(this.state)) this.fail(`the solution became non-finite at t = ${time}`);
+  }
+
+  private emitSamples(limit: number, sink: SampleSink | undefined): void {
+    if (this.every <= 0) return;
+    for (;;) {
+      const time = this.t0 + this.sampleIndex * this.every;
+      if (time > limit) return;
+      this.stepper.denseAt(time, this.probe);
+      this.system.observe(time, this.probe, this.observables);
+      this.updateDrift();
+      sink?.(time, this.probe, this.observables);
+      this.sampleIndex++;
+    }
+  }
+
+  private updateDrift(): void {
+    for (let i = 0; i < this.drift.length; i++) {
+      const entry = this.drift[i]!;
+      const value = this.observables[this.driftIndex[i]!]!;
+      const drift = entry.initial === 0 ? value : (value - entry.initial) / Math.abs(entry.initial);
+      entry.current = drift;
+      if (Math.abs(drift) > entry.largest) entry.largest = Math.abs(drift);
+    }
+  }
+
+  private evaluateEvents(t: number, y: Float64Array, out: Float64Array): void {
+    for (let e = 0; e < this.events.length; e++) out[e] = this.events[e]!.value(t, y);
+  }
+
+  /** Checks the accepted step for sign changes at `eventSamples` points and handles them in time order. */
+  private detectEvents(): void {
+    const { stepper, events, eventBefore, eventAfter, probe } = this;
+    const start = stepper.tOld;
+    const h = stepper.t - start;
+    // Offsets from the step start, not absolute times: see ExplicitRungeKutta.denseAtOffset.
+    const tolerance = 4 * Number.EPSILON * h + 1e-13 * Math.min(1, h);
+    let count = 0;
+    let previous = 0;
+    for (let j = 1; j <= this.eventSamples; j++) {
+      const offset = j === this.eventSamples ? h : (h * j) / this.eventSamples;
+      if (j === this.eventSamples) probe.set(stepper.y);
+      else stepper.denseAtOffset(offset, probe);
+      this.evaluateEvents(start + offset, probe, eventAfter);
+      for (let e = 0; e < events.length; e++) {
+        const event = events[e]!;
+        if (crosses(eventBefore[e]!, eventAfter[e]!, event.direction)) {
+          const root = locateRoot(
+            (tau) => {
+              stepper.denseAtOffset(tau, probe);
+              return event.value(start + tau, probe);
+            },
+            previous,
+            eventBefore[e]!,
+            offset,
+            eventAfter[e]!,
+            tolerance,
+          );
+          this.candidateOffsets[count] = root;
+          this.candidateEvents[count] = e;
+          count++;
+        }
+        eventBefore[e] = eventAfter[e]!;
+      }
+      previous = offset;
+    }
+    if (count === 0) return;
+    // Insertion sort by time: there are only a few candidates.
+    for (let i = 1; i < count; i++) {
+      const offset = this.candidateOffsets[i]!;
+      const event = this.candidateEvents[i]!;
+      let j = i - 1;
+      for (; j >= 0 && this.candidateOffsets[j]! > offset; j--) {
+        this.candidateOffsets[j + 1] = this.candidateOffsets[j]!;
+        this.candidateEvents[j + 1] = this.candidateEvents[j]!;
+      }
+      this.candidateOffsets[j + 1] = offset;
+      this.candidateEvents[j + 1] = event;
+    }
+    for (let i = 0; i < count; i++) {
+      const offset = this.candidateOffsets[i]!;
+      const time = start + offset;
+      const event = events[this.candidateEvents[i]!]!;
+      stepper.denseAtOffset(offset, this.jumpState);
+      if (event.action === 'record') {
+        this.pending.push(this.record(event, time, this.jumpState));
+        continue;
+      }
+      this.segmentEnd = time;
+      if (event.action === 'stop') {
+        this.pending.push(this.record(event, time, this.jumpState));
+        this.haltPending = `stopped at the ${event.name} event, t = ${time}`;
+        return;
+      }
+      const reason = event.apply ? event.apply(time, this.jumpState) : null;
+      this.pending.push(this.record(event, time, this.jumpState));
+      this.jumpStreak = time - this.lastJumpTime < ZENO_SPACING * Math.max(1, Math.abs(time)) ? this.jumpStreak + 1 : 0;
+      this.lastJumpTime = time;
+      if (reason !== null) this.haltPending = reason;
+      else if (this.jumpStreak >= ZENO_STREAK)
+        this.haltPending = `${event.name} events accumulate at t = ${time} (Zeno behaviour): the run stops there`;
+      this.jumpPending = true;
+      return;
+    }
+  }
+
+  private record(event: CrossingEvent, t: number, y: Float64Array): EventRecord {
+    const out = new Float64Array(event.valueNames.length);
+    event.values(t, y, out);
+    const values: Record<string, number> = {};
+    event.valueNames.forEach((name, i) => (values[name] = out[i]!));
+    return { name: event.name, t, values };
+  }
+
+  private fail(message: string): void {
+    this.status = 'failed';
+    this.message = message;
+  }
+}
+
+function allFinite(values: Float64Array): boolean {
+  for (let i = 0; i < values.length; i++) if (!Number.isFinite(values[i]!)) return false;
+  return true;
+}

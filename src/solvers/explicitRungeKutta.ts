@@ -1,0 +1,377 @@
+import type { Tableau } from './tableau';
+
+export type Derivative = (t: number, y: Float64Array, dydt: Float64Array) => void;
+
+export interface StepperOptions {
+  rtol: number;
+  atol: number;
+  /** Step of a method without an error estimate. */
+  fixedStep: number;
+  maxStep?: number;
+}
+
+/** Sparse row of a Runge–Kutta matrix: only non-zero coefficients are visited. */
+interface SparseRow {
+  readonly index: Int32Array;
+  readonly value: Float64Array;
+}
+
+function sparse(row: readonly number[]): SparseRow {
+  const index: number[] = [];
+  const value: number[] = [];
+  row.forEach((coefficient, j) => {
+    if (coefficient !== 0) {
+      index.push(j);
+      value.push(coefficient);
+    }
+  });
+  return { index: Int32Array.from(index), value: Float64Array.from(value) };
+}
+
+/**
+ * One stepper for every explicit Runge–Kutta tableau: fixed step when the tableau has no error
+ * estimate, otherwise adaptive with the scaled RMS norm (atol + rtol·max(|y|, |y_new|)) and a PI
+ * step-size controller. All work arrays are allocated once in the constructor.
+ *
+ * After `step()` the interval [tOld, t] is the last accepted step and `denseAt` interpolates inside
+ * it; the interpolant stays valid until the next call to `step()` or `restart()`.
+ */
+export class ExplicitRungeKutta {
+  readonly n: number;
+  t = 0;
+  tOld = 0;
+  readonly y: Float64Array;
+  readonly yOld: Float64Array;
+  /** Length of the last accepted step. */
+  hLast = 0;
+  steps = 0;
+  rejected = 0;
+  evaluations = 0;
+  /** Set when a step cannot be taken (step size underflow, non-finite values). */
+  failure: string | null = null;
+
+  private readonly k: Float64Array[];
+  private readonly rows: SparseRow[];
+  private readonly bRow: SparseRow;
+  private readonly argument: Float64Array;
+  private readonly yNew: Float64Array;
+  private readonly denseRows: Float64Array[];
+  private denseReady = false;
+  private firstStageStale = false;
+  private hNext = 0;
+  private errorPrevious = 1e-4;
+  private readonly alpha: number;
+  private readonly beta: number;
+  private readonly safety: number;
+  private readonly minFactor: number;
+  private readonly maxFactor: number;
+  private readonly extraRows: SparseRow[];
+  private readonly adaptive: boolean;
+
+  constructor(
+    readonly tableau: Tableau,
+    private readonly derivative: Derivative,
+    n: number,
+    private readonly options: StepperOptions,
+  ) {
+    this.n = n;
+    const extra = tableau.dense.kind === 'dop853' ? tableau.dense.extraC.length : 0;
+    this.k = Array.from({ length: tableau.stages + 1 + extra }, () => new Float64Array(n));
+    this.rows = tableau.a.map(sparse);
+    this.bRow = sparse(tableau.b);
+    this.extraRows = tableau.dense.kind === 'dop853' ? tableau.dense.extraA.map(sparse) : [];
+    this.argument = new Float64Array(n);
+    this.yNew = new Float64Array(n);
+    this.y = new Float64Array(n);
+    this.yOld = new Float64Array(n);
+    const denseTerms = tableau.dense.kind === 'polynomial' ? tableau.dense.p[0]!.length : tableau.dense.kind === 'dop853' ? 7 : 0;
+    this.denseRows = Array.from({ length: denseTerms }, () => new Float64Array(n));
+    this.adaptive = tableau.error !== undefined;
+    const controller = tableau.controller ?? { safety: 0.9, minFactor: 0.2, maxFactor: 10, beta: 0 };
+    this.beta = controller.beta;
+    this.alpha = tableau.error ? 1 / (tableau.error.errorOrder + 1) - 0.75 * controller.beta : 0;
+    this.safety = controller.safety;
+    this.minFactor = controller.minFactor;
+    this.maxFactor = controller.maxFactor;
+  }
+
+  /** Starts a new integration at (t0, y0), choosing the first step as Hairer et al. do. */
+  reset(t0: number, y0: Float64Array): void {
+    this.steps = 0;
+    this.rejected = 0;
+    this.evaluations = 0;
+    this.failure = null;
+    this.errorPrevious = 1e-4;
+    this.restart(t0, y0);
+    this.hNext = this.adaptive ? this.initialStep() : this.options.fixedStep;
+  }
+
+  /** Continues from a new state (after an impact), keeping the step size and the counters. */
+  restart(t: number, y: Float64Array): void {
+    this.t = t;
+    this.tOld = t;
+    this.hLast = 0;
+    this.y.set(y);
+    this.yOld.set(y);
+    this.derivative(t, this.y, this.k[0]!);
+    this.evaluations++;
+    this.firstStageStale = false;
+    this.denseReady = false;
+  }
+
+  /**
+   * Takes one accepted step that does not pass tBound. Returns false, with `failure` set, when no
+   * step can be taken.
+   */
+  step(tBound: number): boolean {
+    if (this.failure) return false;
+    const { n, k, tableau } = this;
+    const stages = tableau.stages;
+    if (this.firstStageStale) {
+      // FSAL: the last step's f(t + h, y_new) is this step's first stage. Swap, don't copy.
+      const first = k[0]!;
+      k[0] = k[stages]!;
+      k[stages] = first;
+      this.firstStageStale = false;
+    }
+    this.yOld.set(this.y);
+    this.tOld = this.t;
+    let rejectedBefore = false;
+    for (;;) {
+      let h = this.hNext;
+      if (this.options.maxStep !== undefined && h > this.options.maxStep) h = this.options.maxStep;
+      const remaining = tBound - this.t;
+      if (h >= remaining) h = remaining;
+      if (!(h > 16 * Number.EPSILON * Math.max(1, Math.abs(this.t)))) {
+        this.failure = `step size underflow at t = ${this.t} (h = ${h})`;
+        return false;
+      }
+      this.attempt(h);
+      const error = this.adaptive ? this.errorNorm(h) : this.finite() ? 0 : Number.POSITIVE_INFINITY;
+      if (!this.adaptive) {
+        if (error !== 0) {
+          this.failure = `the solution became non-finite at t = ${this.t + h}`;
+          return false;
+        }
+        this.accept(h);
+        return true;
+      }
+      if (error <= 1) {
+        let factor = error === 0 ? this.maxFactor : this.safety * error ** -this.alpha * this.errorPrevious ** this.beta;
+        factor = Math.min(rejectedBefore ? 1 : this.maxFactor, Math.max(this.minFactor, factor));
+        this.errorPrevious = Math.max(error, 1e-4);
+        this.accept(h);
+        this.hNext = h * factor;
+        return true;
+      }
+      this.rejected++;
+      rejectedBefore = true;
+      const factor = Number.isFinite(error) ? Math.max(this.minFactor, this.safety * error ** -this.alpha) : this.minFactor;
+      this.hNext = h * factor;
+    }
+  }
+
+  /** Writes y(t) for t in [tOld, t] from the last step's continuous extension. */
+  denseAt(time: number, out: Float64Array): void {
+    this.denseAtOffset(time - this.tOld, out);
+  }
+
+  /**
+   * Writes y(tOld + offset). Root finders work in the offset, which carries far more digits than
+   * the absolute time late in a run: the state at an event is then accurate to round-off even
+   * where t itself is only known to an ulp of t.
+   */
+  denseAtOffset(offset: number, out: Float64Array): void {
+    const { n, yOld } = this;
+    const h = this.hLast;
+    if (h === 0) {
+      out.set(this.y);
+      return;
+    }
+    if (!this.denseReady) this.prepareDense();
+    const x = offset / h;
+    const dense = this.tableau.dense;
+    if (dense.kind === 'hermite') {
+      const f0 = this.k[0]!;
+      const f1 = this.k[this.tableau.stages]!;
+      const y1 = this.y;
+      const xm1 = x - 1;
+      for (let i = 0; i < n; i++) {
+        const dy = y1[i]! - yOld[i]!;
+        out[i] = yOld[i]! + x * dy + x * xm1 * ((1 - 2 * x) * dy + xm1 * h * f0[i]! + x * h * f1[i]!);
+      }
+    } else if (dense.kind === 'polynomial') {
+      const rows = this.denseRows;
+      const last = rows.length - 1;
+      for (let i = 0; i < n; i++) {
+        let accumulator = rows[last]![i]!;
+        for (let j = last - 1; j >= 0; j--) accumulator = accumulator * x + rows[j]![i]!;
+        out[i] = yOld[i]! + h * x * accumulator;
+      }
+    } else {
+      const rows = this.denseRows;
+      const oneMinusX = 1 - x;
+      for (let i = 0; i < n; i++) {
+        let accumulator = 0;
+        for (let r = rows.length - 1, even = true; r >= 0; r--, even = !even) {
+          accumulator += rows[r]![i]!;
+          accumulator *= even ? x : oneMinusX;
+        }
+        out[i] = yOld[i]! + accumulator;
+      }
+    }
+  }
+
+  private attempt(h: number): void {
+    const { n, k, rows, argument, y, yNew, tableau } = this;
+    const stages = tableau.stages;
+    for (let s = 1; s < stages; s++) {
+      combine(argument, y, h, rows[s]!, k, n);
+      this.derivative(this.t + tableau.c[s]! * h, argument, k[s]!);
+    }
+    combine(yNew, y, h, this.bRow, k, n);
+    this.derivative(this.t + h, yNew, k[stages]!);
+    this.evaluations += stages;
+  }
+
+  private accept(h: number): void {
+    this.t = this.tOld + h;
+    this.hLast = h;
+    this.y.set(this.yNew);
+    this.steps++;
+    this.denseReady = false;
+    this.firstStageStale = true;
+  }
+
+  private finite(): boolean {
+    const { yNew, n } = this;
+    for (let i = 0; i < n; i++) if (!Number.isFinite(yNew[i]!)) return false;
+    return true;
+  }
+
+  private errorNorm(h: number): number {
+    const { n, k, y, yNew, options } = this;
+    const error = this.tableau.error!;
+    const { rtol, atol } = options;
+    if (error.kind === 'embedded') {
+      const e = error.e;
+      let sum = 0;
+      for (let i = 0; i < n; i++) {
+        let estimate = 0;
+        for (let s = 0; s < e.length; s++) estimate += e[s]! * k[s]![i]!;
+        const scale = atol + rtol * Math.max(Math.abs(y[i]!), Math.abs(yNew[i]!));
+        const ratio = (h * estimate) / scale;
+        sum += ratio * ratio;
+      }
+      const norm = Math.sqrt(sum / n);
+      return Number.isNaN(norm) ? Number.POSITIVE_INFINITY : norm;
+    }
+    const { e5, e3 } = error;
+    let sum5 = 0;
+    let sum3 = 0;
+    for (let i = 0; i < n; i++) {
+      let estimate5 = 0;
+      let estimate3 = 0;
+      for (let s = 0; s < e5.length; s++) {
+        const ks = k[s]![i]!;
+        estimate5 += e5[s]! * ks;
+        estimate3 += e3[s]! * ks;
+      }
+      const scale = atol + rtol * Math.max(Math.abs(y[i]!), Math.abs(yNew[i]!));
+      sum5 += (estimate5 / scale) ** 2;
+      sum3 += (estimate3 / scale) ** 2;
+    }
+    if (sum5 === 0 && sum3 === 0) return 0;
+    const norm = (Math.abs(h) * sum5) / Math.sqrt((sum5 + 0.01 * sum3) * n);
+    return Number.isNaN(norm) ? Number.POSITIVE_INFINITY : norm;
+  }
+
+  private prepareDense(): void {
+    const { n, k, yOld, y, tableau } = this;
+    const h = this.hLast;
+    const dense = tableau.dense;
+    if (dense.kind === 'polynomial') {
+      const p = dense.p;
+      for (let j = 0; j < this.denseRows.length; j++) {
+        const row = this.denseRows[j]!;
+        row.fill(0);
+        for (let s = 0; s < p.length; s++) {
+          const coefficient = p[s]![j]!;
+          if (coefficient === 0) continue;
+          const ks = k[s]!;
+          for (let i = 0; i < n; i++) row[i]! += coefficient * ks[i]!;
+        }
+      }
+    } else if (dense.kind === 'dop853') {
+      const first = tableau.stages + 1;
+      for (let e = 0; e < this.extraRows.length; e++) {
+        combine(this.argument, yOld, h, this.extraRows[e]!, k, n);
+        this.derivative(this.tOld + dense.extraC[e]! * h, this.argument, k[first + e]!);
+      }
+      this.evaluations += this.extraRows.length;
+      const [delta, second, third] = this.denseRows as [Float64Array, Float64Array, Float64Array];
+      const fOld = k[0]!;
+      const fNew = k[tableau.stages]!;
+      for (let i = 0; i < n; i++) {
+        const dy = y[i]! - yOld[i]!;
+        delta[i] = dy;
+        second[i] = h * fOld[i]! - dy;
+        third[i] = 2 * dy - h * (fNew[i]! + fOld[i]!);
+      }
+      for (let r = 0; r < dense.d.length; r++) {
+        const row = this.denseRows[3 + r]!;
+        const d = dense.d[r]!;
+        row.fill(0);
+        for (let s = 0; s < d.length; s++) {
+          const coefficient = h * d[s]!;
+          if (coefficient === 0) continue;
+          const ks = k[s]!;
+          for (let i = 0; i < n; i++) row[i]! += coefficient * ks[i]!;
+        }
+      }
+    }
+    this.denseReady = true;
+  }
+
+  private initialStep(): number {
+    const { n, y, options } = this;
+    const f0 = this.k[0]!;
+    const scratch = this.k[1]!;
+    const derivative = this.k[2]!;
+    let d0 = 0;
+    let d1 = 0;
+    for (let i = 0; i < n; i++) {
+      const scale = options.atol + Math.abs(y[i]!) * options.rtol;
+      d0 += (y[i]! / scale) ** 2;
+      d1 += (f0[i]! / scale) ** 2;
+    }
+    d0 = Math.sqrt(d0 / n);
+    d1 = Math.sqrt(d1 / n);
+    const h0 = d0 < 1e-5 || d1 < 1e-5 ? 1e-6 : (0.01 * d0) / d1;
+    for (let i = 0; i < n; i++) scratch[i] = y[i]! + h0 * f0[i]!;
+    this.derivative(this.t + h0, scratch, derivative);
+    this.evaluations++;
+    let d2 = 0;
+    for (let i = 0; i < n; i++) {
+      const scale = options.atol + Math.abs(y[i]!) * options.rtol;
+      d2 += ((derivative[i]! - f0[i]!) / scale) ** 2;
+    }
+    d2 = Math.sqrt(d2 / n) / h0;
+    const order = this.tableau.error!.errorOrder;
+    const largest = Math.max(d1, d2);
+    const h1 = largest <= 1e-15 ? Math.max(1e-6, h0 * 1e-3) : (0.01 / largest) ** (1 / (order + 1));
+    const h = Math.min(100 * h0, h1);
+    return options.maxStep !== undefined ? Math.min(h, options.maxStep) : h;
+  }
+}
+
+/** out = base + h Σ_j a_j k_j over the row's non-zero coefficients. */
+function combine(out: Float64Array, base: Float64Array, h: number, row: SparseRow, k: Float64Array[], n: number): void {
+  out.set(base);
+  const { index, value } = row;
+  for (let m = 0; m < index.length; m++) {
+    const weight = h * value[m]!;
+    const kj = k[index[m]!]!;
+    for (let i = 0; i < n; i++) out[i]! += weight * kj[i]!;
+  }
+}

@@ -1,0 +1,8 @@
+import type { MethodName } from '../core/model';
+import { dop853 } from './dop853';
+import { dormandPrince54 } from './dormandPrince54';
+import { rk4 } from './rk4';
+import type { Tableau } from './tableau';
+
+export const methods: Record<MethodName, Tableau> = { rk4, dopri5: dormandPrince54, dop853 };
+export const methodNames = Object.keys(methods) as MethodName[];
