@@ -1,5 +1,5 @@
 import type { OdeModel, ParamValues, SolverSettings } from '../core/model';
-import { type EventRecord, Simulation, type SimulationStatus } from './simulation';
+import { type EventRecord, Simulation } from './simulation';
 
 export interface RunOptions {
   readonly tEnd: number;
@@ -16,7 +16,8 @@ export interface RunResult {
   readonly events: EventRecord[];
   readonly stats: { steps: number; rejected: number; evaluations: number };
   readonly invariants: Record<string, { drift: number; largest: number; conserved: boolean }>;
-  readonly status: SimulationStatus;
+  /** completed: reached tEnd; halted: the model ended the run (an event); failed: numerics broke down. */
+  readonly status: 'completed' | 'halted' | 'failed';
   readonly message: string | null;
   readonly analysis: Record<string, unknown>;
 }
@@ -44,7 +45,7 @@ export function runModel(model: OdeModel, params: ParamValues, options: RunOptio
     events: simulation.drainEvents(),
     stats: simulation.stats,
     invariants,
-    status: simulation.status,
+    status: simulation.status === 'running' ? 'completed' : simulation.status,
     message: simulation.message,
     analysis: model.analysis?.(params) ?? {},
   };

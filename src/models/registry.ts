@@ -1,10 +1,26 @@
 import type { OdeModel } from '../core/model';
+import type { ModelView } from '../ui/modelView';
 import { parabolaBall } from './parabola-ball/model';
 import { pulleyChaos } from './pulley-chaos/model';
 
+export interface ModelEntry {
+  readonly model: OdeModel;
+  /** The view loads only on the page (the worker and the command line never call this). */
+  readonly loadView: () => Promise<ModelView>;
+}
+
 /** Every model of the lab, in catalogue order. Adding a model is a folder and one line here. */
-export const models: readonly OdeModel[] = [parabolaBall, pulleyChaos];
+export const entries: readonly ModelEntry[] = [
+  { model: parabolaBall, loadView: () => import('./parabola-ball/view').then((m) => m.view) },
+  { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => m.view) },
+];
+
+export const models: readonly OdeModel[] = entries.map((entry) => entry.model);
 
 export function findModel(id: string): OdeModel | undefined {
   return models.find((model) => model.id === id);
+}
+
+export function findEntry(id: string): ModelEntry | undefined {
+  return entries.find((entry) => entry.model.id === id);
 }

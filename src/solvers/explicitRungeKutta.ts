@@ -125,7 +125,7 @@ export class ExplicitRungeKutta {
    */
   step(tBound: number): boolean {
     if (this.failure) return false;
-    const { n, k, tableau } = this;
+    const { k, tableau } = this;
     const stages = tableau.stages;
     if (this.firstStageStale) {
       // FSAL: the last step's f(t + h, y_new) is this step's first stage. Swap, don't copy.

@@ -35,36 +35,39 @@ export function reflect(a: number, e: number, x: number, velocity: Float64Array,
 }
 
 /**
- * The slides' method: fixed steps (semi-implicit Euler, as a game loop does), and when a step ends
- * below the floor, reflect the velocity there, at the penetrated point. Kept as the lesson that
- * collision detection is the key: its energy wanders while the located impacts keep it.
+ * The slides' method, as a game loop writes it: fixed steps, and when a step ends below the floor,
+ * reflect the velocity there and put the ball back on the floor. The flight update is exact for
+ * uniform gravity, so every error this ball shows comes from handling the collision a step late:
+ * the lesson that collision detection is the key.
  */
 export const NAIVE_STEP = 0.005;
 
 class NaiveBall implements CompanionRun {
-  private t = 0;
+  private steps = 0;
   private readonly state: Float64Array;
   constructor(private readonly a: number, private readonly g: number, private readonly e: number, initial: Float64Array) {
     this.state = initial;
   }
   advanceTo(time: number): void {
     const s = this.state;
-    while (this.t + NAIVE_STEP <= time + 1e-12) {
-      s[3] = s[3]! - this.g * NAIVE_STEP;
-      s[0] = s[0]! + s[2]! * NAIVE_STEP;
-      s[1] = s[1]! + s[3]! * NAIVE_STEP;
-      if (s[1]! < this.a * s[0]! * s[0]!) {
-        // Reflect only if moving into the floor; a ball still below it after a reflection is left alone.
-        const nx = -2 * this.a * s[0]!;
-        if (s[2]! * nx + s[3]! < 0) reflect(this.a, this.e, s[0]!, s, 2);
+    const dt = NAIVE_STEP;
+    while ((this.steps + 1) * dt <= time + 1e-12) {
+      s[0] = s[0]! + s[2]! * dt;
+      s[1] = s[1]! + s[3]! * dt - 0.5 * this.g * dt * dt;
+      s[3] = s[3]! - this.g * dt;
+      const floor = this.a * s[0]! * s[0]!;
+      if (s[1]! < floor) {
+        if (s[2]! * (-2 * this.a * s[0]!) + s[3]! < 0) reflect(this.a, this.e, s[0]!, s, 2);
+        s[1] = floor;
       }
-      this.t += NAIVE_STEP;
+      this.steps++;
     }
   }
   values(out: Float64Array): void {
     out[0] = this.state[0]!;
     out[1] = this.state[1]!;
     out[2] = energy(this.g, this.state);
+    out[3] = secondIntegral(this.a, this.g, this.state);
   }
 }
 
@@ -159,7 +162,7 @@ export const parabolaBall: OdeModel = {
   },
   companion: {
     title: 'Naive method: fixed step, detect penetration, reflect',
-    columns: ['naive_x', 'naive_y', 'naive_E'],
+    columns: ['naive_x', 'naive_y', 'naive_E', 'naive_K'],
     create: (p) => new NaiveBall(numberParam(p, 'a'), numberParam(p, 'g'), numberParam(p, 'e'), initialState(p)),
   },
 };

@@ -1,0 +1,154 @@
+import type { MethodName, OdeModel, ParamValues, SolverSettings } from '../core/model';
+import { ParamError, applyPreset, defaultParams, findSpec, parseParam } from '../core/params';
+import { runModel } from '../engine/run';
+import { findModel, models } from '../models/registry';
+import { methodNames } from '../solvers/methods';
+
+export interface CommandResult {
+  stdout: string;
+  stderr: string;
+  code: number;
+}
+
+/** A usage error: reported as one line on stderr, exit code 2. */
+class UsageError extends Error {}
+
+const USAGE = `usage: simlab list
+       simlab run <model> [--set name=value]... [--preset NAME] [--t-end T] [--every DT]
+                  [--method ${methodNames.join('|')}] [--dt H] [--rtol R] [--atol A] [--format json|csv]`;
+
+/** The most rows one run may print; beyond it the output is a mistake more often than a wish. */
+const MAX_ROWS = 5_000_000;
+
+export function runCommand(argv: readonly string[]): CommandResult {
+  try {
+    const [command, ...rest] = argv;
+    if (command === 'list') return ok(`${JSON.stringify(models.map(describeModel), null, 2)}\n`);
+    if (command === 'run') return run(rest);
+    if (command === undefined || command === '--help' || command === '-h' || command === 'help') return ok(`${USAGE}\n`);
+    throw new UsageError(`unknown command '${command}': use list or run`);
+  } catch (error) {
+    if (error instanceof UsageError || error instanceof ParamError) return { stdout: '', stderr: `simlab: ${error.message}`, code: 2 };
+    const message = error instanceof Error ? error.message : String(error);
+    return { stdout: '', stderr: `simlab: internal error: ${message}`, code: 1 };
+  }
+}
+
+function ok(stdout: string): CommandResult {
+  return { stdout, stderr: '', code: 0 };
+}
+
+function describeModel(model: OdeModel) {
+  return {
+    id: model.id,
+    title: model.title,
+    chapter: model.chapter,
+    summary: model.summary,
+    params: model.params.map((spec) => ({
+      name: spec.name,
+      label: spec.label,
+      unit: spec.unit,
+      kind: spec.kind,
+      ...(spec.min !== undefined ? { min: spec.min } : {}),
+      ...(spec.max !== undefined ? { max: spec.max } : {}),
+      ...(spec.choices ? { choices: spec.choices } : {}),
+      default: spec.default,
+    })),
+    state: model.stateNames,
+    observables: model.observableNames,
+    events: model.eventNames,
+    presets: model.presets.map((preset) => ({ name: preset.name, label: preset.label, values: preset.values })),
+    defaults: model.defaults,
+  };
+}
+
+interface RunArguments {
+  modelId: string;
+  sets: [string, string][];
+  preset?: string;
+  options: Map<string, string>;
+}
+
+const VALUE_OPTIONS = ['--preset', '--t-end', '--every', '--method', '--dt', '--rtol', '--atol', '--format'];
+
+function parseArguments(args: readonly string[]): RunArguments {
+  const [modelId, ...rest] = args;
+  if (modelId === undefined || modelId.startsWith('--')) throw new UsageError('run needs a model id: see simlab list');
+  const sets: [string, string][] = [];
+  const options = new Map<string, string>();
+  for (let i = 0; i < rest.length; i++) {
+    const arg = rest[i]!;
+    const [flag, inline] = arg.includes('=') && arg.startsWith('--') ? [arg.slice(0, arg.indexOf('=')), arg.slice(arg.indexOf('=') + 1)] : [arg, undefined];
+    if (flag !== '--set' && !VALUE_OPTIONS.includes(flag)) throw new UsageError(`unknown option '${arg}'`);
+    const value = inline ?? rest[++i];
+    if (value === undefined) throw new UsageError(`${flag} needs a value`);
+    if (flag === '--set') {
+      const eq = value.indexOf('=');
+      if (eq <= 0) throw new UsageError(`--set takes name=value, got '${value}'`);
+      sets.push([value.slice(0, eq), value.slice(eq + 1)]);
+    } else {
+      options.set(flag, value);
+    }
+  }
+  const preset = options.get('--preset');
+  return { modelId, sets, options, ...(preset !== undefined ? { preset } : {}) };
+}
+
+function positiveNumber(options: Map<string, string>, flag: string, fallback: number, allowZero = false): number {
+  const raw = options.get(flag);
+  if (raw === undefined) return fallback;
+  const value = raw.trim() === '' ? Number.NaN : Number(raw);
+  if (!Number.isFinite(value) || value < 0 || (!allowZero && value === 0))
+    throw new UsageError(`${flag}=${raw} is not allowed: ${flag} must be a finite number ${allowZero ? '≥ 0' : '> 0'}`);
+  return value;
+}
+
+function run(args: readonly string[]): CommandResult {
+  const parsed = parseArguments(args);
+  const model = findModel(parsed.modelId);
+  if (!model) throw new UsageError(`unknown model '${parsed.modelId}': known models are ${models.map((m) => m.id).join(', ')}`);
+
+  let params: ParamValues = defaultParams(model.params);
+  if (parsed.preset !== undefined) {
+    const preset = model.presets.find((p) => p.name === parsed.preset);
+    if (!preset) throw new UsageError(`unknown preset '${parsed.preset}' for ${model.id}: use one of ${model.presets.map((p) => p.name).join(', ')}`);
+    params = applyPreset(model.params, preset);
+  }
+  for (const [name, raw] of parsed.sets) {
+    const spec = findSpec(model.params, name);
+    if (!spec) throw new UsageError(`unknown parameter '${name}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`);
+    params[name] = parseParam(spec, raw);
+  }
+  const conflict = model.checkParams?.(params);
+  if (conflict) throw new UsageError(conflict);
+
+  const defaults = model.defaults;
+  const tEnd = positiveNumber(parsed.options, '--t-end', defaults.tEnd, true);
+  const every = positiveNumber(parsed.options, '--every', defaults.every);
+  const methodRaw = parsed.options.get('--method') ?? defaults.solver.method;
+  if (!methodNames.includes(methodRaw as MethodName))
+    throw new UsageError(`--method=${methodRaw} is not allowed: --method must be one of ${methodNames.join(', ')}`);
+  const rtol = positiveNumber(parsed.options, '--rtol', defaults.solver.rtol);
+  const atol = positiveNumber(parsed.options, '--atol', defaults.solver.atol);
+  if (rtol >= 1) throw new UsageError(`--rtol=${rtol} is not allowed: --rtol must be below 1`);
+  const solver: SolverSettings = {
+    method: methodRaw as MethodName,
+    rtol,
+    atol,
+    dt: positiveNumber(parsed.options, '--dt', defaults.solver.dt),
+  };
+  const format = parsed.options.get('--format') ?? 'json';
+  if (format !== 'json' && format !== 'csv') throw new UsageError(`--format=${format} is not allowed: --format must be json or csv`);
+  if (tEnd / every > MAX_ROWS)
+    throw new UsageError(`--t-end=${tEnd} with --every=${every} gives more than ${MAX_ROWS} rows: raise --every or lower --t-end`);
+
+  const result = runModel(model, params, { tEnd, every, solver });
+  const note = result.message ? `simlab: ${result.status === 'failed' ? 'error' : 'note'}: ${result.message}` : '';
+  const code = result.status === 'failed' ? 1 : 0;
+  if (format === 'csv') {
+    const lines = [result.columns.join(','), ...result.rows.map((row) => row.join(','))];
+    return { stdout: `${lines.join('\n')}\n`, stderr: note, code };
+  }
+  return { stdout: `${JSON.stringify(result)}\n`, stderr: note, code };
+}
+

@@ -1,0 +1,90 @@
+/// <reference lib="webworker" />
+import type { CompanionRun } from '../core/model';
+import { findModel } from '../models/registry';
+import type { FromWorker, ToWorker } from './protocol';
+import { Simulation } from './simulation';
+
+/**
+ * The worker owns the running simulation; the page only asks for frames and draws them. Samples
+ * are collected into one growing buffer and shipped as a transferable each frame.
+ */
+const scope = self as unknown as DedicatedWorkerGlobalScope;
+
+let simulation: Simulation | null = null;
+let companion: CompanionRun | null = null;
+let companionValues = new Float64Array(0);
+let run = -1;
+let sampleWidth = 0;
+let buffer = new Float64Array(0);
+let filled = 0;
+
+function post(message: FromWorker, transfer: Transferable[] = []): void {
+  scope.postMessage(message, transfer);
+}
+
+function collect(t: number, state: Float64Array, observables: Float64Array): void {
+  if (filled + sampleWidth > buffer.length) {
+    const grown = new Float64Array(Math.max(1024, buffer.length * 2));
+    grown.set(buffer.subarray(0, filled));
+    buffer = grown;
+  }
+  buffer[filled++] = t;
+  buffer.set(state, filled);
+  filled += state.length;
+  buffer.set(observables, filled);
+  filled += observables.length;
+  if (companion) {
+    companion.advanceTo(t);
+    companion.values(companionValues);
+    buffer.set(companionValues, filled);
+    filled += companionValues.length;
+  }
+}
+
+scope.onmessage = (event: MessageEvent<ToWorker>) => {
+  const message = event.data;
+  try {
+    if (message.kind === 'load') {
+      const model = findModel(message.modelId);
+      if (!model) throw new Error(`unknown model ${message.modelId}`);
+      run = message.run;
+      simulation = new Simulation(model, message.params, { solver: message.solver, every: message.every });
+      companion = model.companion ? model.companion.create(message.params) : null;
+      companionValues = new Float64Array(model.companion?.columns.length ?? 0);
+      sampleWidth = simulation.columns.length + companionValues.length;
+      filled = 0;
+      post({ kind: 'loaded', run, columns: simulation.columns, companionColumns: model.companion?.columns ?? [] });
+      return;
+    }
+    if (message.kind === 'advance') {
+      if (!simulation || message.run !== run) return;
+      const started = performance.now();
+      filled = 0;
+      simulation.advanceTo(message.target, collect, started + message.budgetMs);
+      const samples = buffer.slice(0, filled);
+      const state = simulation.state.slice();
+      const observables = simulation.observables.slice();
+      post(
+        {
+          kind: 'frame',
+          run,
+          t: simulation.t,
+          target: message.target,
+          state,
+          observables,
+          samples,
+          sampleWidth,
+          events: simulation.drainEvents(),
+          stats: simulation.stats,
+          drift: simulation.drift.map(({ name, current, largest, conserved }) => ({ name, current, largest, conserved })),
+          status: simulation.status,
+          message: simulation.message,
+          computeMs: performance.now() - started,
+        },
+        [samples.buffer, state.buffer, observables.buffer],
+      );
+    }
+  } catch (error) {
+    post({ kind: 'error', run: message.run, message: error instanceof Error ? error.message : String(error) });
+  }
+};

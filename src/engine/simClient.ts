@@ -1,0 +1,58 @@
+import type { ParamValues, SolverSettings } from '../core/model';
+import type { Frame, FromWorker } from './protocol';
+
+export interface SimClientHandlers {
+  loaded(columns: readonly string[], companionColumns: readonly string[]): void;
+  frame(frame: Frame): void;
+  error(message: string): void;
+}
+
+/**
+ * The page's side of the worker. At most one frame is in flight (back-pressure): a new advance is
+ * asked for only when the last frame has arrived, so a slow frame never queues up work.
+ */
+export class SimClient {
+  private readonly worker: Worker;
+  private run = 0;
+  private inFlight = false;
+
+  constructor(private readonly handlers: SimClientHandlers) {
+    this.worker = new Worker(new URL('./sim.worker.ts', import.meta.url), { type: 'module' });
+    this.worker.onmessage = (event: MessageEvent<FromWorker>) => this.receive(event.data);
+    this.worker.onerror = (event) => handlers.error(`simulation worker failed: ${event.message || 'unknown error'}`);
+  }
+
+  load(modelId: string, params: ParamValues, solver: SolverSettings, every: number): void {
+    this.run++;
+    this.inFlight = false;
+    this.worker.postMessage({ kind: 'load', run: this.run, modelId, params, solver, every });
+  }
+
+  /** Asks for the next frame unless one is still on its way. Returns whether it asked. */
+  requestFrame(target: number, budgetMs: number): boolean {
+    if (this.inFlight) return false;
+    this.inFlight = true;
+    this.worker.postMessage({ kind: 'advance', run: this.run, target, budgetMs });
+    return true;
+  }
+
+  get busy(): boolean {
+    return this.inFlight;
+  }
+
+  dispose(): void {
+    this.worker.terminate();
+  }
+
+  private receive(message: FromWorker): void {
+    if (message.run !== this.run) return;
+    if (message.kind === 'loaded') this.handlers.loaded(message.columns, message.companionColumns);
+    else if (message.kind === 'frame') {
+      this.inFlight = false;
+      this.handlers.frame(message);
+    } else {
+      this.inFlight = false;
+      this.handlers.error(message.message);
+    }
+  }
+}

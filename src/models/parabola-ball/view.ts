@@ -1,0 +1,102 @@
+import { numberParam } from '../../core/model';
+import type { ModelView } from '../../ui/modelView';
+import { fillCircle, strokeCurve } from '../../ui/stage';
+
+const TRAIL = 90;
+
+export const view: ModelView = {
+  world(p) {
+    const a = numberParam(p, 'a');
+    const g = numberParam(p, 'g');
+    const y0 = numberParam(p, 'y0');
+    const speed2 = numberParam(p, 'vx0') ** 2 + numberParam(p, 'vy0') ** 2;
+    // The ball never rises above E/g; show that height and the floor up to it.
+    const top = Math.min(8, g > 0 ? y0 + speed2 / (2 * g) : y0 + 2) * 1.08 + 0.1;
+    const half = Math.min(8, Math.max(Math.abs(numberParam(p, 'x0')) + 0.3, Math.sqrt(top / a)));
+    return { xMin: -half, xMax: half, yMin: -0.15 * top, yMax: top };
+  },
+  draw({ stage, state, companion, params, history }) {
+    const a = numberParam(params, 'a');
+    const context = stage.begin('#ffffff');
+    const left = -20;
+    const right = 20;
+    // Floor: shade below y = a x².
+    context.beginPath();
+    context.moveTo(stage.screenX(left), stage.height);
+    for (let i = 0; i <= 400; i++) {
+      const x = left + ((right - left) * i) / 400;
+      context.lineTo(stage.screenX(x), stage.screenY(a * x * x));
+    }
+    context.lineTo(stage.screenX(right), stage.height);
+    context.closePath();
+    context.fillStyle = '#e9ecef';
+    context.fill();
+    context.strokeStyle = '#343a40';
+    context.lineWidth = 3;
+    strokeCurve(stage, (x) => a * x * x, left, right, 400);
+
+    // Trail of the located ball.
+    const xi = history.index('x');
+    const yi = history.index('y');
+    const from = Math.max(0, history.length - TRAIL);
+    context.strokeStyle = 'rgba(31, 95, 191, 0.35)';
+    context.lineWidth = 2;
+    context.beginPath();
+    for (let i = from; i < history.length; i++) {
+      const sx = stage.screenX(history.at(i, xi));
+      const sy = stage.screenY(history.at(i, yi));
+      if (i === from) context.moveTo(sx, sy);
+      else context.lineTo(sx, sy);
+    }
+    context.stroke();
+
+    if (companion) {
+      context.beginPath();
+      context.arc(stage.screenX(companion[0]!), stage.screenY(companion[1]!), 10, 0, 2 * Math.PI);
+      context.strokeStyle = '#d9480f';
+      context.lineWidth = 3;
+      context.stroke();
+    }
+    fillCircle(stage, state[0]!, state[1]!, 10, '#1f5fbf', '#0b2e66');
+
+    context.font = '600 17px system-ui, sans-serif';
+    context.textBaseline = 'middle';
+    context.fillStyle = '#1f5fbf';
+    context.beginPath();
+    context.arc(22, 22, 8, 0, 2 * Math.PI);
+    context.fill();
+    context.fillStyle = '#1a1a1a';
+    context.fillText('impacts located on the dense output', 38, 22);
+    context.beginPath();
+    context.arc(22, 50, 8, 0, 2 * Math.PI);
+    context.strokeStyle = '#d9480f';
+    context.lineWidth = 3;
+    context.stroke();
+    context.fillText('naive: step, detect penetration, reflect', 38, 50);
+  },
+  plots: [
+    { kind: 'series', id: 'energy', title: 'Energy per unit mass', columns: ['E', 'naive_E'], labels: ['E, located impacts', 'E, naive method'], yLabel: 'E (J/kg)', window: 30 },
+    { kind: 'series', id: 'second-integral', title: 'Second integral K', columns: ['K', 'naive_K'], labels: ['K, located impacts', 'K, naive method'], yLabel: 'K (m³/s²)', window: 30 },
+    { kind: 'drift', id: 'drift', title: 'Invariant drift (located)', columns: ['E', 'K'] },
+    { kind: 'series', id: 'position', title: 'Height and position', columns: ['y', 'x'], yLabel: 'm', window: 15 },
+  ],
+  equations: [
+    String.raw`\ddot x = 0,\qquad \ddot y = -g \qquad \text{(flight, above } y = a x^2\text{)}`,
+    String.raw`y(t_*) - a\,x(t_*)^2 = 0:\quad \mathbf v \leftarrow \mathbf v - (1+e)\,(\mathbf v\cdot\mathbf n)\,\mathbf n,\qquad \mathbf n = \frac{(-2a x,\ 1)}{\sqrt{1 + 4a^2x^2}}`,
+    String.raw`E = \tfrac12\left(v_x^2 + v_y^2\right) + g y,\qquad K = v_x L + \tfrac12 g x^2,\quad L = x v_y - (y - f)\,v_x,\quad f = \frac{1}{4a}`,
+  ],
+  notes(p, analysis) {
+    const focus = Number(analysis.focusHeight).toPrecision(3);
+    return `<h3>Collision detection is the key</h3>
+      <p>The blue ball's impacts are located: the solver finds the root of <i>y − a x²</i> on the
+      step's continuous extension, to about 10<sup>−13</sup> s, and reflects the velocity there. The
+      orange ring is the slides' naive method: a fixed step of 5 ms; wherever a step ends below the
+      floor, the velocity is reflected there and the ball put back on the floor. Its flight is exact,
+      so all its error comes from handling each collision up to a step late: watch its E and K jump
+      at every bounce while the located ones hold.</p>
+      <p>With <i>e</i> = 1 the gravitational billiard in a parabola is integrable: besides the energy
+      <i>E</i>, the quantity <i>K</i> (built on the focus height <i>f</i> = ${focus} m) is conserved, and
+      it only stays constant if every reflection happens at the true impact point.
+      ${numberParam(p, 'e') < 1 ? '<br><b>Here e &lt; 1, so neither E nor K is conserved.</b>' : ''}</p>`;
+  },
+};

@@ -1,0 +1,96 @@
+import type { MethodName, OdeModel, ParamValues, SolverSettings } from '../core/model';
+import { ParamError, defaultParams, findSpec, parseParam } from '../core/params';
+import { solverSpecs, speedSpec } from '../core/solverSettings';
+
+/** The page's slow state; the query string holds all of it, so a link reproduces a run exactly. */
+export interface LabState {
+  readonly modelId: string | null;
+  readonly params: ParamValues;
+  readonly solver: SolverSettings;
+  readonly speed: number;
+  readonly playing: boolean;
+}
+
+export const SOLVER_PREFIX = 'ode.';
+const RESERVED = new Set(['model', 'speed', 'play', 'embed']);
+
+export function initialLabState(model: OdeModel): LabState {
+  return { modelId: model.id, params: defaultParams(model.params), solver: { ...model.defaults.solver }, speed: 1, playing: true };
+}
+
+/**
+ * Reads the state from a query string. Every bad value is reported (naming the parameter, the
+ * value and the allowed range) and replaced by its default; nothing here throws.
+ */
+export function parseQuery(search: string, findModel: (id: string) => OdeModel | undefined): { state: LabState | null; errors: string[] } {
+  const query = new URLSearchParams(search);
+  const errors: string[] = [];
+  const modelId = query.get('model');
+  if (modelId === null) return { state: null, errors };
+  const model = findModel(modelId);
+  if (!model) return { state: null, errors: [`unknown model '${modelId}': pick one from the gallery`] };
+
+  const base = initialLabState(model);
+  const params: ParamValues = { ...base.params };
+  const solver: SolverSettings = { ...base.solver };
+  let speed = base.speed;
+  let playing = base.playing;
+  const attempt = (action: () => void) => {
+    try {
+      action();
+    } catch (error) {
+      if (error instanceof ParamError) errors.push(error.message);
+      else throw error;
+    }
+  };
+  for (const [key, raw] of query) {
+    if (RESERVED.has(key)) continue;
+    if (key.startsWith(SOLVER_PREFIX)) {
+      const name = key.slice(SOLVER_PREFIX.length);
+      const spec = findSpec(solverSpecs, name);
+      if (!spec) errors.push(`unknown solver setting '${key}' (ignored): settings are ${solverSpecs.map((s) => SOLVER_PREFIX + s.name).join(', ')}`);
+      else attempt(() => setSolver(solver, name, parseParam({ ...spec, name: key }, raw)));
+      continue;
+    }
+    const spec = findSpec(model.params, key);
+    if (!spec) {
+      errors.push(`unknown parameter '${key}' for ${model.id} (ignored): parameters are ${model.params.map((p) => p.name).join(', ')}`);
+      continue;
+    }
+    attempt(() => (params[key] = parseParam(spec, raw)));
+  }
+  const speedRaw = query.get('speed');
+  if (speedRaw !== null) attempt(() => (speed = parseParam(speedSpec, speedRaw) as number));
+  const playRaw = query.get('play');
+  if (playRaw !== null) {
+    if (playRaw === '1' || playRaw === '0') playing = playRaw === '1';
+    else errors.push(`play=${playRaw} is not allowed: play must be 1 or 0`);
+  }
+  const conflict = model.checkParams?.(params);
+  if (conflict) {
+    errors.push(`${conflict}; the defaults are used instead`);
+    return { state: { ...base, solver, speed, playing }, errors };
+  }
+  return { state: { modelId: model.id, params, solver, speed, playing }, errors };
+}
+
+function setSolver(solver: SolverSettings, name: string, value: number | string): void {
+  if (name === 'method') solver.method = value as MethodName;
+  else if (name === 'rtol') solver.rtol = value as number;
+  else if (name === 'atol') solver.atol = value as number;
+  else if (name === 'dt') solver.dt = value as number;
+}
+
+export function toQuery(state: LabState, model: OdeModel, extra: Record<string, string> = {}): string {
+  const query = new URLSearchParams();
+  query.set('model', model.id);
+  for (const spec of model.params) query.set(spec.name, String(state.params[spec.name] ?? spec.default));
+  query.set(`${SOLVER_PREFIX}method`, state.solver.method);
+  query.set(`${SOLVER_PREFIX}rtol`, String(state.solver.rtol));
+  query.set(`${SOLVER_PREFIX}atol`, String(state.solver.atol));
+  query.set(`${SOLVER_PREFIX}dt`, String(state.solver.dt));
+  query.set('speed', String(state.speed));
+  query.set('play', state.playing ? '1' : '0');
+  for (const [key, value] of Object.entries(extra)) query.set(key, value);
+  return `?${query.toString()}`;
+}

@@ -1,0 +1,117 @@
+import type { ParamSpec, ParamValue } from '../core/model';
+import { ParamError, parseParam } from '../core/params';
+import { h } from './dom';
+
+/** Where a control sends a value that passed validation, and where it reports one that did not. */
+export interface ControlSink {
+  change(name: string, value: ParamValue): void;
+  reject(message: string): void;
+}
+
+const SLIDER_STEPS = 1000;
+
+/**
+ * One row per parameter: a slider and a numeric field for numbers (log-spaced where the spec says
+ * so), a menu for choices. Every value goes through parseParam, the same check as the URL and the
+ * command line; a rejected value restores the last good one.
+ */
+export class ParamControl {
+  readonly element: HTMLElement;
+  private readonly field: HTMLInputElement | HTMLSelectElement;
+  private readonly slider: HTMLInputElement | null = null;
+  private value: ParamValue;
+
+  constructor(private readonly spec: ParamSpec, initial: ParamValue, private readonly sink: ControlSink, testPrefix = 'param') {
+    this.value = initial;
+    const id = `${testPrefix}-${spec.name}`;
+    const label = h('label', { for: id, class: 'param-label' }, spec.label, spec.unit ? h('span', { class: 'unit', text: ` (${spec.unit})` }) : null);
+    if (spec.kind === 'choice') {
+      const select = h('select', { id, 'data-testid': id, name: spec.name });
+      for (const choice of spec.choices ?? []) select.append(h('option', { value: choice, text: choice }));
+      select.value = String(initial);
+      select.addEventListener('change', () => this.commit(select.value));
+      this.field = select;
+      this.element = h('div', { class: 'param choice' }, label, select);
+      return;
+    }
+    const field = h('input', {
+      id,
+      'data-testid': id,
+      name: spec.name,
+      type: 'text',
+      inputmode: 'decimal',
+      class: 'param-field',
+      'aria-describedby': `${id}-range`,
+      autocomplete: 'off',
+      spellcheck: 'false',
+    });
+    field.value = String(initial);
+    field.addEventListener('change', () => this.commit(field.value));
+    field.addEventListener('keydown', (event) => {
+      if (event.key === 'Enter') this.commit(field.value);
+    });
+    this.field = field;
+    const range = h('span', { id: `${id}-range`, class: 'range', text: `${spec.min} … ${spec.max}` });
+    if (spec.kind === 'text') {
+      this.element = h('div', { class: 'param' }, label, field);
+      return;
+    }
+    const slider = h('input', {
+      type: 'range',
+      min: 0,
+      max: SLIDER_STEPS,
+      step: 1,
+      'data-testid': `slider-${spec.name}`,
+      'aria-label': `${spec.label} slider`,
+      class: 'param-slider',
+    });
+    slider.value = String(this.toSlider(Number(initial)));
+    slider.addEventListener('input', () => {
+      const value = this.fromSlider(Number(slider.value));
+      field.value = String(value);
+      this.commit(String(value));
+    });
+    this.slider = slider;
+    this.element = h('div', { class: 'param' }, label, h('div', { class: 'param-inputs' }, slider, field), range);
+  }
+
+  /** Shows a value set from elsewhere (a preset, a reset) without reporting it back. */
+  show(value: ParamValue): void {
+    this.value = value;
+    this.field.value = String(value);
+    if (this.slider) this.slider.value = String(this.toSlider(Number(value)));
+  }
+
+  private commit(raw: string): void {
+    try {
+      const value = parseParam(this.spec, raw);
+      if (value === this.value) {
+        this.show(value);
+        return;
+      }
+      this.show(value);
+      this.sink.change(this.spec.name, value);
+    } catch (error) {
+      if (!(error instanceof ParamError)) throw error;
+      this.show(this.value);
+      this.sink.reject(error.message);
+    }
+  }
+
+  private toSlider(value: number): number {
+    const { min = 0, max = 1 } = this.spec;
+    const fraction = this.spec.scale === 'log' ? Math.log(value / min) / Math.log(max / min) : (value - min) / (max - min);
+    return Math.round(Math.min(1, Math.max(0, fraction)) * SLIDER_STEPS);
+  }
+
+  /** Slider position to a value rounded to a few significant digits, so the URL stays readable. */
+  private fromSlider(position: number): number {
+    const { min = 0, max = 1 } = this.spec;
+    const fraction = position / SLIDER_STEPS;
+    const value = this.spec.scale === 'log' ? min * (max / min) ** fraction : min + (max - min) * fraction;
+    if (this.spec.kind === 'integer') return Math.round(value);
+    const step = this.spec.scale === 'log' ? 10 ** (Math.floor(Math.log10(value)) - 2) : 10 ** (Math.floor(Math.log10(max - min)) - 3);
+    const rounded = Number((Math.round(value / step) * step).toPrecision(12));
+    return Math.min(max, Math.max(min, rounded));
+  }
+}

@@ -1,0 +1,26 @@
+import type { ParamValues } from '../core/model';
+import type { PlotSpec } from './plots';
+import type { SampleHistory } from './sampleHistory';
+import type { Stage, WorldRect } from './stage';
+
+export interface DrawInput {
+  readonly stage: Stage;
+  readonly t: number;
+  readonly state: Float64Array;
+  readonly observables: Float64Array;
+  /** The companion's values at the newest sample, if the model has one. */
+  readonly companion: Float64Array | null;
+  readonly params: ParamValues;
+  readonly history: SampleHistory;
+}
+
+/** How a model looks: its canvas drawing, its plots and its explanations. Knows nothing of the solver. */
+export interface ModelView {
+  world(params: ParamValues): WorldRect;
+  draw(input: DrawInput): void;
+  readonly plots: readonly PlotSpec[];
+  /** Display-mode TeX, one equation an entry. */
+  readonly equations: readonly string[];
+  /** Extra explanation (HTML) built from the parameters and the model's analysis. */
+  notes?(params: ParamValues, analysis: Record<string, unknown>): string;
+}

@@ -1,0 +1,187 @@
+import type { EventRecord } from '../engine/simulation';
+import type { SampleHistory } from './sampleHistory';
+
+export type PlotSpec =
+  /** Columns against t over the last `window` seconds. */
+  | { readonly kind: 'series'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[]; readonly yLabel: string; readonly window?: number }
+  /** One column against another (a path or phase plot), the newest `points` samples. */
+  | { readonly kind: 'path'; readonly id: string; readonly title: string; readonly x: string; readonly y: string; readonly xLabel: string; readonly yLabel: string; readonly points?: number }
+  /** Values recorded at an event, every one since the start (a Poincaré map). */
+  | { readonly kind: 'events'; readonly id: string; readonly title: string; readonly event: string; readonly x: string; readonly y: string; readonly xLabel: string; readonly yLabel: string }
+  /** Relative drift (I − I0)/|I0| of observables against t. */
+  | { readonly kind: 'drift'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[] };
+
+type PlotlyModule = typeof import('plotly.js-basic-dist-min').default;
+
+const COLORS = ['#1f5fbf', '#d9480f', '#2b8a3e', '#862e9c', '#c2255c', '#495057'];
+/** Poincaré maps keep this many points; older ones are dropped first. */
+const MAX_EVENT_POINTS = 20000;
+
+let plotlyPromise: Promise<PlotlyModule> | null = null;
+/** Plotly is large: it loads after the first paint, on first use. */
+function loadPlotly(): Promise<PlotlyModule> {
+  plotlyPromise ??= import('plotly.js-basic-dist-min').then((module) => module.default);
+  return plotlyPromise;
+}
+
+export interface PlotData {
+  readonly history: SampleHistory;
+  readonly events: readonly EventRecord[];
+  /** Observables' values at t = 0 of the current run, for drift. */
+  readonly initial: ReadonlyMap<string, number>;
+}
+
+/**
+ * A grid of Plotly plots described by PlotSpecs. Redraws are spread out, one plot per call, so no
+ * single main-thread task grows with the number of plots.
+ */
+export class PlotPanel {
+  private readonly elements = new Map<string, HTMLElement>();
+  private readonly stale = new Set<string>();
+  private plotly: PlotlyModule | null = null;
+  private drawing = false;
+  private next = 0;
+
+  constructor(container: HTMLElement, private readonly specs: readonly PlotSpec[]) {
+    for (const spec of specs) {
+      const figure = document.createElement('figure');
+      figure.className = 'plot';
+      const element = document.createElement('div');
+      element.className = 'plot-area';
+      element.dataset.testid = `plot-${spec.id}`;
+      element.setAttribute('aria-label', spec.title);
+      figure.append(element);
+      container.append(figure);
+      this.elements.set(spec.id, element);
+    }
+    void loadPlotly().then((plotly) => (this.plotly = plotly));
+  }
+
+  /** Marks every plot for redrawing. */
+  invalidate(): void {
+    for (const spec of this.specs) this.stale.add(spec.id);
+  }
+
+  get pending(): boolean {
+    return this.stale.size > 0;
+  }
+
+  /** Redraws the next stale plot, if Plotly has loaded and no redraw is running. */
+  async drawNext(data: PlotData): Promise<void> {
+    const plotly = this.plotly;
+    if (!plotly || this.drawing || this.stale.size === 0) return;
+    let spec = this.specs[this.next % this.specs.length]!;
+    for (let i = 0; i < this.specs.length && !this.stale.has(spec.id); i++) spec = this.specs[++this.next % this.specs.length]!;
+    this.next++;
+    this.stale.delete(spec.id);
+    this.drawing = true;
+    try {
+      await plotly.react(this.elements.get(spec.id)!, traces(spec, data), layout(spec), { displayModeBar: false, responsive: true });
+    } finally {
+      this.drawing = false;
+    }
+  }
+
+  dispose(): void {
+    if (this.plotly) for (const element of this.elements.values()) this.plotly.purge(element);
+  }
+}
+
+/** At most this many points a line trace: more cannot be seen and only cost drawing time. */
+const MAX_LINE_POINTS = 1500;
+
+/** Every k-th value, keeping the last, so a long series draws at a bounded cost. */
+function decimate(values: number[]): number[] {
+  if (values.length <= MAX_LINE_POINTS) return values;
+  const stride = Math.ceil(values.length / MAX_LINE_POINTS);
+  const out: number[] = [];
+  for (let i = (values.length - 1) % stride; i < values.length; i += stride) out.push(values[i]!);
+  return out;
+}
+
+function traces(spec: PlotSpec, data: PlotData): object[] {
+  const { history } = data;
+  switch (spec.kind) {
+    case 'series': {
+      const t = history.column('t');
+      const window = spec.window ?? Number.POSITIVE_INFINITY;
+      const from = firstIndexAfter(t, (t[t.length - 1] ?? 0) - window);
+      return spec.columns.map((name, i) => ({
+        type: 'scatter',
+        mode: 'lines',
+        name: spec.labels?.[i] ?? name,
+        x: decimate(t.slice(from)),
+        y: decimate(history.column(name).slice(from)),
+        line: { color: COLORS[i % COLORS.length], width: 2.5 },
+      }));
+    }
+    case 'path':
+      return [
+        {
+          type: 'scatter',
+          mode: 'lines',
+          name: `${spec.y}(${spec.x})`,
+          x: history.column(spec.x, spec.points),
+          y: history.column(spec.y, spec.points),
+          line: { color: COLORS[0], width: 1.5 },
+        },
+      ];
+    case 'events': {
+      const points = data.events.filter((event) => event.name === spec.event).slice(-MAX_EVENT_POINTS);
+      return [
+        {
+          type: 'scatter',
+          mode: 'markers',
+          name: spec.event,
+          x: points.map((event) => event.values[spec.x]),
+          y: points.map((event) => event.values[spec.y]),
+          marker: { color: COLORS[0], size: 4 },
+        },
+      ];
+    }
+    case 'drift': {
+      const t = history.column('t');
+      return spec.columns.map((name, i) => {
+        const initial = data.initial.get(name) ?? Number.NaN;
+        const scale = initial === 0 ? 1 : Math.abs(initial);
+        return {
+          type: 'scatter',
+          mode: 'lines',
+          name: spec.labels?.[i] ?? `Δ${name}/|${name}₀|`,
+          x: decimate(t),
+          y: decimate(history.column(name).map((value) => (value - initial) / scale)),
+          line: { color: COLORS[i % COLORS.length], width: 2 },
+        };
+      });
+    }
+  }
+}
+
+function layout(spec: PlotSpec): object {
+  const axisFont = { size: 15 };
+  const xTitle = spec.kind === 'series' || spec.kind === 'drift' ? 't (s)' : spec.xLabel;
+  const yTitle = spec.kind === 'series' ? spec.yLabel : spec.kind === 'drift' ? 'relative drift' : spec.yLabel;
+  return {
+    title: { text: spec.title, font: { size: 17 }, x: 0.02, xanchor: 'left' },
+    margin: { l: 70, r: 16, t: 44, b: 56 },
+    font: { family: 'system-ui, sans-serif', size: 14, color: '#1a1a1a' },
+    xaxis: { title: { text: xTitle, font: axisFont }, zeroline: false, automargin: true },
+    yaxis: { title: { text: yTitle, font: axisFont }, zeroline: false, automargin: true, exponentformat: 'e' },
+    showlegend: spec.kind === 'series' || spec.kind === 'drift',
+    legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom', font: { size: 13 } },
+    paper_bgcolor: '#ffffff',
+    plot_bgcolor: '#fbfbfd',
+    uirevision: spec.id,
+  };
+}
+
+function firstIndexAfter(sorted: readonly number[], value: number): number {
+  let lo = 0;
+  let hi = sorted.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (sorted[mid]! < value) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}

@@ -1,0 +1,52 @@
+/**
+ * The last `capacity` samples of a run, as a ring buffer of rows. Plots read columns from it a few
+ * times a second; the canvas reads recent rows for trails.
+ */
+export class SampleHistory {
+  private data: Float64Array;
+  private start = 0;
+  length = 0;
+
+  constructor(readonly columns: readonly string[], readonly capacity: number) {
+    this.data = new Float64Array(columns.length * capacity);
+  }
+
+  get width(): number {
+    return this.columns.length;
+  }
+
+  clear(): void {
+    this.start = 0;
+    this.length = 0;
+  }
+
+  push(samples: Float64Array, sampleWidth: number): void {
+    if (sampleWidth !== this.width) return;
+    const rows = samples.length / sampleWidth;
+    for (let r = 0; r < rows; r++) {
+      const slot = (this.start + this.length) % this.capacity;
+      this.data.set(samples.subarray(r * sampleWidth, (r + 1) * sampleWidth), slot * sampleWidth);
+      if (this.length < this.capacity) this.length++;
+      else this.start = (this.start + 1) % this.capacity;
+    }
+  }
+
+  index(name: string): number {
+    return this.columns.indexOf(name);
+  }
+
+  /** Value of column `column` in the i-th oldest row kept. */
+  at(i: number, column: number): number {
+    return this.data[((this.start + i) % this.capacity) * this.width + column]!;
+  }
+
+  /** The newest rows of one column (all kept rows when `last` is omitted), oldest first. */
+  column(name: string, last = this.length): number[] {
+    const column = this.index(name);
+    if (column < 0) return [];
+    const count = Math.min(last, this.length);
+    const out = new Array<number>(count);
+    for (let i = 0; i < count; i++) out[i] = this.at(this.length - count + i, column);
+    return out;
+  }
+}
