@@ -5,9 +5,11 @@ export type Derivative = (t: number, y: Float64Array, dydt: Float64Array) => voi
 export interface StepperOptions {
   rtol: number;
   atol: number;
-  /** Step of a method without an error estimate. */
+  /** Step of a method without an error estimate (or of any method when `adaptive` is false). */
   fixedStep: number;
   maxStep?: number;
+  /** Defaults to whether the tableau has an error estimate; false forces fixed steps (order tests). */
+  adaptive?: boolean;
 }
 
 /** Sparse row of a Runge–Kutta matrix: only non-zero coefficients are visited. */
@@ -49,6 +51,8 @@ export class ExplicitRungeKutta {
   evaluations = 0;
   /** Set when a step cannot be taken (step size underflow, non-finite values). */
   failure: string | null = null;
+  /** Scaled error norm of the last accepted step (0 for fixed-step methods). */
+  lastError = 0;
 
   private readonly k: Float64Array[];
   private readonly rows: SparseRow[];
@@ -86,7 +90,7 @@ export class ExplicitRungeKutta {
     this.yOld = new Float64Array(n);
     const denseTerms = tableau.dense.kind === 'polynomial' ? tableau.dense.p[0]!.length : tableau.dense.kind === 'dop853' ? 7 : 0;
     this.denseRows = Array.from({ length: denseTerms }, () => new Float64Array(n));
-    this.adaptive = tableau.error !== undefined;
+    this.adaptive = options.adaptive ?? tableau.error !== undefined;
     const controller = tableau.controller ?? { safety: 0.9, minFactor: 0.2, maxFactor: 10, beta: 0 };
     this.beta = controller.beta;
     this.alpha = tableau.error ? 1 / (tableau.error.errorOrder + 1) - 0.75 * controller.beta : 0;
@@ -141,22 +145,25 @@ export class ExplicitRungeKutta {
       let h = this.hNext;
       if (this.options.maxStep !== undefined && h > this.options.maxStep) h = this.options.maxStep;
       const remaining = tBound - this.t;
-      if (h >= remaining) h = remaining;
+      // Land on tBound rather than leave a sliver step of round-off size after it.
+      if (h >= remaining || remaining - h < 1e-8 * h) h = remaining;
       if (!(h > 16 * Number.EPSILON * Math.max(1, Math.abs(this.t)))) {
-        this.failure = `step size underflow at t = ${this.t} (h = ${h})`;
+        this.failure = `the step size fell to ${h.toExponential(2)} s at t = ${this.t}: the solution is blowing up or the problem is too stiff for an explicit method`;
         return false;
       }
       this.attempt(h);
-      const error = this.adaptive ? this.errorNorm(h) : this.finite() ? 0 : Number.POSITIVE_INFINITY;
       if (!this.adaptive) {
-        if (error !== 0) {
+        this.lastError = this.tableau.error ? this.errorNorm(h) : 0;
+        if (!this.finite()) {
           this.failure = `the solution became non-finite at t = ${this.t + h}`;
           return false;
         }
         this.accept(h);
         return true;
       }
+      const error = this.errorNorm(h);
       if (error <= 1) {
+        this.lastError = error;
         let factor = error === 0 ? this.maxFactor : this.safety * error ** -this.alpha * this.errorPrevious ** this.beta;
         factor = Math.min(rejectedBefore ? 1 : this.maxFactor, Math.max(this.minFactor, factor));
         this.errorPrevious = Math.max(error, 1e-4);
@@ -243,9 +250,11 @@ export class ExplicitRungeKutta {
     this.firstStageStale = true;
   }
 
+  /** Whether y_new and f(t + h, y_new) are finite (the interpolant uses both). */
   private finite(): boolean {
     const { yNew, n } = this;
-    for (let i = 0; i < n; i++) if (!Number.isFinite(yNew[i]!)) return false;
+    const slope = this.k[this.tableau.stages]!;
+    for (let i = 0; i < n; i++) if (!Number.isFinite(yNew[i]!) || !Number.isFinite(slope[i]!)) return false;
     return true;
   }
 

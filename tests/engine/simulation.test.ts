@@ -1,0 +1,127 @@
+import { describe, expect, it } from 'vitest';
+import type { MethodName } from '../../src/core/model';
+import { runModel } from '../../src/engine/run';
+import { Simulation } from '../../src/engine/simulation';
+import { crossing, oscillatorModel } from './fixtures';
+
+const solver = (method: MethodName) => ({ method, rtol: 1e-10, atol: 1e-12, dt: 0.01 });
+
+describe('event location', () => {
+  for (const method of ['rk4', 'dopri5', 'dop853'] as const) {
+    it(`${method}: finds the zeros of cos t at (k + 1/2)π, as accurately as the trajectory`, () => {
+      const model = oscillatorModel(() => [crossing('zero', 0, (_t, y) => y[0]!)]);
+      const result = runModel(model, { x0: 1 }, { tEnd: 20, every: 1, solver: { ...solver(method), rtol: 1e-12, atol: 1e-14 } });
+      const times = result.events.map((event) => event.t);
+      expect(times).toHaveLength(6);
+      times.forEach((t, k) => expect(Math.abs(t - (k + 0.5) * Math.PI)).toBeLessThan(method === 'rk4' ? 1e-8 : 1e-10));
+    });
+  }
+
+  it('keeps only crossings in the asked direction', () => {
+    const model = oscillatorModel(() => [crossing('up', 1, (_t, y) => y[0]!), crossing('down', -1, (_t, y) => y[0]!)]);
+    const result = runModel(model, { x0: 1 }, { tEnd: 7, every: 1, solver: solver('dopri5') });
+    expect(result.events.map((event) => event.name)).toEqual(['down', 'up']);
+    expect(result.events[1]!.t).toBeCloseTo(1.5 * Math.PI, 10);
+  });
+
+  it('does not miss a sign change that starts and ends inside one step', () => {
+    // (t − 0.5)² − 0.01 dips below zero on (0.4, 0.6) only; one RK4 step spans [0, 1].
+    const model = oscillatorModel(() => [crossing('dip', 0, (t) => (t - 0.5) ** 2 - 0.01)]);
+    const result = runModel(model, { x0: 1 }, { tEnd: 1, every: 1, solver: { method: 'rk4', rtol: 1e-6, atol: 1e-9, dt: 1 } });
+    expect(result.events.map((event) => event.t)).toHaveLength(2);
+    expect(result.events[0]!.t).toBeCloseTo(0.4, 12);
+    expect(result.events[1]!.t).toBeCloseTo(0.6, 12);
+  });
+
+  it('stops at a stop event and reports the state there', () => {
+    const model = oscillatorModel(() => [crossing('halt', -1, (_t, y) => y[0]! - 0.5, 'stop')]);
+    const result = runModel(model, { x0: 1 }, { tEnd: 10, every: 0.25, solver: solver('dop853') });
+    expect(result.status).toBe('halted');
+    const last = result.rows[result.rows.length - 1]!;
+    expect(last[0]).toBeCloseTo(Math.acos(0.5), 10);
+    expect(last[1]).toBeCloseTo(0.5, 10);
+    expect(result.rows.every((row) => row[0]! <= Math.acos(0.5) + 1e-12)).toBe(true);
+  });
+
+  it('restarts from the jumped state: a ball bouncing on x = 0 with v ← −v', () => {
+    const model = oscillatorModel(() => [
+      { ...crossing('bounce', -1, (_t, y) => y[0]!, 'jump'), apply: (_t, y) => ((y[1] = -y[1]!), null) },
+    ]);
+    const result = runModel(model, { x0: 1 }, { tEnd: 10, every: 0.5, solver: solver('dopri5') });
+    // |cos t| folded: bounces at π/2 + kπ, and x stays ≥ 0.
+    expect(result.events.map((event) => event.t)).toHaveLength(3);
+    result.events.forEach((event, k) => expect(Math.abs(event.t - (0.5 + k) * Math.PI)).toBeLessThan(1e-10));
+    for (const row of result.rows) {
+      expect(row[1]!).toBeGreaterThan(-1e-12);
+      expect(Math.abs(row[1]! - Math.abs(Math.cos(row[0]!)))).toBeLessThan(1e-8);
+    }
+  });
+
+  it('halts instead of hanging when jumps accumulate (Zeno)', () => {
+    // A "jump" that changes nothing: the crossing is found again and again at the same time.
+    const model = oscillatorModel(() => [{ ...crossing('stuck', -1, (_t, y) => y[0]!, 'jump'), apply: (_t, y) => ((y[0] = 1e-300), (y[1] = -1), null) }]);
+    const result = runModel(model, { x0: 1 }, { tEnd: 10, every: 0.5, solver: solver('dopri5') });
+    expect(result.status).toBe('halted');
+    expect(result.message).toMatch(/accumulate/);
+  });
+});
+
+describe('sampling and slicing', () => {
+  it('samples at exact multiples of every, from the dense output', () => {
+    const model = oscillatorModel(() => []);
+    const result = runModel(model, { x0: 1 }, { tEnd: 10, every: 0.1, solver: solver('dop853') });
+    expect(result.rows).toHaveLength(101);
+    result.rows.forEach((row, k) => {
+      expect(row[0]).toBe(k * 0.1);
+      expect(Math.abs(row[1]! - Math.cos(row[0]!))).toBeLessThan(1e-9);
+    });
+  });
+
+  it('gives the same trajectory however the caller slices time', () => {
+    const model = oscillatorModel(() => [crossing('zero', 0, (_t, y) => y[0]!)]);
+    const whole = new Simulation(model, { x0: 1 }, { solver: solver('dopri5'), every: 0.05 });
+    const sliced = new Simulation(model, { x0: 1 }, { solver: solver('dopri5'), every: 0.05 });
+    const a: number[] = [];
+    const b: number[] = [];
+    whole.advanceTo(10, (t, y) => a.push(t, y[0]!));
+    for (let t = 0; t <= 10 + 1e-9; t += 1 / 60) sliced.advanceTo(Math.min(t, 10), (time, y) => b.push(time, y[0]!));
+    sliced.advanceTo(10, (time, y) => b.push(time, y[0]!));
+    expect(b).toEqual(a);
+    expect(sliced.drainEvents()).toEqual(whole.drainEvents());
+  });
+
+  it('counts steps, rejections and evaluations', () => {
+    const result = runModel(oscillatorModel(() => []), { x0: 1 }, { tEnd: 10, every: 1, solver: solver('rk4') });
+    expect(result.stats.steps).toBe(1000);
+    expect(result.stats.rejected).toBe(0);
+    expect(result.stats.evaluations).toBe(4 * 1000 + 1);
+  });
+
+  it('tracks invariant drift', () => {
+    const result = runModel(oscillatorModel(() => []), { x0: 1 }, { tEnd: 100, every: 1, solver: solver('dop853') });
+    expect(Math.abs(result.invariants.E!.drift)).toBeLessThan(1e-8);
+    expect(result.invariants.E!.largest).toBeGreaterThan(0);
+  });
+
+  it('stops with a message when the solution blows up, with no non-finite rows', () => {
+    const blowUp = oscillatorModel(() => [], {
+      create: () => ({
+        initialState: () => Float64Array.of(1, 0),
+        derivative(_t, y, dydt) {
+          dydt[0] = y[0]! * y[0]!;
+          dydt[1] = 0;
+        },
+        observe(_t, y, out) {
+          out[0] = y[0]!;
+        },
+        events: [],
+      }),
+    });
+    for (const method of ['rk4', 'dopri5'] as const) {
+      const result = runModel(blowUp, { x0: 1 }, { tEnd: 5, every: 0.01, solver: { ...solver(method), dt: 0.01 } });
+      expect(result.status).toBe('failed');
+      expect(result.message).toMatch(/blowing up|non-finite/);
+      for (const row of result.rows) for (const value of row) expect(Number.isFinite(value)).toBe(true);
+    }
+  });
+});

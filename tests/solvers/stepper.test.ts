@@ -1,0 +1,146 @@
+import { describe, expect, it } from 'vitest';
+import { ExplicitRungeKutta } from '../../src/solvers/explicitRungeKutta';
+import { methods } from '../../src/solvers/methods';
+import type { Tableau } from '../../src/solvers/tableau';
+import { type Problem, expSin, kepler, maxError, oscillator } from './problems';
+
+function integrateFixed(tableau: Tableau, problem: Problem, h: number, tEnd: number): Float64Array {
+  const stepper = new ExplicitRungeKutta(tableau, problem.derivative, problem.n, { rtol: 1, atol: 1, fixedStep: h, adaptive: false });
+  stepper.reset(problem.t0, problem.y0);
+  while (stepper.t < tEnd - 1e-12) stepper.step(tEnd);
+  return stepper.y.slice();
+}
+
+function integrateAdaptive(tableau: Tableau, problem: Problem, tol: number, tEnd: number): ExplicitRungeKutta {
+  const stepper = new ExplicitRungeKutta(tableau, problem.derivative, problem.n, { rtol: tol, atol: tol, fixedStep: 0 });
+  stepper.reset(problem.t0, problem.y0);
+  while (stepper.t < tEnd) if (!stepper.step(tEnd)) throw new Error(stepper.failure ?? 'failed');
+  return stepper;
+}
+
+describe('observed order of convergence with fixed steps', () => {
+  // Steps chosen in the asymptotic range, with errors well above round-off. End at t = 3, not at a
+  // period, where errors of periodic problems can cancel. exp(sin t) is linear in y, for which
+  // high-order methods may converge faster than their order: the upper bound leaves room for that.
+  const cases = [
+    { tableau: methods.rk4, problem: expSin, steps: [0.2, 0.1, 0.05] },
+    { tableau: methods.rk4, problem: kepler, steps: [0.05, 0.025, 0.0125] },
+    { tableau: methods.dopri5, problem: expSin, steps: [0.2, 0.1, 0.05] },
+    { tableau: methods.dopri5, problem: kepler, steps: [0.05, 0.025, 0.0125] },
+    { tableau: methods.dop853, problem: expSin, steps: [0.8, 0.4, 0.2] },
+    { tableau: methods.dop853, problem: kepler, steps: [0.1, 0.05, 0.025] },
+  ];
+  for (const { tableau, problem, steps } of cases) {
+    it(`${tableau.name} is of order ${tableau.order} on ${problem.name}`, () => {
+      const tEnd = 3;
+      const errors = steps.map((h) => maxError(integrateFixed(tableau, problem, h, tEnd), problem.exact(tEnd)));
+      const observed = Math.log2(errors[errors.length - 2]! / errors[errors.length - 1]!);
+      expect(errors[errors.length - 1]!).toBeGreaterThan(1e-14);
+      expect(observed).toBeGreaterThan(tableau.order - 0.5);
+      expect(observed).toBeLessThan(tableau.order + 2);
+    });
+  }
+});
+
+describe('error estimate', () => {
+  for (const tableau of [methods.dopri5, methods.dop853]) {
+    it(`${tableau.name}: the local error estimate bounds the true local error`, () => {
+      // One step from points on the exact solution; atol = 1, rtol = 0 makes the norm the raw RMS error.
+      // Steps where the true error is far above round-off, which no estimate can bound.
+      const steps = tableau.name === 'dop853' ? [0.4, 0.2, 0.1] : [0.1, 0.05, 0.025];
+      let checked = 0;
+      for (const problem of [expSin, oscillator, kepler]) {
+        for (const t0 of [0.7, 2.1, 4]) {
+          for (const h of steps) {
+            const y0 = problem.exact(t0);
+            const stepper = new ExplicitRungeKutta(tableau, problem.derivative, problem.n, { rtol: 0, atol: 1, fixedStep: h, adaptive: false });
+            stepper.reset(t0, y0);
+            stepper.step(t0 + h);
+            const exact = problem.exact(t0 + h);
+            let sum = 0;
+            for (let i = 0; i < problem.n; i++) sum += (stepper.y[i]! - exact[i]!) ** 2;
+            const trueError = Math.sqrt(sum / problem.n);
+            if (trueError < 1e-12) continue;
+            expect(trueError).toBeLessThanOrEqual(stepper.lastError);
+            checked++;
+          }
+        }
+      }
+      expect(checked).toBeGreaterThanOrEqual(8);
+    });
+
+    it(`${tableau.name}: the global error follows the tolerance`, () => {
+      const errors = [1e-6, 1e-8, 1e-10].map((tol) => {
+        const stepper = integrateAdaptive(tableau, kepler, tol, 2 * Math.PI);
+        return maxError(stepper.y, kepler.exact(2 * Math.PI));
+      });
+      // Tighter tolerance, smaller error, and within a modest factor of the tolerance per unit time.
+      expect(errors[1]!).toBeLessThan(errors[0]!);
+      expect(errors[2]!).toBeLessThan(errors[1]!);
+      expect(errors[2]!).toBeLessThan(1e-10 * 2 * Math.PI * 100);
+    });
+  }
+
+  it('DOP853 needs as many evaluations as the published Fortran/scipy code on the Arenstorf orbit', () => {
+    // scipy 1.17 solve_ivp(method='DOP853', rtol=atol=1e-9) on one period: 2234 evaluations.
+    const mu = 0.012277471;
+    const arenstorf: Problem = {
+      name: 'Arenstorf',
+      n: 4,
+      t0: 0,
+      y0: Float64Array.of(0.994, 0, 0, -2.00158510637908252240537862224),
+      derivative: (_t, y, d) => {
+        const x = y[0]!;
+        const yy = y[1]!;
+        const d1 = ((x + mu) ** 2 + yy * yy) ** 1.5;
+        const d2 = ((x - 1 + mu) ** 2 + yy * yy) ** 1.5;
+        d[0] = y[2]!;
+        d[1] = y[3]!;
+        d[2] = x + 2 * y[3]! - ((1 - mu) * (x + mu)) / d1 - (mu * (x - 1 + mu)) / d2;
+        d[3] = yy - 2 * y[2]! - ((1 - mu) * yy) / d1 - (mu * yy) / d2;
+      },
+      exact: () => Float64Array.of(0.994, 0, 0, -2.00158510637908252240537862224),
+    };
+    const period = 17.0652165601579625588917206249;
+    const stepper = integrateAdaptive(methods.dop853, arenstorf, 1e-9, period);
+    expect(stepper.evaluations).toBeLessThanOrEqual(2234);
+    expect(maxError(stepper.y, arenstorf.y0)).toBeLessThan(1e-5);
+  });
+});
+
+describe('dense output', () => {
+  for (const tableau of Object.values(methods)) {
+    it(`${tableau.name}: is continuous across steps and matches the step ends`, () => {
+      const stepper = new ExplicitRungeKutta(tableau, kepler.derivative, kepler.n, { rtol: 1e-8, atol: 1e-10, fixedStep: 0.05 });
+      stepper.reset(0, kepler.y0);
+      const out = new Float64Array(4);
+      let previousEnd: Float64Array | null = null;
+      for (let i = 0; i < 40; i++) {
+        stepper.step(10);
+        stepper.denseAt(stepper.tOld, out);
+        if (previousEnd) expect(maxError(out, previousEnd)).toBeLessThan(1e-14);
+        stepper.denseAt(stepper.t, out);
+        expect(maxError(out, stepper.y)).toBeLessThan(1e-13);
+        previousEnd = stepper.y.slice();
+      }
+    });
+
+    it(`${tableau.name}: interpolates inside a step to the order of its interpolant`, () => {
+      const order = tableau.dense.kind === 'hermite' ? 3 : tableau.dense.order;
+      const errors = [0.4, 0.2].map((h) => {
+        const stepper = new ExplicitRungeKutta(tableau, expSin.derivative, 1, { rtol: 1, atol: 1, fixedStep: h, adaptive: false });
+        stepper.reset(1, expSin.exact(1));
+        stepper.step(1 + h);
+        const out = new Float64Array(1);
+        let worst = 0;
+        for (const x of [0.2, 0.4, 0.5, 0.7, 0.9]) {
+          stepper.denseAt(1 + x * h, out);
+          worst = Math.max(worst, Math.abs(out[0]! - expSin.exact(1 + x * h)[0]!));
+        }
+        return worst;
+      });
+      // Local interpolation error is O(h^(order+1)).
+      expect(Math.log2(errors[0]! / errors[1]!)).toBeGreaterThan(order + 1 - 0.5);
+    });
+  }
+});
