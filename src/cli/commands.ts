@@ -1,4 +1,5 @@
-import type { MethodName, OdeModel, ParamValues, SolverSettings } from '../core/model';
+import type { MethodName, OdeModel, ParamValue, ParamValues, SolverSettings } from '../core/model';
+import { solverSpecs } from '../core/solverSettings';
 import { ParamError, applyPreset, defaultParams, findSpec, parseParam } from '../core/params';
 import { runModel } from '../engine/run';
 import { findModel, models } from '../models/registry';
@@ -103,6 +104,14 @@ function positiveNumber(options: Map<string, string>, flag: string, fallback: nu
   return value;
 }
 
+/** Solver options are checked against the same specs as the page's solver panel and the URL. */
+function solverOption(options: Map<string, string>, name: string, fallback: ParamValue): ParamValue {
+  const raw = options.get(`--${name}`);
+  if (raw === undefined) return fallback;
+  const spec = findSpec(solverSpecs, name)!;
+  return parseParam({ ...spec, name: `--${name}` }, raw);
+}
+
 function run(args: readonly string[]): CommandResult {
   const parsed = parseArguments(args);
   const model = findModel(parsed.modelId);
@@ -125,17 +134,11 @@ function run(args: readonly string[]): CommandResult {
   const defaults = model.defaults;
   const tEnd = positiveNumber(parsed.options, '--t-end', defaults.tEnd, true);
   const every = positiveNumber(parsed.options, '--every', defaults.every);
-  const methodRaw = parsed.options.get('--method') ?? defaults.solver.method;
-  if (!methodNames.includes(methodRaw as MethodName))
-    throw new UsageError(`--method=${methodRaw} is not allowed: --method must be one of ${methodNames.join(', ')}`);
-  const rtol = positiveNumber(parsed.options, '--rtol', defaults.solver.rtol);
-  const atol = positiveNumber(parsed.options, '--atol', defaults.solver.atol);
-  if (rtol >= 1) throw new UsageError(`--rtol=${rtol} is not allowed: --rtol must be below 1`);
   const solver: SolverSettings = {
-    method: methodRaw as MethodName,
-    rtol,
-    atol,
-    dt: positiveNumber(parsed.options, '--dt', defaults.solver.dt),
+    method: solverOption(parsed.options, 'method', defaults.solver.method) as MethodName,
+    rtol: solverOption(parsed.options, 'rtol', defaults.solver.rtol) as number,
+    atol: solverOption(parsed.options, 'atol', defaults.solver.atol) as number,
+    dt: solverOption(parsed.options, 'dt', defaults.solver.dt) as number,
   };
   const format = parsed.options.get('--format') ?? 'json';
   if (format !== 'json' && format !== 'csv') throw new UsageError(`--format=${format} is not allowed: --format must be json or csv`);

@@ -38,14 +38,15 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
 
   // --- layout -------------------------------------------------------------------------------
   const alert = h('div', { role: 'alert', 'data-testid': 'error', class: 'alert', hidden: true });
-  const alertText = h('span');
+  const alertText = h('div', { class: 'messages' });
   const dismiss = h('button', { class: 'dismiss', 'aria-label': 'Dismiss message', text: '×' });
   alert.append(alertText, dismiss);
   dismiss.addEventListener('click', () => (alert.hidden = true));
-  const showError = (message: string) => {
-    alertText.textContent = message;
-    alert.hidden = false;
+  const showErrors = (messages: readonly string[]) => {
+    alertText.replaceChildren(...messages.map((message) => h('p', { text: message })));
+    alert.hidden = messages.length === 0;
   };
+  const showError = (message: string) => showErrors([message]);
 
   const canvas = h('canvas', { 'data-testid': 'stage', 'aria-label': `${model.title} animation` });
   const playButton = h('button', { 'data-testid': 'play', class: 'primary', 'aria-pressed': 'false', title: 'Play or pause (space)' });
@@ -127,7 +128,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     ),
   );
   if (options.embed) document.body.classList.add('embed');
-  for (const message of options.errors) showError(message);
+  showErrors(options.errors);
 
   const stage = new Stage(canvas, view.world(store.get().params));
 

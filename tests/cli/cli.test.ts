@@ -1,0 +1,102 @@
+import { execFileSync, spawnSync } from 'node:child_process';
+import { describe, expect, it } from 'vitest';
+import { runCommand } from '../../src/cli/commands';
+
+function json(argv: string[]) {
+  const result = runCommand(argv);
+  expect(result.code, result.stderr).toBe(0);
+  return JSON.parse(result.stdout);
+}
+
+function rejects(argv: string[], pattern: RegExp) {
+  const result = runCommand(argv);
+  expect(result.code).toBe(2);
+  expect(result.stdout).toBe('');
+  expect(result.stderr.trim().split('\n')).toHaveLength(1);
+  expect(result.stderr).toMatch(pattern);
+  expect(result.stderr).not.toMatch(/\n\s+at /);
+}
+
+describe('simlab list', () => {
+  it('describes every model with its parameters, state names and presets', () => {
+    const list = json(['list']);
+    expect(list.map((m: { id: string }) => m.id)).toEqual(['parabola-ball', 'pulley-chaos']);
+    const pulley = list[1];
+    expect(pulley).toMatchObject({ id: 'pulley-chaos', chapter: 'A', state: ['x1', 'x2', 'v1', 'v2'] });
+    expect(pulley.params[0]).toEqual({ name: 'omega', label: 'ω = √(k/m)', unit: 'rad/s', kind: 'number', min: 0.1, max: 5, default: 1 });
+    expect(pulley.presets.map((p: { name: string }) => p.name)).toContain('complex');
+  });
+});
+
+describe('simlab run', () => {
+  it('prints the contract JSON with columns, rows, events, stats and analysis', () => {
+    const out = json(['run', 'pulley-chaos', '--t-end', '20', '--every', '0.5', '--set', 'omega=1.5']);
+    expect(Object.keys(out)).toEqual(expect.arrayContaining(['model', 'params', 'columns', 'rows', 'events', 'stats', 'analysis']));
+    expect(out.columns).toEqual(['t', 'x1', 'x2', 'v1', 'v2', 'H']);
+    expect(out.rows).toHaveLength(41);
+    expect(out.rows[40][0]).toBe(20);
+    expect(out.params.omega).toBe(1.5);
+    expect(out.events.length).toBeGreaterThan(0);
+    expect(out.events[0]).toMatchObject({ name: 'poincare', values: { x1: expect.any(Number), v1: expect.any(Number), x2: expect.any(Number) } });
+    expect(out.stats).toMatchObject({ steps: expect.any(Number), rejected: expect.any(Number), evaluations: expect.any(Number) });
+    expect(out.analysis.linearFrequencies.symmetric).toBe(3);
+  });
+
+  it('applies a preset, then --set on top of it', () => {
+    const out = json(['run', 'pulley-chaos', '--preset', 'linear', '--set', 'v1=0.5', '--t-end', '0']);
+    expect(out.rows[0].slice(0, 5)).toEqual([0, 0.4, -0.2, 0.5, 0]);
+  });
+
+  it('reports bounce events with their values', () => {
+    const out = json(['run', 'parabola-ball', '--t-end', '3', '--method', 'dop853']);
+    expect(out.events[0].name).toBe('bounce');
+    expect(Object.keys(out.events[0].values)).toEqual(['x', 'y', 'vx', 'vy']);
+  });
+
+  it('prints CSV with the same columns', () => {
+    const result = runCommand(['run', 'parabola-ball', '--t-end', '1', '--every', '0.25', '--format', 'csv']);
+    const lines = result.stdout.trim().split('\n');
+    expect(lines[0]).toBe('t,x,y,vx,vy,E,K');
+    expect(lines).toHaveLength(6);
+    expect(lines[1]!.split(',').map(Number)).toEqual([0, 0.3, 1.5, 0, 0, 14.715, 0.44145]);
+  });
+
+  it('runs each method', () => {
+    for (const method of ['rk4', 'dopri5', 'dop853']) {
+      const out = json(['run', 'pulley-chaos', '--method', method, '--dt', '0.01', '--t-end', '10']);
+      expect(out.solver.method).toBe(method);
+      expect(Math.abs(out.invariants.H.drift)).toBeLessThan(1e-5);
+    }
+  });
+
+  it.each([
+    [['run', 'nope'], /unknown model 'nope'.*parabola-ball/],
+    [['run'], /needs a model id/],
+    [['run', 'pulley-chaos', '--set', 'bogus=1'], /unknown parameter 'bogus'.*omega/],
+    [['run', 'pulley-chaos', '--set', 'omega=fast'], /omega=fast is not allowed: omega must be a number from 0.1 to 5/],
+    [['run', 'pulley-chaos', '--set', 'omega=9'], /omega=9 .*from 0.1 to 5 rad\/s/],
+    [['run', 'pulley-chaos', '--set', 'omega=NaN'], /omega=NaN/],
+    [['run', 'pulley-chaos', '--set', 'omega='], /omega= is not allowed/],
+    [['run', 'pulley-chaos', '--set', 'omega'], /--set takes name=value/],
+    [['run', 'pulley-chaos', '--t-end', '-1'], /--t-end=-1 .*≥ 0/],
+    [['run', 'pulley-chaos', '--t-end', 'soon'], /--t-end=soon/],
+    [['run', 'pulley-chaos', '--every', '0'], /--every=0 .*> 0/],
+    [['run', 'pulley-chaos', '--method', 'euler'], /--method=euler .*one of rk4, dopri5, dop853/],
+    [['run', 'pulley-chaos', '--rtol', '2'], /--rtol=2 .*1e-14 to 0.01/],
+    [['run', 'pulley-chaos', '--format', 'xml'], /--format=xml/],
+    [['run', 'pulley-chaos', '--preset', 'wild'], /unknown preset 'wild'.*complex/],
+    [['run', 'pulley-chaos', '--colour', 'red'], /unknown option '--colour'/],
+    [['run', 'pulley-chaos', '--t-end'], /--t-end needs a value/],
+    [['run', 'parabola-ball', '--set', 'x0=2', '--set', 'a=5'], /y0=1.5 is not above the floor/],
+    [['fly'], /unknown command 'fly'/],
+  ])('rejects %j with exit code 2 and one line on stderr', (argv, pattern) => rejects(argv, pattern));
+
+  it('works as a real command, as a user runs it', () => {
+    const stdout = execFileSync('npm', ['run', '--silent', 'simlab', '--', 'run', 'pulley-chaos', '--t-end', '1', '--every', '1'], { encoding: 'utf8' });
+    expect(JSON.parse(stdout).rows).toHaveLength(2);
+    const bad = spawnSync('npm', ['run', '--silent', 'simlab', '--', 'run', 'pulley-chaos', '--set', 'omega=99'], { encoding: 'utf8' });
+    expect(bad.status).toBe(2);
+    expect(bad.stdout).toBe('');
+    expect(bad.stderr.trim().split('\n')).toEqual(['simlab: omega=99 is not allowed: omega must be a number from 0.1 to 5 rad/s']);
+  });
+});

@@ -1,0 +1,29 @@
+import { test as base, expect, type Page } from '@playwright/test';
+
+/** Every page test fails on a console error, an uncaught exception or a failed request. */
+export const test = base.extend<{ problems: string[] }>({
+  problems: async ({ page }, use) => {
+    const problems: string[] = [];
+    page.on('console', (message) => {
+      if (message.type() === 'error' || message.type() === 'warning') problems.push(`console.${message.type()}: ${message.text()}`);
+    });
+    page.on('pageerror', (error) => problems.push(`pageerror: ${error.message}`));
+    page.on('requestfailed', (request) => problems.push(`request failed: ${request.url()}`));
+    page.on('response', (response) => {
+      if (response.status() >= 400) problems.push(`HTTP ${response.status()}: ${response.url()}`);
+    });
+    await use(problems);
+    expect(problems).toEqual([]);
+  },
+});
+
+export { expect };
+
+export async function simTime(page: Page): Promise<number> {
+  return Number(await page.getByTestId('sim-time').textContent());
+}
+
+/** Waits until the simulated time passes `t`. */
+export async function waitForTime(page: Page, t: number): Promise<void> {
+  await expect.poll(() => simTime(page), { timeout: 20_000 }).toBeGreaterThan(t);
+}

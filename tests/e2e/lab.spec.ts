@@ -1,0 +1,171 @@
+import { expect, simTime, test, waitForTime } from './fixtures';
+
+test('the gallery lists each model by chapter and opens its page', async ({ page, problems }) => {
+  await page.goto('./');
+  await expect(page.getByRole('heading', { name: /Chapter A/ })).toBeVisible();
+  for (const [id, title] of [
+    ['parabola-ball', 'Elastic ball on a parabola'],
+    ['pulley-chaos', 'Two pulleys and a rubber rope'],
+  ]) {
+    await page.goto('./');
+    await page.getByTestId(`model-${id}`).click();
+    await expect(page.getByRole('heading', { level: 1 })).toHaveText(title);
+    await waitForTime(page, 0.5);
+    await expect(page.locator('.katex').first()).toBeVisible();
+  }
+  expect(problems).toEqual([]);
+});
+
+test('the canvas animates while playing', async ({ page }) => {
+  await page.goto('./?model=pulley-chaos');
+  await waitForTime(page, 0.2);
+  const canvas = page.getByTestId('stage');
+  const first = await canvas.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+  await page.waitForTimeout(500);
+  const second = await canvas.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+  expect(second).not.toBe(first);
+  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'true');
+});
+
+test('a slider changes the simulation and the URL, and a reload restores it', async ({ page }) => {
+  await page.goto('./?model=pulley-chaos');
+  await waitForTime(page, 1);
+  const field = page.getByTestId('param-omega');
+  await field.fill('2.5');
+  await field.press('Enter');
+  await expect(page).toHaveURL(/omega=2.5/);
+  // The run restarted with the new parameter.
+  expect(await simTime(page)).toBeLessThan(1);
+  await page.getByTestId('slider-x1').focus();
+  await page.keyboard.press('ArrowLeft');
+  await expect(page).not.toHaveURL(/x1=1.6&/);
+  const url = page.url();
+  const x1 = await page.getByTestId('param-x1').inputValue();
+  await page.reload();
+  await expect(page.getByTestId('param-omega')).toHaveValue('2.5');
+  await expect(page.getByTestId('param-x1')).toHaveValue(x1);
+  expect(page.url()).toBe(url);
+});
+
+test('a bad URL value shows a message naming it, and the default runs', async ({ page }) => {
+  await page.goto('./?model=pulley-chaos&omega=12&x2=oops');
+  const alert = page.getByTestId('error');
+  await expect(alert).toBeVisible();
+  await expect(alert).toContainText('omega=12 is not allowed: omega must be a number from 0.1 to 5 rad/s');
+  await expect(alert).toContainText('x2=oops');
+  await expect(page.getByTestId('param-omega')).toHaveValue('1');
+  await waitForTime(page, 0.5);
+  await expect(page).toHaveURL(/omega=1&/);
+});
+
+test('an unknown model in the URL shows the gallery with a message', async ({ page }) => {
+  await page.goto('./?model=warp-drive');
+  await expect(page.getByTestId('error')).toContainText("unknown model 'warp-drive'");
+  await expect(page.getByTestId('model-pulley-chaos')).toBeVisible();
+});
+
+test('a bad typed value is rejected and the run goes on with the last good state', async ({ page }) => {
+  await page.goto('./?model=pulley-chaos');
+  await waitForTime(page, 0.5);
+  const field = page.getByTestId('param-omega');
+  await field.fill('-3');
+  await field.press('Enter');
+  await expect(page.getByTestId('error')).toContainText('omega=-3 is not allowed');
+  await expect(field).toHaveValue('1');
+  const before = await simTime(page);
+  await waitForTime(page, before + 0.3);
+  await expect(page).toHaveURL(/omega=1&/);
+});
+
+test('keyboard: space plays and pauses, the right arrow steps, r resets', async ({ page }) => {
+  await page.goto('./?model=pulley-chaos');
+  await waitForTime(page, 0.5);
+  const play = page.getByTestId('play');
+  await page.keyboard.press(' ');
+  await expect(play).toHaveAttribute('aria-pressed', 'false');
+  await expect(page).toHaveURL(/play=0/);
+  const paused = await simTime(page);
+  await page.waitForTimeout(300);
+  expect(await simTime(page)).toBe(paused);
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(() => simTime(page)).toBeGreaterThan(paused);
+  await page.getByTestId('step').click();
+  await page.keyboard.press('r');
+  await expect.poll(() => simTime(page)).toBe(0);
+  await page.keyboard.press(' ');
+  await expect(play).toHaveAttribute('aria-pressed', 'true');
+  await waitForTime(page, 0.2);
+});
+
+test('presets, solver choice and speed go through the store and the URL', async ({ page }) => {
+  await page.goto('./?model=pulley-chaos');
+  await page.getByTestId('preset').selectOption('linear');
+  await expect(page.getByTestId('param-x1')).toHaveValue('0.4');
+  await expect(page).toHaveURL(/x1=0.4&x2=-0.2/);
+  await page.getByTestId('solver-method').selectOption('rk4');
+  await expect(page).toHaveURL(/ode.method=rk4/);
+  await page.getByTestId('speed').selectOption('5');
+  await expect(page).toHaveURL(/speed=5/);
+  await waitForTime(page, 3);
+  await expect(page.getByTestId('drift-H')).toBeVisible();
+});
+
+test('the Poincaré map fills in live', async ({ page }) => {
+  await page.goto('./?model=pulley-chaos&speed=20');
+  const points = page.getByTestId('plot-poincare').locator('.point');
+  await expect.poll(() => points.count(), { timeout: 20_000 }).toBeGreaterThan(5);
+});
+
+test('the parabola page runs the naive method beside the located one', async ({ page }) => {
+  await page.goto('./?model=parabola-ball&speed=2');
+  await waitForTime(page, 3);
+  await expect(page.getByTestId('plot-energy').locator('.legendtext')).toHaveText(['E, located impacts', 'E, naive method']);
+  const drift = Number(await page.getByTestId('drift-E').evaluate((element) => element.firstChild?.textContent));
+  expect(Math.abs(drift)).toBeLessThan(1e-12);
+});
+
+test('a run the model cannot continue pauses and says why', async ({ page }) => {
+  await page.goto('./?model=parabola-ball&e=0');
+  await expect(page.getByTestId('status')).toContainText('stays on the floor', { timeout: 20_000 });
+  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
+});
+
+test('embedded, the page shows the simulation without the chrome', async ({ page }) => {
+  await page.goto('./?model=pulley-chaos&embed=1');
+  await expect(page.locator('.topbar')).toBeHidden();
+  await expect(page.getByTestId('stage')).toBeVisible();
+  await waitForTime(page, 0.3);
+  await expect(page).toHaveURL(/embed=1/);
+});
+
+test('with the pulley running the page holds 60 fps and no task takes over 50 ms', async ({ page }) => {
+  await page.addInitScript(() => {
+    const w = window as unknown as { longTasks: number[]; frames: number };
+    w.longTasks = [];
+    w.frames = 0;
+    new PerformanceObserver((list) => list.getEntries().forEach((entry) => w.longTasks.push(entry.duration))).observe({ entryTypes: ['longtask'] });
+    const count = () => {
+      w.frames++;
+      requestAnimationFrame(count);
+    };
+    requestAnimationFrame(count);
+  });
+  await page.goto('./?model=pulley-chaos');
+  // Warm up: Plotly loads and draws its first frames.
+  await expect(page.getByTestId('plot-drift').locator('.main-svg').first()).toBeVisible({ timeout: 20_000 });
+  await page.waitForTimeout(2000);
+  const start = await page.evaluate(() => {
+    const w = window as unknown as { longTasks: number[]; frames: number };
+    w.longTasks = [];
+    return { frames: w.frames, time: performance.now() };
+  });
+  await page.waitForTimeout(4000);
+  const end = await page.evaluate(() => {
+    const w = window as unknown as { longTasks: number[]; frames: number };
+    return { frames: w.frames, time: performance.now(), longTasks: w.longTasks };
+  });
+  const fps = ((end.frames - start.frames) * 1000) / (end.time - start.time);
+  expect(fps).toBeGreaterThan(55);
+  expect(end.longTasks).toEqual([]);
+  await expect(page.getByTestId('clock-status')).toHaveText('');
+});

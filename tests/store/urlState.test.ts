@@ -1,0 +1,62 @@
+import { describe, expect, it } from 'vitest';
+import { findModel } from '../../src/models/registry';
+import { pulleyChaos } from '../../src/models/pulley-chaos/model';
+import { Store } from '../../src/store/store';
+import { initialLabState, parseQuery, toQuery } from '../../src/store/urlState';
+
+describe('URL state', () => {
+  it('reads the example link of the issue', () => {
+    const { state, errors } = parseQuery('?model=pulley-chaos&x1=1.6&x2=-0.4&omega=1', findModel);
+    expect(errors).toEqual([]);
+    expect(state).toMatchObject({ modelId: 'pulley-chaos', params: { x1: 1.6, x2: -0.4, omega: 1, v1: 0, v2: 0 } });
+  });
+
+  it('round-trips every setting through the query string', () => {
+    const state = { ...initialLabState(pulleyChaos), params: { omega: 2.5, x1: 0.1, x2: -3.25, v1: 1e-3, v2: -9.5 }, speed: 5, playing: false };
+    const query = toQuery({ ...state, solver: { method: 'rk4', rtol: 1e-7, atol: 1e-9, dt: 0.002 } }, pulleyChaos);
+    const parsed = parseQuery(query, findModel);
+    expect(parsed.errors).toEqual([]);
+    expect(parsed.state).toEqual({ ...state, solver: { method: 'rk4', rtol: 1e-7, atol: 1e-9, dt: 0.002 } });
+  });
+
+  it('names the parameter, the value and the range of a bad value, and uses the default', () => {
+    const { state, errors } = parseQuery('?model=pulley-chaos&omega=12&x1=abc&ode.method=euler&speed=0', findModel);
+    expect(state!.params.omega).toBe(1);
+    expect(state!.params.x1).toBe(1.6);
+    expect(state!.solver.method).toBe('dop853');
+    expect(errors).toEqual([
+      'omega=12 is not allowed: omega must be a number from 0.1 to 5 rad/s',
+      'x1=abc is not allowed: x1 must be a number from -4 to 4 c',
+      'ode.method=euler is not allowed: ode.method must be one of rk4, dopri5, dop853',
+      'speed=0 is not allowed: speed must be a number from 0.01 to 100 ×',
+    ]);
+  });
+
+  it('reports unknown models and parameters', () => {
+    expect(parseQuery('?model=warp-drive', findModel)).toEqual({ state: null, errors: ["unknown model 'warp-drive': pick one from the gallery"] });
+    expect(parseQuery('?model=pulley-chaos&mass=3', findModel).errors[0]).toMatch(/unknown parameter 'mass'/);
+  });
+
+  it('falls back to the defaults when parameters conflict', () => {
+    const { state, errors } = parseQuery('?model=parabola-ball&x0=2&a=5', findModel);
+    expect(errors[0]).toMatch(/not above the floor/);
+    expect(state!.params.x0).toBe(0.3);
+  });
+
+  it('shows the gallery without a model', () => {
+    expect(parseQuery('', findModel)).toEqual({ state: null, errors: [] });
+  });
+});
+
+describe('store', () => {
+  it('notifies subscribers with the new and previous state', () => {
+    const store = new Store({ a: 1, b: 2 });
+    const seen: [number, number][] = [];
+    const unsubscribe = store.subscribe((state, previous) => seen.push([state.a, previous.a]));
+    store.set({ a: 5 });
+    unsubscribe();
+    store.set({ a: 7 });
+    expect(seen).toEqual([[5, 1]]);
+    expect(store.get()).toEqual({ a: 7, b: 2 });
+  });
+});
