@@ -1,6 +1,6 @@
 import type { CrossingEvent, OdeModel, OdeSystem, ParamValues, SolverSettings } from '../core/model';
 import { ExplicitRungeKutta } from '../solvers/explicitRungeKutta';
-import { crosses, locateRoot } from '../solvers/events';
+import { crosses, cubicAt, cubicCriticalPoints, locateRoot } from '../solvers/events';
 import { methods } from '../solvers/methods';
 
 export interface EventRecord {
@@ -26,8 +26,6 @@ export interface SimulationOptions {
   readonly every: number;
   /** The integration never steps past this time. */
   readonly tEnd?: number;
-  /** Points per step at which event functions are checked for sign changes (≥ 1). */
-  readonly eventSamples?: number;
 }
 
 export type SampleSink = (t: number, state: Float64Array, observables: Float64Array) => void;
@@ -66,7 +64,7 @@ export class Simulation {
   private readonly every: number;
   private readonly t0: number;
   private readonly tEnd: number;
-  private readonly eventSamples: number;
+  private readonly critical = new Float64Array(2);
   private sampleIndex = 0;
   private segmentEnd: number;
   private jumpPending = false;
@@ -90,7 +88,6 @@ export class Simulation {
     this.t = 0;
     this.every = options.every;
     this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
-    this.eventSamples = Math.max(1, Math.floor(options.eventSamples ?? 4));
     this.columns = ['t', ...model.stateNames, ...model.observableNames];
     this.state = new Float64Array(n);
     this.probe = new Float64Array(n);
@@ -99,8 +96,9 @@ export class Simulation {
     this.events = this.system.events;
     this.eventBefore = new Float64Array(this.events.length);
     this.eventAfter = new Float64Array(this.events.length);
-    this.candidateOffsets = new Float64Array(this.events.length * this.eventSamples);
-    this.candidateEvents = new Int32Array(this.events.length * this.eventSamples);
+    // At most three monotonic pieces of each event's cubic per step.
+    this.candidateOffsets = new Float64Array(this.events.length * 3);
+    this.candidateEvents = new Int32Array(this.events.length * 3);
 
     this.stepper.reset(this.t0, y0);
     this.segmentEnd = this.t0;
@@ -126,9 +124,9 @@ export class Simulation {
   advanceTo(target: number, sink?: SampleSink, deadline?: number): void {
     if (this.status !== 'running') return;
     const goal = Math.min(target, this.tEnd);
+    let stepsSinceClock = 0;
     for (;;) {
-      const limit = Math.min(this.segmentEnd, goal);
-      this.emitSamples(limit, sink);
+      if (this.every > 0) this.emitSamples(Math.min(this.segmentEnd, goal), sink);
       if (this.segmentEnd >= goal) {
         this.report(goal);
         return;
@@ -139,7 +137,8 @@ export class Simulation {
         this.message = this.haltPending;
         return;
       }
-      if (deadline !== undefined && performance.now() > deadline) {
+      // Reading the clock costs about as much as a small step: look every 16 steps.
+      if (deadline !== undefined && (++stepsSinceClock & 15) === 0 && performance.now() > deadline) {
         this.report(this.segmentEnd);
         return;
       }
@@ -178,7 +177,6 @@ export class Simulation {
   }
 
   private emitSamples(limit: number, sink: SampleSink | undefined): void {
-    if (this.every <= 0) return;
     for (;;) {
       const time = this.t0 + this.sampleIndex * this.every;
       if (time > limit) return;
@@ -204,41 +202,47 @@ export class Simulation {
     for (let e = 0; e < this.events.length; e++) out[e] = this.events[e]!.value(t, y);
   }
 
-  /** Checks the accepted step for sign changes at `eventSamples` points and handles them in time order. */
+  /**
+   * Finds the crossings inside the accepted step and handles them in time order. Each event
+   * function is modelled over the step by its cubic Hermite (its values and slopes at both ends,
+   * the slopes by a directional difference along f), which shows a dip below zero and back even
+   * when both ends have the same sign. The cubic is monotonic between its critical points, so
+   * those pieces bracket every sign change it has; each is confirmed and located on the method's
+   * own dense output (for DOP853 that costs three evaluations, paid only on such steps).
+   */
   private detectEvents(): void {
-    const { stepper, events, eventBefore, eventAfter, probe } = this;
+    const { stepper, events, eventBefore, eventAfter } = this;
     const start = stepper.tOld;
     const h = stepper.t - start;
-    // Offsets from the step start, not absolute times: see ExplicitRungeKutta.denseAtOffset.
-    const tolerance = 4 * Number.EPSILON * h + 1e-13 * Math.min(1, h);
     let count = 0;
-    let previous = 0;
-    for (let j = 1; j <= this.eventSamples; j++) {
-      const offset = j === this.eventSamples ? h : (h * j) / this.eventSamples;
-      if (j === this.eventSamples) probe.set(stepper.y);
-      else stepper.denseAtOffset(offset, probe);
-      this.evaluateEvents(start + offset, probe, eventAfter);
-      for (let e = 0; e < events.length; e++) {
-        const event = events[e]!;
-        if (crosses(eventBefore[e]!, eventAfter[e]!, event.direction)) {
-          const root = locateRoot(
-            (tau) => {
-              stepper.denseAtOffset(tau, probe);
-              return event.value(start + tau, probe);
-            },
-            previous,
-            eventBefore[e]!,
-            offset,
-            eventAfter[e]!,
-            tolerance,
-          );
-          this.candidateOffsets[count] = root;
-          this.candidateEvents[count] = e;
-          count++;
+    for (let e = 0; e < events.length; e++) {
+      const event = events[e]!;
+      const g0 = eventBefore[e]!;
+      const g1 = event.value(stepper.t, stepper.y);
+      eventAfter[e] = g1;
+      eventBefore[e] = g1;
+      const d0 = this.scaledSlope(event, start, stepper.yOld, stepper.slopeAtStart, g0, h);
+      const d1 = this.scaledSlope(event, stepper.t, stepper.y, stepper.slopeAtEnd, g1, h);
+      const pieces = cubicCriticalPoints(g0, d0, g1, d1, this.critical);
+      let xa = 0;
+      let pa = g0;
+      for (let piece = 0; piece <= pieces; piece++) {
+        const xb = piece < pieces ? this.critical[piece]! : 1;
+        const pb = piece < pieces ? cubicAt(g0, d0, g1, d1, xb) : g1;
+        if (crosses(pa, pb, event.direction)) {
+          const ga = xa === 0 ? g0 : this.accurateValue(event, xa * h);
+          const gb = xb === 1 ? g1 : this.accurateValue(event, xb * h);
+          if (crosses(ga, gb, event.direction)) {
+            // Offsets carry ~16 digits of the step: locate to a few ulps of h, far below 1e-12 s.
+            const tolerance = 4 * Number.EPSILON * h;
+            this.candidateOffsets[count] = locateRoot((tau) => this.accurateValue(event, tau), xa * h, ga, xb * h, gb, tolerance);
+            this.candidateEvents[count] = e;
+            count++;
+          }
         }
-        eventBefore[e] = eventAfter[e]!;
+        xa = xb;
+        pa = pb;
       }
-      previous = offset;
     }
     if (count === 0) return;
     // Insertion sort by time: there are only a few candidates.
@@ -278,6 +282,20 @@ export class Simulation {
       this.jumpPending = true;
       return;
     }
+  }
+
+  /** h·dg/dt at (t, y) by a forward difference along the slope f. */
+  private scaledSlope(event: CrossingEvent, t: number, y: Float64Array, f: Float64Array, g: number, h: number): number {
+    const delta = 1e-7 * h;
+    const probe = this.probe;
+    for (let i = 0; i < probe.length; i++) probe[i] = y[i]! + delta * f[i]!;
+    return ((event.value(t + delta, probe) - g) / delta) * h;
+  }
+
+  /** The event function on the method's own dense output, at an offset from the step start. */
+  private accurateValue(event: CrossingEvent, offset: number): number {
+    this.stepper.denseAtOffset(offset, this.probe);
+    return event.value(this.stepper.tOld + offset, this.probe);
   }
 
   private record(event: CrossingEvent, t: number, y: Float64Array): EventRecord {

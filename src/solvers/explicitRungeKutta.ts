@@ -54,6 +54,9 @@ export class ExplicitRungeKutta {
   /** Scaled error norm of the last accepted step (0 for fixed-step methods). */
   lastError = 0;
 
+  /** All stages in one array (stage s at s·n), so the hot loops index one buffer. */
+  private readonly stageData: Float64Array;
+  /** Views of stageData, one a stage, for the derivative to write into. */
   private readonly k: Float64Array[];
   private readonly rows: SparseRow[];
   private readonly bRow: SparseRow;
@@ -61,6 +64,8 @@ export class ExplicitRungeKutta {
   private readonly yNew: Float64Array;
   private readonly denseRows: Float64Array[];
   private denseReady = false;
+  private hermiteReady = false;
+  private readonly hermite: [Float64Array, Float64Array, Float64Array];
   private firstStageStale = false;
   private hNext = 0;
   private errorPrevious = 1e-4;
@@ -70,6 +75,8 @@ export class ExplicitRungeKutta {
   private readonly minFactor: number;
   private readonly maxFactor: number;
   private readonly extraRows: SparseRow[];
+  private readonly errorRow: SparseRow | null;
+  private readonly nodes: Float64Array;
   private readonly adaptive: boolean;
 
   constructor(
@@ -80,12 +87,17 @@ export class ExplicitRungeKutta {
   ) {
     this.n = n;
     const extra = tableau.dense.kind === 'dop853' ? tableau.dense.extraC.length : 0;
-    this.k = Array.from({ length: tableau.stages + 1 + extra }, () => new Float64Array(n));
+    const stageCount = tableau.stages + 1 + extra;
+    this.stageData = new Float64Array(stageCount * n);
+    this.k = Array.from({ length: stageCount }, (_, s) => this.stageData.subarray(s * n, (s + 1) * n));
     this.rows = tableau.a.map(sparse);
     this.bRow = sparse(tableau.b);
+    this.nodes = Float64Array.from(tableau.c);
+    this.errorRow = tableau.error?.kind === 'embedded' ? sparse(tableau.error.e) : null;
     this.extraRows = tableau.dense.kind === 'dop853' ? tableau.dense.extraA.map(sparse) : [];
     this.argument = new Float64Array(n);
     this.yNew = new Float64Array(n);
+    this.hermite = [new Float64Array(n), new Float64Array(n), new Float64Array(n)];
     this.y = new Float64Array(n);
     this.yOld = new Float64Array(n);
     const denseTerms = tableau.dense.kind === 'polynomial' ? tableau.dense.p[0]!.length : tableau.dense.kind === 'dop853' ? 7 : 0;
@@ -121,6 +133,7 @@ export class ExplicitRungeKutta {
     this.evaluations++;
     this.firstStageStale = false;
     this.denseReady = false;
+    this.hermiteReady = false;
   }
 
   /**
@@ -129,16 +142,12 @@ export class ExplicitRungeKutta {
    */
   step(tBound: number): boolean {
     if (this.failure) return false;
-    const { k, tableau } = this;
-    const stages = tableau.stages;
     if (this.firstStageStale) {
-      // FSAL: the last step's f(t + h, y_new) is this step's first stage. Swap, don't copy.
-      const first = k[0]!;
-      k[0] = k[stages]!;
-      k[stages] = first;
+      // FSAL: the last step's f(t + h, y_new) is this step's first stage.
+      copy(this.k[0]!, this.k[this.tableau.stages]!, this.n);
       this.firstStageStale = false;
     }
-    this.yOld.set(this.y);
+    copy(this.yOld, this.y, this.n);
     this.tOld = this.t;
     let rejectedBefore = false;
     for (;;) {
@@ -178,6 +187,16 @@ export class ExplicitRungeKutta {
     }
   }
 
+  /** f(tOld, yOld) of the last step. */
+  get slopeAtStart(): Float64Array {
+    return this.k[0]!;
+  }
+
+  /** f(t, y) at the end of the last step. */
+  get slopeAtEnd(): Float64Array {
+    return this.k[this.tableau.stages]!;
+  }
+
   /** Writes y(t) for t in [tOld, t] from the last step's continuous extension. */
   denseAt(time: number, out: Float64Array): void {
     this.denseAtOffset(time - this.tOld, out);
@@ -199,14 +218,7 @@ export class ExplicitRungeKutta {
     const x = offset / h;
     const dense = this.tableau.dense;
     if (dense.kind === 'hermite') {
-      const f0 = this.k[0]!;
-      const f1 = this.k[this.tableau.stages]!;
-      const y1 = this.y;
-      const xm1 = x - 1;
-      for (let i = 0; i < n; i++) {
-        const dy = y1[i]! - yOld[i]!;
-        out[i] = yOld[i]! + x * dy + x * xm1 * ((1 - 2 * x) * dy + xm1 * h * f0[i]! + x * h * f1[i]!);
-      }
+      this.hermiteAtOffset(offset, out);
     } else if (dense.kind === 'polynomial') {
       const rows = this.denseRows;
       const last = rows.length - 1;
@@ -229,14 +241,46 @@ export class ExplicitRungeKutta {
     }
   }
 
-  private attempt(h: number): void {
-    const { n, k, rows, argument, y, yNew, tableau } = this;
-    const stages = tableau.stages;
-    for (let s = 1; s < stages; s++) {
-      combine(argument, y, h, rows[s]!, k, n);
-      this.derivative(this.t + tableau.c[s]! * h, argument, k[s]!);
+  /** The cubic Hermite interpolant through the step's ends (RK4's dense output). */
+  private hermiteAtOffset(offset: number, out: Float64Array): void {
+    const { n, yOld } = this;
+    const h = this.hLast;
+    if (!this.hermiteReady) this.prepareHermite();
+    const x = h === 0 ? 0 : offset / h;
+    const c1 = this.hermite[0];
+    const c2 = this.hermite[1];
+    const c3 = this.hermite[2];
+    for (let i = 0; i < n; i++) out[i] = yOld[i]! + x * (c1[i]! + x * (c2[i]! + x * c3[i]!));
+  }
+
+  private prepareHermite(): void {
+    const { n, yOld, y } = this;
+    const h = this.hLast;
+    const f0 = this.k[0]!;
+    const f1 = this.k[this.tableau.stages]!;
+    const c1 = this.hermite[0];
+    const c2 = this.hermite[1];
+    const c3 = this.hermite[2];
+    for (let i = 0; i < n; i++) {
+      const dy = y[i]! - yOld[i]!;
+      const a = h * f0[i]!;
+      const b = h * f1[i]!;
+      c1[i] = a;
+      c2[i] = 3 * dy - 2 * a - b;
+      c3[i] = a + b - 2 * dy;
     }
-    combine(yNew, y, h, this.bRow, k, n);
+    this.hermiteReady = true;
+  }
+
+  private attempt(h: number): void {
+    const { n, k, rows, argument, y, yNew, tableau, stageData, nodes } = this;
+    const stages = tableau.stages;
+    const t = this.t;
+    for (let s = 1; s < stages; s++) {
+      combine(argument, y, h, rows[s]!, stageData, n);
+      this.derivative(t + nodes[s]! * h, argument, k[s]!);
+    }
+    combine(yNew, y, h, this.bRow, stageData, n);
     this.derivative(this.t + h, yNew, k[stages]!);
     this.evaluations += stages;
   }
@@ -244,9 +288,10 @@ export class ExplicitRungeKutta {
   private accept(h: number): void {
     this.t = this.tOld + h;
     this.hLast = h;
-    this.y.set(this.yNew);
+    copy(this.y, this.yNew, this.n);
     this.steps++;
     this.denseReady = false;
+    this.hermiteReady = false;
     this.firstStageStale = true;
   }
 
@@ -259,15 +304,15 @@ export class ExplicitRungeKutta {
   }
 
   private errorNorm(h: number): number {
-    const { n, k, y, yNew, options } = this;
+    const { n, k, y, yNew, options, stageData } = this;
     const error = this.tableau.error!;
     const { rtol, atol } = options;
     if (error.kind === 'embedded') {
-      const e = error.e;
+      const { index, value } = this.errorRow!;
       let sum = 0;
       for (let i = 0; i < n; i++) {
         let estimate = 0;
-        for (let s = 0; s < e.length; s++) estimate += e[s]! * k[s]![i]!;
+        for (let m = 0; m < index.length; m++) estimate += value[m]! * stageData[index[m]! * n + i]!;
         const scale = atol + rtol * Math.max(Math.abs(y[i]!), Math.abs(yNew[i]!));
         const ratio = (h * estimate) / scale;
         sum += ratio * ratio;
@@ -314,7 +359,7 @@ export class ExplicitRungeKutta {
     } else if (dense.kind === 'dop853') {
       const first = tableau.stages + 1;
       for (let e = 0; e < this.extraRows.length; e++) {
-        combine(this.argument, yOld, h, this.extraRows[e]!, k, n);
+        combine(this.argument, yOld, h, this.extraRows[e]!, this.stageData, n);
         this.derivative(this.tOld + dense.extraC[e]! * h, this.argument, k[first + e]!);
       }
       this.evaluations += this.extraRows.length;
@@ -374,13 +419,22 @@ export class ExplicitRungeKutta {
   }
 }
 
-/** out = base + h Σ_j a_j k_j over the row's non-zero coefficients. */
-function combine(out: Float64Array, base: Float64Array, h: number, row: SparseRow, k: Float64Array[], n: number): void {
-  out.set(base);
+/**
+ * out = base + h Σ_j a_j k_j over the row's non-zero coefficients, reading the stages from one
+ * flat buffer. The first term initialises `out`, so there is no separate copy.
+ */
+function combine(out: Float64Array, base: Float64Array, h: number, row: SparseRow, stages: Float64Array, n: number): void {
   const { index, value } = row;
-  for (let m = 0; m < index.length; m++) {
+  let offset = index[0]! * n;
+  const weight0 = h * value[0]!;
+  for (let i = 0; i < n; i++) out[i] = base[i]! + weight0 * stages[offset + i]!;
+  for (let m = 1; m < index.length; m++) {
     const weight = h * value[m]!;
-    const kj = k[index[m]!]!;
-    for (let i = 0; i < n; i++) out[i]! += weight * kj[i]!;
+    offset = index[m]! * n;
+    for (let i = 0; i < n; i++) out[i]! += weight * stages[offset + i]!;
   }
+}
+
+function copy(out: Float64Array, from: Float64Array, n: number): void {
+  for (let i = 0; i < n; i++) out[i] = from[i]!;
 }

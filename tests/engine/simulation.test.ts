@@ -33,6 +33,35 @@ describe('event location', () => {
     expect(result.events[1]!.t).toBeCloseTo(0.6, 12);
   });
 
+  it('finds a dip a fiftieth of a step wide', () => {
+    const model = oscillatorModel(() => [crossing('dip', 0, (t) => (t - 0.37) ** 2 - 1e-4)]);
+    const result = runModel(model, { x0: 1 }, { tEnd: 1, every: 1, solver: { method: 'rk4', rtol: 1e-6, atol: 1e-9, dt: 1 } });
+    expect(result.events.map((event) => event.t)).toHaveLength(2);
+    expect(result.events[0]!.t).toBeCloseTo(0.36, 12);
+    expect(result.events[1]!.t).toBeCloseTo(0.38, 12);
+  });
+
+  it('locates a crossing of an exactly integrated trajectory to 1e-12 s', () => {
+    // A ball in free fall, x'' = −1 from x = 1: every method integrates it exactly; x = 0 at √2.
+    const fall = oscillatorModel(() => [crossing('ground', -1, (_t, y) => y[0]!, 'stop')], {
+      create: () => ({
+        initialState: () => Float64Array.of(1, 0),
+        derivative(_t, _y, dydt) {
+          dydt[0] = _y[1]!;
+          dydt[1] = -1;
+        },
+        observe(_t, y, out) {
+          out[0] = y[1]! ** 2 / 2 + y[0]!;
+        },
+        events: [crossing('ground', -1, (_t, y) => y[0]!, 'stop')],
+      }),
+    });
+    for (const method of ['rk4', 'dopri5', 'dop853'] as const) {
+      const result = runModel(fall, { x0: 1 }, { tEnd: 5, every: 1, solver: { method, rtol: 1e-6, atol: 1e-9, dt: 0.3 } });
+      expect(Math.abs(result.events[0]!.t - Math.SQRT2)).toBeLessThan(1e-12);
+    }
+  });
+
   it('stops at a stop event and reports the state there', () => {
     const model = oscillatorModel(() => [crossing('halt', -1, (_t, y) => y[0]! - 0.5, 'stop')]);
     const result = runModel(model, { x0: 1 }, { tEnd: 10, every: 0.25, solver: solver('dop853') });
