@@ -169,3 +169,27 @@ test('with the pulley running the page holds 60 fps and no task takes over 50 ms
   expect(end.longTasks).toEqual([]);
   await expect(page.getByTestId('clock-status')).toHaveText('');
 });
+
+test('the built site works from a sub-path and inside an iframe', async ({ page }) => {
+  // Serve dist/ under /courses/dynamics/lab/ through the browser's own router, as a static host would.
+  const { readFile } = await import('node:fs/promises');
+  const types: Record<string, string> = { html: 'text/html', js: 'text/javascript', css: 'text/css', svg: 'image/svg+xml', woff2: 'font/woff2', woff: 'font/woff', ttf: 'font/ttf' };
+  await page.route('http://lab.test/**', async (route) => {
+    const path = new URL(route.request().url()).pathname;
+    if (path === '/slides.html') {
+      await route.fulfill({ contentType: 'text/html', body: '<h1>Lecture 3</h1><iframe src="/courses/dynamics/lab/?model=pulley-chaos&embed=1&speed=2" width="1000" height="700"></iframe>' });
+      return;
+    }
+    const file = path.replace(/^\/courses\/dynamics\/lab\//, '') || 'index.html';
+    try {
+      await route.fulfill({ body: await readFile(`dist/${file}`), contentType: types[file.split('.').pop()!] ?? 'application/octet-stream' });
+    } catch {
+      await route.fulfill({ status: 404, body: 'not found' });
+    }
+  });
+  await page.goto('http://lab.test/slides.html');
+  const frame = page.frameLocator('iframe');
+  await expect(frame.getByTestId('stage')).toBeVisible();
+  await expect.poll(async () => Number(await frame.getByTestId('sim-time').textContent()), { timeout: 20_000 }).toBeGreaterThan(1);
+  await expect(frame.locator('.topbar')).toBeHidden();
+});
