@@ -11,6 +11,7 @@ import { Simulation } from '../src/engine/simulation';
 import { pulleyChaos } from '../src/models/pulley-chaos/model';
 import { ExplicitRungeKutta } from '../src/solvers/explicitRungeKutta';
 import { methods } from '../src/solvers/methods';
+import { ARENSTORF_PERIOD, arenstorf } from '../tests/solvers/problems';
 import { handwrittenPulleyDopri5 } from './handwrittenDopri5';
 
 const results: string[] = [];
@@ -29,6 +30,25 @@ function best(repetitions: number, run: () => void): number {
   return fastest;
 }
 
+/** The same problems in Python, for scipy's solvers in the same run. */
+const PYTHON_PROBLEMS = {
+  pulley: `
+def f(t, y):
+    x1, x2, v1, v2 = y
+    s = x1*x1 + x2*x2 + 2
+    return [v1, v2, -(4*x1*v1*v1 + (x1 - x2 + 2*x1*s))/(1 + 4*x1*x1), -(4*x2*v2*v2 + (x2 - x1 + 2*x2*s))/(1 + 4*x2*x2)]
+y0 = [1.6, -0.4, 0, 0]`,
+  arenstorf: `
+mu = 0.012277471
+def f(t, y):
+    x, yy, vx, vy = y
+    d1 = ((x + mu)**2 + yy**2)**1.5
+    d2 = ((x - 1 + mu)**2 + yy**2)**1.5
+    return [vx, vy, x + 2*vy - (1 - mu)*(x + mu)/d1 - mu*(x - 1 + mu)/d2, yy - 2*vx - (1 - mu)*yy/d1 - mu*yy/d2]
+y0 = [0.994, 0, 0, -2.00158510637908252240537862224]`,
+};
+
+const TOLERANCES = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12];
 const complex = applyPreset(pulleyChaos.params, pulleyChaos.presets.find((p) => p.name === 'complex')!);
 const y0 = [1.6, -0.4, 0, 0];
 
@@ -84,7 +104,7 @@ const y0 = [1.6, -0.4, 0, 0];
   const curves = new Map<string, [number, number][]>();
   for (const method of ['dopri5', 'dop853'] as MethodName[]) {
     const points: [number, number][] = [];
-    for (const tol of [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]) {
+    for (const tol of TOLERANCES) {
       const run = runModel(pulleyChaos, complex, { tEnd, every: tEnd, solver: { method, rtol: tol, atol: tol, dt: 0 } });
       const end = run.rows[run.rows.length - 1]!.slice(1, 5);
       points.push([Math.max(...end.map((v, i) => Math.abs(v - truth[i]!))), run.stats.evaluations]);
@@ -100,7 +120,7 @@ const y0 = [1.6, -0.4, 0, 0];
     const needed = [...curves].map(([method, points]) => `${method} ${evaluationsAt(points, target)}`);
     report(`  evaluations for error ${target.toExponential(0)}: ${needed.join(', ')}`);
   }
-  const scipy = scipyWorkPrecision(tEnd, truth);
+  const scipy = scipyWorkPrecision('pulley', 'DOP853', tEnd, truth, TOLERANCES);
   if (scipy) {
     for (const target of [1e-6, 1e-8]) {
       const ours = evaluationsAt(curves.get('dop853')!, target);
@@ -114,33 +134,24 @@ const y0 = [1.6, -0.4, 0, 0];
 
 // --- 3. Arenstorf orbit, the issue's reference figures -------------------------------------------------
 {
-  const mu = 0.012277471;
-  const period = 17.0652165601579625588917206249;
-  const start = Float64Array.of(0.994, 0, 0, -2.00158510637908252240537862224);
-  const derivative = (_t: number, y: Float64Array, d: Float64Array) => {
-    const x = y[0]!;
-    const yy = y[1]!;
-    const d1 = ((x + mu) ** 2 + yy * yy) ** 1.5;
-    const d2 = ((x - 1 + mu) ** 2 + yy * yy) ** 1.5;
-    d[0] = y[2]!;
-    d[1] = y[3]!;
-    d[2] = x + 2 * y[3]! - ((1 - mu) * (x + mu)) / d1 - (mu * (x - 1 + mu)) / d2;
-    d[3] = yy - 2 * y[2]! - ((1 - mu) * yy) / d1 - (mu * yy) / d2;
-  };
-  report('\nArenstorf orbit, one period (issue figures: scipy DOP853 ≈ 4,300 evaluations at error 1.5e-9, RK45 ≈ 19,000 at 3.6e-9):');
-  for (const method of ['dop853', 'dopri5'] as MethodName[]) {
-    const points: [number, number][] = [];
-    for (let exponent = 6; exponent <= 13; exponent += 0.5) {
-      const tol = 10 ** -exponent;
+  const { y0: start, derivative } = arenstorf;
+  const period = ARENSTORF_PERIOD;
+  const tolerances = Array.from({ length: 17 }, (_, i) => 10 ** -(6 + i / 2));
+  report('\nArenstorf orbit, one period, error max |Δy| at the period (issue: scipy DOP853 ≈ 4,300 evaluations at 1.5e-9, RK45 ≈ 19,000 at 3.6e-9):');
+  for (const [method, scipyMethod, target] of [
+    ['dop853', 'DOP853', 1.5e-9],
+    ['dopri5', 'RK45', 3.6e-9],
+  ] as const) {
+    const points: [number, number][] = tolerances.map((tol) => {
       const s = new ExplicitRungeKutta(methods[method], derivative, 4, { rtol: tol, atol: tol, fixedStep: 0 });
       s.reset(0, start);
       while (s.t < period) s.step(period);
-      points.push([Math.hypot(s.y[0]! - start[0]!, s.y[1]! - start[1]!), s.evaluations]);
-    }
-    const target = method === 'dop853' ? 1.5e-9 : 3.6e-9;
-    const quoted = method === 'dop853' ? 4300 : 19000;
+      return [Math.max(...Array.from(s.y, (v, i) => Math.abs(v - start[i]!))), s.evaluations];
+    });
     const ours = evaluationsAt(points, target);
-    report(`  ${method}: ${ours} evaluations at position error ${target.toExponential(1)}, ${(ours / quoted).toFixed(2)}× the quoted scipy figure`);
+    const scipy = scipyWorkPrecision('arenstorf', scipyMethod, period, Array.from(start), tolerances);
+    const theirs = scipy ? evaluationsAt(scipy, target) : Number.NaN;
+    report(`  ${method}: ${ours} evaluations at ${target.toExponential(1)}` + (scipy ? `; scipy ${scipyMethod} ${theirs}: ${(ours / theirs).toFixed(2)}×` : ' (scipy not installed)'));
   }
 }
 
@@ -153,35 +164,41 @@ const y0 = [1.6, -0.4, 0, 0];
   report(`\npulley defaults (${pulleyChaos.defaults.solver.method}, rtol ${pulleyChaos.defaults.solver.rtol}), t = 0…1000: max |ΔH/H| = ${run.invariants.H!.largest.toExponential(2)} (goal < 1e-8), ${run.stats.evaluations} evaluations, ${(1000 / (ms / 1000)).toFixed(0)}× real time`);
 }
 
-/** Evaluations needed for `target` error, interpolated log–log between measured points. */
+/**
+ * Evaluations needed for `target` error, read off the work–precision envelope: points ordered by
+ * cost, each holding the best error reached at that cost or less (error is not monotonic in the
+ * tolerance), interpolated log–log where the envelope passes the target.
+ */
 function evaluationsAt(points: [number, number][], target: number): number {
-  const sorted = [...points].sort((a, b) => b[0] - a[0]);
-  for (let i = 1; i < sorted.length; i++) {
-    const [e0, n0] = sorted[i - 1]!;
-    const [e1, n1] = sorted[i]!;
-    if (e0 >= target && e1 <= target) {
-      const fraction = Math.log(target / e0) / Math.log(e1 / e0);
-      return Math.round(Math.exp(Math.log(n0) + fraction * (Math.log(n1) - Math.log(n0))));
+  const byCost = [...points].sort((a, b) => a[1] - b[1]);
+  let best = Number.POSITIVE_INFINITY;
+  let previous: [number, number] | null = null;
+  for (const [error, evaluations] of byCost) {
+    if (error >= best) continue;
+    if (error <= target) {
+      if (!previous) return evaluations;
+      const [e0, n0] = previous;
+      const fraction = Math.log(target / e0) / Math.log(error / e0);
+      return Math.round(Math.exp(Math.log(n0) + fraction * (Math.log(evaluations) - Math.log(n0))));
     }
+    best = error;
+    previous = [error, evaluations];
   }
   return Number.NaN;
 }
 
-/** scipy's DOP853 on the same pulley problem, when python3 with scipy is on this machine. */
-function scipyWorkPrecision(tEnd: number, truth: number[]): [number, number][] | null {
+/** scipy's solver on the same problem (error max |Δy| at tEnd against `truth`), when python3 with scipy is here. */
+function scipyWorkPrecision(problem: keyof typeof PYTHON_PROBLEMS, method: string, tEnd: number, truth: number[], tolerances: number[]): [number, number][] | null {
   const script = `
 import json, sys
 from scipy.integrate import solve_ivp
-def f(t, y):
-    x1, x2, v1, v2 = y
-    s = x1*x1 + x2*x2 + 2
-    return [v1, v2, -(4*x1*v1*v1 + (x1 - x2 + 2*x1*s))/(1 + 4*x1*x1), -(4*x2*v2*v2 + (x2 - x1 + 2*x2*s))/(1 + 4*x2*x2)]
+${PYTHON_PROBLEMS[problem]}
 truth = json.loads(sys.argv[1]); out = []
-for tol in [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12]:
-    r = solve_ivp(f, (0, ${tEnd}), [1.6, -0.4, 0, 0], method='DOP853', rtol=tol, atol=tol)
+for tol in json.loads(sys.argv[2]):
+    r = solve_ivp(f, (0, ${tEnd}), y0, method='${method}', rtol=tol, atol=tol)
     out.append([max(abs(r.y[i, -1] - truth[i]) for i in range(4)), int(r.nfev)])
 print(json.dumps(out))`;
-  const result = spawnSync('python3', ['-c', script, JSON.stringify(truth)], { encoding: 'utf8' });
+  const result = spawnSync('python3', ['-c', script, JSON.stringify(truth), JSON.stringify(tolerances)], { encoding: 'utf8' });
   if (result.status !== 0) return null;
   return JSON.parse(result.stdout) as [number, number][];
 }

@@ -193,3 +193,30 @@ test('the built site works from a sub-path and inside an iframe', async ({ page 
   await expect.poll(async () => Number(await frame.getByTestId('sim-time').textContent()), { timeout: 20_000 }).toBeGreaterThan(1);
   await expect(frame.locator('.topbar')).toBeHidden();
 });
+
+test('when the physics cannot keep up, the clock slows and the page says so', async ({ page }) => {
+  // RK4 with a 1 µs step at 20× asks for 2·10⁷ steps a second: more than a worker can do.
+  await page.goto('./?model=pulley-chaos&ode.method=rk4&ode.dt=0.000001&speed=20');
+  await expect(page.getByTestId('clock-status')).toContainText('slowed', { timeout: 15_000 });
+  const before = await simTime(page);
+  await page.waitForTimeout(1000);
+  const after = await simTime(page);
+  expect(after).toBeGreaterThan(before);
+  expect(after - before).toBeLessThan(20);
+});
+
+test('the canvas is sharp on HiDPI screens and follows the window size', async ({ browser }) => {
+  const context = await browser.newContext({ deviceScaleFactor: 2, viewport: { width: 1200, height: 900 } });
+  const page = await context.newPage();
+  await page.goto('./?model=parabola-ball');
+  const canvas = page.getByTestId('stage');
+  const size = () => canvas.evaluate((c: HTMLCanvasElement) => ({ width: c.width, css: c.getBoundingClientRect().width }));
+  await expect.poll(async () => (await size()).width).toBeGreaterThan(0);
+  const wide = await size();
+  expect(wide.width).toBe(Math.round(wide.css * 2));
+  await page.setViewportSize({ width: 800, height: 900 });
+  await expect.poll(async () => (await size()).css).toBeLessThan(wide.css);
+  const narrow = await size();
+  expect(narrow.width).toBe(Math.round(narrow.css * 2));
+  await context.close();
+});

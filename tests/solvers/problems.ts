@@ -58,6 +58,28 @@ export const kepler: Problem = {
   },
 };
 
+const MU = 0.012277471;
+/** The Arenstorf orbit of the restricted three-body problem: closed, with period ARENSTORF_PERIOD. */
+export const ARENSTORF_PERIOD = 17.0652165601579625588917206249;
+export const arenstorf: Problem = {
+  name: 'Arenstorf orbit',
+  n: 4,
+  t0: 0,
+  y0: Float64Array.of(0.994, 0, 0, -2.00158510637908252240537862224),
+  derivative: (_t, y, d) => {
+    const x = y[0]!;
+    const yy = y[1]!;
+    const d1 = ((x + MU) ** 2 + yy * yy) ** 1.5;
+    const d2 = ((x - 1 + MU) ** 2 + yy * yy) ** 1.5;
+    d[0] = y[2]!;
+    d[1] = y[3]!;
+    d[2] = x + 2 * y[3]! - ((1 - MU) * (x + MU)) / d1 - (MU * (x - 1 + MU)) / d2;
+    d[3] = yy - 2 * y[2]! - ((1 - MU) * yy) / d1 - (MU * yy) / d2;
+  },
+  // Known only at whole periods, where it returns to its start.
+  exact: () => Float64Array.of(0.994, 0, 0, -2.00158510637908252240537862224),
+};
+
 export function maxError(a: Float64Array, b: Float64Array): number {
   let worst = 0;
   for (let i = 0; i < a.length; i++) worst = Math.max(worst, Math.abs(a[i]! - b[i]!));

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { ExplicitRungeKutta } from '../../src/solvers/explicitRungeKutta';
 import { methods } from '../../src/solvers/methods';
 import type { Tableau } from '../../src/solvers/tableau';
-import { type Problem, expSin, kepler, maxError, oscillator } from './problems';
+import { ARENSTORF_PERIOD, type Problem, arenstorf, expSin, kepler, maxError, oscillator } from './problems';
 
 function integrateFixed(tableau: Tableau, problem: Problem, h: number, tEnd: number): Float64Array {
   const stepper = new ExplicitRungeKutta(tableau, problem.derivative, problem.n, { rtol: 1, atol: 1, fixedStep: h, adaptive: false });
@@ -83,25 +83,7 @@ describe('error estimate', () => {
 
   it('DOP853 needs as many evaluations as the published Fortran/scipy code on the Arenstorf orbit', () => {
     // scipy 1.17 solve_ivp(method='DOP853', rtol=atol=1e-9) on one period: 2234 evaluations.
-    const mu = 0.012277471;
-    const arenstorf: Problem = {
-      name: 'Arenstorf',
-      n: 4,
-      t0: 0,
-      y0: Float64Array.of(0.994, 0, 0, -2.00158510637908252240537862224),
-      derivative: (_t, y, d) => {
-        const x = y[0]!;
-        const yy = y[1]!;
-        const d1 = ((x + mu) ** 2 + yy * yy) ** 1.5;
-        const d2 = ((x - 1 + mu) ** 2 + yy * yy) ** 1.5;
-        d[0] = y[2]!;
-        d[1] = y[3]!;
-        d[2] = x + 2 * y[3]! - ((1 - mu) * (x + mu)) / d1 - (mu * (x - 1 + mu)) / d2;
-        d[3] = yy - 2 * y[2]! - ((1 - mu) * yy) / d1 - (mu * yy) / d2;
-      },
-      exact: () => Float64Array.of(0.994, 0, 0, -2.00158510637908252240537862224),
-    };
-    const period = 17.0652165601579625588917206249;
+    const period = ARENSTORF_PERIOD;
     const stepper = integrateAdaptive(methods.dop853, arenstorf, 1e-9, period);
     expect(stepper.evaluations).toBeLessThanOrEqual(2234);
     expect(maxError(stepper.y, arenstorf.y0)).toBeLessThan(1e-5);
