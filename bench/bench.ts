@@ -159,9 +159,9 @@ const y0 = [1.6, -0.4, 0, 0];
 {
   const params = defaultParams(pulleyChaos.params);
   const start = performance.now();
-  const run = runModel(pulleyChaos, params, { tEnd: 1000, every: 1, solver: pulleyChaos.defaults.solver });
+  const run = runModel(pulleyChaos, params, { tEnd: 1000, every: 1, solver: pulleyChaos.solverDefaults });
   const ms = performance.now() - start;
-  report(`\npulley defaults (${pulleyChaos.defaults.solver.method}, rtol ${pulleyChaos.defaults.solver.rtol}), t = 0…1000: max |ΔH/H| = ${run.invariants.H!.largest.toExponential(2)} (goal < 1e-8), ${run.stats.evaluations} evaluations, ${(1000 / (ms / 1000)).toFixed(0)}× real time`);
+  report(`\npulley defaults (${pulleyChaos.solverDefaults.method}, rtol ${pulleyChaos.solverDefaults.rtol}), t = 0…1000: max |ΔH/H| = ${run.invariants.H!.largest.toExponential(2)} (goal < 1e-8), ${run.stats.evaluations} evaluations, ${(1000 / (ms / 1000)).toFixed(0)}× real time`);
 }
 
 /**

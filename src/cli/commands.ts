@@ -1,4 +1,4 @@
-import type { MethodName, OdeModel, ParamValue, ParamValues, SolverSettings } from '../core/model';
+import type { MethodName, Model, ParamValue, ParamValues, SolverSettings } from '../core/model';
 import { solverSpecs } from '../core/solverSettings';
 import { ParamError, applyPreset, defaultParams, findSpec, parseParam } from '../core/params';
 import { runModel } from '../engine/run';
@@ -16,7 +16,7 @@ class UsageError extends Error {}
 
 const USAGE = `usage: simlab list
        simlab run <model> [--set name=value]... [--preset NAME] [--t-end T] [--every DT]
-                  [--method ${methodNames.join('|')}] [--dt H] [--rtol R] [--atol A] [--format json|csv]`;
+                  [--method ${methodNames.join('|')}] [--dt H] [--rtol R] [--atol A] [--format json|csv] [--field]`;
 
 /** The most rows one run may print; beyond it the output is a mistake more often than a wish. */
 const MAX_ROWS = 5_000_000;
@@ -39,7 +39,7 @@ function ok(stdout: string): CommandResult {
   return { stdout, stderr: '', code: 0 };
 }
 
-function describeModel(model: OdeModel) {
+function describeModel(model: Model) {
   return {
     id: model.id,
     title: model.title,
@@ -59,7 +59,7 @@ function describeModel(model: OdeModel) {
     observables: model.observableNames,
     events: model.eventNames,
     presets: model.presets.map((preset) => ({ name: preset.name, label: preset.label, values: preset.values })),
-    defaults: model.defaults,
+    defaults: { ...model.defaults, ...(model.kind === 'ode' ? { solver: model.solverDefaults } : {}) },
   };
 }
 
@@ -70,7 +70,10 @@ interface RunArguments {
   options: Map<string, string>;
 }
 
-const VALUE_OPTIONS = ['--preset', '--t-end', '--every', '--method', '--dt', '--rtol', '--atol', '--format'];
+const SOLVER_OPTIONS = ['--method', '--dt', '--rtol', '--atol'];
+const VALUE_OPTIONS = ['--preset', '--t-end', '--every', ...SOLVER_OPTIONS, '--format'];
+/** Options that switch on an extra output of a model (the heat plate's final field). */
+const FLAG_OPTIONS = ['--field'];
 
 function parseArguments(args: readonly string[]): RunArguments {
   const [modelId, ...rest] = args;
@@ -80,6 +83,10 @@ function parseArguments(args: readonly string[]): RunArguments {
   for (let i = 0; i < rest.length; i++) {
     const arg = rest[i]!;
     const [flag, inline] = arg.includes('=') && arg.startsWith('--') ? [arg.slice(0, arg.indexOf('=')), arg.slice(arg.indexOf('=') + 1)] : [arg, undefined];
+    if (FLAG_OPTIONS.includes(flag) && inline === undefined) {
+      options.set(flag, 'true');
+      continue;
+    }
     if (flag !== '--set' && !VALUE_OPTIONS.includes(flag)) throw new UsageError(`unknown option '${arg}'`);
     const value = inline ?? rest[++i];
     if (value === undefined) throw new UsageError(`${flag} needs a value`);
@@ -134,18 +141,26 @@ function run(args: readonly string[]): CommandResult {
   const defaults = model.defaults;
   const tEnd = positiveNumber(parsed.options, '--t-end', defaults.tEnd, true);
   const every = positiveNumber(parsed.options, '--every', defaults.every);
-  const solver: SolverSettings = {
-    method: solverOption(parsed.options, 'method', defaults.solver.method) as MethodName,
-    rtol: solverOption(parsed.options, 'rtol', defaults.solver.rtol) as number,
-    atol: solverOption(parsed.options, 'atol', defaults.solver.atol) as number,
-    dt: solverOption(parsed.options, 'dt', defaults.solver.dt) as number,
-  };
+  let solver: SolverSettings | null = null;
+  if (model.kind === 'ode') {
+    const fallback = model.solverDefaults;
+    solver = {
+      method: solverOption(parsed.options, 'method', fallback.method) as MethodName,
+      rtol: solverOption(parsed.options, 'rtol', fallback.rtol) as number,
+      atol: solverOption(parsed.options, 'atol', fallback.atol) as number,
+      dt: solverOption(parsed.options, 'dt', fallback.dt) as number,
+    };
+  } else {
+    const given = SOLVER_OPTIONS.find((flag) => parsed.options.has(flag));
+    if (given) throw new UsageError(`${given} does not apply to ${model.id}: it has its own stepper, set its numerics with --set (parameters: ${model.params.map((p) => p.name).join(', ')})`);
+  }
   const format = parsed.options.get('--format') ?? 'json';
   if (format !== 'json' && format !== 'csv') throw new UsageError(`--format=${format} is not allowed: --format must be json or csv`);
   if (tEnd / every > MAX_ROWS)
     throw new UsageError(`--t-end=${tEnd} with --every=${every} gives more than ${MAX_ROWS} rows: raise --every or lower --t-end`);
 
-  const result = runModel(model, params, { tEnd, every, solver });
+  const extras = new Set(FLAG_OPTIONS.filter((flag) => parsed.options.has(flag)).map((flag) => flag.slice(2)));
+  const result = runModel(model, params, { tEnd, every, solver, extras });
   const note = result.message ? `simlab: ${result.status === 'failed' ? 'error' : 'note'}: ${result.message}` : '';
   const code = result.status === 'failed' ? 1 : 0;
   if (format === 'csv') {

@@ -21,9 +21,13 @@ export interface ParamSpec {
   readonly max?: number;
   readonly choices?: readonly string[];
   readonly scale?: 'linear' | 'log';
-  /** Initial conditions are shown in their own group on the page. */
-  readonly group?: 'physical' | 'initial';
+  /** The page groups controls: physical parameters, initial conditions, numerics, boundaries. */
+  readonly group?: ParamGroup;
+  /** Whether the control matters for these values (a Robin coefficient on a Dirichlet edge does not). */
+  relevantWhen?(params: ParamValues): boolean;
 }
+
+export type ParamGroup = 'physical' | 'initial' | 'numerics' | 'boundary';
 
 export interface Preset {
   readonly name: string;
@@ -85,10 +89,10 @@ export interface RunDefaults {
   readonly tEnd: number;
   /** Default output sampling interval (s). */
   readonly every: number;
-  readonly solver: SolverSettings;
 }
 
-export interface OdeModel {
+/** What every model declares, whatever advances it. */
+export interface ModelInfo {
   readonly id: string;
   readonly title: string;
   /** Chapter label as in the catalogue, e.g. 'A' or '2'. */
@@ -102,15 +106,84 @@ export interface OdeModel {
   readonly invariants: readonly Invariant[];
   readonly eventNames: readonly string[];
   readonly defaults: RunDefaults;
-  create(params: ParamValues): OdeSystem;
   analysis?(params: ParamValues): Record<string, unknown>;
   /**
    * Checks that hold between parameters (a ball must start above the floor). Returns a message
    * naming the parameters and values, or null. Runs after each value passed its own range check.
    */
   checkParams?(params: ParamValues): string | null;
+}
+
+/** A system of ODEs, advanced by the shared Runge–Kutta engine. */
+export interface OdeModel extends ModelInfo {
+  readonly kind: 'ode';
+  readonly solverDefaults: SolverSettings;
+  create(params: ParamValues): OdeSystem;
   /** A second, simpler simulation run beside the model for comparison (the naive method). */
   readonly companion?: Companion;
+}
+
+/**
+ * A model with its own stepper (a PDE on a grid, particles): it implements the simulation surface
+ * directly. `state` is then what the view draws (the temperature field, the particles).
+ */
+export interface FieldModel extends ModelInfo {
+  readonly kind: 'field';
+  createRun(params: ParamValues, options: { readonly every: number; readonly tEnd?: number }): SimulationRun;
+}
+
+export type Model = OdeModel | FieldModel;
+
+export type RunStatus = 'running' | 'halted' | 'failed';
+
+export interface EventRecord {
+  readonly name: string;
+  readonly t: number;
+  readonly values: Record<string, number>;
+}
+
+export interface InvariantDrift {
+  readonly name: string;
+  readonly initial: number;
+  /** Relative drift (I − I0)/|I0| at the reported time (absolute when I0 = 0). */
+  current: number;
+  /** Largest |drift| seen at any sample or reported time. */
+  largest: number;
+  /** False when the parameters break the conservation law (damping, e < 1, ...). */
+  readonly conserved: boolean;
+}
+
+export type SampleSink = (t: number, state: Float64Array, observables: Float64Array) => void;
+
+/** A pointer action on the canvas, passed to the running simulation (painting a field). */
+export interface Interaction {
+  readonly kind: string;
+  /** World coordinates. */
+  readonly x: number;
+  readonly y: number;
+  readonly radius: number;
+  readonly value: number;
+}
+
+/**
+ * The surface every running simulation offers to the worker, the command line and the tests:
+ * advance with samples at exact multiples of `every`, report observables, events and counters.
+ */
+export interface SimulationRun {
+  /** Output columns: t, the state names, the observables. */
+  readonly columns: readonly string[];
+  readonly state: Float64Array;
+  readonly observables: Float64Array;
+  readonly drift: readonly InvariantDrift[];
+  readonly t: number;
+  readonly status: RunStatus;
+  readonly message: string | null;
+  readonly stats: Readonly<Record<string, number>>;
+  advanceTo(target: number, sink?: SampleSink, deadline?: number): void;
+  drainEvents(): EventRecord[];
+  interact?(action: Interaction): void;
+  /** Extra data for the command line's JSON (e.g. the final field), by option name. */
+  extras?(options: ReadonlySet<string>): Record<string, unknown>;
 }
 
 export interface Companion {

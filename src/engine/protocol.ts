@@ -1,12 +1,14 @@
 import type { ParamValues, SolverSettings } from '../core/model';
-import type { EventRecord, SimulationStatus } from './simulation';
+import type { EventRecord, Interaction, RunStatus } from '../core/model';
 
 /**
  * Messages between the page and the simulation worker. Every run is numbered (`run`): the page
  * drops frames of a run it has replaced, so a reload or a slider drag never shows stale data.
  */
 export type ToWorker =
-  | { kind: 'load'; run: number; modelId: string; params: ParamValues; solver: SolverSettings; every: number }
+  | { kind: 'load'; run: number; modelId: string; params: ParamValues; solver: SolverSettings | null; every: number }
+  /** A pointer action on the canvas (painting a field); the next frame shows its effect. */
+  | { kind: 'interact'; run: number; action: Interaction }
   /** Advance to `target` (simulated seconds) within `budgetMs` of wall time, then send a frame. */
   | { kind: 'advance'; run: number; target: number; budgetMs: number };
 
@@ -28,9 +30,9 @@ export interface Frame {
   readonly samples: Float64Array;
   readonly sampleWidth: number;
   readonly events: readonly EventRecord[];
-  readonly stats: { readonly steps: number; readonly rejected: number; readonly evaluations: number };
+  readonly stats: Readonly<Record<string, number>>;
   readonly drift: readonly DriftReading[];
-  readonly status: SimulationStatus;
+  readonly status: RunStatus;
   readonly message: string | null;
   /** Wall time the worker spent on this frame. */
   readonly computeMs: number;

@@ -1,8 +1,8 @@
 /// <reference lib="webworker" />
-import type { CompanionRun } from '../core/model';
+import type { CompanionRun, SimulationRun } from '../core/model';
 import { findModel } from '../models/registry';
+import { createRun } from './createRun';
 import type { FromWorker, ToWorker } from './protocol';
-import { Simulation } from './simulation';
 
 /**
  * The worker owns the running simulation; the page only asks for frames and draws them. Samples
@@ -10,7 +10,7 @@ import { Simulation } from './simulation';
  */
 const scope = self as unknown as DedicatedWorkerGlobalScope;
 
-let simulation: Simulation | null = null;
+let simulation: SimulationRun | null = null;
 let companion: CompanionRun | null = null;
 let companionValues = new Float64Array(0);
 let run = -1;
@@ -48,12 +48,17 @@ scope.onmessage = (event: MessageEvent<ToWorker>) => {
       const model = findModel(message.modelId);
       if (!model) throw new Error(`unknown model ${message.modelId}`);
       run = message.run;
-      simulation = new Simulation(model, message.params, { solver: message.solver, every: message.every });
-      companion = model.companion ? model.companion.create(message.params) : null;
-      companionValues = new Float64Array(model.companion?.columns.length ?? 0);
+      simulation = createRun(model, message.params, { solver: message.solver, every: message.every });
+      const companionSpec = model.kind === 'ode' ? model.companion : undefined;
+      companion = companionSpec ? companionSpec.create(message.params) : null;
+      companionValues = new Float64Array(companionSpec?.columns.length ?? 0);
       sampleWidth = simulation.columns.length + companionValues.length;
       filled = 0;
-      post({ kind: 'loaded', run, columns: simulation.columns, companionColumns: model.companion?.columns ?? [] });
+      post({ kind: 'loaded', run, columns: simulation.columns, companionColumns: companionSpec?.columns ?? [] });
+      return;
+    }
+    if (message.kind === 'interact') {
+      if (simulation && message.run === run) simulation.interact?.(message.action);
       return;
     }
     if (message.kind === 'advance') {

@@ -1,4 +1,4 @@
-import type { ParamValues, SolverSettings } from '../core/model';
+import type { Interaction, ParamValues, SolverSettings } from '../core/model';
 import type { Frame, FromWorker } from './protocol';
 
 export interface SimClientHandlers {
@@ -22,7 +22,11 @@ export class SimClient {
     this.worker.onerror = (event) => handlers.error(`simulation worker failed: ${event.message || 'unknown error'}`);
   }
 
-  load(modelId: string, params: ParamValues, solver: SolverSettings, every: number): void {
+  interact(action: Interaction): void {
+    this.worker.postMessage({ kind: 'interact', run: this.run, action });
+  }
+
+  load(modelId: string, params: ParamValues, solver: SolverSettings | null, every: number): void {
     this.run++;
     this.inFlight = false;
     this.worker.postMessage({ kind: 'load', run: this.run, modelId, params, solver, every });

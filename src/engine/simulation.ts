@@ -1,24 +1,18 @@
-import type { CrossingEvent, OdeModel, OdeSystem, ParamValues, SolverSettings } from '../core/model';
+import type {
+  CrossingEvent,
+  EventRecord,
+  InvariantDrift,
+  OdeModel,
+  OdeSystem,
+  ParamValues,
+  RunStatus,
+  SampleSink,
+  SimulationRun,
+  SolverSettings,
+} from '../core/model';
 import { ExplicitRungeKutta } from '../solvers/explicitRungeKutta';
 import { crosses, cubicAt, cubicCriticalPoints, locateRoot } from '../solvers/events';
 import { methods } from '../solvers/methods';
-
-export interface EventRecord {
-  readonly name: string;
-  readonly t: number;
-  readonly values: Record<string, number>;
-}
-
-export interface InvariantDrift {
-  readonly name: string;
-  readonly initial: number;
-  /** Relative drift (I − I0)/|I0| at the reported time (absolute when I0 = 0). */
-  current: number;
-  /** Largest |drift| seen at any sample or reported time. */
-  largest: number;
-  /** False when the parameters break the conservation law (damping, e < 1, ...). */
-  readonly conserved: boolean;
-}
 
 export interface SimulationOptions {
   readonly solver: SolverSettings;
@@ -28,9 +22,6 @@ export interface SimulationOptions {
   readonly tEnd?: number;
 }
 
-export type SampleSink = (t: number, state: Float64Array, observables: Float64Array) => void;
-
-export type SimulationStatus = 'running' | 'halted' | 'failed';
 
 /** Jumps closer together than this (relative to t) count as one accumulation (Zeno) streak. */
 const ZENO_SPACING = 1e-9;
@@ -42,7 +33,7 @@ const ZENO_STREAK = 50;
  * The stepper runs ahead freely; what is reported (state, samples, events) never passes the
  * requested time, so the trajectory does not depend on how the caller slices time.
  */
-export class Simulation {
+export class Simulation implements SimulationRun {
   readonly system: OdeSystem;
   readonly stepper: ExplicitRungeKutta;
   readonly columns: readonly string[];
@@ -50,7 +41,7 @@ export class Simulation {
   readonly observables: Float64Array;
   readonly drift: InvariantDrift[];
   t: number;
-  status: SimulationStatus = 'running';
+  status: RunStatus = 'running';
   message: string | null = null;
 
   private readonly events: readonly CrossingEvent[];

@@ -1,10 +1,10 @@
-import type { OdeModel } from '../core/model';
+import type { Model } from '../core/model';
 import type { ModelView } from '../ui/modelView';
 import { parabolaBall } from './parabola-ball/model';
 import { pulleyChaos } from './pulley-chaos/model';
 
 export interface ModelEntry {
-  readonly model: OdeModel;
+  readonly model: Model;
   /** The view loads only on the page (the worker and the command line never call this). */
   readonly loadView: () => Promise<ModelView>;
 }
@@ -15,9 +15,9 @@ export const entries: readonly ModelEntry[] = [
   { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => m.view) },
 ];
 
-export const models: readonly OdeModel[] = entries.map((entry) => entry.model);
+export const models: readonly Model[] = entries.map((entry) => entry.model);
 
-export function findModel(id: string): OdeModel | undefined {
+export function findModel(id: string): Model | undefined {
   return models.find((model) => model.id === id);
 }
 

@@ -1,4 +1,4 @@
-import type { MethodName, OdeModel, ParamValues, SolverSettings } from '../core/model';
+import type { MethodName, Model, ParamValues, SolverSettings } from '../core/model';
 import { ParamError, defaultParams, findSpec, parseParam } from '../core/params';
 import { solverSpecs, speedSpec } from '../core/solverSettings';
 
@@ -6,7 +6,8 @@ import { solverSpecs, speedSpec } from '../core/solverSettings';
 export interface LabState {
   readonly modelId: string | null;
   readonly params: ParamValues;
-  readonly solver: SolverSettings;
+  /** ODE models only; null for models with their own stepper. */
+  readonly solver: SolverSettings | null;
   readonly speed: number;
   readonly playing: boolean;
 }
@@ -14,15 +15,15 @@ export interface LabState {
 export const SOLVER_PREFIX = 'ode.';
 const RESERVED = new Set(['model', 'speed', 'play', 'embed']);
 
-export function initialLabState(model: OdeModel): LabState {
-  return { modelId: model.id, params: defaultParams(model.params), solver: { ...model.defaults.solver }, speed: 1, playing: true };
+export function initialLabState(model: Model): LabState {
+  return { modelId: model.id, params: defaultParams(model.params), solver: model.kind === 'ode' ? { ...model.solverDefaults } : null, speed: 1, playing: true };
 }
 
 /**
  * Reads the state from a query string. Every bad value is reported (naming the parameter, the
  * value and the allowed range) and replaced by its default; nothing here throws.
  */
-export function parseQuery(search: string, findModel: (id: string) => OdeModel | undefined): { state: LabState | null; errors: string[] } {
+export function parseQuery(search: string, findModel: (id: string) => Model | undefined): { state: LabState | null; errors: string[] } {
   const query = new URLSearchParams(search);
   const errors: string[] = [];
   const modelId = query.get('model');
@@ -32,7 +33,7 @@ export function parseQuery(search: string, findModel: (id: string) => OdeModel |
 
   const base = initialLabState(model);
   const params: ParamValues = { ...base.params };
-  const solver: SolverSettings = { ...base.solver };
+  const solver: SolverSettings | null = base.solver ? { ...base.solver } : null;
   let speed = base.speed;
   let playing = base.playing;
   const attempt = (action: () => void) => {
@@ -48,7 +49,8 @@ export function parseQuery(search: string, findModel: (id: string) => OdeModel |
     if (key.startsWith(SOLVER_PREFIX)) {
       const name = key.slice(SOLVER_PREFIX.length);
       const spec = findSpec(solverSpecs, name);
-      if (!spec) errors.push(`unknown solver setting '${key}' (ignored): settings are ${solverSpecs.map((s) => SOLVER_PREFIX + s.name).join(', ')}`);
+      if (!solver) errors.push(`${key} does not apply to ${model.id} (ignored): it has its own stepper`);
+      else if (!spec) errors.push(`unknown solver setting '${key}' (ignored): settings are ${solverSpecs.map((s) => SOLVER_PREFIX + s.name).join(', ')}`);
       else attempt(() => setSolver(solver, name, parseParam({ ...spec, name: key }, raw)));
       continue;
     }
@@ -81,14 +83,16 @@ function setSolver(solver: SolverSettings, name: string, value: number | string)
   else if (name === 'dt') solver.dt = value as number;
 }
 
-export function toQuery(state: LabState, model: OdeModel, extra: Record<string, string> = {}): string {
+export function toQuery(state: LabState, model: Model, extra: Record<string, string> = {}): string {
   const query = new URLSearchParams();
   query.set('model', model.id);
   for (const spec of model.params) query.set(spec.name, String(state.params[spec.name] ?? spec.default));
-  query.set(`${SOLVER_PREFIX}method`, state.solver.method);
-  query.set(`${SOLVER_PREFIX}rtol`, String(state.solver.rtol));
-  query.set(`${SOLVER_PREFIX}atol`, String(state.solver.atol));
-  query.set(`${SOLVER_PREFIX}dt`, String(state.solver.dt));
+  if (state.solver) {
+    query.set(`${SOLVER_PREFIX}method`, state.solver.method);
+    query.set(`${SOLVER_PREFIX}rtol`, String(state.solver.rtol));
+    query.set(`${SOLVER_PREFIX}atol`, String(state.solver.atol));
+    query.set(`${SOLVER_PREFIX}dt`, String(state.solver.dt));
+  }
   query.set('speed', String(state.speed));
   query.set('play', state.playing ? '1' : '0');
   for (const [key, value] of Object.entries(extra)) query.set(key, value);

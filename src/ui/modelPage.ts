@@ -1,9 +1,9 @@
 import katex from 'katex';
-import type { ParamValue, SolverSettings } from '../core/model';
+import type { ParamGroup, ParamValue, ParamValues, SolverSettings } from '../core/model';
 import { applyPreset, sameParams } from '../core/params';
 import { solverSpecs } from '../core/solverSettings';
 import type { Frame } from '../engine/protocol';
-import type { EventRecord } from '../engine/simulation';
+import type { EventRecord } from '../core/model';
 import { SimClient } from '../engine/simClient';
 import type { ModelEntry } from '../models/registry';
 import { Store } from '../store/store';
@@ -75,22 +75,28 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     reject: (message: string) => showError(message),
   };
   const controls = new Map<string, ParamControl>();
-  const groups = { physical: h('fieldset', { class: 'group' }, h('legend', { text: 'Parameters' })), initial: h('fieldset', { class: 'group' }, h('legend', { text: 'Initial conditions' })) };
+  const groupTitles: Record<ParamGroup, string> = { physical: 'Parameters', initial: 'Initial conditions', numerics: 'Numerics', boundary: 'Boundaries' };
+  const groups = new Map<ParamGroup, HTMLFieldSetElement>();
   for (const spec of model.params) {
     const control = new ParamControl(spec, store.get().params[spec.name] ?? spec.default, sink);
     controls.set(spec.name, control);
-    groups[spec.group ?? 'physical'].append(control.element);
+    const group = spec.group ?? 'physical';
+    if (!groups.has(group)) groups.set(group, h('fieldset', { class: 'group' }, h('legend', { text: groupTitles[group] })));
+    groups.get(group)!.append(control.element);
   }
+  const showRelevant = (params: ParamValues) => {
+    for (const spec of model.params) controls.get(spec.name)!.element.hidden = spec.relevantWhen ? !spec.relevantWhen(params) : false;
+  };
 
   const solverSink = {
-    change: (name: string, value: ParamValue) => setSolver({ ...store.get().solver, [name]: value } as SolverSettings),
+    change: (name: string, value: ParamValue) => setSolver({ ...store.get().solver!, [name]: value } as SolverSettings),
     reject: (message: string) => showError(message),
   };
-  const solverControls = solverSpecs.map((spec) => {
-    const control = new ParamControl(spec, store.get().solver[spec.name as keyof SolverSettings], solverSink, 'solver');
-    return [spec.name, control] as const;
-  });
-  const solverGroup = h('fieldset', { class: 'group solver' }, h('legend', { text: 'Solver' }), ...solverControls.map(([, control]) => control.element));
+  const initialSolver = store.get().solver;
+  const solverControls = initialSolver
+    ? solverSpecs.map((spec) => [spec.name, new ParamControl(spec, initialSolver[spec.name as keyof SolverSettings], solverSink, 'solver')] as const)
+    : [];
+  const solverGroup = initialSolver ? h('fieldset', { class: 'group solver' }, h('legend', { text: 'Solver' }), ...solverControls.map(([, control]) => control.element)) : null;
   const driftList = h('dl', { class: 'drift', 'data-testid': 'drift' });
   const statsLine = h('p', { class: 'stats', 'data-testid': 'stats' });
 
@@ -118,8 +124,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
         'aside',
         { class: 'controls', 'aria-label': 'Controls' },
         h('label', { class: 'preset' }, 'Preset ', presetSelect),
-        groups.physical,
-        groups.initial,
+        ...groups.values(),
         solverGroup,
         h('section', { class: 'readouts' }, h('h2', { text: 'Invariants' }), driftList, statsLine),
       ),
@@ -265,7 +270,8 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     window.history.replaceState(null, '', query);
     share.href = query;
     if (previous && !sameParams(previous.params, state.params)) plotsDirty = true;
-    for (const [name, control] of solverControls) if (name === 'dt') control.element.classList.toggle('inactive', state.solver.method !== 'rk4');
+    for (const [name, control] of solverControls) if (name === 'dt') control.element.classList.toggle('inactive', state.solver?.method !== 'rk4');
+    showRelevant(state.params);
   };
   store.subscribe(renderStore);
   renderStore(store.get());
@@ -278,7 +284,9 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
         h('dd', { 'data-testid': `drift-${entry.name}`, class: entry.conserved ? '' : 'muted' }, `${formatNumber(entry.current, 3)}`, h('small', { text: entry.conserved ? ` (max ${formatNumber(entry.largest, 2)})` : ' (not conserved here)' })),
       ]),
     );
-    statsLine.textContent = `${frame.stats.steps} steps · ${frame.stats.rejected} rejected · ${frame.stats.evaluations} evaluations`;
+    statsLine.textContent = Object.entries(frame.stats)
+      .map(([name, value]) => `${value} ${name}`)
+      .join(' · ');
   }
 
   // --- frame loop ---------------------------------------------------------------------------------

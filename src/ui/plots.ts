@@ -1,4 +1,4 @@
-import type { EventRecord } from '../engine/simulation';
+import type { EventRecord } from '../core/model';
 import type { SampleHistory } from './sampleHistory';
 
 export type PlotSpec =

@@ -3,6 +3,7 @@ import type { CrossingEvent, OdeModel, ParamValues } from '../../src/core/model'
 /** A small model for engine tests: the harmonic oscillator x'' = −x with a given set of events. */
 export function oscillatorModel(events: (p: ParamValues) => CrossingEvent[], extra: Partial<OdeModel> = {}): OdeModel {
   return {
+    kind: 'ode',
     id: 'test-oscillator',
     title: 'test oscillator',
     chapter: 'T',
@@ -14,7 +15,8 @@ export function oscillatorModel(events: (p: ParamValues) => CrossingEvent[], ext
     observableNames: ['E'],
     invariants: [{ observable: 'E' }],
     eventNames: [],
-    defaults: { tEnd: 10, every: 0.1, solver: { method: 'dopri5', rtol: 1e-10, atol: 1e-12, dt: 0.01 } },
+    defaults: { tEnd: 10, every: 0.1 },
+    solverDefaults: { method: 'dopri5', rtol: 1e-10, atol: 1e-12, dt: 0.01 },
     create: (p) => ({
       initialState: () => Float64Array.of(Number(p.x0), 0),
       derivative(_t, y, dydt) {

@@ -5,7 +5,7 @@ import { NAIVE_STEP, parabolaBall, reflect } from '../../src/models/parabola-bal
 
 const defaults = defaultParams(parabolaBall.params);
 const run = (overrides: Record<string, number>, tEnd: number, every = 0.5) =>
-  runModel(parabolaBall, { ...defaults, ...overrides }, { tEnd, every, solver: parabolaBall.defaults.solver });
+  runModel(parabolaBall, { ...defaults, ...overrides }, { tEnd, every, solver: parabolaBall.solverDefaults });
 
 describe('parabola-ball', () => {
   it('keeps E and K to about 1e-12 over hundreds of bounces (e = 1)', () => {

@@ -4,7 +4,7 @@ import { runModel } from '../../src/engine/run';
 import { pulleyChaos } from '../../src/models/pulley-chaos/model';
 
 const defaults = defaultParams(pulleyChaos.params);
-const solver = pulleyChaos.defaults.solver;
+const solver = pulleyChaos.solverDefaults;
 
 /** Angular frequency from the mean spacing of upward zero crossings of x1. */
 function frequencyOf(params: Record<string, number>): number {

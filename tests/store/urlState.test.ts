@@ -21,9 +21,10 @@ describe('URL state', () => {
 
   it('names the parameter, the value and the range of a bad value, and uses the default', () => {
     const { state, errors } = parseQuery('?model=pulley-chaos&omega=12&x1=abc&ode.method=euler&speed=0', findModel);
+    expect(state!.solver).not.toBeNull();
     expect(state!.params.omega).toBe(1);
     expect(state!.params.x1).toBe(1.6);
-    expect(state!.solver.method).toBe('dop853');
+    expect(state!.solver!.method).toBe('dop853');
     expect(errors).toEqual([
       'omega=12 is not allowed: omega must be a number from 0.1 to 5 rad/s',
       'x1=abc is not allowed: x1 must be a number from -4 to 4 c',

@@ -76,6 +76,7 @@ function initialState(p: ParamValues): Float64Array {
 }
 
 export const parabolaBall: OdeModel = {
+  kind: 'ode',
   id: 'parabola-ball',
   title: 'Elastic ball on a parabola',
   chapter: 'A',
@@ -103,7 +104,8 @@ export const parabolaBall: OdeModel = {
     { observable: 'K', conservedWhen: (p) => p.e === 1 },
   ],
   eventNames: ['bounce'],
-  defaults: { tEnd: 20, every: 0.01, solver: { method: 'dopri5', rtol: 1e-9, atol: 1e-12, dt: 0.001 } },
+  defaults: { tEnd: 20, every: 0.01 },
+  solverDefaults: { method: 'dopri5', rtol: 1e-9, atol: 1e-12, dt: 0.001 },
   checkParams(p) {
     const a = numberParam(p, 'a');
     const x0 = numberParam(p, 'x0');

@@ -10,6 +10,7 @@ import { type OdeModel, numberParam } from '../../core/model';
  */
 
 export const pulleyChaos: OdeModel = {
+  kind: 'ode',
   id: 'pulley-chaos',
   title: 'Two pulleys and a rubber rope',
   chapter: 'A',
@@ -33,7 +34,8 @@ export const pulleyChaos: OdeModel = {
   observableNames: ['H'],
   invariants: [{ observable: 'H' }],
   eventNames: ['poincare'],
-  defaults: { tEnd: 100, every: 0.05, solver: { method: 'dop853', rtol: 1e-11, atol: 1e-12, dt: 0.001 } },
+  defaults: { tEnd: 100, every: 0.05 },
+  solverDefaults: { method: 'dop853', rtol: 1e-11, atol: 1e-12, dt: 0.001 },
   create(p) {
     const omega2 = numberParam(p, 'omega') ** 2;
     return {

@@ -1,0 +1,19 @@
+import type { Model, ParamValues, SimulationRun, SolverSettings } from '../core/model';
+import { Simulation } from './simulation';
+
+export interface CreateRunOptions {
+  /** For ODE models; field models bring their own steppers. */
+  readonly solver: SolverSettings | null;
+  readonly every: number;
+  readonly tEnd?: number;
+}
+
+/** The running simulation of any model: the shared ODE engine, or the model's own stepper. */
+export function createRun(model: Model, params: ParamValues, options: CreateRunOptions): SimulationRun {
+  if (model.kind === 'field') return model.createRun(params, { every: options.every, ...(options.tEnd !== undefined ? { tEnd: options.tEnd } : {}) });
+  return new Simulation(model, params, {
+    solver: options.solver ?? model.solverDefaults,
+    every: options.every,
+    ...(options.tEnd !== undefined ? { tEnd: options.tEnd } : {}),
+  });
+}
