@@ -89,6 +89,8 @@ export interface RunDefaults {
   readonly tEnd: number;
   /** Default output sampling interval (s). */
   readonly every: number;
+  /** The page's starting playback speed (simulated seconds per second), when 1 is too slow to see. */
+  readonly speed?: number;
 }
 
 /** What every model declares, whatever advances it. */
@@ -112,6 +114,8 @@ export interface ModelInfo {
    * naming the parameters and values, or null. Runs after each value passed its own range check.
    */
   checkParams?(params: ParamValues): string | null;
+  /** Values that are allowed but ask for trouble (an explicit step above its limit): shown before the run. */
+  warnings?(params: ParamValues): string[];
 }
 
 /** A system of ODEs, advanced by the shared Runge–Kutta engine. */
@@ -179,7 +183,8 @@ export interface SimulationRun {
   readonly status: RunStatus;
   readonly message: string | null;
   readonly stats: Readonly<Record<string, number>>;
-  advanceTo(target: number, sink?: SampleSink, deadline?: number): void;
+  /** Returns false when the deadline cut the advance short (the caller's clock should slow). */
+  advanceTo(target: number, sink?: SampleSink, deadline?: number): boolean;
   drainEvents(): EventRecord[];
   interact?(action: Interaction): void;
   /** Extra data for the command line's JSON (e.g. the final field), by option name. */

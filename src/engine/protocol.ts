@@ -24,6 +24,8 @@ export interface Frame {
   readonly run: number;
   readonly t: number;
   readonly target: number;
+  /** The compute budget ran out before `target`: the page's clock falls back to `t`. */
+  readonly cutShort: boolean;
   readonly state: Float64Array;
   readonly observables: Float64Array;
   /** Samples since the last frame, row-major, `sampleWidth` values a row: t, state, observables, companion. */

@@ -65,7 +65,7 @@ scope.onmessage = (event: MessageEvent<ToWorker>) => {
       if (!simulation || message.run !== run) return;
       const started = performance.now();
       filled = 0;
-      simulation.advanceTo(message.target, collect, started + message.budgetMs);
+      const complete = simulation.advanceTo(message.target, collect, started + message.budgetMs);
       const samples = buffer.slice(0, filled);
       const state = simulation.state.slice();
       const observables = simulation.observables.slice();
@@ -75,6 +75,7 @@ scope.onmessage = (event: MessageEvent<ToWorker>) => {
           run,
           t: simulation.t,
           target: message.target,
+          cutShort: !complete,
           state,
           observables,
           samples,

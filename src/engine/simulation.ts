@@ -112,26 +112,26 @@ export class Simulation implements SimulationRun {
    * the way to `sink`. With a `deadline` (performance.now() value), returns early when time is up;
    * the reported time then lags the target and the caller's clock should slow down.
    */
-  advanceTo(target: number, sink?: SampleSink, deadline?: number): void {
-    if (this.status !== 'running') return;
+  advanceTo(target: number, sink?: SampleSink, deadline?: number): boolean {
+    if (this.status !== 'running') return true;
     const goal = Math.min(target, this.tEnd);
     let stepsSinceClock = 0;
     for (;;) {
       if (this.every > 0) this.emitSamples(Math.min(this.segmentEnd, goal), sink);
       if (this.segmentEnd >= goal) {
         this.report(goal);
-        return;
+        return true;
       }
       if (this.haltPending !== null) {
         this.report(this.segmentEnd);
         this.status = 'halted';
         this.message = this.haltPending;
-        return;
+        return true;
       }
       // Reading the clock costs about as much as a small step: look every 16 steps.
       if (deadline !== undefined && (++stepsSinceClock & 15) === 0 && performance.now() > deadline) {
         this.report(this.segmentEnd);
-        return;
+        return false;
       }
       if (this.jumpPending) {
         this.jumpPending = false;
@@ -141,7 +141,7 @@ export class Simulation implements SimulationRun {
       if (!this.stepper.step(this.tEnd)) {
         this.report(this.stepper.t);
         this.fail(this.stepper.failure ?? 'the solver stopped');
-        return;
+        return true;
       }
       this.segmentEnd = this.stepper.t;
       if (this.events.length > 0) this.detectEvents();

@@ -166,7 +166,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
         if (events.length > MAX_EVENTS) events = events.slice(-MAX_EVENTS);
       }
       // The clock slows rather than the physics degrading: a frame cut short by its budget sets it back.
-      if (frame.t < frame.target) clock = frame.t;
+      if (frame.cutShort) clock = frame.t;
       if (frame.status !== 'running') {
         setPlaying(false);
         status.textContent = `Paused: ${frame.message ?? frame.status}`;

@@ -1,0 +1,338 @@
+import type { EventRecord, Interaction, InvariantDrift, RunStatus, SampleSink, SimulationRun } from '../../core/model';
+import { type Boundaries, EDGES, type EdgeName, GridOperator } from '../../pde/gridOperator';
+import { type SolveResult, type SolverName, SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../../pde/linearSolvers';
+import { Multigrid } from '../../pde/multigrid';
+
+export type Scheme = 'explicit' | 'implicit' | 'crank-nicolson';
+export type InitialShape = 'uniform' | 'sine' | 'hot-spot';
+
+export interface PlateSettings {
+  readonly nx: number;
+  readonly ny: number;
+  readonly Lx: number;
+  readonly Ly: number;
+  readonly alpha: number;
+  readonly conductivity: number;
+  readonly scheme: Scheme;
+  readonly solver: SolverName;
+  readonly sorOmega: number;
+  readonly tol: number;
+  /** Time step; 0 means the explicit stability limit. */
+  readonly dt: number;
+  readonly T0: number;
+  readonly initial: InitialShape;
+  readonly boundaries: Boundaries;
+}
+
+/** The explicit scheme is stable for Fo ≤ 1/4, Fo = αΔt(1/Δx² + 1/Δy²)/2 (αΔt/Δx² on a square grid). */
+export const FOURIER_LIMIT = 0.25;
+
+export function gridSpacing(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly'>): { dx: number; dy: number } {
+  return { dx: s.Lx / (s.nx - 1), dy: s.Ly / (s.ny - 1) };
+}
+
+export function explicitLimit(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' | 'alpha'>): number {
+  const { dx, dy } = gridSpacing(s);
+  return 1 / (2 * s.alpha * (1 / (dx * dx) + 1 / (dy * dy)));
+}
+
+export function fourierNumber(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' | 'alpha'>, dt: number): number {
+  const { dx, dy } = gridSpacing(s);
+  return (s.alpha * dt * (1 / (dx * dx) + 1 / (dy * dy))) / 2;
+}
+
+const MAX_SWEEPS = 20000;
+const EMPTY = new Float64Array(0);
+const MAX_CYCLES = 100;
+export const PLATE_COLUMNS = ['t', 'T_center', 'T_mean', 'T_max', 'iterations', 'residual'] as const;
+
+/**
+ * 2-D transient conduction, ∂T/∂t = α∇²T + q/(ρ c_p), by the θ-method on the node grid:
+ *   (I − θΔtα L) T⁺ = (I + (1 − θ)Δtα L) T + Δt(α g + α q/k),
+ * θ = 0 explicit (forward Euler), 1 implicit (backward Euler), ½ Crank–Nicolson; g is the constant
+ * part of the boundary rows and ρ c_p = k/α. Implicit steps are solved by the chosen iterative
+ * solver, warm-started from the last field, to a relative residual `tol`.
+ */
+export class HeatPlate implements SimulationRun {
+  readonly columns: readonly string[] = PLATE_COLUMNS;
+  state: Float64Array;
+  readonly observables = new Float64Array(5);
+  readonly drift: InvariantDrift[];
+  t = 0;
+  status: RunStatus = 'running';
+  message: string | null = null;
+  readonly dt: number;
+  readonly fourier: number;
+
+  private steps = 0;
+  private totalIterations = 0;
+  private next: Float64Array;
+  private readonly rhs: Float64Array;
+  private readonly source: Float64Array;
+  private readonly boundaryTerms: Float64Array;
+  private readonly forcing: Float64Array;
+  private hasForcing = false;
+  private readonly lhs: GridOperator | null;
+  private readonly rhsOperator: GridOperator;
+  private readonly multigrid: Multigrid | null;
+  private readonly workspace: SolverWorkspace;
+  private lastSolve: SolveResult = { iterations: 0, residual: 0, converged: true };
+  private readonly every: number;
+  private readonly tEnd: number;
+  private sampleIndex = 0;
+  private readonly previous = new Float64Array(5);
+  private readonly sampleRow = new Float64Array(5);
+  private observablesFresh = false;
+  private readonly blowUpBound: number;
+
+  constructor(private readonly settings: PlateSettings, options: { every: number; tEnd?: number }) {
+    const { nx, ny, alpha } = settings;
+    const { dx, dy } = gridSpacing(settings);
+    const size = nx * ny;
+    this.dt = settings.dt > 0 ? settings.dt : explicitLimit(settings);
+    this.fourier = fourierNumber(settings, this.dt);
+    this.every = options.every;
+    this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
+    this.state = new Float64Array(size);
+    this.next = new Float64Array(size);
+    this.rhs = new Float64Array(size);
+    this.source = new Float64Array(size);
+    this.boundaryTerms = new Float64Array(size);
+    this.forcing = new Float64Array(size);
+    this.workspace = new SolverWorkspace(size);
+    const theta = settings.scheme === 'explicit' ? 0 : settings.scheme === 'implicit' ? 1 : 0.5;
+    const b = settings.boundaries;
+    this.rhsOperator = new GridOperator(nx, ny, dx, dy, -(1 - theta) * this.dt * alpha, b);
+    this.lhs = theta > 0 ? new GridOperator(nx, ny, dx, dy, theta * this.dt * alpha, b) : null;
+    this.multigrid = this.lhs && settings.solver === 'multigrid' ? new Multigrid(this.lhs) : null;
+    this.rhsOperator.boundaryForcing(settings.conductivity, this.boundaryTerms);
+    this.updateForcing();
+    this.initialise();
+    let bound = 1;
+    for (let p = 0; p < size; p++) bound = Math.max(bound, Math.abs(this.state[p]!));
+    for (const edge of EDGES) bound = Math.max(bound, Math.abs(b[edge].temperature), Math.abs(b[edge].ambient));
+    // A stable scheme keeps T near this range; a thousand times beyond it is the instability.
+    this.blowUpBound = 1e3 * bound;
+    this.computeObservables();
+    const insulated = EDGES.every((edge) => b[edge].kind === 'neumann' && b[edge].flux === 0);
+    this.drift = [{ name: 'T_mean', initial: this.observables[1]!, current: 0, largest: 0, conserved: insulated }];
+  }
+
+  get stats(): Readonly<Record<string, number>> {
+    return { steps: this.steps, iterations: this.totalIterations };
+  }
+
+  /**
+   * Steps while the next step ends by `target` (the reported time is the last step's). Samples at
+   * multiples of `every` interpolate the observables linearly between the two steps around them.
+   * Returns false when the deadline cut the advance short.
+   */
+  advanceTo(target: number, sink?: SampleSink, deadline?: number): boolean {
+    const goal = Math.min(target, this.tEnd);
+    if (this.every > 0 && this.sampleIndex === 0) {
+      sink?.(0, EMPTY, this.observables);
+      this.sampleIndex = 1;
+    }
+    let complete = true;
+    while (this.status === 'running' && this.nextTime() <= goal * (1 + 1e-12)) {
+      if (deadline !== undefined && performance.now() > deadline) {
+        complete = false;
+        break;
+      }
+      // Observables cost a sweep of the grid: only around sample times.
+      const sampleDue = this.every > 0 && this.sampleIndex * this.every <= this.nextTime() * (1 + 1e-12);
+      if (sampleDue) {
+        if (!this.observablesFresh) this.computeObservables();
+        this.previous.set(this.observables);
+      }
+      const before = this.t;
+      this.step();
+      if (this.status !== 'running') break;
+      if (sampleDue) this.emitSamples(before, sink);
+    }
+    if (!this.observablesFresh) this.computeObservables();
+    this.updateDrift();
+    return complete;
+  }
+
+  private emitSamples(before: number, sink: SampleSink | undefined): void {
+    this.computeObservables();
+    const row = this.sampleRow;
+    for (;;) {
+      const time = this.sampleIndex * this.every;
+      if (time > this.t * (1 + 1e-12)) return;
+      const fraction = (time - before) / (this.t - before);
+      for (let k = 0; k < 3; k++) row[k] = this.previous[k]! + fraction * (this.observables[k]! - this.previous[k]!);
+      row[3] = this.observables[3]!;
+      row[4] = this.observables[4]!;
+      sink?.(time, EMPTY, row);
+      this.sampleIndex++;
+    }
+  }
+
+  drainEvents(): EventRecord[] {
+    return [];
+  }
+
+  /** Paints a disc of temperature or of heat source (W/m³) onto the plate. */
+  interact(action: Interaction): void {
+    const { nx, ny } = this.settings;
+    const { dx, dy } = gridSpacing(this.settings);
+    const target = action.kind === 'paint-source' ? this.source : action.kind === 'paint-temperature' ? this.state : null;
+    if (!target) return;
+    const fixed = this.rhsOperator.fixed;
+    for (let j = 0; j < ny; j++) {
+      for (let i = 0; i < nx; i++) {
+        const p = j * nx + i;
+        if (fixed[p] || Math.hypot(i * dx - action.x, j * dy - action.y) > action.radius) continue;
+        target[p] = action.value;
+      }
+    }
+    if (target === this.source) this.updateForcing();
+    this.observablesFresh = false;
+    this.computeObservables();
+    // Painting changes the heat content on purpose: measure drift from here on.
+    const entry = this.drift[0]!;
+    (entry as { initial: number }).initial = this.observables[1]!;
+    entry.current = 0;
+    entry.largest = 0;
+  }
+
+  extras(options: ReadonlySet<string>): Record<string, unknown> {
+    if (!options.has('field')) return {};
+    return { field: { nx: this.settings.nx, ny: this.settings.ny, values: Array.from(this.state) } };
+  }
+
+  private nextTime(): number {
+    return (this.steps + 1) * this.dt;
+  }
+
+  private initialise(): void {
+    const { nx, ny, T0, initial, Lx, Ly } = this.settings;
+    const { dx, dy } = gridSpacing(this.settings);
+    const op = this.rhsOperator;
+    const radius = 0.1 * Math.min(Lx, Ly);
+    for (let j = 0; j < ny; j++) {
+      for (let i = 0; i < nx; i++) {
+        const p = j * nx + i;
+        const x = i * dx;
+        const y = j * dy;
+        if (op.fixed[p]) this.state[p] = op.dirichletValue(i, j);
+        else if (initial === 'uniform') this.state[p] = T0;
+        else if (initial === 'sine') this.state[p] = T0 * Math.sin((Math.PI * x) / Lx) * Math.sin((Math.PI * y) / Ly);
+        else this.state[p] = Math.hypot(x - Lx / 2, y - Ly / 2) <= radius ? T0 : 0;
+      }
+    }
+  }
+
+  /** Δt(α g + α q/k) at the free nodes. */
+  private updateForcing(): void {
+    const { alpha, conductivity } = this.settings;
+    const fixed = this.rhsOperator.fixed;
+    this.hasForcing = false;
+    for (let p = 0; p < this.forcing.length; p++) {
+      const value = fixed[p] ? 0 : this.dt * alpha * (this.boundaryTerms[p]! + this.source[p]! / conductivity);
+      this.forcing[p] = value;
+      if (value !== 0) this.hasForcing = true;
+    }
+  }
+
+  private step(): void {
+    const { state, forcing } = this;
+    const n = state.length;
+    if (!this.lhs) {
+      this.rhsOperator.apply(state, this.next);
+      if (this.hasForcing) for (let p = 0; p < n; p++) this.next[p] = this.next[p]! + forcing[p]!;
+      this.lastSolve = { iterations: 0, residual: 0, converged: true };
+    } else {
+      this.rhsOperator.apply(state, this.rhs);
+      if (this.hasForcing) for (let p = 0; p < n; p++) this.rhs[p] = this.rhs[p]! + forcing[p]!;
+      this.next.set(state);
+      this.lastSolve = this.solve(this.lhs, this.next, this.rhs);
+      this.totalIterations += this.lastSolve.iterations;
+    }
+    const old = this.state;
+    this.state = this.next;
+    this.next = old;
+    this.steps++;
+    this.t = this.steps * this.dt;
+    this.observablesFresh = false;
+    if (!this.lastSolve.converged) {
+      this.computeObservables();
+      this.status = 'failed';
+      this.message = `${this.settings.solver} did not reach the relative residual ${this.settings.tol} at t = ${format(this.t)} s (it stopped at ${this.lastSolve.residual.toExponential(2)} after ${this.lastSolve.iterations} ${this.settings.solver === 'multigrid' ? 'V-cycles' : 'iterations'}): choose multigrid, or a looser tol`;
+      return;
+    }
+    if (this.settings.scheme === 'explicit' && this.fourier > FOURIER_LIMIT) this.checkStability();
+  }
+
+  private solve(op: GridOperator, x: Float64Array, b: Float64Array): SolveResult {
+    const { solver, tol, sorOmega } = this.settings;
+    switch (solver) {
+      case 'jacobi':
+        return jacobi(op, x, b, tol, MAX_SWEEPS, this.workspace);
+      case 'gauss-seidel':
+        return successiveOverRelaxation(op, x, b, 1, tol, MAX_SWEEPS, this.workspace);
+      case 'sor':
+        return successiveOverRelaxation(op, x, b, sorOmega, tol, MAX_SWEEPS, this.workspace);
+      case 'cg':
+        return conjugateGradient(op, x, b, tol, Math.max(MAX_SWEEPS, 4 * op.size), this.workspace);
+      case 'multigrid':
+        return this.multigrid!.solve(x, b, tol, MAX_CYCLES);
+    }
+  }
+
+  /** Stops an unstable explicit run while its numbers are still finite, and says why. */
+  private checkStability(): void {
+    let largest = 0;
+    for (let p = 0; p < this.state.length; p++) {
+      const value = Math.abs(this.state[p]!);
+      if (!(value <= largest)) largest = value;
+    }
+    if (largest <= this.blowUpBound) return;
+    // Show the last finite field as it is; the observables say how far it went.
+    this.computeObservables();
+    this.status = 'failed';
+    this.message = `the explicit scheme is unstable at Fourier number Fo = ${format(this.fourier)} > ${FOURIER_LIMIT} (Δt = ${format(this.dt)} s, limit ${format(explicitLimit(this.settings))} s): |T| reached ${largest.toExponential(2)} °C at t = ${format(this.t)} s, so the run stopped. Lower Δt or choose an implicit scheme`;
+  }
+
+  private computeObservables(): void {
+    const { nx, ny } = this.settings;
+    const T = this.state;
+    const weight = this.rhsOperator.weight;
+    let sum = 0;
+    let total = 0;
+    let largest = Number.NEGATIVE_INFINITY;
+    for (let p = 0; p < T.length; p++) {
+      sum += weight[p]! * T[p]!;
+      total += weight[p]!;
+      if (T[p]! > largest) largest = T[p]!;
+    }
+    // The centre node, or the mean of the two or four nodes around the centre on even grids.
+    const i0 = Math.floor((nx - 1) / 2);
+    const i1 = Math.ceil((nx - 1) / 2);
+    const j0 = Math.floor((ny - 1) / 2);
+    const j1 = Math.ceil((ny - 1) / 2);
+    const centre = 0.25 * (T[j0 * nx + i0]! + T[j0 * nx + i1]! + T[j1 * nx + i0]! + T[j1 * nx + i1]!);
+    const out = this.observables;
+    out[0] = centre;
+    out[1] = sum / total;
+    out[2] = largest;
+    out[3] = this.lastSolve.iterations;
+    out[4] = this.lastSolve.residual;
+    this.observablesFresh = true;
+  }
+
+  private updateDrift(): void {
+    const entry = this.drift[0]!;
+    const drift = entry.initial === 0 ? this.observables[1]! : (this.observables[1]! - entry.initial) / Math.abs(entry.initial);
+    entry.current = drift;
+    entry.largest = Math.max(entry.largest, Math.abs(drift));
+  }
+}
+
+function format(value: number): string {
+  return Number(value.toPrecision(4)).toString();
+}
+
+export type { EdgeName };

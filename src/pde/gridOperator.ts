@@ -1,0 +1,312 @@
+/**
+ * M = I − c·L_h on a rectangular grid of nx × ny nodes (boundary nodes included, row-major with y
+ * outer: index p = j·nx + i), where L_h is the 5-point Laplacian. Dirichlet nodes are fixed (their
+ * rows are the identity). On Neumann and Robin edges the boundary node is an unknown whose stencil
+ * uses a ghost node eliminated through the boundary condition, second-order accurate:
+ *   Neumann, inward flux q:        T_ghost = T_inner + 2Δ q / k
+ *   Robin, −k ∂T/∂n = h (T − T∞):  T_ghost = T_inner − 2Δ (h/k)(T − T∞)
+ * The linear part lands in the coefficients below; the constant part is `boundaryForcing`. With
+ * the trapezoid weights W (½ on edges, ¼ at corners) W·M is symmetric, so the insulated plate
+ * conserves Σ W T exactly and conjugate gradients work in the W inner product.
+ *
+ * Interior nodes share constant coefficients, so kernels run a tight loop over them and a short
+ * list for the boundary nodes.
+ */
+
+export type EdgeName = 'left' | 'right' | 'bottom' | 'top';
+export const EDGES: readonly EdgeName[] = ['left', 'right', 'bottom', 'top'];
+export type BoundaryKind = 'dirichlet' | 'neumann' | 'robin';
+
+export interface EdgeCondition {
+  readonly kind: BoundaryKind;
+  /** Dirichlet temperature. */
+  readonly temperature: number;
+  /** Neumann inward flux (W/m²). */
+  readonly flux: number;
+  /** Robin h/k (1/m). */
+  readonly beta: number;
+  /** Robin ambient temperature. */
+  readonly ambient: number;
+}
+
+export type Boundaries = Readonly<Record<EdgeName, EdgeCondition>>;
+
+export class GridOperator {
+  readonly size: number;
+  readonly cx: number;
+  readonly cy: number;
+  /** Diagonal of interior rows: 1 + 2cx + 2cy. */
+  readonly diagonal: number;
+  /** 1 at Dirichlet nodes. */
+  readonly fixed: Uint8Array;
+  /** Non-Dirichlet boundary nodes, red ones (i + j even) first, then black from `edgeSplit`. */
+  readonly edgeIndex: Int32Array;
+  readonly edgeSplit: number;
+  readonly edgeDiagonal: Float64Array;
+  /** Neighbour indices and coefficients, four per edge node (W, E, S, N); a missing neighbour has index = self, coefficient 0. */
+  readonly edgeNeighbour: Int32Array;
+  readonly edgeCoefficient: Float64Array;
+  /** Trapezoid weights (products of ½ at the ends), for means and the W inner product. */
+  readonly weight: Float64Array;
+  /** Position of each node in the edge list, −1 for interior and fixed nodes. */
+  readonly edgeSlot: Int32Array;
+
+  constructor(
+    readonly nx: number,
+    readonly ny: number,
+    readonly dx: number,
+    readonly dy: number,
+    /** The c of M = I − c L (θ·Δt·α for an implicit step, −Δt·α for an explicit one). */
+    readonly c: number,
+    readonly boundaries: Boundaries,
+  ) {
+    this.size = nx * ny;
+    this.cx = c / (dx * dx);
+    this.cy = c / (dy * dy);
+    this.diagonal = 1 + 2 * this.cx + 2 * this.cy;
+    this.fixed = new Uint8Array(this.size);
+    this.weight = new Float64Array(this.size);
+    const edges: number[] = [];
+    for (let j = 0; j < ny; j++) {
+      for (let i = 0; i < nx; i++) {
+        const p = j * nx + i;
+        this.weight[p] = (i === 0 || i === nx - 1 ? 0.5 : 1) * (j === 0 || j === ny - 1 ? 0.5 : 1);
+        const onEdge = i === 0 || i === nx - 1 || j === 0 || j === ny - 1;
+        if (!onEdge) continue;
+        if (this.isDirichlet(i, j)) this.fixed[p] = 1;
+        else edges.push(p);
+      }
+    }
+    const red = edges.filter((p) => ((p % nx) + Math.floor(p / nx)) % 2 === 0);
+    const black = edges.filter((p) => ((p % nx) + Math.floor(p / nx)) % 2 === 1);
+    this.edgeIndex = Int32Array.from([...red, ...black]);
+    this.edgeSplit = red.length;
+    const count = this.edgeIndex.length;
+    this.edgeDiagonal = new Float64Array(count);
+    this.edgeNeighbour = new Int32Array(4 * count);
+    this.edgeCoefficient = new Float64Array(4 * count);
+    for (let m = 0; m < count; m++) this.fillEdgeRow(m);
+    this.edgeSlot = new Int32Array(this.size).fill(-1);
+    for (let m = 0; m < count; m++) this.edgeSlot[this.edgeIndex[m]!] = m;
+  }
+
+  isDirichlet(i: number, j: number): boolean {
+    const { boundaries: b, nx, ny } = this;
+    return (
+      (i === 0 && b.left.kind === 'dirichlet') ||
+      (i === nx - 1 && b.right.kind === 'dirichlet') ||
+      (j === 0 && b.bottom.kind === 'dirichlet') ||
+      (j === ny - 1 && b.top.kind === 'dirichlet')
+    );
+  }
+
+  /** Fixed values: an edge's temperature; at a corner of two Dirichlet edges, their mean. */
+  dirichletValue(i: number, j: number): number {
+    const { boundaries: b, nx, ny } = this;
+    let sum = 0;
+    let count = 0;
+    const add = (edge: EdgeCondition, on: boolean) => {
+      if (on && edge.kind === 'dirichlet') {
+        sum += edge.temperature;
+        count++;
+      }
+    };
+    add(b.left, i === 0);
+    add(b.right, i === nx - 1);
+    add(b.bottom, j === 0);
+    add(b.top, j === ny - 1);
+    return count === 0 ? Number.NaN : sum / count;
+  }
+
+  /** The constant part of L_h at each node from Neumann fluxes and Robin ambients (k divides q). */
+  boundaryForcing(conductivity: number, out: Float64Array): void {
+    out.fill(0);
+    const { nx, ny, dx, dy, boundaries: b } = this;
+    const term = (edge: EdgeCondition, spacing: number) =>
+      edge.kind === 'neumann' ? (2 * edge.flux) / (conductivity * spacing) : edge.kind === 'robin' ? (2 * edge.beta * edge.ambient) / spacing : 0;
+    for (let j = 0; j < ny; j++) {
+      for (let i = 0; i < nx; i++) {
+        const p = j * nx + i;
+        if (this.fixed[p]) continue;
+        let value = 0;
+        if (i === 0) value += term(b.left, dx);
+        if (i === nx - 1) value += term(b.right, dx);
+        if (j === 0) value += term(b.bottom, dy);
+        if (j === ny - 1) value += term(b.top, dy);
+        out[p] = value;
+      }
+    }
+  }
+
+  private fillEdgeRow(m: number): void {
+    const { nx, ny, cx, cy, dx, dy, boundaries: b } = this;
+    const p = this.edgeIndex[m]!;
+    const i = p % nx;
+    const j = (p - i) / nx;
+    let diagonal = 1;
+    const set = (slot: number, neighbour: number, coefficient: number) => {
+      this.edgeNeighbour[4 * m + slot] = neighbour;
+      this.edgeCoefficient[4 * m + slot] = coefficient;
+    };
+    for (let slot = 0; slot < 4; slot++) set(slot, p, 0);
+    // x direction: slots 0 (west), 1 (east)
+    if (i === 0) {
+      set(1, p + 1, -2 * cx);
+      diagonal += 2 * cx + (b.left.kind === 'robin' ? 2 * cx * dx * b.left.beta : 0);
+    } else if (i === nx - 1) {
+      set(0, p - 1, -2 * cx);
+      diagonal += 2 * cx + (b.right.kind === 'robin' ? 2 * cx * dx * b.right.beta : 0);
+    } else {
+      set(0, p - 1, -cx);
+      set(1, p + 1, -cx);
+      diagonal += 2 * cx;
+    }
+    // y direction: slots 2 (south), 3 (north)
+    if (j === 0) {
+      set(3, p + nx, -2 * cy);
+      diagonal += 2 * cy + (b.bottom.kind === 'robin' ? 2 * cy * dy * b.bottom.beta : 0);
+    } else if (j === ny - 1) {
+      set(2, p - nx, -2 * cy);
+      diagonal += 2 * cy + (b.top.kind === 'robin' ? 2 * cy * dy * b.top.beta : 0);
+    } else {
+      set(2, p - nx, -cy);
+      set(3, p + nx, -cy);
+      diagonal += 2 * cy;
+    }
+    this.edgeDiagonal[m] = diagonal;
+  }
+
+  /** out = M x (identity rows at fixed nodes). */
+  apply(x: Float64Array, out: Float64Array): void {
+    const { nx, ny, cx, cy, diagonal } = this;
+    for (let j = 1; j < ny - 1; j++) {
+      const row = j * nx;
+      for (let p = row + 1; p < row + nx - 1; p++) out[p] = diagonal * x[p]! - cx * (x[p - 1]! + x[p + 1]!) - cy * (x[p - nx]! + x[p + nx]!);
+    }
+    this.forEachFixed((p) => (out[p] = x[p]!));
+    const { edgeIndex, edgeDiagonal, edgeNeighbour: nb, edgeCoefficient: co } = this;
+    for (let m = 0; m < edgeIndex.length; m++) {
+      const p = edgeIndex[m]!;
+      const q = 4 * m;
+      out[p] = edgeDiagonal[m]! * x[p]! + co[q]! * x[nb[q]!]! + co[q + 1]! * x[nb[q + 1]!]! + co[q + 2]! * x[nb[q + 2]!]! + co[q + 3]! * x[nb[q + 3]!]!;
+    }
+  }
+
+  /** r = b − M x at free nodes, 0 at fixed ones; returns ‖r‖₂. */
+  residual(x: Float64Array, b: Float64Array, r: Float64Array): number {
+    const { nx, ny, cx, cy, diagonal } = this;
+    let sum = 0;
+    for (let j = 1; j < ny - 1; j++) {
+      const row = j * nx;
+      for (let p = row + 1; p < row + nx - 1; p++) {
+        const value = b[p]! - (diagonal * x[p]! - cx * (x[p - 1]! + x[p + 1]!) - cy * (x[p - nx]! + x[p + nx]!));
+        r[p] = value;
+        sum += value * value;
+      }
+    }
+    this.forEachFixed((p) => (r[p] = 0));
+    const { edgeIndex, edgeDiagonal, edgeNeighbour: nb, edgeCoefficient: co } = this;
+    for (let m = 0; m < edgeIndex.length; m++) {
+      const p = edgeIndex[m]!;
+      const q = 4 * m;
+      const value = b[p]! - (edgeDiagonal[m]! * x[p]! + co[q]! * x[nb[q]!]! + co[q + 1]! * x[nb[q + 1]!]! + co[q + 2]! * x[nb[q + 2]!]! + co[q + 3]! * x[nb[q + 3]!]!);
+      r[p] = value;
+      sum += value * value;
+    }
+    return Math.sqrt(sum);
+  }
+
+  /**
+   * The norm of the right side with the fixed nodes' known contributions moved into it,
+   * ‖b − M x_fixed‖ over the free nodes (x_fixed: x at fixed nodes, 0 elsewhere). Relative
+   * residuals are measured against it: at large Δt the solution is set by the boundary values,
+   * not by b, and ‖b‖ alone would ask for more digits than floating point has.
+   */
+  rightSideNorm(x: Float64Array, b: Float64Array, scratch: Float64Array, r: Float64Array): number {
+    for (let p = 0; p < this.size; p++) scratch[p] = this.fixed[p] ? x[p]! : 0;
+    const norm = this.residual(scratch, b, r);
+    return norm > 0 ? norm : 1;
+  }
+
+  /**
+   * One Gauss–Seidel sweep in red–black order, over-relaxed by ω (ω = 1: plain red–black GS).
+   * Red–black ordering makes the sweep the same whatever the loop order, and is the smoother
+   * multigrid wants.
+   */
+  sweepRedBlack(x: Float64Array, b: Float64Array, omega: number): void {
+    for (let colour = 0; colour < 2; colour++) {
+      this.sweepInterior(x, b, omega, colour);
+      this.sweepEdges(x, b, omega, colour === 0 ? 0 : this.edgeSplit, colour === 0 ? this.edgeSplit : this.edgeIndex.length);
+    }
+  }
+
+  /** One lexicographic Gauss–Seidel / SOR sweep. */
+  sweepLexicographic(x: Float64Array, b: Float64Array, omega: number): void {
+    const { nx, ny, cx, cy, diagonal, edgeSlot } = this;
+    // The bottom row first, then each interior row with its two ends, then the top row.
+    const relaxEdge = (p: number) => {
+      const m = edgeSlot[p]!;
+      if (m >= 0) this.relaxEdgeNode(x, b, omega, m);
+    };
+    for (let i = 0; i < nx; i++) relaxEdge(i);
+    for (let j = 1; j < ny - 1; j++) {
+      const row = j * nx;
+      relaxEdge(row);
+      for (let p = row + 1; p < row + nx - 1; p++) {
+        const update = (b[p]! + cx * (x[p - 1]! + x[p + 1]!) + cy * (x[p - nx]! + x[p + nx]!)) / diagonal;
+        x[p] = x[p]! + omega * (update - x[p]!);
+      }
+      relaxEdge(row + nx - 1);
+    }
+    for (let i = 0; i < nx; i++) relaxEdge((ny - 1) * nx + i);
+  }
+
+  private sweepInterior(x: Float64Array, b: Float64Array, omega: number, colour: number): void {
+    const { nx, ny, cx, cy, diagonal } = this;
+    const inverse = 1 / diagonal;
+    for (let j = 1; j < ny - 1; j++) {
+      const row = j * nx;
+      // First interior i of this colour: (i + j) % 2 === colour.
+      const first = 1 + ((1 + j + colour) % 2 === 0 ? 0 : 1);
+      for (let p = row + first; p < row + nx - 1; p += 2) {
+        const update = (b[p]! + cx * (x[p - 1]! + x[p + 1]!) + cy * (x[p - nx]! + x[p + nx]!)) * inverse;
+        x[p] = x[p]! + omega * (update - x[p]!);
+      }
+    }
+  }
+
+  private sweepEdges(x: Float64Array, b: Float64Array, omega: number, from: number, to: number): void {
+    for (let m = from; m < to; m++) this.relaxEdgeNode(x, b, omega, m);
+  }
+
+  private relaxEdgeNode(x: Float64Array, b: Float64Array, omega: number, m: number): void {
+    const { edgeIndex, edgeDiagonal, edgeNeighbour: nb, edgeCoefficient: co } = this;
+    const p = edgeIndex[m]!;
+    const q = 4 * m;
+    const offDiagonal = co[q]! * x[nb[q]!]! + co[q + 1]! * x[nb[q + 1]!]! + co[q + 2]! * x[nb[q + 2]!]! + co[q + 3]! * x[nb[q + 3]!]!;
+    const update = (b[p]! - offDiagonal) / edgeDiagonal[m]!;
+    x[p] = x[p]! + omega * (update - x[p]!);
+  }
+
+  /** Diagonal of M at every node (1 at fixed nodes), for Jacobi. */
+  diagonalEntries(out: Float64Array): void {
+    out.fill(this.diagonal);
+    this.forEachFixed((p) => (out[p] = 1));
+    for (let m = 0; m < this.edgeIndex.length; m++) out[this.edgeIndex[m]!] = this.edgeDiagonal[m]!;
+  }
+
+  forEachFixed(action: (p: number) => void): void {
+    const { nx, ny, fixed } = this;
+    for (let i = 0; i < nx; i++) {
+      if (fixed[i]) action(i);
+      const top = (ny - 1) * nx + i;
+      if (fixed[top]) action(top);
+    }
+    for (let j = 1; j < ny - 1; j++) {
+      const left = j * nx;
+      const right = left + nx - 1;
+      if (fixed[left]) action(left);
+      if (fixed[right]) action(right);
+    }
+  }
+}

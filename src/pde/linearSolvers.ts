@@ -1,0 +1,106 @@
+import type { GridOperator } from './gridOperator';
+
+export interface SolveResult {
+  readonly iterations: number;
+  /** Final ‖b − M x‖ relative to the right side with the boundary values in it (GridOperator.rightSideNorm). */
+  readonly residual: number;
+  readonly converged: boolean;
+}
+
+export type SolverName = 'jacobi' | 'gauss-seidel' | 'sor' | 'cg' | 'multigrid';
+
+/** Work arrays for the iterative solvers, allocated once for a grid. */
+export class SolverWorkspace {
+  readonly r: Float64Array;
+  readonly p: Float64Array;
+  readonly q: Float64Array;
+  readonly diagonal: Float64Array;
+  constructor(size: number) {
+    this.r = new Float64Array(size);
+    this.p = new Float64Array(size);
+    this.q = new Float64Array(size);
+    this.diagonal = new Float64Array(size);
+  }
+}
+
+function scaleOf(op: GridOperator, x: Float64Array, b: Float64Array, work: SolverWorkspace): number {
+  return op.rightSideNorm(x, b, work.q, work.r);
+}
+
+/** Jacobi: x ← x + D⁻¹(b − M x). Converges slowly; here for teaching and comparison. */
+export function jacobi(op: GridOperator, x: Float64Array, b: Float64Array, tol: number, maxIterations: number, work: SolverWorkspace): SolveResult {
+  const { r, diagonal } = work;
+  op.diagonalEntries(diagonal);
+  const scale = scaleOf(op, x, b, work);
+  let residual = op.residual(x, b, r) / scale;
+  let iterations = 0;
+  while (residual > tol && iterations < maxIterations) {
+    for (let p = 0; p < op.size; p++) x[p] = x[p]! + r[p]! / diagonal[p]!;
+    iterations++;
+    residual = op.residual(x, b, r) / scale;
+  }
+  return { iterations, residual, converged: residual <= tol };
+}
+
+/** Gauss–Seidel (ω = 1) or successive over-relaxation, lexicographic order. */
+export function successiveOverRelaxation(
+  op: GridOperator,
+  x: Float64Array,
+  b: Float64Array,
+  omega: number,
+  tol: number,
+  maxIterations: number,
+  work: SolverWorkspace,
+): SolveResult {
+  const scale = scaleOf(op, x, b, work);
+  let residual = op.residual(x, b, work.r) / scale;
+  let iterations = 0;
+  while (residual > tol && iterations < maxIterations) {
+    op.sweepLexicographic(x, b, omega);
+    iterations++;
+    residual = op.residual(x, b, work.r) / scale;
+  }
+  return { iterations, residual, converged: residual <= tol };
+}
+
+/**
+ * Conjugate gradients in the trapezoid-weighted inner product ⟨u, v⟩ = Σ W u v, in which M is
+ * self-adjoint and positive definite. Unpreconditioned; directions vanish at fixed nodes.
+ */
+export function conjugateGradient(op: GridOperator, x: Float64Array, b: Float64Array, tol: number, maxIterations: number, work: SolverWorkspace): SolveResult {
+  const { r, p, q } = work;
+  const w = op.weight;
+  const n = op.size;
+  const scale = scaleOf(op, x, b, work);
+  let norm = op.residual(x, b, r);
+  let rr = 0;
+  for (let k = 0; k < n; k++) {
+    p[k] = r[k]!;
+    rr += w[k]! * r[k]! * r[k]!;
+  }
+  let iterations = 0;
+  while (norm / scale > tol && iterations < maxIterations) {
+    op.apply(p, q);
+    let pq = 0;
+    for (let k = 0; k < n; k++) pq += w[k]! * p[k]! * q[k]!;
+    if (!(pq > 0)) break;
+    const alpha = rr / pq;
+    let rrNext = 0;
+    let sum = 0;
+    for (let k = 0; k < n; k++) {
+      x[k] = x[k]! + alpha * p[k]!;
+      const value = r[k]! - alpha * q[k]!;
+      r[k] = value;
+      rrNext += w[k]! * value * value;
+      sum += value * value;
+    }
+    norm = Math.sqrt(sum);
+    const beta = rrNext / rr;
+    rr = rrNext;
+    for (let k = 0; k < n; k++) p[k] = r[k]! + beta * p[k]!;
+    iterations++;
+  }
+  // The recurrence drifts from the true residual over many iterations: report the true one.
+  const residual = op.residual(x, b, r) / scale;
+  return { iterations, residual, converged: residual <= tol };
+}

@@ -1,0 +1,142 @@
+import { type Boundaries, GridOperator } from './gridOperator';
+import { type SolveResult, SolverWorkspace, conjugateGradient } from './linearSolvers';
+
+interface Level {
+  readonly op: GridOperator;
+  readonly x: Float64Array;
+  readonly b: Float64Array;
+  readonly r: Float64Array;
+  /** Whether this level is half the next-finer one in x (else the same nodes), likewise y. */
+  readonly coarsenedX: boolean;
+  readonly coarsenedY: boolean;
+}
+
+/** A dimension of n nodes halves when n − 1 is even and the coarse grid keeps at least 3 nodes. */
+function halves(n: number): boolean {
+  return (n - 1) % 2 === 0 && (n - 1) / 2 + 1 >= 3;
+}
+
+const PRE_SMOOTHING = 2;
+const POST_SMOOTHING = 2;
+
+/**
+ * Geometric multigrid V-cycles for M = I − c L_h: red–black Gauss–Seidel smoothing, full-weighting
+ * restriction (mirrored at the edges, matching the ghost-node rows), bilinear prolongation, the
+ * operator rediscretised on each coarser grid with the same boundary kinds, and conjugate
+ * gradients on the coarsest. Each dimension halves while it can (2^k + 1 nodes halve all the way
+ * down); a dimension that cannot stays, so any grid works, if less well.
+ */
+export class Multigrid {
+  private readonly levels: Level[] = [];
+  private readonly coarseWork: SolverWorkspace;
+  private readonly fineResidual: Float64Array;
+
+  constructor(fine: GridOperator) {
+    this.fineResidual = new Float64Array(fine.size);
+    let op = fine;
+    let coarsenedX = false;
+    let coarsenedY = false;
+    for (;;) {
+      this.levels.push({ op, x: new Float64Array(op.size), b: new Float64Array(op.size), r: new Float64Array(op.size), coarsenedX, coarsenedY });
+      coarsenedX = halves(op.nx);
+      coarsenedY = halves(op.ny);
+      if ((!coarsenedX && !coarsenedY) || op.size <= 25) break;
+      const nx = coarsenedX ? (op.nx - 1) / 2 + 1 : op.nx;
+      const ny = coarsenedY ? (op.ny - 1) / 2 + 1 : op.ny;
+      const zeroed = homogeneous(op.boundaries);
+      op = new GridOperator(nx, ny, coarsenedX ? 2 * op.dx : op.dx, coarsenedY ? 2 * op.dy : op.dy, op.c, zeroed);
+    }
+    this.coarseWork = new SolverWorkspace(this.levels[this.levels.length - 1]!.op.size);
+  }
+
+  get depth(): number {
+    return this.levels.length;
+  }
+
+  /** V-cycles from the given x until the relative residual (GridOperator.rightSideNorm) is at most tol. */
+  solve(x: Float64Array, b: Float64Array, tol: number, maxCycles: number): SolveResult {
+    const fine = this.levels[0]!.op;
+    const scale = fine.rightSideNorm(x, b, this.levels[0]!.r, this.fineResidual);
+    let residual = fine.residual(x, b, this.fineResidual) / scale;
+    let iterations = 0;
+    while (residual > tol && iterations < maxCycles) {
+      this.cycle(0, x, b);
+      iterations++;
+      residual = fine.residual(x, b, this.fineResidual) / scale;
+    }
+    return { iterations, residual, converged: residual <= tol };
+  }
+
+  private cycle(depth: number, x: Float64Array, b: Float64Array): void {
+    const level = this.levels[depth]!;
+    const op = level.op;
+    if (depth === this.levels.length - 1) {
+      conjugateGradient(op, x, b, 1e-12, 4 * op.size, this.coarseWork);
+      return;
+    }
+    for (let s = 0; s < PRE_SMOOTHING; s++) op.sweepRedBlack(x, b, 1);
+    op.residual(x, b, level.r);
+    const coarse = this.levels[depth + 1]!;
+    restrict(level.r, op, coarse.b, coarse.op, coarse.coarsenedX, coarse.coarsenedY);
+    coarse.x.fill(0);
+    this.cycle(depth + 1, coarse.x, coarse.b);
+    prolongAdd(coarse.x, coarse.op, x, op, coarse.coarsenedX, coarse.coarsenedY);
+    for (let s = 0; s < POST_SMOOTHING; s++) op.sweepRedBlack(x, b, 1);
+  }
+}
+
+/** The same boundary kinds with zero data: coarse grids solve for corrections. */
+function homogeneous(boundaries: Boundaries): Boundaries {
+  const zero = (edge: Boundaries['left']) => ({ ...edge, temperature: 0, flux: 0, ambient: 0 });
+  return { left: zero(boundaries.left), right: zero(boundaries.right), bottom: zero(boundaries.bottom), top: zero(boundaries.top) };
+}
+
+/** Full weighting (¼, ½, ¼ in each halved dimension), mirrored across the edges. */
+function restrict(fine: Float64Array, fineOp: GridOperator, coarse: Float64Array, coarseOp: GridOperator, halvedX: boolean, halvedY: boolean): void {
+  const fnx = fineOp.nx;
+  const fny = fineOp.ny;
+  const mirror = (k: number, n: number) => (k < 0 ? -k : k >= n ? 2 * (n - 1) - k : k);
+  for (let J = 0; J < coarseOp.ny; J++) {
+    const j = halvedY ? 2 * J : J;
+    for (let I = 0; I < coarseOp.nx; I++) {
+      const P = J * coarseOp.nx + I;
+      if (coarseOp.fixed[P]) {
+        coarse[P] = 0;
+        continue;
+      }
+      const i = halvedX ? 2 * I : I;
+      let sum = 0;
+      for (let dj = halvedY ? -1 : 0; dj <= (halvedY ? 1 : 0); dj++) {
+        const wy = halvedY ? (dj === 0 ? 0.5 : 0.25) : 1;
+        const row = mirror(j + dj, fny) * fnx;
+        for (let di = halvedX ? -1 : 0; di <= (halvedX ? 1 : 0); di++) {
+          const wx = halvedX ? (di === 0 ? 0.5 : 0.25) : 1;
+          sum += wx * wy * fine[row + mirror(i + di, fnx)]!;
+        }
+      }
+      coarse[P] = sum;
+    }
+  }
+}
+
+/** Bilinear interpolation of the coarse correction, added to the fine x at free nodes. */
+function prolongAdd(coarse: Float64Array, coarseOp: GridOperator, fine: Float64Array, fineOp: GridOperator, halvedX: boolean, halvedY: boolean): void {
+  const cnx = coarseOp.nx;
+  for (let j = 0; j < fineOp.ny; j++) {
+    const J0 = halvedY ? j >> 1 : j;
+    const oddY = halvedY && (j & 1) === 1;
+    for (let i = 0; i < fineOp.nx; i++) {
+      const p = j * fineOp.nx + i;
+      if (fineOp.fixed[p]) continue;
+      const I0 = halvedX ? i >> 1 : i;
+      const oddX = halvedX && (i & 1) === 1;
+      const a = coarse[J0 * cnx + I0]!;
+      let value: number;
+      if (!oddX && !oddY) value = a;
+      else if (oddX && !oddY) value = 0.5 * (a + coarse[J0 * cnx + I0 + 1]!);
+      else if (!oddX && oddY) value = 0.5 * (a + coarse[(J0 + 1) * cnx + I0]!);
+      else value = 0.25 * (a + coarse[J0 * cnx + I0 + 1]! + coarse[(J0 + 1) * cnx + I0]! + coarse[(J0 + 1) * cnx + I0 + 1]!);
+      fine[p] = fine[p]! + value;
+    }
+  }
+}
