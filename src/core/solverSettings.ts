@@ -12,5 +12,5 @@ export const solverSpecs: readonly ParamSpec[] = [
   { name: 'dt', label: 'Fixed step (RK4)', unit: 's', kind: 'number', min: 1e-6, max: 1, default: 1e-3, scale: 'log' },
 ];
 
-/** Playback speed: simulated seconds per real second. */
-export const speedSpec: ParamSpec = { name: 'speed', label: 'Speed', unit: '×', kind: 'number', min: 0.01, max: 100, default: 1, scale: 'log' };
+/** Playback speed: simulated seconds per real second ('max' in the URL: as fast as the worker can). */
+export const speedSpec: ParamSpec = { name: 'speed', label: 'Speed', unit: '×', kind: 'number', min: 0.01, max: 1e6, default: 1, scale: 'log' };

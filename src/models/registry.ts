@@ -1,5 +1,6 @@
 import type { Model } from '../core/model';
 import type { ModelView } from '../ui/modelView';
+import { heatPlate } from './heat-plate/model';
 import { parabolaBall } from './parabola-ball/model';
 import { pulleyChaos } from './pulley-chaos/model';
 
@@ -13,6 +14,7 @@ export interface ModelEntry {
 export const entries: readonly ModelEntry[] = [
   { model: parabolaBall, loadView: () => import('./parabola-ball/view').then((m) => m.view) },
   { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => m.view) },
+  { model: heatPlate, loadView: () => import('./heat-plate/view').then((m) => m.view) },
 ];
 
 export const models: readonly Model[] = entries.map((entry) => entry.model);

@@ -16,7 +16,13 @@ export const SOLVER_PREFIX = 'ode.';
 const RESERVED = new Set(['model', 'speed', 'play', 'embed']);
 
 export function initialLabState(model: Model): LabState {
-  return { modelId: model.id, params: defaultParams(model.params), solver: model.kind === 'ode' ? { ...model.solverDefaults } : null, speed: 1, playing: true };
+  return {
+    modelId: model.id,
+    params: defaultParams(model.params),
+    solver: model.kind === 'ode' ? { ...model.solverDefaults } : null,
+    speed: model.defaults.speed ?? 1,
+    playing: true,
+  };
 }
 
 /**
@@ -62,7 +68,8 @@ export function parseQuery(search: string, findModel: (id: string) => Model | un
     attempt(() => (params[key] = parseParam(spec, raw)));
   }
   const speedRaw = query.get('speed');
-  if (speedRaw !== null) attempt(() => (speed = parseParam(speedSpec, speedRaw) as number));
+  if (speedRaw === 'max') speed = Number.POSITIVE_INFINITY;
+  else if (speedRaw !== null) attempt(() => (speed = parseParam(speedSpec, speedRaw) as number));
   const playRaw = query.get('play');
   if (playRaw !== null) {
     if (playRaw === '1' || playRaw === '0') playing = playRaw === '1';
@@ -93,7 +100,7 @@ export function toQuery(state: LabState, model: Model, extra: Record<string, str
     query.set(`${SOLVER_PREFIX}atol`, String(state.solver.atol));
     query.set(`${SOLVER_PREFIX}dt`, String(state.solver.dt));
   }
-  query.set('speed', String(state.speed));
+  query.set('speed', state.speed === Number.POSITIVE_INFINITY ? 'max' : String(state.speed));
   query.set('play', state.playing ? '1' : '0');
   for (const [key, value] of Object.entries(extra)) query.set(key, value);
   return `?${query.toString()}`;

@@ -1,5 +1,5 @@
 import katex from 'katex';
-import type { ParamGroup, ParamValue, ParamValues, SolverSettings } from '../core/model';
+import type { Interaction, ParamGroup, ParamValue, ParamValues, SolverSettings } from '../core/model';
 import { applyPreset, sameParams } from '../core/params';
 import { solverSpecs } from '../core/solverSettings';
 import type { Frame } from '../engine/protocol';
@@ -20,7 +20,8 @@ const FRAME_BUDGET_MS = 10;
 const PLOT_INTERVAL_MS = 70;
 const HISTORY_ROWS = 20000;
 const MAX_EVENTS = 50000;
-const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10, 20];
+/** Simulated seconds per second; Infinity runs as fast as the worker can. */
+const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 5000, Number.POSITIVE_INFINITY];
 
 export interface ModelPageOptions {
   readonly entry: ModelEntry;
@@ -56,6 +57,13 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   const simTime = h('output', { 'data-testid': 'sim-time', text: '0.000' });
   const clockStatus = h('span', { 'data-testid': 'clock-status', class: 'clock' });
   const status = h('div', { 'data-testid': 'status', role: 'status', class: 'status' });
+  const warning = h('div', { 'data-testid': 'warning', class: 'warning', hidden: true });
+  const toolContext = {
+    interact: (action: Interaction) => client.interact(action),
+    invalidatePlots: () => (plotsDirty = true),
+    params: () => store.get().params,
+  };
+  const tools = view.tools?.(toolContext) ?? null;
   const transport = h(
     'div',
     { class: 'transport' },
@@ -98,6 +106,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     : [];
   const solverGroup = initialSolver ? h('fieldset', { class: 'group solver' }, h('legend', { text: 'Solver' }), ...solverControls.map(([, control]) => control.element)) : null;
   const driftList = h('dl', { class: 'drift', 'data-testid': 'drift' });
+  const observableList = h('dl', { class: 'drift', 'data-testid': 'observables' });
   const statsLine = h('p', { class: 'stats', 'data-testid': 'stats' });
 
   const plotsSection = h('section', { class: 'plots', 'aria-label': 'Plots' });
@@ -119,14 +128,14 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     h(
       'main',
       { class: 'model-page' },
-      h('section', { class: 'stage-panel' }, h('div', { class: 'stage' }, canvas), transport, status),
+      h('section', { class: 'stage-panel' }, h('div', { class: 'stage' }, canvas), transport, tools, warning, status),
       h(
         'aside',
         { class: 'controls', 'aria-label': 'Controls' },
         h('label', { class: 'preset' }, 'Preset ', presetSelect),
         ...groups.values(),
         solverGroup,
-        h('section', { class: 'readouts' }, h('h2', { text: 'Invariants' }), driftList, statsLine),
+        h('section', { class: 'readouts' }, h('h2', { text: 'Now' }), observableList, model.invariants.length > 0 ? h('h2', { text: 'Invariants' }) : null, driftList, statsLine),
       ),
       plotsSection,
       h('section', { class: 'explain' }, h('h2', { text: 'Equations' }), equations, notes),
@@ -136,6 +145,21 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   showErrors(options.errors);
 
   const stage = new Stage(canvas, view.world(store.get().params));
+  if (view.pointer) {
+    const send = (phase: 'down' | 'move' | 'up', event: PointerEvent) => {
+      const rect = canvas.getBoundingClientRect();
+      const x = stage.worldX(event.clientX - rect.left);
+      const y = stage.worldY(event.clientY - rect.top);
+      const used = view.pointer!({ phase, x, y, unitsPerPixel: 1 / stage.pixelsPerUnit }, toolContext);
+      canvas.style.cursor = used ? 'crosshair' : 'default';
+      return used;
+    };
+    canvas.addEventListener('pointerdown', (event) => {
+      if (send('down', event)) canvas.setPointerCapture(event.pointerId);
+    });
+    canvas.addEventListener('pointermove', (event) => send('move', event));
+    canvas.addEventListener('pointerup', (event) => send('up', event));
+  }
 
   // --- simulation -----------------------------------------------------------------------------
   let history = new SampleHistory(model.stateNames, 1);
@@ -191,6 +215,9 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     status.classList.remove('warn');
     stage.setWorld(view.world(state.params));
     notes.innerHTML = view.notes ? view.notes(state.params, analysisOf()) : '';
+    const warnings = model.warnings?.(state.params) ?? [];
+    warning.replaceChildren(...warnings.map((text) => h('p', { text })));
+    warning.hidden = warnings.length === 0;
     client.load(model.id, state.params, state.solver, model.defaults.every);
     client.requestFrame(0, FRAME_BUDGET_MS);
     plotsDirty = true;
@@ -229,15 +256,17 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     restart();
   });
 
-  for (const value of new Set([...SPEEDS, store.get().speed]))
-    speedSelect.append(h('option', { value: String(value), text: `${value}×` }));
-  speedSelect.value = String(store.get().speed);
-  speedSelect.addEventListener('change', () => store.set({ speed: Number(speedSelect.value) }));
+  const speedValue = (speed: number) => (speed === Number.POSITIVE_INFINITY ? 'max' : String(speed));
+  for (const value of [...new Set([...SPEEDS, store.get().speed])].sort((a, b) => a - b))
+    speedSelect.append(h('option', { value: speedValue(value), text: value === Number.POSITIVE_INFINITY ? 'max' : `${value}×` }));
+  speedSelect.value = speedValue(store.get().speed);
+  speedSelect.addEventListener('change', () => store.set({ speed: speedSelect.value === 'max' ? Number.POSITIVE_INFINITY : Number(speedSelect.value) }));
 
   const step = () => {
     setPlaying(false);
     if (!latest || latest.status !== 'running') return;
-    clock = latest.t + store.get().speed / 60;
+    const speed = store.get().speed;
+    clock = latest.t + (Number.isFinite(speed) ? speed / 60 : model.defaults.every);
     client.requestFrame(clock, FRAME_BUDGET_MS);
   };
   const reset = () => {
@@ -278,6 +307,9 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
 
   function updateReadouts(frame: Frame): void {
     simTime.textContent = frame.t.toFixed(3);
+    observableList.replaceChildren(
+      ...model.observableNames.flatMap((name, i) => [h('dt', { text: name }), h('dd', { 'data-testid': `observable-${name}`, text: formatNumber(frame.observables[i]!, 5) })]),
+    );
     driftList.replaceChildren(
       ...frame.drift.flatMap((entry) => [
         h('dt', { text: `Δ${entry.name}/|${entry.name}₀|` }),
@@ -304,7 +336,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     }
     if (now - paceWindowStart > 1000) {
       const pace = pacedSim / (state.speed * ((now - paceWindowStart) / 1000));
-      clockStatus.textContent = running && pace < 0.9 ? `slowed: the physics keeps up with ${Math.round(100 * pace)}% of the chosen speed` : '';
+      clockStatus.textContent = running && Number.isFinite(state.speed) && pace < 0.9 ? `slowed: the physics keeps up with ${Math.round(100 * pace)}% of the chosen speed` : '';
       paceWindowStart = now;
       pacedSim = 0;
     }
@@ -318,7 +350,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     }
     if (plots.pending && now - lastPlot > PLOT_INTERVAL_MS) {
       lastPlot = now;
-      void plots.drawNext({ history, events, initial });
+      void plots.drawNext({ history, events, initial, state: latest?.state ?? null, params: store.get().params });
     }
     requestAnimationFrame(tick);
   };

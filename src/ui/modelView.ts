@@ -1,4 +1,4 @@
-import type { ParamValues } from '../core/model';
+import type { Interaction, ParamValues } from '../core/model';
 import type { PlotSpec } from './plots';
 import type { SampleHistory } from './sampleHistory';
 import type { Stage, WorldRect } from './stage';
@@ -23,4 +23,24 @@ export interface ModelView {
   readonly equations: readonly string[];
   /** Extra explanation (HTML) built from the parameters and the model's analysis. */
   notes?(params: ParamValues, analysis: Record<string, unknown>): string;
+  /** Extra controls under the transport bar (painting tools); built once per page. */
+  tools?(context: ToolContext): HTMLElement;
+  /** A pointer on the canvas, in world coordinates. Returns whether the view used it. */
+  pointer?(event: PointerInput, context: ToolContext): boolean;
+}
+
+export interface ToolContext {
+  /** Sends an action to the running simulation. */
+  interact(action: Interaction): void;
+  /** Asks for the plots to be redrawn (a probe moved). */
+  invalidatePlots(): void;
+  params(): ParamValues;
+}
+
+export interface PointerInput {
+  readonly phase: 'down' | 'move' | 'up';
+  readonly x: number;
+  readonly y: number;
+  /** World units per CSS pixel, to size hit areas. */
+  readonly unitsPerPixel: number;
 }

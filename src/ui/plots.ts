@@ -1,15 +1,17 @@
-import type { EventRecord } from '../core/model';
+import type { EventRecord, ParamValues } from '../core/model';
 import type { SampleHistory } from './sampleHistory';
 
 export type PlotSpec =
   /** Columns against t over the last `window` seconds. */
-  | { readonly kind: 'series'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[]; readonly yLabel: string; readonly window?: number }
+  | { readonly kind: 'series'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[]; readonly yLabel: string; readonly window?: number; readonly logY?: boolean; readonly markers?: boolean }
   /** One column against another (a path or phase plot), the newest `points` samples. */
   | { readonly kind: 'path'; readonly id: string; readonly title: string; readonly x: string; readonly y: string; readonly xLabel: string; readonly yLabel: string; readonly points?: number }
   /** Values recorded at an event, every one since the start (a Poincaré map). */
   | { readonly kind: 'events'; readonly id: string; readonly title: string; readonly event: string; readonly x: string; readonly y: string; readonly xLabel: string; readonly yLabel: string }
   /** Relative drift (I − I0)/|I0| of observables against t. */
-  | { readonly kind: 'drift'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[] };
+  | { readonly kind: 'drift'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[] }
+  /** Traces the view builds itself from the latest state (a profile along a probe line). */
+  | { readonly kind: 'custom'; readonly id: string; readonly title: string; readonly xLabel: string; readonly yLabel: string; traces(data: PlotData): object[] };
 
 type PlotlyModule = typeof import('plotly.js-basic-dist-min').default;
 
@@ -29,6 +31,9 @@ export interface PlotData {
   readonly events: readonly EventRecord[];
   /** Observables' values at t = 0 of the current run, for drift. */
   readonly initial: ReadonlyMap<string, number>;
+  /** The newest state the worker sent (for custom plots), and the run's parameters. */
+  readonly state: Float64Array | null;
+  readonly params: ParamValues;
 }
 
 /**
@@ -113,6 +118,7 @@ function traces(spec: PlotSpec, data: PlotData): object[] {
         x: decimate(t.slice(from)),
         y: decimate(history.column(name).slice(from)),
         line: { color: COLORS[i % COLORS.length], width: 2.5 },
+        ...(spec.markers ? { mode: 'lines+markers', marker: { size: 4 } } : {}),
       }));
     }
     case 'path':
@@ -139,6 +145,8 @@ function traces(spec: PlotSpec, data: PlotData): object[] {
         },
       ];
     }
+    case 'custom':
+      return spec.traces(data);
     case 'drift': {
       const t = history.column('t');
       return spec.columns.map((name, i) => {
@@ -166,8 +174,8 @@ function layout(spec: PlotSpec): object {
     margin: { l: 70, r: 16, t: 44, b: 56 },
     font: { family: 'system-ui, sans-serif', size: 14, color: '#1a1a1a' },
     xaxis: { title: { text: xTitle, font: axisFont }, zeroline: false, automargin: true },
-    yaxis: { title: { text: yTitle, font: axisFont }, zeroline: false, automargin: true, exponentformat: 'e' },
-    showlegend: spec.kind === 'series' || spec.kind === 'drift',
+    yaxis: { title: { text: yTitle, font: axisFont }, zeroline: false, automargin: true, exponentformat: 'e', ...(spec.kind === 'series' && spec.logY ? { type: 'log' } : {}) },
+    showlegend: (spec.kind === 'series' || spec.kind === 'drift') && spec.columns.length > 1,
     legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom', font: { size: 13 } },
     paper_bgcolor: '#ffffff',
     plot_bgcolor: '#fbfbfd',

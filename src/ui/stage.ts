@@ -45,6 +45,14 @@ export class Stage {
     return this.offsetY + (this.world.yMax - y) * this.scale;
   }
 
+  worldX(screenX: number): number {
+    return this.world.xMin + (screenX - this.offsetX) / this.scale;
+  }
+
+  worldY(screenY: number): number {
+    return this.world.yMax - (screenY - this.offsetY) / this.scale;
+  }
+
   /** Clears the canvas and sets the transform so drawing is in CSS pixels. */
   begin(background: string): CanvasRenderingContext2D {
     const ratio = window.devicePixelRatio || 1;

@@ -220,3 +220,47 @@ test('the canvas is sharp on HiDPI screens and follows the window size', async (
   expect(narrow.width).toBe(Math.round(narrow.css * 2));
   await context.close();
 });
+
+test.describe('heat plate', () => {
+  test('draws the plate, steps, and reports the Fourier number', async ({ page }) => {
+    await page.goto('./?model=heat-plate');
+    await expect(page.getByRole('heading', { level: 1 })).toHaveText('Heat conduction in a plate');
+    await waitForTime(page, 50);
+    await expect(page.getByTestId('fourier')).toContainText('Fo = 0.25');
+    await expect(page.getByTestId('warning')).toBeHidden();
+    const centre = Number(await page.getByTestId('observable-T_center').textContent());
+    expect(centre).toBeGreaterThan(0);
+    expect(centre).toBeLessThan(25);
+    await expect(page.getByTestId('plot-probe').locator('.scatterlayer .trace')).toHaveCount(1);
+    // Only the controls of the chosen boundary conditions are shown.
+    await expect(page.getByTestId('param-T_left')).toBeVisible();
+    await expect(page.getByTestId('param-h_left')).toBeHidden();
+    await page.getByTestId('param-bc_left').selectOption('robin');
+    await expect(page.getByTestId('param-h_left')).toBeVisible();
+    await expect(page).toHaveURL(/bc_left=robin/);
+  });
+
+  test('warns before an explicit step above its limit, then stops the blow-up with the reason', async ({ page }) => {
+    await page.goto('./?model=heat-plate&scheme=explicit&dt=0.7324&speed=max');
+    await expect(page.getByTestId('warning')).toContainText('Fo = 0.3 > 0.25');
+    await expect(page.getByTestId('status')).toContainText('unstable at Fourier number Fo = 0.3', { timeout: 20_000 });
+    await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
+    expect(Number.isFinite(Number(await page.getByTestId('observable-T_max').textContent()))).toBe(true);
+  });
+
+  test('paints a hot spot with the pointer', async ({ page }) => {
+    await page.goto('./?model=heat-plate&T_bottom=0&play=0');
+    await expect(page.getByTestId('observable-T_max')).toHaveText('0');
+    await page.getByTestId('paint-mode').selectOption('paint-temperature');
+    await page.getByTestId('paint-value').fill('800');
+    await page.getByTestId('paint-value').press('Enter');
+    const box = (await page.getByTestId('stage').boundingBox())!;
+    // The plate sits in the left part of the canvas; paint near the middle of it.
+    await page.mouse.move(box.x + box.width * 0.35, box.y + box.height * 0.5);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.38, box.y + box.height * 0.52, { steps: 4 });
+    await page.mouse.up();
+    await page.getByTestId('step').click();
+    await expect.poll(async () => Number(await page.getByTestId('observable-T_max').textContent())).toBeGreaterThan(100);
+  });
+});

@@ -1,0 +1,253 @@
+import { numberParam, type ParamValues } from '../../core/model';
+import { EDGES } from '../../pde/gridOperator';
+import { h } from '../../ui/dom';
+import type { ModelView } from '../../ui/modelView';
+import type { Stage } from '../../ui/stage';
+
+/** Where the probe line is, as a fraction of the plate's height; the view's own state. */
+let probeFraction = 0.5;
+let draggingProbe = false;
+let painting = false;
+const brush = { mode: 'off' as 'off' | 'paint-temperature' | 'paint-source', value: 500, radius: 0.08 };
+
+/** A perceptual dark-blue → cyan → yellow → red ramp (control points of a thermal map). */
+const RAMP: readonly [number, number, number, number][] = [
+  [0, 12, 7, 100],
+  [0.2, 30, 80, 200],
+  [0.4, 40, 180, 210],
+  [0.6, 150, 220, 90],
+  [0.8, 250, 190, 30],
+  [1, 200, 30, 20],
+];
+
+function colour(fraction: number, out: Uint8ClampedArray, offset: number): void {
+  const f = Math.min(1, Math.max(0, fraction));
+  let k = 1;
+  while (k < RAMP.length - 1 && RAMP[k]![0] < f) k++;
+  const [f0, r0, g0, b0] = RAMP[k - 1]!;
+  const [f1, r1, g1, b1] = RAMP[k]!;
+  const s = (f - f0) / (f1 - f0);
+  out[offset] = r0 + s * (r1 - r0);
+  out[offset + 1] = g0 + s * (g1 - g0);
+  out[offset + 2] = b0 + s * (b1 - b0);
+  out[offset + 3] = 255;
+}
+
+/** The colour scale: every temperature the parameters name, widened if the field leaves it. */
+function temperatureRange(p: ParamValues, field: Float64Array): [number, number] {
+  const values = [numberParam(p, 'T0'), 0];
+  for (const edge of EDGES) {
+    if (p[`bc_${edge}`] === 'dirichlet') values.push(numberParam(p, `T_${edge}`));
+    if (p[`bc_${edge}`] === 'robin') values.push(numberParam(p, `Tinf_${edge}`));
+  }
+  let lo = Math.min(...values);
+  let hi = Math.max(...values);
+  for (let i = 0; i < field.length; i++) {
+    if (field[i]! < lo) lo = field[i]!;
+    if (field[i]! > hi) hi = field[i]!;
+  }
+  return hi > lo ? [lo, hi] : [lo - 1, hi + 1];
+}
+
+let image: { canvas: OffscreenCanvas | HTMLCanvasElement; context: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D; data: ImageData } | null = null;
+
+function imageFor(nx: number, ny: number) {
+  if (!image || image.data.width !== nx || image.data.height !== ny) {
+    const canvas = typeof OffscreenCanvas !== 'undefined' ? new OffscreenCanvas(nx, ny) : Object.assign(document.createElement('canvas'), { width: nx, height: ny });
+    const context = canvas.getContext('2d') as CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
+    image = { canvas, context, data: context.createImageData(nx, ny) };
+  }
+  return image;
+}
+
+/** Isotherms by marching squares, on every `stride`-th node so the cost stays bounded on big grids. */
+function drawIsotherms(stage: Stage, field: Float64Array, nx: number, ny: number, dx: number, dy: number, levels: number[]): void {
+  const context = stage.context;
+  const stride = Math.max(1, Math.ceil(Math.max(nx, ny) / 160));
+  context.strokeStyle = 'rgba(255, 255, 255, 0.75)';
+  context.lineWidth = 1.2;
+  context.beginPath();
+  const at = (i: number, j: number) => field[j * nx + i]!;
+  for (const level of levels) {
+    for (let j = 0; j + stride < ny; j += stride) {
+      for (let i = 0; i + stride < nx; i += stride) {
+        const corners = [at(i, j), at(i + stride, j), at(i + stride, j + stride), at(i, j + stride)];
+        const xs = [i, i + stride, i + stride, i];
+        const ys = [j, j, j + stride, j + stride];
+        const points: [number, number][] = [];
+        for (let e = 0; e < 4; e++) {
+          const a = corners[e]!;
+          const b = corners[(e + 1) % 4]!;
+          if ((a < level) !== (b < level)) {
+            const s = (level - a) / (b - a);
+            const x = (xs[e]! + s * (xs[(e + 1) % 4]! - xs[e]!)) * dx;
+            const y = (ys[e]! + s * (ys[(e + 1) % 4]! - ys[e]!)) * dy;
+            points.push([x, y]);
+          }
+        }
+        for (let k = 0; k + 1 < points.length; k += 2) {
+          context.moveTo(stage.screenX(points[k]![0]), stage.screenY(points[k]![1]));
+          context.lineTo(stage.screenX(points[k + 1]![0]), stage.screenY(points[k + 1]![1]));
+        }
+      }
+    }
+  }
+  context.stroke();
+}
+
+export const view: ModelView = {
+  world(p) {
+    const Lx = numberParam(p, 'Lx');
+    const Ly = numberParam(p, 'Ly');
+    // Room on the right for the colour bar.
+    return { xMin: -0.04 * Lx, xMax: Lx * 1.28, yMin: -0.05 * Ly, yMax: Ly * 1.05 };
+  },
+  draw({ stage, state, params }) {
+    const context = stage.begin('#ffffff');
+    const nx = numberParam(params, 'nx');
+    const ny = numberParam(params, 'ny');
+    const Lx = numberParam(params, 'Lx');
+    const Ly = numberParam(params, 'Ly');
+    if (state.length !== nx * ny) return;
+    const [lo, hi] = temperatureRange(params, state);
+    const { canvas, context: imageContext, data } = imageFor(nx, ny);
+    const pixels = data.data;
+    for (let j = 0; j < ny; j++) {
+      const row = (ny - 1 - j) * nx;
+      for (let i = 0; i < nx; i++) colour((state[j * nx + i]! - lo) / (hi - lo), pixels, 4 * (row + i));
+    }
+    imageContext.putImageData(data, 0, 0);
+    const x0 = stage.screenX(0);
+    const y0 = stage.screenY(Ly);
+    const width = stage.screenX(Lx) - x0;
+    const height = stage.screenY(0) - y0;
+    context.imageSmoothingEnabled = true;
+    context.drawImage(canvas as CanvasImageSource, x0, y0, width, height);
+    const levels = Array.from({ length: 9 }, (_, k) => lo + ((k + 1) * (hi - lo)) / 10);
+    drawIsotherms(stage, state, nx, ny, Lx / (nx - 1), Ly / (ny - 1), levels);
+    context.strokeStyle = '#212529';
+    context.lineWidth = 2;
+    context.strokeRect(x0, y0, width, height);
+
+    // Probe line.
+    const probeY = stage.screenY(probeFraction * Ly);
+    context.setLineDash([8, 6]);
+    context.strokeStyle = '#ffffff';
+    context.lineWidth = 3;
+    context.beginPath();
+    context.moveTo(x0, probeY);
+    context.lineTo(x0 + width, probeY);
+    context.stroke();
+    context.strokeStyle = '#212529';
+    context.lineWidth = 1.5;
+    context.stroke();
+    context.setLineDash([]);
+
+    // Colour bar with five labels.
+    const barX = stage.screenX(Lx * 1.07);
+    const barWidth = Math.max(14, 0.05 * width);
+    const gradient = context.createLinearGradient(0, y0 + height, 0, y0);
+    for (const [f, r, g, b] of RAMP) gradient.addColorStop(f, `rgb(${r}, ${g}, ${b})`);
+    context.fillStyle = gradient;
+    context.fillRect(barX, y0, barWidth, height);
+    context.strokeRect(barX, y0, barWidth, height);
+    context.fillStyle = '#1a1a1a';
+    context.font = '600 15px system-ui, sans-serif';
+    context.textBaseline = 'middle';
+    for (let k = 0; k <= 4; k++) {
+      const value = lo + (k * (hi - lo)) / 4;
+      context.fillText(`${Number(value.toPrecision(4))} °C`, barX + barWidth + 6, y0 + height - (k * height) / 4);
+    }
+  },
+  tools() {
+    const mode = h('select', { 'data-testid': 'paint-mode', 'aria-label': 'Paint with the pointer' }, ...[
+      ['off', 'Pointer: move the probe'],
+      ['paint-temperature', 'Paint temperature (°C)'],
+      ['paint-source', 'Paint heat source (W/m³)'],
+    ].map(([value, text]) => h('option', { value, text })));
+    const value = h('input', { type: 'number', 'data-testid': 'paint-value', value: brush.value, step: 'any', 'aria-label': 'Brush value', class: 'param-field' });
+    const radius = h('input', { type: 'number', 'data-testid': 'paint-radius', value: brush.radius, step: 'any', min: 0, 'aria-label': 'Brush radius (m)', class: 'param-field' });
+    mode.addEventListener('change', () => {
+      brush.mode = mode.value as typeof brush.mode;
+      value.value = String((brush.value = brush.mode === 'paint-source' ? 1e4 : 500));
+    });
+    value.addEventListener('change', () => {
+      const parsed = Number(value.value);
+      if (Number.isFinite(parsed)) brush.value = parsed;
+      else value.value = String(brush.value);
+    });
+    radius.addEventListener('change', () => {
+      const parsed = Number(radius.value);
+      if (Number.isFinite(parsed) && parsed > 0) brush.radius = parsed;
+      else radius.value = String(brush.radius);
+    });
+    return h('div', { class: 'tools' }, mode, h('label', {}, 'value ', value), h('label', {}, 'radius (m) ', radius));
+  },
+  pointer(event, context) {
+    const p = context.params();
+    const Lx = numberParam(p, 'Lx');
+    const Ly = numberParam(p, 'Ly');
+    const inside = event.x >= 0 && event.x <= Lx && event.y >= 0 && event.y <= Ly;
+    if (event.phase === 'up') {
+      const used = draggingProbe || painting;
+      draggingProbe = false;
+      painting = false;
+      return used;
+    }
+    if (brush.mode === 'off') {
+      const near = Math.abs(event.y - probeFraction * Ly) < 12 * event.unitsPerPixel;
+      if (event.phase === 'down' && inside) draggingProbe = true;
+      if (!draggingProbe) return near;
+      probeFraction = Math.min(1, Math.max(0, event.y / Ly));
+      context.invalidatePlots();
+      return true;
+    }
+    if (event.phase === 'down' && inside) painting = true;
+    if (!painting || !inside) return painting;
+    context.interact({ kind: brush.mode, x: event.x, y: event.y, radius: brush.radius, value: brush.value });
+    return true;
+  },
+  plots: [
+    {
+      kind: 'custom',
+      id: 'probe',
+      title: 'Temperature along the probe line',
+      xLabel: 'x (m)',
+      yLabel: 'T (°C)',
+      traces({ state, params }) {
+        const nx = numberParam(params, 'nx');
+        const ny = numberParam(params, 'ny');
+        const Lx = numberParam(params, 'Lx');
+        const Ly = numberParam(params, 'Ly');
+        if (!state || state.length !== nx * ny) return [];
+        const j = Math.round(probeFraction * (ny - 1));
+        const x = Array.from({ length: nx }, (_, i) => (i * Lx) / (nx - 1));
+        const y = Array.from({ length: nx }, (_, i) => state[j * nx + i]!);
+        return [{ type: 'scatter', mode: 'lines', name: `y = ${((j * Ly) / (ny - 1)).toPrecision(3)} m`, x, y, line: { color: '#d9480f', width: 2.5 } }];
+      },
+    },
+    { kind: 'series', id: 'temperatures', title: 'Temperatures', columns: ['T_center', 'T_mean', 'T_max'], labels: ['centre', 'mean', 'max'], yLabel: 'T (°C)' },
+    { kind: 'series', id: 'iterations', title: 'Solver iterations per step', columns: ['iterations'], labels: ['iterations (V-cycles for multigrid)'], yLabel: 'iterations', markers: true },
+    { kind: 'series', id: 'residual', title: 'Final relative residual per step', columns: ['residual'], labels: ['residual'], yLabel: '‖r‖/‖b‖', logY: true },
+  ],
+  equations: [
+    String.raw`\frac{\partial T}{\partial t} = \alpha\,\nabla^2 T + \frac{q}{\rho c_p},\qquad \rho c_p = k/\alpha`,
+    String.raw`\left(I - \theta\,\Delta t\,\alpha L_h\right) T^{n+1} = \left(I + (1-\theta)\,\Delta t\,\alpha L_h\right) T^{n} + \Delta t\left(\alpha g + \tfrac{\alpha}{k} q\right),\qquad \theta = 0,\ 1,\ \tfrac12`,
+    String.raw`(L_h T)_{ij} = \frac{T_{i-1,j} - 2T_{ij} + T_{i+1,j}}{\Delta x^2} + \frac{T_{i,j-1} - 2T_{ij} + T_{i,j+1}}{\Delta y^2}`,
+    String.raw`\text{Neumann: } -k\,\partial_n T = -q_{\text{in}},\qquad \text{Robin: } -k\,\partial_n T = h\,(T - T_\infty),\qquad \mathrm{Fo} = \frac{\alpha\,\Delta t}{2}\Big(\frac{1}{\Delta x^2} + \frac{1}{\Delta y^2}\Big) \le \tfrac14`,
+  ],
+  notes(p, analysis) {
+    const a = analysis as { dx: number; dy: number; dt: number; explicitLimit: number; fourier: number; fourierLimit: number };
+    const f = (v: number) => Number(v.toPrecision(4));
+    const explicit = p.scheme === 'explicit';
+    return `<h3>Grid and time step</h3>
+      <p data-testid="fourier">Δx = ${f(a.dx)} m, Δy = ${f(a.dy)} m, Δt = ${f(a.dt)} s:
+      Fourier number <b>Fo = ${f(a.fourier)}</b>; the explicit scheme needs Fo ≤ ${a.fourierLimit}, i.e. Δt ≤ ${f(a.explicitLimit)} s.
+      ${explicit ? (a.fourier > a.fourierLimit ? '<b>Above the limit: this run will blow up.</b>' : 'Within the limit.') : 'Implicit and Crank–Nicolson are stable at any Δt; their accuracy still needs a small one.'}</p>
+      <p>Drag the dashed probe line to move the profile; choose a paint mode to set temperatures or heat sources with the pointer
+      (painting changes the running state; it is not part of the link).</p>
+      <p>Boundary nodes on Neumann and Robin edges are unknowns whose stencil uses a ghost node removed through the
+      boundary condition, so the scheme stays second order and an insulated plate keeps its heat exactly. Implicit
+      steps are solved to the relative residual <i>tol</i>, warm-started from the last step.</p>`;
+  },
+};
