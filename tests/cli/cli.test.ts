@@ -20,7 +20,7 @@ function rejects(argv: string[], pattern: RegExp) {
 describe('simlab list', () => {
   it('describes every model with its parameters, state names and presets', () => {
     const list = json(['list']);
-    expect(list.map((m: { id: string }) => m.id)).toEqual(['parabola-ball', 'pulley-chaos']);
+    expect(list.map((m: { id: string }) => m.id)).toEqual(['parabola-ball', 'pulley-chaos', 'heat-plate']);
     const pulley = list[1];
     expect(pulley).toMatchObject({ id: 'pulley-chaos', chapter: 'A', state: ['x1', 'x2', 'v1', 'v2'] });
     expect(pulley.params[0]).toEqual({ name: 'omega', label: 'ω = √(k/m)', unit: 'rad/s', kind: 'number', min: 0.1, max: 5, default: 1 });
@@ -99,4 +99,38 @@ describe('simlab run', () => {
     expect(bad.stdout).toBe('');
     expect(bad.stderr.trim().split('\n')).toEqual(['simlab: omega=99 is not allowed: omega must be a number from 0.1 to 5 rad/s']);
   });
+});
+
+describe('simlab run heat-plate', () => {
+  it('gives the catalogue columns and, with --field, the final field', () => {
+    const out = json(['run', 'heat-plate', '--set', 'nx=9', '--set', 'ny=9', '--t-end', '100', '--every', '50', '--field']);
+    expect(out.columns).toEqual(['t', 'T_center', 'T_mean', 'T_max', 'iterations', 'residual']);
+    expect(out.rows.map((row: number[]) => row[0])).toEqual([0, 50, 100]);
+    expect(out.field.nx).toBe(9);
+    expect(out.field.values).toHaveLength(81);
+    expect(out.field.values.slice(0, 9)).toEqual([50, 100, 100, 100, 100, 100, 100, 100, 50]);
+    expect(out.analysis.fourier).toBeCloseTo(0.25, 12);
+    expect(out.stats).toMatchObject({ steps: expect.any(Number), iterations: expect.any(Number) });
+    expect(out).not.toHaveProperty('solver');
+  });
+
+  it('stops an unstable explicit run with a message naming the Fourier number, with finite rows', () => {
+    const result = runCommand(['run', 'heat-plate', '--set', 'scheme=explicit', '--set', 'dt=0.8', '--t-end', '100000', '--every', '1']);
+    expect(result.code).toBe(1);
+    expect(result.stderr.trim().split('\n')).toHaveLength(1);
+    expect(result.stderr).toMatch(/unstable at Fourier number Fo = 0\.3277 > 0\.25/);
+    const out = JSON.parse(result.stdout);
+    expect(out.status).toBe('failed');
+    for (const row of out.rows) for (const value of row) expect(Number.isFinite(value)).toBe(true);
+  });
+
+  it.each([
+    [['run', 'heat-plate', '--set', 'bc_left=wall'], /bc_left=wall is not allowed: bc_left must be one of dirichlet, neumann, robin/],
+    [['run', 'heat-plate', '--set', 'bc_middle=neumann'], /unknown parameter 'bc_middle'/],
+    [['run', 'heat-plate', '--set', 'scheme=leapfrog'], /scheme=leapfrog .*explicit, implicit, crank-nicolson/],
+    [['run', 'heat-plate', '--set', 'solver=lu'], /solver=lu .*jacobi, gauss-seidel, sor, cg, multigrid/],
+    [['run', 'heat-plate', '--set', 'nx=2'], /nx=2 .*whole number from 3 to 1025/],
+    [['run', 'heat-plate', '--set', 'nx=10.5'], /nx=10.5/],
+    [['run', 'heat-plate', '--method', 'rk4'], /--method does not apply to heat-plate/],
+  ])('rejects %j with exit code 2', (argv, pattern) => rejects(argv, pattern));
 });

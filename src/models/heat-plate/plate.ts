@@ -41,6 +41,38 @@ export function fourierNumber(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' |
   return (s.alpha * dt * (1 / (dx * dx) + 1 / (dy * dy))) / 2;
 }
 
+/** The operators of one step size: M⁺ = I − θΔtαL on the left, I + (1 − θ)ΔtαL on the right, and the forcing. */
+class StepKit {
+  readonly rhsOperator: GridOperator;
+  readonly lhs: GridOperator | null;
+  readonly multigrid: Multigrid | null;
+  readonly forcing: Float64Array;
+  hasForcing = false;
+
+  constructor(readonly settings: PlateSettings, readonly dt: number, private readonly boundaryTerms: Float64Array, source: Float64Array) {
+    const { nx, ny, alpha, boundaries } = settings;
+    const { dx, dy } = gridSpacing(settings);
+    const theta = settings.scheme === 'explicit' ? 0 : settings.scheme === 'implicit' ? 1 : 0.5;
+    this.rhsOperator = new GridOperator(nx, ny, dx, dy, -(1 - theta) * dt * alpha, boundaries);
+    this.lhs = theta > 0 ? new GridOperator(nx, ny, dx, dy, theta * dt * alpha, boundaries) : null;
+    this.multigrid = this.lhs && settings.solver === 'multigrid' ? new Multigrid(this.lhs) : null;
+    this.forcing = new Float64Array(nx * ny);
+    this.updateForcing(source);
+  }
+
+  /** Δt(α g + α q/k) at the free nodes. */
+  updateForcing(source: Float64Array): void {
+    const { alpha, conductivity } = this.settings;
+    const fixed = this.rhsOperator.fixed;
+    this.hasForcing = false;
+    for (let p = 0; p < this.forcing.length; p++) {
+      const value = fixed[p] ? 0 : this.dt * alpha * (this.boundaryTerms[p]! + source[p]! / conductivity);
+      this.forcing[p] = value;
+      if (value !== 0) this.hasForcing = true;
+    }
+  }
+}
+
 const MAX_SWEEPS = 20000;
 const EMPTY = new Float64Array(0);
 const MAX_CYCLES = 100;
@@ -70,11 +102,10 @@ export class HeatPlate implements SimulationRun {
   private readonly rhs: Float64Array;
   private readonly source: Float64Array;
   private readonly boundaryTerms: Float64Array;
-  private readonly forcing: Float64Array;
-  private hasForcing = false;
-  private readonly lhs: GridOperator | null;
+  private readonly kit: StepKit;
+  /** A shorter last step that lands on tEnd, built when needed. */
+  private finalKit: StepKit | null = null;
   private readonly rhsOperator: GridOperator;
-  private readonly multigrid: Multigrid | null;
   private readonly workspace: SolverWorkspace;
   private lastSolve: SolveResult = { iterations: 0, residual: 0, converged: true };
   private readonly every: number;
@@ -86,7 +117,7 @@ export class HeatPlate implements SimulationRun {
   private readonly blowUpBound: number;
 
   constructor(private readonly settings: PlateSettings, options: { every: number; tEnd?: number }) {
-    const { nx, ny, alpha } = settings;
+    const { nx, ny } = settings;
     const { dx, dy } = gridSpacing(settings);
     const size = nx * ny;
     this.dt = settings.dt > 0 ? settings.dt : explicitLimit(settings);
@@ -98,15 +129,11 @@ export class HeatPlate implements SimulationRun {
     this.rhs = new Float64Array(size);
     this.source = new Float64Array(size);
     this.boundaryTerms = new Float64Array(size);
-    this.forcing = new Float64Array(size);
     this.workspace = new SolverWorkspace(size);
-    const theta = settings.scheme === 'explicit' ? 0 : settings.scheme === 'implicit' ? 1 : 0.5;
     const b = settings.boundaries;
-    this.rhsOperator = new GridOperator(nx, ny, dx, dy, -(1 - theta) * this.dt * alpha, b);
-    this.lhs = theta > 0 ? new GridOperator(nx, ny, dx, dy, theta * this.dt * alpha, b) : null;
-    this.multigrid = this.lhs && settings.solver === 'multigrid' ? new Multigrid(this.lhs) : null;
-    this.rhsOperator.boundaryForcing(settings.conductivity, this.boundaryTerms);
-    this.updateForcing();
+    new GridOperator(nx, ny, dx, dy, 0, b).boundaryForcing(settings.conductivity, this.boundaryTerms);
+    this.kit = new StepKit(settings, this.dt, this.boundaryTerms, this.source);
+    this.rhsOperator = this.kit.rhsOperator;
     this.initialise();
     let bound = 1;
     for (let p = 0; p < size; p++) bound = Math.max(bound, Math.abs(this.state[p]!));
@@ -134,19 +161,23 @@ export class HeatPlate implements SimulationRun {
       this.sampleIndex = 1;
     }
     let complete = true;
-    while (this.status === 'running' && this.nextTime() <= goal * (1 + 1e-12)) {
+    for (;;) {
+      if (this.status !== 'running') break;
+      const kit = this.kitFor(goal);
+      if (!kit) break;
       if (deadline !== undefined && performance.now() > deadline) {
         complete = false;
         break;
       }
       // Observables cost a sweep of the grid: only around sample times.
-      const sampleDue = this.every > 0 && this.sampleIndex * this.every <= this.nextTime() * (1 + 1e-12);
+      const end = kit === this.kit ? this.nextTime() : this.tEnd;
+      const sampleDue = this.every > 0 && this.sampleIndex * this.every <= end * (1 + 1e-12);
       if (sampleDue) {
         if (!this.observablesFresh) this.computeObservables();
         this.previous.set(this.observables);
       }
       const before = this.t;
-      this.step();
+      this.step(kit);
       if (this.status !== 'running') break;
       if (sampleDue) this.emitSamples(before, sink);
     }
@@ -188,7 +219,10 @@ export class HeatPlate implements SimulationRun {
         target[p] = action.value;
       }
     }
-    if (target === this.source) this.updateForcing();
+    if (target === this.source) {
+      this.kit.updateForcing(this.source);
+      this.finalKit?.updateForcing(this.source);
+    }
     this.observablesFresh = false;
     this.computeObservables();
     // Painting changes the heat content on purpose: measure drift from here on.
@@ -205,6 +239,15 @@ export class HeatPlate implements SimulationRun {
 
   private nextTime(): number {
     return (this.steps + 1) * this.dt;
+  }
+
+  /** The step to take next toward `goal`: a whole step, the partial one onto tEnd, or none. */
+  private kitFor(goal: number): StepKit | null {
+    if (this.nextTime() <= goal * (1 + 1e-12)) return this.kit;
+    const remaining = this.tEnd - this.t;
+    if (goal < this.tEnd || remaining <= 1e-9 * this.dt) return null;
+    this.finalKit ??= new StepKit(this.settings, remaining, this.boundaryTerms, this.source);
+    return this.finalKit;
   }
 
   private initialise(): void {
@@ -225,37 +268,27 @@ export class HeatPlate implements SimulationRun {
     }
   }
 
-  /** Δt(α g + α q/k) at the free nodes. */
-  private updateForcing(): void {
-    const { alpha, conductivity } = this.settings;
-    const fixed = this.rhsOperator.fixed;
-    this.hasForcing = false;
-    for (let p = 0; p < this.forcing.length; p++) {
-      const value = fixed[p] ? 0 : this.dt * alpha * (this.boundaryTerms[p]! + this.source[p]! / conductivity);
-      this.forcing[p] = value;
-      if (value !== 0) this.hasForcing = true;
-    }
-  }
-
-  private step(): void {
-    const { state, forcing } = this;
+  private step(kit: StepKit): void {
+    const { state } = this;
+    const { forcing } = kit;
     const n = state.length;
-    if (!this.lhs) {
-      this.rhsOperator.apply(state, this.next);
-      if (this.hasForcing) for (let p = 0; p < n; p++) this.next[p] = this.next[p]! + forcing[p]!;
+    if (!kit.lhs) {
+      kit.rhsOperator.apply(state, this.next);
+      if (kit.hasForcing) for (let p = 0; p < n; p++) this.next[p] = this.next[p]! + forcing[p]!;
       this.lastSolve = { iterations: 0, residual: 0, converged: true };
     } else {
-      this.rhsOperator.apply(state, this.rhs);
-      if (this.hasForcing) for (let p = 0; p < n; p++) this.rhs[p] = this.rhs[p]! + forcing[p]!;
+      kit.rhsOperator.apply(state, this.rhs);
+      if (kit.hasForcing) for (let p = 0; p < n; p++) this.rhs[p] = this.rhs[p]! + forcing[p]!;
       this.next.set(state);
-      this.lastSolve = this.solve(this.lhs, this.next, this.rhs);
+      this.lastSolve = this.solve(kit, this.next, this.rhs);
       this.totalIterations += this.lastSolve.iterations;
     }
     const old = this.state;
     this.state = this.next;
     this.next = old;
     this.steps++;
-    this.t = this.steps * this.dt;
+    // Whole steps land on multiples of Δt exactly; a final partial step lands on tEnd.
+    this.t = kit === this.kit ? this.steps * this.dt : this.tEnd;
     this.observablesFresh = false;
     if (!this.lastSolve.converged) {
       this.computeObservables();
@@ -266,7 +299,8 @@ export class HeatPlate implements SimulationRun {
     if (this.settings.scheme === 'explicit' && this.fourier > FOURIER_LIMIT) this.checkStability();
   }
 
-  private solve(op: GridOperator, x: Float64Array, b: Float64Array): SolveResult {
+  private solve(kit: StepKit, x: Float64Array, b: Float64Array): SolveResult {
+    const op = kit.lhs!;
     const { solver, tol, sorOmega } = this.settings;
     switch (solver) {
       case 'jacobi':
@@ -278,7 +312,7 @@ export class HeatPlate implements SimulationRun {
       case 'cg':
         return conjugateGradient(op, x, b, tol, Math.max(MAX_SWEEPS, 4 * op.size), this.workspace);
       case 'multigrid':
-        return this.multigrid!.solve(x, b, tol, MAX_CYCLES);
+        return kit.multigrid!.solve(x, b, tol, MAX_CYCLES);
     }
   }
 
