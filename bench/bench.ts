@@ -13,6 +13,7 @@ import { ExplicitRungeKutta } from '../src/solvers/explicitRungeKutta';
 import { methods } from '../src/solvers/methods';
 import { ARENSTORF_PERIOD, arenstorf } from '../tests/solvers/problems';
 import { handwrittenPulleyDopri5 } from './handwrittenDopri5';
+import { heatPlateBench } from './heatPlate';
 
 const results: string[] = [];
 function report(line: string): void {
@@ -163,6 +164,8 @@ const y0 = [1.6, -0.4, 0, 0];
   const ms = performance.now() - start;
   report(`\npulley defaults (${pulleyChaos.solverDefaults.method}, rtol ${pulleyChaos.solverDefaults.rtol}), t = 0…1000: max |ΔH/H| = ${run.invariants.H!.largest.toExponential(2)} (goal < 1e-8), ${run.stats.evaluations} evaluations, ${(1000 / (ms / 1000)).toFixed(0)}× real time`);
 }
+
+heatPlateBench(report);
 
 /**
  * Evaluations needed for `target` error, read off the work–precision envelope: points ordered by

@@ -39,6 +39,8 @@ export class GridOperator {
   readonly diagonal: number;
   /** 1 at Dirichlet nodes. */
   readonly fixed: Uint8Array;
+  /** The Dirichlet nodes' indices. */
+  readonly fixedIndex: Int32Array;
   /** Non-Dirichlet boundary nodes, red ones (i + j even) first, then black from `edgeSplit`. */
   readonly edgeIndex: Int32Array;
   readonly edgeSplit: number;
@@ -50,6 +52,9 @@ export class GridOperator {
   readonly weight: Float64Array;
   /** Position of each node in the edge list, −1 for interior and fixed nodes. */
   readonly edgeSlot: Int32Array;
+  private readonly coupledIndex: Int32Array;
+  private readonly coupledNeighbour: Int32Array;
+  private readonly coupledCoefficient: Float64Array;
 
   constructor(
     readonly nx: number,
@@ -77,6 +82,9 @@ export class GridOperator {
         else edges.push(p);
       }
     }
+    const fixedNodes: number[] = [];
+    this.forEachFixed((p) => fixedNodes.push(p));
+    this.fixedIndex = Int32Array.from(fixedNodes);
     const red = edges.filter((p) => ((p % nx) + Math.floor(p / nx)) % 2 === 0);
     const black = edges.filter((p) => ((p % nx) + Math.floor(p / nx)) % 2 === 1);
     this.edgeIndex = Int32Array.from([...red, ...black]);
@@ -88,6 +96,42 @@ export class GridOperator {
     for (let m = 0; m < count; m++) this.fillEdgeRow(m);
     this.edgeSlot = new Int32Array(this.size).fill(-1);
     for (let m = 0; m < count; m++) this.edgeSlot[this.edgeIndex[m]!] = m;
+    // Free nodes with a fixed neighbour, and the coefficients that couple them to it.
+    const coupled: [number, number[], number[]][] = [];
+    for (let p = 0; p < this.size; p++) {
+      if (this.fixed[p]) continue;
+      const neighbours: number[] = [];
+      const coefficients: number[] = [];
+      this.forEachNeighbour(p, (q, coefficient) => {
+        if (this.fixed[q] && coefficient !== 0) {
+          neighbours.push(q);
+          coefficients.push(coefficient);
+        }
+      });
+      if (neighbours.length > 0) coupled.push([p, neighbours, coefficients]);
+    }
+    this.coupledIndex = Int32Array.from(coupled.map(([p]) => p));
+    this.coupledNeighbour = new Int32Array(4 * coupled.length);
+    this.coupledCoefficient = new Float64Array(4 * coupled.length);
+    coupled.forEach(([p, neighbours, coefficients], m) => {
+      for (let k = 0; k < 4; k++) {
+        this.coupledNeighbour[4 * m + k] = neighbours[k] ?? p;
+        this.coupledCoefficient[4 * m + k] = coefficients[k] ?? 0;
+      }
+    });
+  }
+
+  /** Calls `action` with each neighbour of free node p and its coefficient in M. */
+  private forEachNeighbour(p: number, action: (q: number, coefficient: number) => void): void {
+    const slot = this.edgeSlot[p]!;
+    if (slot >= 0) {
+      for (let k = 0; k < 4; k++) action(this.edgeNeighbour[4 * slot + k]!, this.edgeCoefficient[4 * slot + k]!);
+      return;
+    }
+    action(p - 1, -this.cx);
+    action(p + 1, -this.cx);
+    action(p - this.nx, -this.cy);
+    action(p + this.nx, -this.cy);
   }
 
   isDirichlet(i: number, j: number): boolean {
@@ -176,14 +220,40 @@ export class GridOperator {
     this.edgeDiagonal[m] = diagonal;
   }
 
-  /** out = M x (identity rows at fixed nodes). */
+  /**
+   * out = M x (identity rows at fixed nodes). This is the explicit step's kernel: interior rows go
+   * two at a time with the horizontal neighbours carried in registers, so each output costs two
+   * fresh loads instead of five (about a third of a plain triad's speed here, against a quarter).
+   */
   apply(x: Float64Array, out: Float64Array): void {
     const { nx, ny, cx, cy, diagonal } = this;
-    for (let j = 1; j < ny - 1; j++) {
+    let j = 1;
+    for (; j + 1 < ny - 1; j += 2) {
+      const r0 = j * nx;
+      const r1 = r0 + nx;
+      let left0 = x[r0]!;
+      let centre0 = x[r0 + 1]!;
+      let left1 = x[r1]!;
+      let centre1 = x[r1 + 1]!;
+      for (let i = 1; i < nx - 1; i++) {
+        const p = r0 + i;
+        const q = r1 + i;
+        const right0 = x[p + 1]!;
+        const right1 = x[q + 1]!;
+        out[p] = diagonal * centre0 - cx * (left0 + right0) - cy * (x[p - nx]! + centre1);
+        out[q] = diagonal * centre1 - cx * (left1 + right1) - cy * (centre0 + x[q + nx]!);
+        left0 = centre0;
+        centre0 = right0;
+        left1 = centre1;
+        centre1 = right1;
+      }
+    }
+    for (; j < ny - 1; j++) {
       const row = j * nx;
       for (let p = row + 1; p < row + nx - 1; p++) out[p] = diagonal * x[p]! - cx * (x[p - 1]! + x[p + 1]!) - cy * (x[p - nx]! + x[p + nx]!);
     }
-    this.forEachFixed((p) => (out[p] = x[p]!));
+    const fixedNodes = this.fixedIndex;
+    for (let m = 0; m < fixedNodes.length; m++) out[fixedNodes[m]!] = x[fixedNodes[m]!]!;
     const { edgeIndex, edgeDiagonal, edgeNeighbour: nb, edgeCoefficient: co } = this;
     for (let m = 0; m < edgeIndex.length; m++) {
       const p = edgeIndex[m]!;
@@ -192,11 +262,35 @@ export class GridOperator {
     }
   }
 
-  /** r = b − M x at free nodes, 0 at fixed ones; returns ‖r‖₂. */
+  /** r = b − M x at free nodes, 0 at fixed ones; returns ‖r‖₂. Interior rows two at a time, as in apply. */
   residual(x: Float64Array, b: Float64Array, r: Float64Array): number {
     const { nx, ny, cx, cy, diagonal } = this;
     let sum = 0;
-    for (let j = 1; j < ny - 1; j++) {
+    let j = 1;
+    for (; j + 1 < ny - 1; j += 2) {
+      const r0 = j * nx;
+      const r1 = r0 + nx;
+      let left0 = x[r0]!;
+      let centre0 = x[r0 + 1]!;
+      let left1 = x[r1]!;
+      let centre1 = x[r1 + 1]!;
+      for (let i = 1; i < nx - 1; i++) {
+        const p = r0 + i;
+        const q = r1 + i;
+        const right0 = x[p + 1]!;
+        const right1 = x[q + 1]!;
+        const value0 = b[p]! - (diagonal * centre0 - cx * (left0 + right0) - cy * (x[p - nx]! + centre1));
+        const value1 = b[q]! - (diagonal * centre1 - cx * (left1 + right1) - cy * (centre0 + x[q + nx]!));
+        r[p] = value0;
+        r[q] = value1;
+        sum += value0 * value0 + value1 * value1;
+        left0 = centre0;
+        centre0 = right0;
+        left1 = centre1;
+        centre1 = right1;
+      }
+    }
+    for (; j < ny - 1; j++) {
       const row = j * nx;
       for (let p = row + 1; p < row + nx - 1; p++) {
         const value = b[p]! - (diagonal * x[p]! - cx * (x[p - 1]! + x[p + 1]!) - cy * (x[p - nx]! + x[p + nx]!));
@@ -204,7 +298,8 @@ export class GridOperator {
         sum += value * value;
       }
     }
-    this.forEachFixed((p) => (r[p] = 0));
+    const fixedNodes = this.fixedIndex;
+    for (let m = 0; m < fixedNodes.length; m++) r[fixedNodes[m]!] = 0;
     const { edgeIndex, edgeDiagonal, edgeNeighbour: nb, edgeCoefficient: co } = this;
     for (let m = 0; m < edgeIndex.length; m++) {
       const p = edgeIndex[m]!;
@@ -220,12 +315,21 @@ export class GridOperator {
    * The norm of the right side with the fixed nodes' known contributions moved into it,
    * ‖b − M x_fixed‖ over the free nodes (x_fixed: x at fixed nodes, 0 elsewhere). Relative
    * residuals are measured against it: at large Δt the solution is set by the boundary values,
-   * not by b, and ‖b‖ alone would ask for more digits than floating point has.
+   * not by b, and ‖b‖ alone would ask for more digits than floating point has. Only nodes next to
+   * a fixed node differ from b, so this is one pass over b and a walk along the boundary.
    */
-  rightSideNorm(x: Float64Array, b: Float64Array, scratch: Float64Array, r: Float64Array): number {
-    for (let p = 0; p < this.size; p++) scratch[p] = this.fixed[p] ? x[p]! : 0;
-    const norm = this.residual(scratch, b, r);
-    return norm > 0 ? norm : 1;
+  rightSideNorm(x: Float64Array, b: Float64Array): number {
+    const { fixed, size, coupledIndex, coupledNeighbour, coupledCoefficient } = this;
+    let sum = 0;
+    for (let p = 0; p < size; p++) if (!fixed[p]) sum += b[p]! * b[p]!;
+    for (let m = 0; m < coupledIndex.length; m++) {
+      const p = coupledIndex[m]!;
+      let coupling = 0;
+      for (let k = 4 * m; k < 4 * m + 4; k++) coupling += coupledCoefficient[k]! * x[coupledNeighbour[k]!]!;
+      const corrected = b[p]! - coupling;
+      sum += corrected * corrected - b[p]! * b[p]!;
+    }
+    return sum > 0 ? Math.sqrt(sum) : 1;
   }
 
   /**
@@ -249,12 +353,17 @@ export class GridOperator {
       if (m >= 0) this.relaxEdgeNode(x, b, omega, m);
     };
     for (let i = 0; i < nx; i++) relaxEdge(i);
+    // Multiply, don't divide: the sweep is a chain of dependent updates, and division is slow.
+    const inverse = 1 / diagonal;
     for (let j = 1; j < ny - 1; j++) {
       const row = j * nx;
       relaxEdge(row);
+      let left = x[row]!;
       for (let p = row + 1; p < row + nx - 1; p++) {
-        const update = (b[p]! + cx * (x[p - 1]! + x[p + 1]!) + cy * (x[p - nx]! + x[p + nx]!)) / diagonal;
-        x[p] = x[p]! + omega * (update - x[p]!);
+        const centre = x[p]!;
+        const update = (b[p]! + cx * (left + x[p + 1]!) + cy * (x[p - nx]! + x[p + nx]!)) * inverse;
+        left = centre + omega * (update - centre);
+        x[p] = left;
       }
       relaxEdge(row + nx - 1);
     }

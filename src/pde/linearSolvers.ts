@@ -23,15 +23,15 @@ export class SolverWorkspace {
   }
 }
 
-function scaleOf(op: GridOperator, x: Float64Array, b: Float64Array, work: SolverWorkspace): number {
-  return op.rightSideNorm(x, b, work.q, work.r);
+function scaleOf(op: GridOperator, x: Float64Array, b: Float64Array): number {
+  return op.rightSideNorm(x, b);
 }
 
 /** Jacobi: x ← x + D⁻¹(b − M x). Converges slowly; here for teaching and comparison. */
 export function jacobi(op: GridOperator, x: Float64Array, b: Float64Array, tol: number, maxIterations: number, work: SolverWorkspace): SolveResult {
   const { r, diagonal } = work;
   op.diagonalEntries(diagonal);
-  const scale = scaleOf(op, x, b, work);
+  const scale = scaleOf(op, x, b);
   let residual = op.residual(x, b, r) / scale;
   let iterations = 0;
   while (residual > tol && iterations < maxIterations) {
@@ -52,7 +52,7 @@ export function successiveOverRelaxation(
   maxIterations: number,
   work: SolverWorkspace,
 ): SolveResult {
-  const scale = scaleOf(op, x, b, work);
+  const scale = scaleOf(op, x, b);
   let residual = op.residual(x, b, work.r) / scale;
   let iterations = 0;
   while (residual > tol && iterations < maxIterations) {
@@ -71,36 +71,40 @@ export function conjugateGradient(op: GridOperator, x: Float64Array, b: Float64A
   const { r, p, q } = work;
   const w = op.weight;
   const n = op.size;
-  const scale = scaleOf(op, x, b, work);
-  let norm = op.residual(x, b, r);
-  let rr = 0;
-  for (let k = 0; k < n; k++) {
-    p[k] = r[k]!;
-    rr += w[k]! * r[k]! * r[k]!;
-  }
+  const scale = scaleOf(op, x, b);
   let iterations = 0;
-  while (norm / scale > tol && iterations < maxIterations) {
-    op.apply(p, q);
-    let pq = 0;
-    for (let k = 0; k < n; k++) pq += w[k]! * p[k]! * q[k]!;
-    if (!(pq > 0)) break;
-    const alpha = rr / pq;
-    let rrNext = 0;
-    let sum = 0;
+  let residual = op.residual(x, b, r) / scale;
+  // The recurrence's residual drifts from the true one; when it claims convergence the true
+  // residual decides, and CG restarts from it if that is not yet good enough.
+  for (let restart = 0; restart < 10 && residual > tol && iterations < maxIterations; restart++) {
+    let rr = 0;
     for (let k = 0; k < n; k++) {
-      x[k] = x[k]! + alpha * p[k]!;
-      const value = r[k]! - alpha * q[k]!;
-      r[k] = value;
-      rrNext += w[k]! * value * value;
-      sum += value * value;
+      p[k] = r[k]!;
+      rr += w[k]! * r[k]! * r[k]!;
     }
-    norm = Math.sqrt(sum);
-    const beta = rrNext / rr;
-    rr = rrNext;
-    for (let k = 0; k < n; k++) p[k] = r[k]! + beta * p[k]!;
-    iterations++;
+    let norm = residual * scale;
+    while (norm / scale > tol && iterations < maxIterations) {
+      op.apply(p, q);
+      let pq = 0;
+      for (let k = 0; k < n; k++) pq += w[k]! * p[k]! * q[k]!;
+      if (!(pq > 0)) break;
+      const alpha = rr / pq;
+      let rrNext = 0;
+      let sum = 0;
+      for (let k = 0; k < n; k++) {
+        x[k] = x[k]! + alpha * p[k]!;
+        const value = r[k]! - alpha * q[k]!;
+        r[k] = value;
+        rrNext += w[k]! * value * value;
+        sum += value * value;
+      }
+      norm = Math.sqrt(sum);
+      const beta = rrNext / rr;
+      rr = rrNext;
+      for (let k = 0; k < n; k++) p[k] = r[k]! + beta * p[k]!;
+      iterations++;
+    }
+    residual = op.residual(x, b, r) / scale;
   }
-  // The recurrence drifts from the true residual over many iterations: report the true one.
-  const residual = op.residual(x, b, r) / scale;
   return { iterations, residual, converged: residual <= tol };
 }

@@ -56,7 +56,7 @@ export class Multigrid {
   /** V-cycles from the given x until the relative residual (GridOperator.rightSideNorm) is at most tol. */
   solve(x: Float64Array, b: Float64Array, tol: number, maxCycles: number): SolveResult {
     const fine = this.levels[0]!.op;
-    const scale = fine.rightSideNorm(x, b, this.levels[0]!.r, this.fineResidual);
+    const scale = fine.rightSideNorm(x, b);
     let residual = fine.residual(x, b, this.fineResidual) / scale;
     let iterations = 0;
     while (residual > tol && iterations < maxCycles) {
@@ -95,11 +95,28 @@ function homogeneous(boundaries: Boundaries): Boundaries {
 function restrict(fine: Float64Array, fineOp: GridOperator, coarse: Float64Array, coarseOp: GridOperator, halvedX: boolean, halvedY: boolean): void {
   const fnx = fineOp.nx;
   const fny = fineOp.ny;
+  const cnx = coarseOp.nx;
+  const cny = coarseOp.ny;
   const mirror = (k: number, n: number) => (k < 0 ? -k : k >= n ? 2 * (n - 1) - k : k);
-  for (let J = 0; J < coarseOp.ny; J++) {
+  // Interior coarse nodes of a fully halved grid: the 9-point stencil without any mirroring.
+  if (halvedX && halvedY) {
+    for (let J = 1; J < cny - 1; J++) {
+      const centreRow = 2 * J * fnx;
+      for (let I = 1; I < cnx - 1; I++) {
+        const p = centreRow + 2 * I;
+        coarse[J * cnx + I] =
+          0.25 * fine[p]! +
+          0.125 * (fine[p - 1]! + fine[p + 1]! + fine[p - fnx]! + fine[p + fnx]!) +
+          0.0625 * (fine[p - fnx - 1]! + fine[p - fnx + 1]! + fine[p + fnx - 1]! + fine[p + fnx + 1]!);
+      }
+    }
+  }
+  for (let J = 0; J < cny; J++) {
     const j = halvedY ? 2 * J : J;
-    for (let I = 0; I < coarseOp.nx; I++) {
-      const P = J * coarseOp.nx + I;
+    const boundaryRow = J === 0 || J === cny - 1;
+    for (let I = 0; I < cnx; I++) {
+      if (halvedX && halvedY && !boundaryRow && I > 0 && I < cnx - 1) continue;
+      const P = J * cnx + I;
       if (coarseOp.fixed[P]) {
         coarse[P] = 0;
         continue;
@@ -122,11 +139,33 @@ function restrict(fine: Float64Array, fineOp: GridOperator, coarse: Float64Array
 /** Bilinear interpolation of the coarse correction, added to the fine x at free nodes. */
 function prolongAdd(coarse: Float64Array, coarseOp: GridOperator, fine: Float64Array, fineOp: GridOperator, halvedX: boolean, halvedY: boolean): void {
   const cnx = coarseOp.nx;
-  for (let j = 0; j < fineOp.ny; j++) {
+  const fnx = fineOp.nx;
+  const fny = fineOp.ny;
+  if (halvedX && halvedY) {
+    // Interior fine rows, by parity; the boundary rows and columns (where fixed nodes are) below.
+    for (let j = 1; j < fny - 1; j++) {
+      const J = j >> 1;
+      const odd = (j & 1) === 1;
+      const row = j * fnx;
+      const c0 = J * cnx;
+      const c1 = c0 + cnx;
+      for (let i = 1; i < fnx - 1; i++) {
+        const I = i >> 1;
+        let value: number;
+        if ((i & 1) === 0) value = odd ? 0.5 * (coarse[c0 + I]! + coarse[c1 + I]!) : coarse[c0 + I]!;
+        else if (!odd) value = 0.5 * (coarse[c0 + I]! + coarse[c0 + I + 1]!);
+        else value = 0.25 * (coarse[c0 + I]! + coarse[c0 + I + 1]! + coarse[c1 + I]! + coarse[c1 + I + 1]!);
+        fine[row + i] = fine[row + i]! + value;
+      }
+    }
+  }
+  for (let j = 0; j < fny; j++) {
+    const boundaryRow = j === 0 || j === fny - 1;
     const J0 = halvedY ? j >> 1 : j;
     const oddY = halvedY && (j & 1) === 1;
-    for (let i = 0; i < fineOp.nx; i++) {
-      const p = j * fineOp.nx + i;
+    for (let i = 0; i < fnx; i++) {
+      if (halvedX && halvedY && !boundaryRow && i > 0 && i < fnx - 1) continue;
+      const p = j * fnx + i;
       if (fineOp.fixed[p]) continue;
       const I0 = halvedX ? i >> 1 : i;
       const oddX = halvedX && (i & 1) === 1;

@@ -115,6 +115,8 @@ export class HeatPlate implements SimulationRun {
   private readonly sampleRow = new Float64Array(5);
   private observablesFresh = false;
   private readonly blowUpBound: number;
+  /** Whether `next` holds the field one whole step back (for the extrapolated warm start). */
+  private historyValid = false;
 
   constructor(private readonly settings: PlateSettings, options: { every: number; tEnd?: number }) {
     const { nx, ny } = settings;
@@ -219,6 +221,7 @@ export class HeatPlate implements SimulationRun {
         target[p] = action.value;
       }
     }
+    this.historyValid = false;
     if (target === this.source) {
       this.kit.updateForcing(this.source);
       this.finalKit?.updateForcing(this.source);
@@ -279,13 +282,18 @@ export class HeatPlate implements SimulationRun {
     } else {
       kit.rhsOperator.apply(state, this.rhs);
       if (kit.hasForcing) for (let p = 0; p < n; p++) this.rhs[p] = this.rhs[p]! + forcing[p]!;
-      this.next.set(state);
-      this.lastSolve = this.solve(kit, this.next, this.rhs);
+      // Warm start: extrapolate linearly from the last two fields (next holds the older one), an
+      // O(Δt²) guess where the last field alone is O(Δt); the first step starts from the last field.
+      const next = this.next;
+      if (this.historyValid) for (let p = 0; p < n; p++) next[p] = 2 * state[p]! - next[p]!;
+      else next.set(state);
+      this.lastSolve = this.solve(kit, next, this.rhs);
       this.totalIterations += this.lastSolve.iterations;
     }
     const old = this.state;
     this.state = this.next;
     this.next = old;
+    this.historyValid = kit === this.kit;
     this.steps++;
     // Whole steps land on multiples of Δt exactly; a final partial step lands on tEnd.
     this.t = kit === this.kit ? this.steps * this.dt : this.tEnd;
