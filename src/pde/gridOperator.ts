@@ -222,30 +222,41 @@ export class GridOperator {
 
   /**
    * out = M x (identity rows at fixed nodes). This is the explicit step's kernel: interior rows go
-   * two at a time with the horizontal neighbours carried in registers, so each output costs two
-   * fresh loads instead of five (about a third of a plain triad's speed here, against a quarter).
+   * four at a time with the horizontal neighbours carried in registers, so each output costs about
+   * two fresh loads instead of five (a third of a plain triad's speed here, against a quarter).
    */
   apply(x: Float64Array, out: Float64Array): void {
     const { nx, ny, cx, cy, diagonal } = this;
+    const n2 = 2 * nx;
+    const n3 = 3 * nx;
     let j = 1;
-    for (; j + 1 < ny - 1; j += 2) {
+    for (; j + 3 < ny - 1; j += 4) {
       const r0 = j * nx;
-      const r1 = r0 + nx;
       let left0 = x[r0]!;
       let centre0 = x[r0 + 1]!;
-      let left1 = x[r1]!;
-      let centre1 = x[r1 + 1]!;
-      for (let i = 1; i < nx - 1; i++) {
-        const p = r0 + i;
-        const q = r1 + i;
+      let left1 = x[r0 + nx]!;
+      let centre1 = x[r0 + nx + 1]!;
+      let left2 = x[r0 + n2]!;
+      let centre2 = x[r0 + n2 + 1]!;
+      let left3 = x[r0 + n3]!;
+      let centre3 = x[r0 + n3 + 1]!;
+      for (let p = r0 + 1; p < r0 + nx - 1; p++) {
         const right0 = x[p + 1]!;
-        const right1 = x[q + 1]!;
+        const right1 = x[p + nx + 1]!;
+        const right2 = x[p + n2 + 1]!;
+        const right3 = x[p + n3 + 1]!;
         out[p] = diagonal * centre0 - cx * (left0 + right0) - cy * (x[p - nx]! + centre1);
-        out[q] = diagonal * centre1 - cx * (left1 + right1) - cy * (centre0 + x[q + nx]!);
+        out[p + nx] = diagonal * centre1 - cx * (left1 + right1) - cy * (centre0 + centre2);
+        out[p + n2] = diagonal * centre2 - cx * (left2 + right2) - cy * (centre1 + centre3);
+        out[p + n3] = diagonal * centre3 - cx * (left3 + right3) - cy * (centre2 + x[p + 4 * nx]!);
         left0 = centre0;
         centre0 = right0;
         left1 = centre1;
         centre1 = right1;
+        left2 = centre2;
+        centre2 = right2;
+        left3 = centre3;
+        centre3 = right3;
       }
     }
     for (; j < ny - 1; j++) {
