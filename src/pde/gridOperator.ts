@@ -41,9 +41,8 @@ export class GridOperator {
   readonly fixed: Uint8Array;
   /** The Dirichlet nodes' indices. */
   readonly fixedIndex: Int32Array;
-  /** Non-Dirichlet boundary nodes, red ones (i + j even) first, then black from `edgeSplit`. */
+  /** Non-Dirichlet boundary nodes. */
   readonly edgeIndex: Int32Array;
-  readonly edgeSplit: number;
   readonly edgeDiagonal: Float64Array;
   /** Neighbour indices and coefficients, four per edge node (W, E, S, N); a missing neighbour has index = self, coefficient 0. */
   readonly edgeNeighbour: Int32Array;
@@ -85,10 +84,7 @@ export class GridOperator {
     const fixedNodes: number[] = [];
     this.forEachFixed((p) => fixedNodes.push(p));
     this.fixedIndex = Int32Array.from(fixedNodes);
-    const red = edges.filter((p) => ((p % nx) + Math.floor(p / nx)) % 2 === 0);
-    const black = edges.filter((p) => ((p % nx) + Math.floor(p / nx)) % 2 === 1);
-    this.edgeIndex = Int32Array.from([...red, ...black]);
-    this.edgeSplit = red.length;
+    this.edgeIndex = Int32Array.from(edges);
     const count = this.edgeIndex.length;
     this.edgeDiagonal = new Float64Array(count);
     this.edgeNeighbour = new Int32Array(4 * count);
@@ -344,14 +340,45 @@ export class GridOperator {
   }
 
   /**
-   * One Gauss–Seidel sweep in red–black order, over-relaxed by ω (ω = 1: plain red–black GS).
-   * Red–black ordering makes the sweep the same whatever the loop order, and is the smoother
-   * multigrid wants.
+   * One Gauss–Seidel sweep in red–black order, over-relaxed by ω (ω = 1: plain red–black GS), the
+   * smoother multigrid wants. The two colours go in one pass over memory: the red nodes of row j,
+   * then the black nodes of row j − 1, whose red neighbours are all new by then. That gives exactly
+   * the red-then-black sweep, at the cost of one pass instead of two.
    */
   sweepRedBlack(x: Float64Array, b: Float64Array, omega: number): void {
-    for (let colour = 0; colour < 2; colour++) {
-      this.sweepInterior(x, b, omega, colour);
-      this.sweepEdges(x, b, omega, colour === 0 ? 0 : this.edgeSplit, colour === 0 ? this.edgeSplit : this.edgeIndex.length);
+    const { ny } = this;
+    this.relaxRow(x, b, omega, 0, 0);
+    for (let j = 1; j < ny; j++) {
+      this.relaxRow(x, b, omega, j, 0);
+      this.relaxRow(x, b, omega, j - 1, 1);
+    }
+    this.relaxRow(x, b, omega, ny - 1, 1);
+  }
+
+  /** Relaxes the nodes of row j with (i + j) % 2 === colour. */
+  private relaxRow(x: Float64Array, b: Float64Array, omega: number, j: number, colour: number): void {
+    const { nx, ny, cx, cy, diagonal, edgeSlot } = this;
+    const row = j * nx;
+    const first = (colour + j) % 2; // first i of this colour
+    if (j === 0 || j === ny - 1) {
+      for (let i = first; i < nx; i += 2) {
+        const m = edgeSlot[row + i]!;
+        if (m >= 0) this.relaxEdgeNode(x, b, omega, m);
+      }
+      return;
+    }
+    if (first === 0) {
+      const m = edgeSlot[row]!;
+      if (m >= 0) this.relaxEdgeNode(x, b, omega, m);
+    }
+    const inverse = 1 / diagonal;
+    for (let p = row + (first === 0 ? 2 : 1); p < row + nx - 1; p += 2) {
+      const update = (b[p]! + cx * (x[p - 1]! + x[p + 1]!) + cy * (x[p - nx]! + x[p + nx]!)) * inverse;
+      x[p] = x[p]! + omega * (update - x[p]!);
+    }
+    if ((nx - 1 - first) % 2 === 0) {
+      const m = edgeSlot[row + nx - 1]!;
+      if (m >= 0) this.relaxEdgeNode(x, b, omega, m);
     }
   }
 
@@ -379,24 +406,6 @@ export class GridOperator {
       relaxEdge(row + nx - 1);
     }
     for (let i = 0; i < nx; i++) relaxEdge((ny - 1) * nx + i);
-  }
-
-  private sweepInterior(x: Float64Array, b: Float64Array, omega: number, colour: number): void {
-    const { nx, ny, cx, cy, diagonal } = this;
-    const inverse = 1 / diagonal;
-    for (let j = 1; j < ny - 1; j++) {
-      const row = j * nx;
-      // First interior i of this colour: (i + j) % 2 === colour.
-      const first = 1 + ((1 + j + colour) % 2 === 0 ? 0 : 1);
-      for (let p = row + first; p < row + nx - 1; p += 2) {
-        const update = (b[p]! + cx * (x[p - 1]! + x[p + 1]!) + cy * (x[p - nx]! + x[p + nx]!)) * inverse;
-        x[p] = x[p]! + omega * (update - x[p]!);
-      }
-    }
-  }
-
-  private sweepEdges(x: Float64Array, b: Float64Array, omega: number, from: number, to: number): void {
-    for (let m = from; m < to; m++) this.relaxEdgeNode(x, b, omega, m);
   }
 
   private relaxEdgeNode(x: Float64Array, b: Float64Array, omega: number, m: number): void {

@@ -17,11 +17,18 @@ import { Stage } from './stage';
 /** Wall time the worker may spend on one frame; the rest of the 16.7 ms frame is the page's. */
 const FRAME_BUDGET_MS = 10;
 /** One plot is redrawn at a time, this often, so the plots refresh a few times a second. */
-const PLOT_INTERVAL_MS = 70;
+const PLOT_INTERVAL_MS = 120;
 const HISTORY_ROWS = 20000;
+const READOUT_INTERVAL_MS = 100;
 const MAX_EVENTS = 50000;
 /** Simulated seconds per second; Infinity runs as fast as the worker can. */
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 5000, Number.POSITIVE_INFINITY];
+
+/** Runs `work` in a task of its own once the browser is idle (Safari has no requestIdleCallback). */
+function whenIdle(work: () => void): void {
+  if (typeof requestIdleCallback === 'function') requestIdleCallback(work, { timeout: 250 });
+  else setTimeout(work, 0);
+}
 
 export interface ModelPageOptions {
   readonly entry: ModelEntry;
@@ -169,6 +176,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   let latest: Frame | null = null;
   let clock = 0;
   let plotsDirty = true;
+  let readoutsDirty = true;
   let companion: Float64Array | null = null;
   /** Simulated time that frames actually advanced in the current pace window. */
   let pacedSim = 0;
@@ -196,7 +204,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
         status.textContent = `Paused: ${frame.message ?? frame.status}`;
         status.classList.add('warn');
       }
-      updateReadouts(frame);
+      readoutsDirty = true;
       plotsDirty = true;
     },
     error(message) {
@@ -211,6 +219,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     events = [];
     latest = null;
     clock = 0;
+    simTime.textContent = (0).toFixed(3);
     status.textContent = '';
     status.classList.remove('warn');
     stage.setWorld(view.world(state.params));
@@ -305,25 +314,46 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   store.subscribe(renderStore);
   renderStore(store.get());
 
+  // Readouts are built once and then only their text changes, a few times a second: DOM writes
+  // every frame would force a layout of the whole page each time Plotly measures it.
+  const observableCells = model.observableNames.map((name) => {
+    const cell = h('dd', { 'data-testid': `observable-${name}` });
+    observableList.append(h('dt', { text: name }), cell);
+    return cell;
+  });
+  const driftCells = model.invariants.map((invariant) => {
+    const value = h('span');
+    const note = h('small');
+    const cell = h('dd', { 'data-testid': `drift-${invariant.observable}` }, value, note);
+    driftList.append(h('dt', { text: `Δ${invariant.observable}/|${invariant.observable}₀|` }), cell);
+    return { cell, value, note };
+  });
+  const setText = (element: HTMLElement, text: string) => {
+    if (element.textContent !== text) element.textContent = text;
+  };
   function updateReadouts(frame: Frame): void {
-    simTime.textContent = frame.t.toFixed(3);
-    observableList.replaceChildren(
-      ...model.observableNames.flatMap((name, i) => [h('dt', { text: name }), h('dd', { 'data-testid': `observable-${name}`, text: formatNumber(frame.observables[i]!, 5) })]),
+    setText(simTime, frame.t.toFixed(3));
+    observableCells.forEach((cell, i) => setText(cell, formatNumber(frame.observables[i]!, 5)));
+    frame.drift.forEach((entry, i) => {
+      const cells = driftCells[i];
+      if (!cells) return;
+      setText(cells.value, formatNumber(entry.current, 3));
+      setText(cells.note, entry.conserved ? ` (max ${formatNumber(entry.largest, 2)})` : ' (not conserved here)');
+      cells.cell.classList.toggle('muted', !entry.conserved);
+    });
+    setText(
+      statsLine,
+      Object.entries(frame.stats)
+        .map(([name, value]) => `${value} ${name}`)
+        .join(' · '),
     );
-    driftList.replaceChildren(
-      ...frame.drift.flatMap((entry) => [
-        h('dt', { text: `Δ${entry.name}/|${entry.name}₀|` }),
-        h('dd', { 'data-testid': `drift-${entry.name}`, class: entry.conserved ? '' : 'muted' }, `${formatNumber(entry.current, 3)}`, h('small', { text: entry.conserved ? ` (max ${formatNumber(entry.largest, 2)})` : ' (not conserved here)' })),
-      ]),
-    );
-    statsLine.textContent = Object.entries(frame.stats)
-      .map(([name, value]) => `${value} ${name}`)
-      .join(' · ');
   }
 
   // --- frame loop ---------------------------------------------------------------------------------
   let lastTick = performance.now();
   let lastPlot = 0;
+  let plotScheduled = false;
+  let lastReadout = 0;
   let paceWindowStart = performance.now();
   const tick = (now: number) => {
     const elapsed = Math.min(0.1, (now - lastTick) / 1000);
@@ -344,13 +374,23 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
       if (companion && history.length > 0) for (let i = 0; i < companion.length; i++) companion[i] = history.at(history.length - 1, companionStart + i);
       view.draw({ stage, t: latest.t, state: latest.state, observables: latest.observables, companion, params: state.params, history });
     }
+    if (readoutsDirty && latest && (now - lastReadout > READOUT_INTERVAL_MS || latest.status !== 'running' || !state.playing)) {
+      lastReadout = now;
+      readoutsDirty = false;
+      updateReadouts(latest);
+    }
     if (plotsDirty && !plots.pending) {
       plotsDirty = false;
       plots.invalidate();
     }
-    if (plots.pending && now - lastPlot > PLOT_INTERVAL_MS) {
+    if (plots.pending && !plotScheduled && now - lastPlot > PLOT_INTERVAL_MS) {
       lastPlot = now;
-      void plots.drawNext({ history, events, initial, state: latest?.state ?? null, params: store.get().params });
+      plotScheduled = true;
+      // A plot redraw is the page's heaviest work: run it in its own task, when the frame is done.
+      whenIdle(() => {
+        plotScheduled = false;
+        void plots.drawNext({ history, events, initial, state: latest?.state ?? null, params: store.get().params });
+      });
     }
     requestAnimationFrame(tick);
   };

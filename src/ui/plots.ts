@@ -3,7 +3,7 @@ import type { SampleHistory } from './sampleHistory';
 
 export type PlotSpec =
   /** Columns against t over the last `window` seconds. */
-  | { readonly kind: 'series'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[]; readonly yLabel: string; readonly window?: number; readonly logY?: boolean; readonly markers?: boolean }
+  | { readonly kind: 'series'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[]; readonly yLabel: string; readonly window?: number; readonly logY?: boolean }
   /** One column against another (a path or phase plot), the newest `points` samples. */
   | { readonly kind: 'path'; readonly id: string; readonly title: string; readonly x: string; readonly y: string; readonly xLabel: string; readonly yLabel: string; readonly points?: number }
   /** Values recorded at an event, every one since the start (a Poincaré map). */
@@ -92,33 +92,23 @@ export class PlotPanel {
   }
 }
 
-/** At most this many points a line trace: more cannot be seen and only cost drawing time. */
-const MAX_LINE_POINTS = 1500;
-
-/** Every k-th value, keeping the last, so a long series draws at a bounded cost. */
-function decimate(values: number[]): number[] {
-  if (values.length <= MAX_LINE_POINTS) return values;
-  const stride = Math.ceil(values.length / MAX_LINE_POINTS);
-  const out: number[] = [];
-  for (let i = (values.length - 1) % stride; i < values.length; i += stride) out.push(values[i]!);
-  return out;
-}
+/** At most this many points a line trace: a plot is a few hundred pixels wide, more only cost time. */
+const MAX_LINE_POINTS = 600;
 
 function traces(spec: PlotSpec, data: PlotData): object[] {
   const { history } = data;
   switch (spec.kind) {
     case 'series': {
-      const t = history.column('t');
-      const window = spec.window ?? Number.POSITIVE_INFINITY;
-      const from = firstIndexAfter(t, (t[t.length - 1] ?? 0) - window);
+      const newest = history.length > 0 ? history.at(history.length - 1, history.index('t')) : 0;
+      const rows = spec.window === undefined ? history.length : history.rowsSince(newest - spec.window);
+      const t = history.column('t', rows, MAX_LINE_POINTS);
       return spec.columns.map((name, i) => ({
         type: 'scatter',
         mode: 'lines',
         name: spec.labels?.[i] ?? name,
-        x: decimate(t.slice(from)),
-        y: decimate(history.column(name).slice(from)),
+        x: t,
+        y: history.column(name, rows, MAX_LINE_POINTS),
         line: { color: COLORS[i % COLORS.length], width: 2.5 },
-        ...(spec.markers ? { mode: 'lines+markers', marker: { size: 4 } } : {}),
       }));
     }
     case 'path':
@@ -148,7 +138,7 @@ function traces(spec: PlotSpec, data: PlotData): object[] {
     case 'custom':
       return spec.traces(data);
     case 'drift': {
-      const t = history.column('t');
+      const t = history.column('t', history.length, MAX_LINE_POINTS);
       return spec.columns.map((name, i) => {
         const initial = data.initial.get(name) ?? Number.NaN;
         const scale = initial === 0 ? 1 : Math.abs(initial);
@@ -156,8 +146,8 @@ function traces(spec: PlotSpec, data: PlotData): object[] {
           type: 'scatter',
           mode: 'lines',
           name: spec.labels?.[i] ?? `Δ${name}/|${name}₀|`,
-          x: decimate(t),
-          y: decimate(history.column(name).map((value) => (value - initial) / scale)),
+          x: t,
+          y: history.column(name, history.length, MAX_LINE_POINTS).map((value) => (value - initial) / scale),
           line: { color: COLORS[i % COLORS.length], width: 2 },
         };
       });
@@ -171,25 +161,22 @@ function layout(spec: PlotSpec): object {
   const yTitle = spec.kind === 'series' ? spec.yLabel : spec.kind === 'drift' ? 'relative drift' : spec.yLabel;
   return {
     title: { text: spec.title, font: { size: 17 }, x: 0.02, xanchor: 'left' },
-    margin: { l: 70, r: 16, t: 44, b: 56 },
+    // Fixed margins: automatic ones make Plotly measure its text and redraw twice.
+    margin: { l: 78, r: 16, t: 44, b: 56 },
     font: { family: 'system-ui, sans-serif', size: 14, color: '#1a1a1a' },
-    xaxis: { title: { text: xTitle, font: axisFont }, zeroline: false, automargin: true },
-    yaxis: { title: { text: yTitle, font: axisFont }, zeroline: false, automargin: true, exponentformat: 'e', ...(spec.kind === 'series' && spec.logY ? { type: 'log' } : {}) },
+    // Few ticks: each is SVG text to lay out on every redraw, and a projector shows few anyway.
+    xaxis: { title: { text: xTitle, font: axisFont }, zeroline: false, nticks: 7 },
+    yaxis: {
+      title: { text: yTitle, font: axisFont },
+      zeroline: false,
+      exponentformat: 'e',
+      nticks: 7,
+      ...(spec.kind === 'series' && spec.logY ? { type: 'log', dtick: 1 } : {}),
+    },
     showlegend: (spec.kind === 'series' || spec.kind === 'drift') && spec.columns.length > 1,
     legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom', font: { size: 13 } },
     paper_bgcolor: '#ffffff',
     plot_bgcolor: '#fbfbfd',
     uirevision: spec.id,
   };
-}
-
-function firstIndexAfter(sorted: readonly number[], value: number): number {
-  let lo = 0;
-  let hi = sorted.length;
-  while (lo < hi) {
-    const mid = (lo + hi) >> 1;
-    if (sorted[mid]! < value) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo;
 }

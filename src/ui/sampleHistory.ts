@@ -40,13 +40,30 @@ export class SampleHistory {
     return this.data[((this.start + i) % this.capacity) * this.width + column]!;
   }
 
-  /** The newest rows of one column (all kept rows when `last` is omitted), oldest first. */
-  column(name: string, last = this.length): number[] {
+  /**
+   * The newest `last` rows of one column (all kept rows by default), oldest first, thinned to at
+   * most `points` values by taking every k-th row (always keeping the newest).
+   */
+  column(name: string, last = this.length, points = Number.POSITIVE_INFINITY): number[] {
     const column = this.index(name);
     if (column < 0) return [];
     const count = Math.min(last, this.length);
-    const out = new Array<number>(count);
-    for (let i = 0; i < count; i++) out[i] = this.at(this.length - count + i, column);
+    const stride = Math.max(1, Math.ceil(count / points));
+    const out: number[] = [];
+    for (let i = (count - 1) % stride; i < count; i += stride) out.push(this.at(this.length - count + i, column));
     return out;
+  }
+
+  /** How many of the newest rows have t ≥ `time` (the rows of a time window). */
+  rowsSince(time: number): number {
+    const t = this.index('t');
+    let lo = 0;
+    let hi = this.length;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (this.at(mid, t) < time) lo = mid + 1;
+      else hi = mid;
+    }
+    return this.length - lo;
   }
 }

@@ -138,37 +138,6 @@ test('embedded, the page shows the simulation without the chrome', async ({ page
   await expect(page).toHaveURL(/embed=1/);
 });
 
-test('with the pulley running the page holds 60 fps and no task takes over 50 ms', async ({ page }) => {
-  await page.addInitScript(() => {
-    const w = window as unknown as { longTasks: number[]; frames: number };
-    w.longTasks = [];
-    w.frames = 0;
-    new PerformanceObserver((list) => list.getEntries().forEach((entry) => w.longTasks.push(entry.duration))).observe({ entryTypes: ['longtask'] });
-    const count = () => {
-      w.frames++;
-      requestAnimationFrame(count);
-    };
-    requestAnimationFrame(count);
-  });
-  await page.goto('./?model=pulley-chaos');
-  // Warm up: Plotly loads and draws its first frames.
-  await expect(page.getByTestId('plot-drift').locator('.main-svg').first()).toBeVisible({ timeout: 20_000 });
-  await page.waitForTimeout(2000);
-  const start = await page.evaluate(() => {
-    const w = window as unknown as { longTasks: number[]; frames: number };
-    w.longTasks = [];
-    return { frames: w.frames, time: performance.now() };
-  });
-  await page.waitForTimeout(4000);
-  const end = await page.evaluate(() => {
-    const w = window as unknown as { longTasks: number[]; frames: number };
-    return { frames: w.frames, time: performance.now(), longTasks: w.longTasks };
-  });
-  const fps = ((end.frames - start.frames) * 1000) / (end.time - start.time);
-  expect(fps).toBeGreaterThan(55);
-  expect(end.longTasks).toEqual([]);
-  await expect(page.getByTestId('clock-status')).toHaveText('');
-});
 
 test('the built site works from a sub-path and inside an iframe', async ({ page }) => {
   // Serve dist/ under /courses/dynamics/lab/ through the browser's own router, as a static host would.

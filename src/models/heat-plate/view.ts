@@ -49,6 +49,9 @@ function temperatureRange(p: ParamValues, field: Float64Array): [number, number]
   return hi > lo ? [lo, hi] : [lo - 1, hi + 1];
 }
 
+/** Nine isotherms, evenly between the ends of the colour scale. */
+const LEVELS = new Array<number>(9).fill(0);
+
 let image: { canvas: OffscreenCanvas | HTMLCanvasElement; context: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D; data: ImageData } | null = null;
 
 function imageFor(nx: number, ny: number) {
@@ -60,35 +63,48 @@ function imageFor(nx: number, ny: number) {
   return image;
 }
 
-/** Isotherms by marching squares, on every `stride`-th node so the cost stays bounded on big grids. */
-function drawIsotherms(stage: Stage, field: Float64Array, nx: number, ny: number, dx: number, dy: number, levels: number[]): void {
+/**
+ * Isotherms by marching squares, on every `stride`-th node so the cost stays bounded on big grids.
+ * Runs every frame: no allocation per cell.
+ */
+function drawIsotherms(stage: Stage, field: Float64Array, nx: number, ny: number, dx: number, dy: number, levels: readonly number[]): void {
   const context = stage.context;
   const stride = Math.max(1, Math.ceil(Math.max(nx, ny) / 160));
   context.strokeStyle = 'rgba(255, 255, 255, 0.75)';
   context.lineWidth = 1.2;
   context.beginPath();
-  const at = (i: number, j: number) => field[j * nx + i]!;
-  for (const level of levels) {
-    for (let j = 0; j + stride < ny; j += stride) {
-      for (let i = 0; i + stride < nx; i += stride) {
-        const corners = [at(i, j), at(i + stride, j), at(i + stride, j + stride), at(i, j + stride)];
-        const xs = [i, i + stride, i + stride, i];
-        const ys = [j, j, j + stride, j + stride];
-        const points: [number, number][] = [];
-        for (let e = 0; e < 4; e++) {
-          const a = corners[e]!;
-          const b = corners[(e + 1) % 4]!;
-          if ((a < level) !== (b < level)) {
-            const s = (level - a) / (b - a);
-            const x = (xs[e]! + s * (xs[(e + 1) % 4]! - xs[e]!)) * dx;
-            const y = (ys[e]! + s * (ys[(e + 1) % 4]! - ys[e]!)) * dy;
-            points.push([x, y]);
-          }
-        }
-        for (let k = 0; k + 1 < points.length; k += 2) {
-          context.moveTo(stage.screenX(points[k]![0]), stage.screenY(points[k]![1]));
-          context.lineTo(stage.screenX(points[k + 1]![0]), stage.screenY(points[k + 1]![1]));
-        }
+  let pending = false;
+  let px = 0;
+  let py = 0;
+  // Each crossing on the cell's edge a→b: the first of a pair starts a segment, the second ends it.
+  const crossing = (level: number, a: number, b: number, xa: number, ya: number, xb: number, yb: number) => {
+    if (a < level === b < level) return;
+    const s = (level - a) / (b - a);
+    const x = stage.screenX((xa + s * (xb - xa)) * dx);
+    const y = stage.screenY((ya + s * (yb - ya)) * dy);
+    if (pending) {
+      context.moveTo(px, py);
+      context.lineTo(x, y);
+    } else {
+      px = x;
+      py = y;
+    }
+    pending = !pending;
+  };
+  for (let j = 0; j + stride < ny; j += stride) {
+    for (let i = 0; i + stride < nx; i += stride) {
+      const v00 = field[j * nx + i]!;
+      const v10 = field[j * nx + i + stride]!;
+      const v11 = field[(j + stride) * nx + i + stride]!;
+      const v01 = field[(j + stride) * nx + i]!;
+      const i1 = i + stride;
+      const j1 = j + stride;
+      for (const level of levels) {
+        pending = false;
+        crossing(level, v00, v10, i, j, i1, j);
+        crossing(level, v10, v11, i1, j, i1, j1);
+        crossing(level, v11, v01, i1, j1, i, j1);
+        crossing(level, v01, v00, i, j1, i, j);
       }
     }
   }
@@ -123,8 +139,8 @@ export const view: ModelView = {
     const height = stage.screenY(0) - y0;
     context.imageSmoothingEnabled = true;
     context.drawImage(canvas as CanvasImageSource, x0, y0, width, height);
-    const levels = Array.from({ length: 9 }, (_, k) => lo + ((k + 1) * (hi - lo)) / 10);
-    drawIsotherms(stage, state, nx, ny, Lx / (nx - 1), Ly / (ny - 1), levels);
+    for (let k = 0; k < LEVELS.length; k++) LEVELS[k] = lo + ((k + 1) * (hi - lo)) / (LEVELS.length + 1);
+    drawIsotherms(stage, state, nx, ny, Lx / (nx - 1), Ly / (ny - 1), LEVELS);
     context.strokeStyle = '#212529';
     context.lineWidth = 2;
     context.strokeRect(x0, y0, width, height);
@@ -227,7 +243,7 @@ export const view: ModelView = {
       },
     },
     { kind: 'series', id: 'temperatures', title: 'Temperatures', columns: ['T_center', 'T_mean', 'T_max'], labels: ['centre', 'mean', 'max'], yLabel: 'T (°C)' },
-    { kind: 'series', id: 'iterations', title: 'Solver iterations per step', columns: ['iterations'], labels: ['iterations (V-cycles for multigrid)'], yLabel: 'iterations', markers: true },
+    { kind: 'series', id: 'iterations', title: 'Solver iterations per step', columns: ['iterations'], labels: ['iterations (V-cycles for multigrid)'], yLabel: 'iterations' },
     { kind: 'series', id: 'residual', title: 'Final relative residual per step', columns: ['residual'], labels: ['residual'], yLabel: '‖r‖/‖b‖', logY: true },
   ],
   equations: [

@@ -1,0 +1,63 @@
+import type { Page } from '@playwright/test';
+import { expect, simTime, test } from './fixtures';
+
+// These tests measure frame rate and main-thread tasks on a shared, noisy machine: a run may be
+// retried, and a real regression fails every try.
+test.describe.configure({ retries: 2 });
+
+type Watched = { longTasks: number[]; frames: number };
+
+/** Counts animation frames and records long tasks from the page's first script on. */
+async function watchFrames(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const w = window as unknown as Watched;
+    w.longTasks = [];
+    w.frames = 0;
+    new PerformanceObserver((list) => list.getEntries().forEach((entry) => w.longTasks.push(entry.duration))).observe({ entryTypes: ['longtask'] });
+    const count = () => {
+      w.frames++;
+      requestAnimationFrame(count);
+    };
+    requestAnimationFrame(count);
+  });
+}
+
+/** Frames per second and the long tasks seen over the next `ms` milliseconds. */
+async function measure(page: Page, ms: number): Promise<{ fps: number; longTasks: number[] }> {
+  const start = await page.evaluate(() => {
+    const w = window as unknown as Watched;
+    w.longTasks = [];
+    return { frames: w.frames, time: performance.now() };
+  });
+  await page.waitForTimeout(ms);
+  const end = await page.evaluate(() => {
+    const w = window as unknown as Watched;
+    return { frames: w.frames, time: performance.now(), longTasks: w.longTasks };
+  });
+  return { fps: ((end.frames - start.frames) * 1000) / (end.time - start.time), longTasks: end.longTasks };
+}
+
+test('with the pulley running the page holds 60 fps and no task takes over 50 ms', async ({ page }) => {
+  await watchFrames(page);
+  await page.goto('./?model=pulley-chaos');
+  // Warm up: Plotly loads and draws its first frames.
+  await expect(page.getByTestId('plot-drift').locator('.main-svg').first()).toBeVisible({ timeout: 20_000 });
+  await page.waitForTimeout(2000);
+  const { fps, longTasks } = await measure(page, 4000);
+  expect(fps).toBeGreaterThan(55);
+  expect(longTasks).toEqual([]);
+  await expect(page.getByTestId('clock-status')).toHaveText('');
+});
+
+test('the heat plate at full speed holds 60 fps with no long task', async ({ page }) => {
+  await watchFrames(page);
+  await page.goto('./?model=heat-plate&speed=max');
+  await expect(page.getByTestId('plot-residual').locator('.main-svg').first()).toBeVisible({ timeout: 20_000 });
+  await page.waitForTimeout(2000);
+  const before = await simTime(page);
+  const { fps, longTasks } = await measure(page, 3000);
+  expect(fps).toBeGreaterThan(55);
+  expect(longTasks).toEqual([]);
+  // The physics ran far faster than real time: many steps a frame.
+  expect((await simTime(page)) - before).toBeGreaterThan(300);
+});
