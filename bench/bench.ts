@@ -14,6 +14,7 @@ import { methods } from '../src/solvers/methods';
 import { ARENSTORF_PERIOD, arenstorf } from '../tests/solvers/problems';
 import { handwrittenPulleyDopri5 } from './handwrittenDopri5';
 import { heatPlateBench } from './heatPlate';
+import { best } from './timing';
 
 const results: string[] = [];
 function report(line: string): void {
@@ -21,15 +22,6 @@ function report(line: string): void {
   results.push(line);
 }
 
-function best(repetitions: number, run: () => void): number {
-  let fastest = Number.POSITIVE_INFINITY;
-  for (let i = 0; i < repetitions; i++) {
-    const start = performance.now();
-    run();
-    fastest = Math.min(fastest, performance.now() - start);
-  }
-  return fastest;
-}
 
 /** The same problems in Python, for scipy's solvers in the same run. */
 const PYTHON_PROBLEMS = {

@@ -5,18 +5,10 @@ import { heatPlate, plateSettings } from '../src/models/heat-plate/model';
 import { type Boundaries, GridOperator } from '../src/pde/gridOperator';
 import { SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../src/pde/linearSolvers';
 import { Multigrid } from '../src/pde/multigrid';
+import { best } from './timing';
 
 type Report = (line: string) => void;
 
-function best(repetitions: number, run: () => void): number {
-  let fastest = Number.POSITIVE_INFINITY;
-  for (let i = 0; i < repetitions; i++) {
-    const start = performance.now();
-    run();
-    fastest = Math.min(fastest, performance.now() - start);
-  }
-  return fastest;
-}
 
 const dirichlet = (temperature: number) => ({ kind: 'dirichlet' as const, temperature, flux: 0, beta: 0, ambient: 0 });
 const hotBase: Boundaries = { left: dirichlet(0), right: dirichlet(0), bottom: dirichlet(100), top: dirichlet(0) };
