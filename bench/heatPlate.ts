@@ -96,18 +96,24 @@ export function heatPlateBench(report: Report): void {
   }
 
   // --- a warm Crank–Nicolson step with multigrid against explicit steps -----------------------------------
+  // Interleaved rounds, best of each: the machine's noise hits both sides alike.
   for (const n of [257, 513]) {
     const limit = (1 / (n - 1)) ** 2 / (4 * 1e-4);
     const make = (scheme: string, dt: number) => new HeatPlate(plateSettings({ ...defaultParams(heatPlate.params), nx: n, ny: n, scheme, dt }), { every: 0 });
-    const explicit = make('explicit', limit);
-    explicit.advanceTo(5 * limit);
-    const explicitStep = best(5, () => explicit.advanceTo(explicit.t + 10 * limit)) / 10;
     for (const fourier of [0.25, 10]) {
+      const explicit = make('explicit', limit);
+      explicit.advanceTo(5 * limit);
       const dt = fourier * 4 * limit;
       const cn = make('crank-nicolson', dt);
       cn.advanceTo(3 * dt);
-      const cnStep = best(5, () => cn.advanceTo(cn.t + dt));
-      report(`${n === 257 && fourier === 0.25 ? '\n' : ''}warm Crank–Nicolson + multigrid step on ${n}² at Fo = ${fourier}: ${(cnStep / explicitStep).toFixed(1)} explicit steps' time, ${cn.observables[3]} V-cycles (goal ≤ about 10)`);
+      let explicitStep = Number.POSITIVE_INFINITY;
+      let cnStep = Number.POSITIVE_INFINITY;
+      for (let round = 0; round < 12; round++) {
+        explicitStep = Math.min(explicitStep, best(1, () => explicit.advanceTo(explicit.t + 10 * limit)) / 10);
+        cnStep = Math.min(cnStep, best(1, () => cn.advanceTo(cn.t + dt)));
+      }
+      const work = fourier <= 0.25 ? 'SOR sweeps' : 'V-cycles';
+      report(`${n === 257 && fourier === 0.25 ? '\n' : ''}warm Crank–Nicolson + multigrid step on ${n}² at Fo = ${fourier}: ${(cnStep / explicitStep).toFixed(1)} explicit steps' time, ${cn.observables[3]} ${work} (goal ≤ about 10)`);
     }
   }
 }

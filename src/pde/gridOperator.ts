@@ -349,10 +349,48 @@ export class GridOperator {
     const { ny } = this;
     this.relaxRow(x, b, omega, 0, 0);
     for (let j = 1; j < ny; j++) {
-      this.relaxRow(x, b, omega, j, 0);
-      this.relaxRow(x, b, omega, j - 1, 1);
+      if (j >= 2 && j <= ny - 2) this.relaxRowPair(x, b, omega, j);
+      else {
+        this.relaxRow(x, b, omega, j, 0);
+        this.relaxRow(x, b, omega, j - 1, 1);
+      }
     }
     this.relaxRow(x, b, omega, ny - 1, 1);
+  }
+
+  /**
+   * Red nodes of interior row j and black nodes of interior row j − 1 in one loop: they sit at
+   * the same columns (i ≡ j mod 2), and each black update uses the red value just computed
+   * above it, so the pair shares its loads.
+   */
+  private relaxRowPair(x: Float64Array, b: Float64Array, omega: number, j: number): void {
+    const { nx, cx, cy, diagonal, edgeSlot } = this;
+    const row = j * nx;
+    const below = row - nx;
+    const parity = j % 2;
+    // Column 0: red (0, j) when j is even, black (0, j − 1) then too.
+    if (parity === 0) {
+      const red = edgeSlot[row]!;
+      if (red >= 0) this.relaxEdgeNode(x, b, omega, red);
+      const black = edgeSlot[below]!;
+      if (black >= 0) this.relaxEdgeNode(x, b, omega, black);
+    }
+    const weight = omega / diagonal;
+    const keep = 1 - omega;
+    for (let i = parity === 0 ? 2 : 1; i < nx - 1; i += 2) {
+      const p = row + i;
+      const q = below + i;
+      const oldBelow = x[q]!;
+      const red = keep * x[p]! + weight * (b[p]! + cx * (x[p - 1]! + x[p + 1]!) + cy * (oldBelow + x[p + nx]!));
+      x[p] = red;
+      x[q] = keep * oldBelow + weight * (b[q]! + cx * (x[q - 1]! + x[q + 1]!) + cy * (x[q - nx]! + red));
+    }
+    if ((nx - 1) % 2 === parity) {
+      const red = edgeSlot[row + nx - 1]!;
+      if (red >= 0) this.relaxEdgeNode(x, b, omega, red);
+      const black = edgeSlot[below + nx - 1]!;
+      if (black >= 0) this.relaxEdgeNode(x, b, omega, black);
+    }
   }
 
   /** Relaxes the nodes of row j with (i + j) % 2 === colour. */

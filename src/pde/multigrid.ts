@@ -17,6 +17,14 @@ function halves(n: number): boolean {
 }
 
 const PRE_SMOOTHING = 2;
+/** Jacobi spectral radius up to which smoothing alone beats V-cycles (Fo ≤ ¼ on a square grid). */
+const SMOOTHING_ONLY_RADIUS = 0.5;
+
+/** The Jacobi iteration's spectral radius for M = I − cL: (2cx + 2cy)/(1 + 2cx + 2cy), from above. */
+function jacobiRadius(op: GridOperator): number {
+  const offDiagonal = 2 * op.cx + 2 * op.cy;
+  return offDiagonal / (1 + offDiagonal);
+}
 const POST_SMOOTHING = 2;
 
 /**
@@ -58,6 +66,9 @@ export class Multigrid {
     const fine = this.levels[0]!.op;
     const scale = fine.rightSideNorm(x, b);
     let residual = fine.residual(x, b, this.fineResidual) / scale;
+    if (residual <= tol) return { iterations: 0, residual, converged: true };
+    const radius = jacobiRadius(fine);
+    if (radius <= SMOOTHING_ONLY_RADIUS) return this.relax(x, b, tol, maxCycles * 8, scale, residual, radius);
     let iterations = 0;
     while (residual > tol && iterations < maxCycles) {
       this.cycle(0, x, b);
@@ -65,6 +76,26 @@ export class Multigrid {
       residual = fine.residual(x, b, this.fineResidual) / scale;
     }
     return { iterations, residual, converged: residual <= tol };
+  }
+
+  /**
+   * At small Fourier numbers M is close to I: the smoother alone removes every error component
+   * fast, and coarse-grid corrections would only cost. Then the solve is red–black SOR with
+   * Young's optimal ω (red–black ordering is consistently ordered), whose contraction ω − 1 says
+   * how many sweeps to take before looking at the residual again. `iterations` counts sweeps.
+   */
+  private relax(x: Float64Array, b: Float64Array, tol: number, maxSweeps: number, scale: number, start: number, radius: number): SolveResult {
+    const fine = this.levels[0]!.op;
+    const omega = 2 / (1 + Math.sqrt(1 - radius * radius));
+    const contraction = Math.max(omega - 1, 1e-3);
+    let residual = start;
+    let sweeps = 0;
+    while (residual > tol && sweeps < maxSweeps) {
+      const predicted = Math.max(1, Math.ceil(Math.log(tol / residual) / Math.log(contraction)));
+      for (let k = 0; k < predicted && sweeps < maxSweeps; k++, sweeps++) fine.sweepRedBlack(x, b, omega);
+      residual = fine.residual(x, b, this.fineResidual) / scale;
+    }
+    return { iterations: sweeps, residual, converged: residual <= tol };
   }
 
   private cycle(depth: number, x: Float64Array, b: Float64Array): void {

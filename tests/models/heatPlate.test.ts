@@ -190,6 +190,24 @@ describe('linear solvers', () => {
     });
   }
 
+  it('multigrid at a small Fourier number (over-relaxed smoothing alone) matches the direct solution too', () => {
+    const small = new GridOperator(9, 7, 1 / 8, 1 / 6, 0.002, boundaries);
+    const unit = (q: number) => {
+      const v = new Float64Array(small.size);
+      v[q] = 1;
+      const out = new Float64Array(small.size);
+      small.apply(v, out);
+      return out;
+    };
+    const smallColumns = Array.from({ length: small.size }, (_, q) => unit(q));
+    const smallDense = Array.from({ length: small.size }, (_, p) => smallColumns.map((column) => column[p]!));
+    const exact = (lusolve(matrix(smallDense), Array.from(b)) as unknown as { toArray(): number[][] }).toArray().map((row) => row[0]!);
+    const x = new Float64Array(small.size).map((_, p) => (small.fixed[p] ? 100 : 0));
+    const result = new Multigrid(small).solve(x, b, 1e-13, 100);
+    expect(result.converged).toBe(true);
+    x.forEach((value, p) => expect(Math.abs(value - exact[p]!)).toBeLessThan(1e-9));
+  });
+
   it('W·M is symmetric, so CG applies and the insulated plate conserves heat', () => {
     for (let p = 0; p < op.size; p++)
       for (let q = 0; q < op.size; q++) {

@@ -243,7 +243,7 @@ export const view: ModelView = {
       },
     },
     { kind: 'series', id: 'temperatures', title: 'Temperatures', columns: ['T_center', 'T_mean', 'T_max'], labels: ['centre', 'mean', 'max'], yLabel: 'T (°C)' },
-    { kind: 'series', id: 'iterations', title: 'Solver iterations per step', columns: ['iterations'], labels: ['iterations (V-cycles for multigrid)'], yLabel: 'iterations' },
+    { kind: 'series', id: 'iterations', title: 'Solver iterations per step', columns: ['iterations'], labels: ['iterations (multigrid: V-cycles; SOR sweeps at Fo ≤ ¼)'], yLabel: 'iterations' },
     { kind: 'series', id: 'residual', title: 'Final relative residual per step', columns: ['residual'], labels: ['residual'], yLabel: '‖r‖/‖b‖', logY: true },
   ],
   equations: [
