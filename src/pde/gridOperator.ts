@@ -377,13 +377,21 @@ export class GridOperator {
     }
     const weight = omega / diagonal;
     const keep = 1 - omega;
-    for (let i = parity === 0 ? 2 : 1; i < nx - 1; i += 2) {
+    const first = parity === 0 ? 2 : 1;
+    // The other colour's neighbours to the left carry over from the previous column pair.
+    let leftRed = x[row + first - 1]!;
+    let leftBlack = x[below + first - 1]!;
+    for (let i = first; i < nx - 1; i += 2) {
       const p = row + i;
       const q = below + i;
+      const rightRed = x[p + 1]!;
+      const rightBlack = x[q + 1]!;
       const oldBelow = x[q]!;
-      const red = keep * x[p]! + weight * (b[p]! + cx * (x[p - 1]! + x[p + 1]!) + cy * (oldBelow + x[p + nx]!));
+      const red = keep * x[p]! + weight * (b[p]! + cx * (leftRed + rightRed) + cy * (oldBelow + x[p + nx]!));
       x[p] = red;
-      x[q] = keep * oldBelow + weight * (b[q]! + cx * (x[q - 1]! + x[q + 1]!) + cy * (x[q - nx]! + red));
+      x[q] = keep * oldBelow + weight * (b[q]! + cx * (leftBlack + rightBlack) + cy * (x[q - nx]! + red));
+      leftRed = rightRed;
+      leftBlack = rightBlack;
     }
     if ((nx - 1) % 2 === parity) {
       const red = edgeSlot[row + nx - 1]!;

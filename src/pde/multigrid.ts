@@ -38,6 +38,8 @@ export class Multigrid {
   private readonly levels: Level[] = [];
   private readonly coarseWork: SolverWorkspace;
   private readonly fineResidual: Float64Array;
+  /** Sweeps the last smoothing-only solve took (the next one's first guess). */
+  private lastSweeps = 0;
 
   constructor(fine: GridOperator) {
     this.fineResidual = new Float64Array(fine.size);
@@ -65,10 +67,9 @@ export class Multigrid {
   solve(x: Float64Array, b: Float64Array, tol: number, maxCycles: number): SolveResult {
     const fine = this.levels[0]!.op;
     const scale = fine.rightSideNorm(x, b);
-    let residual = fine.residual(x, b, this.fineResidual) / scale;
-    if (residual <= tol) return { iterations: 0, residual, converged: true };
     const radius = jacobiRadius(fine);
-    if (radius <= SMOOTHING_ONLY_RADIUS) return this.relax(x, b, tol, maxCycles * 8, scale, residual, radius);
+    if (radius <= SMOOTHING_ONLY_RADIUS) return this.relax(x, b, tol, maxCycles * 8, scale, radius);
+    let residual = fine.residual(x, b, this.fineResidual) / scale;
     let iterations = 0;
     while (residual > tol && iterations < maxCycles) {
       this.cycle(0, x, b);
@@ -84,17 +85,22 @@ export class Multigrid {
    * Young's optimal ω (red–black ordering is consistently ordered), whose contraction ω − 1 says
    * how many sweeps to take before looking at the residual again. `iterations` counts sweeps.
    */
-  private relax(x: Float64Array, b: Float64Array, tol: number, maxSweeps: number, scale: number, start: number, radius: number): SolveResult {
+  private relax(x: Float64Array, b: Float64Array, tol: number, maxSweeps: number, scale: number, radius: number): SolveResult {
     const fine = this.levels[0]!.op;
     const omega = 2 / (1 + Math.sqrt(1 - radius * radius));
     const contraction = Math.max(omega - 1, 1e-3);
-    let residual = start;
+    // Successive time steps need about as many sweeps each: take one fewer than last time before
+    // the first look at the residual, instead of paying for a residual up front.
+    let batch = Math.max(0, this.lastSweeps - 1);
     let sweeps = 0;
-    while (residual > tol && sweeps < maxSweeps) {
-      const predicted = Math.max(1, Math.ceil(Math.log(tol / residual) / Math.log(contraction)));
-      for (let k = 0; k < predicted && sweeps < maxSweeps; k++, sweeps++) fine.sweepRedBlack(x, b, omega);
+    let residual = Number.POSITIVE_INFINITY;
+    for (;;) {
+      for (let k = 0; k < batch && sweeps < maxSweeps; k++, sweeps++) fine.sweepRedBlack(x, b, omega);
       residual = fine.residual(x, b, this.fineResidual) / scale;
+      if (residual <= tol || sweeps >= maxSweeps) break;
+      batch = Math.max(1, Math.ceil(Math.log(tol / residual) / Math.log(contraction)));
     }
+    this.lastSweeps = sweeps;
     return { iterations: sweeps, residual, converged: residual <= tol };
   }
 
