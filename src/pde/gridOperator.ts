@@ -326,9 +326,12 @@ export class GridOperator {
    * a fixed node differ from b, so this is one pass over b and a walk along the boundary.
    */
   rightSideNorm(x: Float64Array, b: Float64Array): number {
-    const { fixed, size, coupledIndex, coupledNeighbour, coupledCoefficient } = this;
+    const { size, coupledIndex, coupledNeighbour, coupledCoefficient } = this;
+    // Sum over every node, then take the fixed ones back out: no branch in the long loop.
     let sum = 0;
-    for (let p = 0; p < size; p++) if (!fixed[p]) sum += b[p]! * b[p]!;
+    for (let p = 0; p < size; p++) sum += b[p]! * b[p]!;
+    const fixedNodes = this.fixedIndex;
+    for (let m = 0; m < fixedNodes.length; m++) sum -= b[fixedNodes[m]!]! * b[fixedNodes[m]!]!;
     for (let m = 0; m < coupledIndex.length; m++) {
       const p = coupledIndex[m]!;
       let coupling = 0;
