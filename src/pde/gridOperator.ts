@@ -431,32 +431,6 @@ export class GridOperator {
     }
   }
 
-  /** One lexicographic Gauss–Seidel / SOR sweep. */
-  sweepLexicographic(x: Float64Array, b: Float64Array, omega: number): void {
-    const { nx, ny, cx, cy, diagonal, edgeSlot } = this;
-    // The bottom row first, then each interior row with its two ends, then the top row.
-    const relaxEdge = (p: number) => {
-      const m = edgeSlot[p]!;
-      if (m >= 0) this.relaxEdgeNode(x, b, omega, m);
-    };
-    for (let i = 0; i < nx; i++) relaxEdge(i);
-    // Multiply, don't divide: the sweep is a chain of dependent updates, and division is slow.
-    const inverse = 1 / diagonal;
-    for (let j = 1; j < ny - 1; j++) {
-      const row = j * nx;
-      relaxEdge(row);
-      let left = x[row]!;
-      for (let p = row + 1; p < row + nx - 1; p++) {
-        const centre = x[p]!;
-        const update = (b[p]! + cx * (left + x[p + 1]!) + cy * (x[p - nx]! + x[p + nx]!)) * inverse;
-        left = centre + omega * (update - centre);
-        x[p] = left;
-      }
-      relaxEdge(row + nx - 1);
-    }
-    for (let i = 0; i < nx; i++) relaxEdge((ny - 1) * nx + i);
-  }
-
   private relaxEdgeNode(x: Float64Array, b: Float64Array, omega: number, m: number): void {
     const { edgeIndex, edgeDiagonal, edgeNeighbour: nb, edgeCoefficient: co } = this;
     const p = edgeIndex[m]!;

@@ -42,7 +42,11 @@ export function jacobi(op: GridOperator, x: Float64Array, b: Float64Array, tol: 
   return { iterations, residual, converged: residual <= tol };
 }
 
-/** Gauss–Seidel (ω = 1) or successive over-relaxation, lexicographic order. */
+/**
+ * Gauss–Seidel (ω = 1) or successive over-relaxation, in red–black order: the same convergence
+ * theory as the lexicographic sweep (the ordering is consistent, Young's optimal ω holds), but the
+ * updates of one colour do not wait on each other, which makes a sweep several times faster.
+ */
 export function successiveOverRelaxation(
   op: GridOperator,
   x: Float64Array,
@@ -56,7 +60,7 @@ export function successiveOverRelaxation(
   let residual = op.residual(x, b, work.r) / scale;
   let iterations = 0;
   while (residual > tol && iterations < maxIterations) {
-    op.sweepLexicographic(x, b, omega);
+    op.sweepRedBlack(x, b, omega);
     iterations++;
     residual = op.residual(x, b, work.r) / scale;
   }
