@@ -99,6 +99,8 @@ export class HeatPlate implements SimulationRun {
   private steps = 0;
   private totalIterations = 0;
   private next: Float64Array;
+  /** Two steps back, for the implicit schemes' extrapolated warm start. */
+  private older: Float64Array;
   private readonly rhs: Float64Array;
   private readonly source: Float64Array;
   private readonly boundaryTerms: Float64Array;
@@ -115,8 +117,8 @@ export class HeatPlate implements SimulationRun {
   private readonly sampleRow = new Float64Array(5);
   private observablesFresh = false;
   private readonly blowUpBound: number;
-  /** Whether `next` holds the field one whole step back (for the extrapolated warm start). */
-  private historyValid = false;
+  /** How many whole steps back `next` and `older` hold valid fields (0–2), for the warm start. */
+  private history = 0;
 
   constructor(private readonly settings: PlateSettings, options: { every: number; tEnd?: number }) {
     const { nx, ny } = settings;
@@ -128,6 +130,7 @@ export class HeatPlate implements SimulationRun {
     this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
     this.state = new Float64Array(size);
     this.next = new Float64Array(size);
+    this.older = new Float64Array(size);
     this.rhs = new Float64Array(size);
     this.source = new Float64Array(size);
     this.boundaryTerms = new Float64Array(size);
@@ -221,7 +224,7 @@ export class HeatPlate implements SimulationRun {
         target[p] = action.value;
       }
     }
-    this.historyValid = false;
+    this.history = 0;
     if (target === this.source) {
       this.kit.updateForcing(this.source);
       this.finalKit?.updateForcing(this.source);
@@ -279,21 +282,27 @@ export class HeatPlate implements SimulationRun {
       kit.rhsOperator.apply(state, this.next);
       if (kit.hasForcing) for (let p = 0; p < n; p++) this.next[p] = this.next[p]! + forcing[p]!;
       this.lastSolve = { iterations: 0, residual: 0, converged: true };
+      const old = this.state;
+      this.state = this.next;
+      this.next = old;
     } else {
       kit.rhsOperator.apply(state, this.rhs);
       if (kit.hasForcing) for (let p = 0; p < n; p++) this.rhs[p] = this.rhs[p]! + forcing[p]!;
-      // Warm start: extrapolate linearly from the last two fields (next holds the older one), an
-      // O(Δt²) guess where the last field alone is O(Δt); the first step starts from the last field.
-      const next = this.next;
-      if (this.historyValid) for (let p = 0; p < n; p++) next[p] = 2 * state[p]! - next[p]!;
-      else next.set(state);
-      this.lastSolve = this.solve(kit, next, this.rhs);
+      // Warm start: extrapolate from the last fields (quadratic from three, linear from two), an
+      // O(Δt³) guess where the last field alone is O(Δt). The guess goes into the oldest buffer,
+      // whose field is no longer needed.
+      const previous = this.next;
+      const guess = this.older;
+      if (this.history >= 2) for (let p = 0; p < n; p++) guess[p] = 3 * (state[p]! - previous[p]!) + guess[p]!;
+      else if (this.history === 1) for (let p = 0; p < n; p++) guess[p] = 2 * state[p]! - previous[p]!;
+      else guess.set(state);
+      this.lastSolve = this.solve(kit, guess, this.rhs);
       this.totalIterations += this.lastSolve.iterations;
+      this.older = previous;
+      this.next = state;
+      this.state = guess;
+      this.history = kit === this.kit ? Math.min(2, this.history + 1) : 0;
     }
-    const old = this.state;
-    this.state = this.next;
-    this.next = old;
-    this.historyValid = kit === this.kit;
     this.steps++;
     // Whole steps land on multiples of Δt exactly; a final partial step lands on tEnd.
     this.t = kit === this.kit ? this.steps * this.dt : this.tEnd;

@@ -264,6 +264,6 @@ export const view: ModelView = {
       (painting changes the running state; it is not part of the link).</p>
       <p>Boundary nodes on Neumann and Robin edges are unknowns whose stencil uses a ghost node removed through the
       boundary condition, so the scheme stays second order and an insulated plate keeps its heat exactly. Implicit
-      steps are solved to the relative residual <i>tol</i>, warm-started from the last step.</p>`;
+      steps are solved to the relative residual <i>tol</i>, warm-started by extrapolating from the last three steps; at Fo ≤ ¼ multigrid needs no coarse grids, and its cycles are over-relaxed red–black sweeps.</p>`;
   },
 };
