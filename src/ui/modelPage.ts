@@ -352,6 +352,8 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   // --- frame loop ---------------------------------------------------------------------------------
   let lastTick = performance.now();
   let lastPlot = 0;
+  let drawnFrame: Frame | null = null;
+  let drawnVersion = -1;
   let plotScheduled = false;
   let lastReadout = 0;
   let paceWindowStart = performance.now();
@@ -370,7 +372,10 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
       paceWindowStart = now;
       pacedSim = 0;
     }
-    if (latest) {
+    // Redraw when there is something new to show: a frame, or a resized (cleared) canvas.
+    if (latest && (latest !== drawnFrame || stage.version !== drawnVersion)) {
+      drawnFrame = latest;
+      drawnVersion = stage.version;
       if (companion && history.length > 0) for (let i = 0; i < companion.length; i++) companion[i] = history.at(history.length - 1, companionStart + i);
       view.draw({ stage, t: latest.t, state: latest.state, observables: latest.observables, companion, params: state.params, history });
     }

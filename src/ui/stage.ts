@@ -77,7 +77,11 @@ export class Stage {
     this.fit();
   }
 
+  /** Changes whenever the canvas was resized or refitted (and so cleared): time to redraw. */
+  version = 0;
+
   private fit(): void {
+    this.version++;
     const { xMin, xMax, yMin, yMax } = this.world;
     this.scale = Math.min(this.width / (xMax - xMin), this.height / (yMax - yMin));
     this.offsetX = (this.width - (xMax - xMin) * this.scale) / 2;

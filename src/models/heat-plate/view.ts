@@ -49,6 +49,9 @@ function temperatureRange(p: ParamValues, field: Float64Array): [number, number]
   return hi > lo ? [lo, hi] : [lo - 1, hi + 1];
 }
 
+/** Grids finer than this many nodes a side are drawn from every k-th node: the screen shows no more. */
+const MAX_IMAGE_SIDE = 320;
+
 /** Nine isotherms, evenly between the ends of the colour scale. */
 const LEVELS = new Array<number>(9).fill(0);
 
@@ -126,24 +129,29 @@ export const view: ModelView = {
     const Ly = numberParam(params, 'Ly');
     if (state.length !== nx * ny) return;
     const [lo, hi] = temperatureRange(params, state);
-    const { canvas, context: imageContext, data } = imageFor(nx, ny);
+    // One image pixel per node, or per every k-th node on grids finer than the screen shows.
+    const stride = Math.max(1, Math.ceil(Math.max(nx, ny) / MAX_IMAGE_SIDE));
+    const width = Math.ceil(nx / stride);
+    const height = Math.ceil(ny / stride);
+    const { canvas, context: imageContext, data } = imageFor(width, height);
     const pixels = data.data;
-    for (let j = 0; j < ny; j++) {
-      const row = (ny - 1 - j) * nx;
-      for (let i = 0; i < nx; i++) colour((state[j * nx + i]! - lo) / (hi - lo), pixels, 4 * (row + i));
+    for (let J = 0; J < height; J++) {
+      const j = Math.min(ny - 1, J * stride);
+      const row = (height - 1 - J) * width;
+      for (let I = 0; I < width; I++) colour((state[j * nx + Math.min(nx - 1, I * stride)]! - lo) / (hi - lo), pixels, 4 * (row + I));
     }
     imageContext.putImageData(data, 0, 0);
     const x0 = stage.screenX(0);
     const y0 = stage.screenY(Ly);
-    const width = stage.screenX(Lx) - x0;
-    const height = stage.screenY(0) - y0;
+    const plateWidth = stage.screenX(Lx) - x0;
+    const plateHeight = stage.screenY(0) - y0;
     context.imageSmoothingEnabled = true;
-    context.drawImage(canvas as CanvasImageSource, x0, y0, width, height);
+    context.drawImage(canvas as CanvasImageSource, x0, y0, plateWidth, plateHeight);
     for (let k = 0; k < LEVELS.length; k++) LEVELS[k] = lo + ((k + 1) * (hi - lo)) / (LEVELS.length + 1);
     drawIsotherms(stage, state, nx, ny, Lx / (nx - 1), Ly / (ny - 1), LEVELS);
     context.strokeStyle = '#212529';
     context.lineWidth = 2;
-    context.strokeRect(x0, y0, width, height);
+    context.strokeRect(x0, y0, plateWidth, plateHeight);
 
     // Probe line.
     const probeY = stage.screenY(probeFraction * Ly);
@@ -152,7 +160,7 @@ export const view: ModelView = {
     context.lineWidth = 3;
     context.beginPath();
     context.moveTo(x0, probeY);
-    context.lineTo(x0 + width, probeY);
+    context.lineTo(x0 + plateWidth, probeY);
     context.stroke();
     context.strokeStyle = '#212529';
     context.lineWidth = 1.5;
@@ -161,18 +169,18 @@ export const view: ModelView = {
 
     // Colour bar with five labels.
     const barX = stage.screenX(Lx * 1.07);
-    const barWidth = Math.max(14, 0.05 * width);
-    const gradient = context.createLinearGradient(0, y0 + height, 0, y0);
+    const barWidth = Math.max(14, 0.05 * plateWidth);
+    const gradient = context.createLinearGradient(0, y0 + plateHeight, 0, y0);
     for (const [f, r, g, b] of RAMP) gradient.addColorStop(f, `rgb(${r}, ${g}, ${b})`);
     context.fillStyle = gradient;
-    context.fillRect(barX, y0, barWidth, height);
-    context.strokeRect(barX, y0, barWidth, height);
+    context.fillRect(barX, y0, barWidth, plateHeight);
+    context.strokeRect(barX, y0, barWidth, plateHeight);
     context.fillStyle = '#1a1a1a';
     context.font = '600 15px system-ui, sans-serif';
     context.textBaseline = 'middle';
     for (let k = 0; k <= 4; k++) {
       const value = lo + (k * (hi - lo)) / 4;
-      context.fillText(`${Number(value.toPrecision(4))} °C`, barX + barWidth + 6, y0 + height - (k * height) / 4);
+      context.fillText(`${Number(value.toPrecision(4))} °C`, barX + barWidth + 6, y0 + plateHeight - (k * plateHeight) / 4);
     }
   },
   tools() {
