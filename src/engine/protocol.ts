@@ -10,7 +10,14 @@ export type ToWorker =
   /** A pointer action on the canvas (painting a field); the next frame shows its effect. */
   | { kind: 'interact'; run: number; action: Interaction }
   /** Advance to `target` (simulated seconds) within `budgetMs` of wall time, then send a frame. */
-  | { kind: 'advance'; run: number; target: number; budgetMs: number };
+  | {
+      kind: 'advance';
+      run: number;
+      target: number;
+      budgetMs: number;
+      /** State buffers of earlier frames the page is done with, handed back for reuse. */
+      recycled: ArrayBuffer[];
+    };
 
 export interface DriftReading {
   readonly name: string;

@@ -17,6 +17,16 @@ let run = -1;
 let sampleWidth = 0;
 let buffer = new Float64Array(0);
 let filled = 0;
+/** State buffers handed back by the page, reused so that big fields make no garbage each frame. */
+const pool: ArrayBuffer[] = [];
+
+function stateCopy(state: Float64Array): Float64Array {
+  const bytes = state.byteLength;
+  const index = pool.findIndex((buffer) => buffer.byteLength === bytes);
+  const copy = index >= 0 ? new Float64Array(pool.splice(index, 1)[0]!) : new Float64Array(state.length);
+  copy.set(state);
+  return copy;
+}
 
 function post(message: FromWorker, transfer: Transferable[] = []): void {
   scope.postMessage(message, transfer);
@@ -62,12 +72,14 @@ scope.onmessage = (event: MessageEvent<ToWorker>) => {
       return;
     }
     if (message.kind === 'advance') {
+      pool.push(...message.recycled);
+      if (pool.length > 4) pool.splice(0, pool.length - 4);
       if (!simulation || message.run !== run) return;
       const started = performance.now();
       filled = 0;
       const complete = simulation.advanceTo(message.target, collect, started + message.budgetMs);
       const samples = buffer.slice(0, filled);
-      const state = simulation.state.slice();
+      const state = stateCopy(simulation.state);
       const observables = simulation.observables.slice();
       post(
         {

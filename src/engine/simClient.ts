@@ -1,6 +1,7 @@
 import type { Interaction, ParamValues, SolverSettings } from '../core/model';
 import type { Frame, FromWorker } from './protocol';
 
+
 export interface SimClientHandlers {
   loaded(columns: readonly string[], companionColumns: readonly string[]): void;
   frame(frame: Frame): void;
@@ -15,6 +16,9 @@ export class SimClient {
   private readonly worker: Worker;
   private run = 0;
   private inFlight = false;
+  /** States of frames the page has replaced, to hand back to the worker (no garbage per frame). */
+  private readonly spent: ArrayBuffer[] = [];
+  private current: Frame | null = null;
 
   constructor(private readonly handlers: SimClientHandlers) {
     this.worker = new Worker(new URL('./sim.worker.ts', import.meta.url), { type: 'module' });
@@ -36,7 +40,8 @@ export class SimClient {
   requestFrame(target: number, budgetMs: number): boolean {
     if (this.inFlight) return false;
     this.inFlight = true;
-    this.worker.postMessage({ kind: 'advance', run: this.run, target, budgetMs });
+    const recycled = this.spent.splice(0, this.spent.length);
+    this.worker.postMessage({ kind: 'advance', run: this.run, target, budgetMs, recycled }, recycled);
     return true;
   }
 
@@ -53,6 +58,9 @@ export class SimClient {
     if (message.kind === 'loaded') this.handlers.loaded(message.columns, message.companionColumns);
     else if (message.kind === 'frame') {
       this.inFlight = false;
+      // The page draws the newest frame; the one before it is free to go back to the worker.
+      if (this.current && this.current.state.buffer.byteLength > 0) this.spent.push(this.current.state.buffer as ArrayBuffer);
+      this.current = message;
       this.handlers.frame(message);
     } else {
       this.inFlight = false;

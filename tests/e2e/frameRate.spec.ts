@@ -61,3 +61,15 @@ test('the heat plate at full speed holds 60 fps with no long task', async ({ pag
   // The physics ran far faster than real time: many steps a frame.
   expect((await simTime(page)) - before).toBeGreaterThan(300);
 });
+
+test('a 513 × 513 plate keeps the page at 60 fps while the worker falls behind', async ({ page }) => {
+  await watchFrames(page);
+  await page.goto('./?model=heat-plate&nx=513&ny=513');
+  await expect(page.getByTestId('plot-residual').locator('.main-svg').first()).toBeVisible({ timeout: 20_000 });
+  await page.waitForTimeout(2000);
+  const { fps, longTasks } = await measure(page, 3000);
+  expect(fps).toBeGreaterThan(55);
+  expect(longTasks).toEqual([]);
+  // The physics cannot keep up with 200× here: the clock slows and says so.
+  await expect(page.getByTestId('clock-status')).toContainText('slowed');
+});
