@@ -114,6 +114,8 @@ export interface ModelInfo {
    * naming the parameters and values, or null. Runs after each value passed its own range check.
    */
   checkParams?(params: ParamValues): string | null;
+  /** The page's sampling interval when it depends on the parameters (a fine grid takes small steps). */
+  displayEvery?(params: ParamValues): number;
   /** Values that are allowed but ask for trouble (an explicit step above its limit): shown before the run. */
   warnings?(params: ParamValues): string[];
 }

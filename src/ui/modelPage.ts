@@ -227,7 +227,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     const warnings = model.warnings?.(state.params) ?? [];
     warning.replaceChildren(...warnings.map((text) => h('p', { text })));
     warning.hidden = warnings.length === 0;
-    client.load(model.id, state.params, state.solver, model.defaults.every);
+    client.load(model.id, state.params, state.solver, model.displayEvery?.(state.params) ?? model.defaults.every);
     client.requestFrame(0, FRAME_BUDGET_MS);
     plotsDirty = true;
   };

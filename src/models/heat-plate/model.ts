@@ -109,6 +109,11 @@ export const heatPlate: FieldModel = {
     const dt = settings.dt > 0 ? settings.dt : limit;
     return { dx, dy, dt, explicitLimit: limit, fourier: fourierNumber(settings, dt), fourierLimit: FOURIER_LIMIT };
   },
+  displayEvery(p) {
+    // Every 20 steps, and at least every 10 s: plots fill in whether a step is 10 s or 10 ms.
+    const { dt } = this.analysis!(p) as { dt: number };
+    return Math.min(10, 20 * dt);
+  },
   warnings(p) {
     const { fourier, explicitLimit: limit, dt } = this.analysis!(p) as { fourier: number; explicitLimit: number; dt: number };
     return p.scheme === 'explicit' && fourier > FOURIER_LIMIT
