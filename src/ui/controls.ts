@@ -98,17 +98,34 @@ export class ParamControl {
     }
   }
 
+  /**
+   * The low end of a log slider: the range's minimum, or, where the minimum is 0 (a time step
+   * whose 0 means "automatic"), twelve decades below the maximum, with the first position kept for 0.
+   */
+  private logFloor(): number {
+    const { min = 0, max = 1 } = this.spec;
+    return min > 0 ? min : max * 1e-12;
+  }
+
   private toSlider(value: number): number {
     const { min = 0, max = 1 } = this.spec;
-    const fraction = this.spec.scale === 'log' ? Math.log(value / min) / Math.log(max / min) : (value - min) / (max - min);
-    return Math.round(Math.min(1, Math.max(0, fraction)) * SLIDER_STEPS);
+    if (this.spec.scale === 'log') {
+      if (value <= 0) return 0;
+      const floor = this.logFloor();
+      const fraction = Math.log(value / floor) / Math.log(max / floor);
+      const position = Math.round(Math.min(1, Math.max(0, fraction)) * SLIDER_STEPS);
+      return min > 0 ? position : Math.max(1, position);
+    }
+    return Math.round(Math.min(1, Math.max(0, (value - min) / (max - min))) * SLIDER_STEPS);
   }
 
   /** Slider position to a value rounded to a few significant digits, so the URL stays readable. */
   private fromSlider(position: number): number {
     const { min = 0, max = 1 } = this.spec;
     const fraction = position / SLIDER_STEPS;
-    const value = this.spec.scale === 'log' ? min * (max / min) ** fraction : min + (max - min) * fraction;
+    if (this.spec.scale === 'log' && min <= 0 && position === 0) return min;
+    const floor = this.logFloor();
+    const value = this.spec.scale === 'log' ? floor * (max / floor) ** fraction : min + (max - min) * fraction;
     if (this.spec.kind === 'integer') return Math.round(value);
     const step = this.spec.scale === 'log' ? 10 ** (Math.floor(Math.log10(value)) - 2) : 10 ** (Math.floor(Math.log10(max - min)) - 3);
     const rounded = Number((Math.round(value / step) * step).toPrecision(12));

@@ -209,6 +209,21 @@ test.describe('heat plate', () => {
     await expect(page).toHaveURL(/bc_left=robin/);
   });
 
+  test('the time-step slider, log-scaled with 0 meaning the explicit limit, gives valid steps', async ({ page }) => {
+    await page.goto('./?model=heat-plate&play=0');
+    const slider = page.getByTestId('slider-dt');
+    await expect(slider).toHaveValue('0');
+    await slider.focus();
+    for (let i = 0; i < 700; i += 100) await slider.press('PageUp');
+    const dt = Number(await page.getByTestId('param-dt').inputValue());
+    expect(dt).toBeGreaterThan(0);
+    expect(dt).toBeLessThanOrEqual(1e6);
+    await expect(page.getByTestId('error')).toBeHidden();
+    await expect(page).toHaveURL(new RegExp(`dt=${dt}`));
+    await slider.press('Home');
+    await expect(page.getByTestId('param-dt')).toHaveValue('0');
+  });
+
   test('warns before an explicit step above its limit, then stops the blow-up with the reason', async ({ page }) => {
     await page.goto('./?model=heat-plate&scheme=explicit&dt=0.7324&speed=max');
     await expect(page.getByTestId('warning')).toContainText('Fo = 0.3 > 0.25');
