@@ -66,7 +66,11 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   const status = h('div', { 'data-testid': 'status', role: 'status', class: 'status' });
   const warning = h('div', { 'data-testid': 'warning', class: 'warning', hidden: true });
   const toolContext = {
-    interact: (action: Interaction) => client.interact(action),
+    interact: (action: Interaction) => {
+      client.interact(action);
+      // Paused, nothing asks for frames: ask for one at the same time to show the paint.
+      if (!store.get().playing && latest) client.requestFrame(latest.t, FRAME_BUDGET_MS);
+    },
     invalidatePlots: () => (plotsDirty = true),
     params: () => store.get().params,
   };

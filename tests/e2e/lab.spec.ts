@@ -244,7 +244,7 @@ test.describe('heat plate', () => {
     await page.mouse.down();
     await page.mouse.move(box.x + box.width * 0.38, box.y + box.height * 0.52, { steps: 4 });
     await page.mouse.up();
-    await page.getByTestId('step').click();
+    // Paused: the paint shows at once, without a step.
     await expect.poll(async () => Number(await page.getByTestId('observable-T_max').textContent())).toBeGreaterThan(100);
   });
 });
