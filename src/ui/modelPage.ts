@@ -404,6 +404,10 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     requestAnimationFrame(tick);
   };
 
+  // Start once Plotly is parsed, so that its one long task falls before the run, not during it.
+  await plots
+    .createAll({ history, events, initial, state: null, params: store.get().params })
+    .catch(() => showError('the plots could not load; the simulation runs without them'));
   restart();
   requestAnimationFrame(tick);
 }

@@ -59,8 +59,13 @@ export class PlotPanel {
       container.append(figure);
       this.elements.set(spec.id, element);
     }
-    void loadPlotly().then((plotly) => (this.plotly = plotly));
+    this.ready = loadPlotly().then((plotly) => {
+      this.plotly = plotly;
+    });
   }
+
+  /** Resolves once Plotly has loaded (its parse is the page's one long task: better before the run). */
+  readonly ready: Promise<void>;
 
   /** Marks every plot for redrawing. */
   invalidate(): void {
@@ -84,6 +89,18 @@ export class PlotPanel {
       await plotly.react(this.elements.get(spec.id)!, traces(spec, data), layout(spec), { displayModeBar: false, responsive: true });
     } finally {
       this.drawing = false;
+    }
+  }
+
+  /**
+   * Creates every plot, empty, one task each: creating a Plotly plot costs several times what
+   * redrawing it does, so the page does it before the run starts.
+   */
+  async createAll(data: PlotData): Promise<void> {
+    await this.ready;
+    for (const spec of this.specs) {
+      await this.plotly!.react(this.elements.get(spec.id)!, traces(spec, data), layout(spec), { displayModeBar: false, responsive: true });
+      await new Promise((resolve) => setTimeout(resolve, 0));
     }
   }
 
