@@ -72,7 +72,7 @@ function imageFor(nx: number, ny: number) {
  */
 function drawIsotherms(stage: Stage, field: Float64Array, nx: number, ny: number, dx: number, dy: number, levels: readonly number[]): void {
   const context = stage.context;
-  const stride = Math.max(1, Math.ceil(Math.max(nx, ny) / 160));
+  const stride = Math.max(1, Math.ceil(Math.max(nx, ny) / 128));
   context.strokeStyle = 'rgba(255, 255, 255, 0.75)';
   context.lineWidth = 1.2;
   context.beginPath();
