@@ -45,14 +45,6 @@ export class SimClient {
     return true;
   }
 
-  get busy(): boolean {
-    return this.inFlight;
-  }
-
-  dispose(): void {
-    this.worker.terminate();
-  }
-
   private receive(message: FromWorker): void {
     if (message.run !== this.run) return;
     if (message.kind === 'loaded') this.handlers.loaded(message.columns, message.companionColumns);

@@ -59,10 +59,6 @@ export class Multigrid {
     this.coarseWork = new SolverWorkspace(this.levels[this.levels.length - 1]!.op.size);
   }
 
-  get depth(): number {
-    return this.levels.length;
-  }
-
   /** V-cycles from the given x until the relative residual (GridOperator.rightSideNorm) is at most tol. */
   solve(x: Float64Array, b: Float64Array, tol: number, maxCycles: number): SolveResult {
     const fine = this.levels[0]!.op;

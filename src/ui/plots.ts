@@ -78,15 +78,14 @@ export class PlotPanel {
 
   /** Redraws the next stale plot, if Plotly has loaded and no redraw is running. */
   async drawNext(data: PlotData): Promise<void> {
-    const plotly = this.plotly;
-    if (!plotly || this.drawing || this.stale.size === 0) return;
+    if (!this.plotly || this.drawing || this.stale.size === 0) return;
     let spec = this.specs[this.next % this.specs.length]!;
     for (let i = 0; i < this.specs.length && !this.stale.has(spec.id); i++) spec = this.specs[++this.next % this.specs.length]!;
     this.next++;
     this.stale.delete(spec.id);
     this.drawing = true;
     try {
-      await plotly.react(this.elements.get(spec.id)!, traces(spec, data), layout(spec), { displayModeBar: false, responsive: true });
+      await this.draw(spec, data);
     } finally {
       this.drawing = false;
     }
@@ -99,13 +98,13 @@ export class PlotPanel {
   async createAll(data: PlotData): Promise<void> {
     await this.ready;
     for (const spec of this.specs) {
-      await this.plotly!.react(this.elements.get(spec.id)!, traces(spec, data), layout(spec), { displayModeBar: false, responsive: true });
+      await this.draw(spec, data);
       await new Promise((resolve) => setTimeout(resolve, 0));
     }
   }
 
-  dispose(): void {
-    if (this.plotly) for (const element of this.elements.values()) this.plotly.purge(element);
+  private async draw(spec: PlotSpec, data: PlotData): Promise<void> {
+    await this.plotly!.react(this.elements.get(spec.id)!, traces(spec, data), layout(spec), { displayModeBar: false, responsive: true });
   }
 }
 

@@ -15,11 +15,6 @@ export class SampleHistory {
     return this.columns.length;
   }
 
-  clear(): void {
-    this.start = 0;
-    this.length = 0;
-  }
-
   push(samples: Float64Array, sampleWidth: number): void {
     if (sampleWidth !== this.width) return;
     const rows = samples.length / sampleWidth;

@@ -63,10 +63,6 @@ export class Stage {
     return context;
   }
 
-  dispose(): void {
-    this.observer.disconnect();
-  }
-
   private resize(): void {
     const ratio = window.devicePixelRatio || 1;
     const rect = this.canvas.getBoundingClientRect();

@@ -22,6 +22,14 @@ async function watchFrames(page: Page): Promise<void> {
   });
 }
 
+/** Opens a page, waits until its plots exist and the run has warmed up for two seconds. */
+async function openWarm(page: Page, query: string, plotId: string): Promise<void> {
+  await watchFrames(page);
+  await page.goto(query);
+  await expect(page.getByTestId(`plot-${plotId}`).locator('.main-svg').first()).toBeVisible({ timeout: 20_000 });
+  await page.waitForTimeout(2000);
+}
+
 /** Frames per second and the long tasks seen over the next `ms` milliseconds. */
 async function measure(page: Page, ms: number): Promise<{ fps: number; longTasks: number[] }> {
   const start = await page.evaluate(() => {
@@ -38,11 +46,7 @@ async function measure(page: Page, ms: number): Promise<{ fps: number; longTasks
 }
 
 test('with the pulley running the page holds 60 fps and no task takes over 50 ms', async ({ page }) => {
-  await watchFrames(page);
-  await page.goto('./?model=pulley-chaos');
-  // Warm up: Plotly loads and draws its first frames.
-  await expect(page.getByTestId('plot-drift').locator('.main-svg').first()).toBeVisible({ timeout: 20_000 });
-  await page.waitForTimeout(2000);
+  await openWarm(page, './?model=pulley-chaos', 'drift');
   const { fps, longTasks } = await measure(page, 4000);
   expect(fps).toBeGreaterThan(55);
   expect(longTasks).toEqual([]);
@@ -50,10 +54,7 @@ test('with the pulley running the page holds 60 fps and no task takes over 50 ms
 });
 
 test('the heat plate at full speed holds 60 fps with no long task', async ({ page }) => {
-  await watchFrames(page);
-  await page.goto('./?model=heat-plate&speed=max');
-  await expect(page.getByTestId('plot-residual').locator('.main-svg').first()).toBeVisible({ timeout: 20_000 });
-  await page.waitForTimeout(2000);
+  await openWarm(page, './?model=heat-plate&speed=max', 'residual');
   const before = await simTime(page);
   const { fps, longTasks } = await measure(page, 3000);
   expect(fps).toBeGreaterThan(55);
@@ -63,10 +64,7 @@ test('the heat plate at full speed holds 60 fps with no long task', async ({ pag
 });
 
 test('a 257 × 257 plate keeps the page at 60 fps', async ({ page }) => {
-  await watchFrames(page);
-  await page.goto('./?model=heat-plate&nx=257&ny=257');
-  await expect(page.getByTestId('plot-residual').locator('.main-svg').first()).toBeVisible({ timeout: 20_000 });
-  await page.waitForTimeout(2000);
+  await openWarm(page, './?model=heat-plate&nx=257&ny=257', 'residual');
   const { fps, longTasks } = await measure(page, 3000);
   expect(fps).toBeGreaterThan(55);
   expect(longTasks).toEqual([]);

@@ -1,5 +1,5 @@
 import type { EventRecord, Interaction, InvariantDrift, RunStatus, SampleSink, SimulationRun } from '../../core/model';
-import { type Boundaries, EDGES, type EdgeName, GridOperator } from '../../pde/gridOperator';
+import { type Boundaries, EDGES, GridOperator } from '../../pde/gridOperator';
 import { type SolveResult, type SolverName, SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../../pde/linearSolvers';
 import { Multigrid } from '../../pde/multigrid';
 
@@ -386,4 +386,3 @@ function format(value: number): string {
   return Number(value.toPrecision(4)).toString();
 }
 
-export type { EdgeName };
