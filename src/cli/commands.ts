@@ -16,7 +16,7 @@ class UsageError extends Error {}
 
 const USAGE = `usage: simlab list
        simlab run <model> [--set name=value]... [--preset NAME] [--t-end T] [--every DT]
-                  [--method ${methodNames.join('|')}] [--dt H] [--rtol R] [--atol A] [--format json|csv] [--field]`;
+                  [--method ${methodNames.join('|')}] [--dt H] [--rtol R] [--atol A] [--format json|csv] [--field] [--state]`;
 
 /** The most rows one run may print; beyond it the output is a mistake more often than a wish. */
 const MAX_ROWS = 5_000_000;
@@ -55,7 +55,8 @@ function describeModel(model: Model) {
       ...(spec.choices ? { choices: spec.choices } : {}),
       default: spec.default,
     })),
-    state: model.stateNames,
+    state: model.stateNamesFor?.(defaultParams(model.params)) ?? model.stateNames,
+    ...(model.compactColumns ? { compactColumns: 'the state is left out of the columns unless --state is given' } : {}),
     observables: model.observableNames,
     events: model.eventNames,
     presets: model.presets.map((preset) => ({ name: preset.name, label: preset.label, values: preset.values })),
@@ -72,8 +73,8 @@ interface RunArguments {
 
 const SOLVER_OPTIONS = ['--method', '--dt', '--rtol', '--atol'];
 const VALUE_OPTIONS = ['--preset', '--t-end', '--every', ...SOLVER_OPTIONS, '--format'];
-/** Options that switch on an extra output of a model (the heat plate's final field). */
-const FLAG_OPTIONS = ['--field'];
+/** Options that switch on an extra output: the heat plate's final field, every phase of the Kuramoto ring. */
+const FLAG_OPTIONS = ['--field', '--state'];
 
 function parseArguments(args: readonly string[]): RunArguments {
   const [modelId, ...rest] = args;
@@ -160,7 +161,8 @@ function run(args: readonly string[]): CommandResult {
     throw new UsageError(`--t-end=${tEnd} with --every=${every} gives more than ${MAX_ROWS} rows: raise --every or lower --t-end`);
 
   const extras = new Set(FLAG_OPTIONS.filter((flag) => parsed.options.has(flag)).map((flag) => flag.slice(2)));
-  const result = runModel(model, params, { tEnd, every, solver, extras });
+  const fullState = extras.delete('state');
+  const result = runModel(model, params, { tEnd, every, solver, extras, fullState });
   const note = result.message ? `simlab: ${result.status === 'failed' ? 'error' : 'note'}: ${result.message}` : '';
   const code = result.status === 'failed' ? 1 : 0;
   if (format === 'csv') {

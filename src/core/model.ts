@@ -103,7 +103,15 @@ export interface ModelInfo {
   readonly summary: string;
   readonly params: readonly ParamSpec[];
   readonly presets: readonly Preset[];
+  /** The state's names; when its size depends on the parameters, `stateNamesFor` gives them instead. */
   readonly stateNames: readonly string[];
+  /** The state's names for these parameter values (N oscillators: theta_1 … theta_N). */
+  stateNamesFor?(params: ParamValues): readonly string[];
+  /**
+   * The state is too large to print every sample (100,000 phases): output rows hold t and the
+   * observables only, unless the whole state is asked for (the command line's --state).
+   */
+  readonly compactColumns?: boolean;
   readonly observableNames: readonly string[];
   readonly invariants: readonly Invariant[];
   readonly eventNames: readonly string[];

@@ -6,6 +6,7 @@ export interface CreateRunOptions {
   readonly solver: SolverSettings | null;
   readonly every: number;
   readonly tEnd?: number;
+  readonly fullState?: boolean;
 }
 
 /** The running simulation of any model: the shared ODE engine, or the model's own stepper. */
@@ -15,5 +16,6 @@ export function createRun(model: Model, params: ParamValues, options: CreateRunO
     solver: options.solver ?? model.solverDefaults,
     every: options.every,
     ...(options.tEnd !== undefined ? { tEnd: options.tEnd } : {}),
+    ...(options.fullState ? { fullState: true } : {}),
   });
 }

@@ -8,6 +8,8 @@ export interface RunOptions {
   readonly solver: SolverSettings | null;
   /** Names of extra outputs asked for (e.g. 'field'). */
   readonly extras?: ReadonlySet<string>;
+  /** Every state value in the columns, even for models that keep them compact. */
+  readonly fullState?: boolean;
 }
 
 export interface RunResult {
@@ -28,7 +30,7 @@ export interface RunResult {
 
 /** Runs a model headless from t = 0 to tEnd, sampling every `every` seconds (and at the end). */
 export function runModel(model: Model, params: ParamValues, options: RunOptions): RunResult {
-  const run = createRun(model, params, { solver: options.solver, every: options.every, tEnd: options.tEnd });
+  const run = createRun(model, params, { solver: options.solver, every: options.every, tEnd: options.tEnd, fullState: options.fullState === true });
   const rows: number[][] = [];
   let lastSample = Number.NEGATIVE_INFINITY;
   run.advanceTo(options.tEnd, (t, state, observables) => {
@@ -36,7 +38,9 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
     lastSample = t;
   });
   // The last row is the final state, whether the run reached tEnd or halted before it.
-  if (run.t > lastSample) rows.push([run.t, ...(model.stateNames.length > 0 ? run.state : []), ...run.observables]);
+  // Rows hold the state only when the columns do (not a field, not a compact state).
+  const stateInRows = run.columns.length > 1 + run.observables.length;
+  if (run.t > lastSample) rows.push([run.t, ...(stateInRows ? run.state : []), ...run.observables]);
   const invariants: RunResult['invariants'] = {};
   for (const entry of run.drift) invariants[entry.name] = { drift: entry.current, largest: entry.largest, conserved: entry.conserved };
   return {

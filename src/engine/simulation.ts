@@ -20,7 +20,11 @@ export interface SimulationOptions {
   readonly every: number;
   /** The integration never steps past this time. */
   readonly tEnd?: number;
+  /** Put the whole state in the output columns even when the model keeps them compact. */
+  readonly fullState?: boolean;
 }
+
+const NO_STATE = new Float64Array(0);
 
 
 /** Jumps closer together than this (relative to t) count as one accumulation (Zeno) streak. */
@@ -50,6 +54,8 @@ export class Simulation implements SimulationRun {
   private readonly candidateOffsets: Float64Array;
   private readonly candidateEvents: Int32Array;
   private readonly probe: Float64Array;
+  /** What a sample reports as its state: the probe, or nothing when the columns are compact. */
+  private readonly sampleState: Float64Array;
   private readonly pending: EventRecord[] = [];
   private readonly driftIndex: Int32Array;
   private readonly every: number;
@@ -79,9 +85,13 @@ export class Simulation implements SimulationRun {
     this.t = 0;
     this.every = options.every;
     this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
-    this.columns = ['t', ...model.stateNames, ...model.observableNames];
-    this.state = new Float64Array(n);
     this.probe = new Float64Array(n);
+    const stateInColumns = !model.compactColumns || options.fullState === true;
+    const stateNames = stateInColumns ? (model.stateNamesFor?.(params) ?? model.stateNames) : [];
+    if (stateInColumns && stateNames.length !== n) throw new Error(`${model.id}: ${stateNames.length} state names for a state of ${n} values`);
+    this.columns = ['t', ...stateNames, ...model.observableNames];
+    this.sampleState = stateInColumns ? this.probe : NO_STATE;
+    this.state = new Float64Array(n);
     this.jumpState = new Float64Array(n);
     this.observables = new Float64Array(model.observableNames.length);
     this.events = this.system.events;
@@ -174,7 +184,7 @@ export class Simulation implements SimulationRun {
       this.stepper.denseAt(time, this.probe);
       this.system.observe(time, this.probe, this.observables);
       this.updateDrift();
-      sink?.(time, this.probe, this.observables);
+      sink?.(time, this.sampleState, this.observables);
       this.sampleIndex++;
     }
   }

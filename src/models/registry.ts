@@ -1,6 +1,7 @@
 import type { Model } from '../core/model';
 import type { ModelView } from '../ui/modelView';
 import { heatPlate } from './heat-plate/model';
+import { kuramoto } from './kuramoto/model';
 import { parabolaBall } from './parabola-ball/model';
 import { pulleyChaos } from './pulley-chaos/model';
 
@@ -14,6 +15,7 @@ export interface ModelEntry {
 export const entries: readonly ModelEntry[] = [
   { model: parabolaBall, loadView: () => import('./parabola-ball/view').then((m) => m.view) },
   { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => m.view) },
+  { model: kuramoto, loadView: () => import('./kuramoto/view').then((m) => m.view) },
   { model: heatPlate, loadView: () => import('./heat-plate/view').then((m) => m.view) },
 ];
 

@@ -73,6 +73,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     },
     invalidatePlots: () => (plotsDirty = true),
     params: () => store.get().params,
+    solver: () => store.get().solver,
   };
   const tools = view.tools?.(toolContext) ?? null;
   const transport = h(

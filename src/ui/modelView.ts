@@ -1,4 +1,4 @@
-import type { Interaction, ParamValues } from '../core/model';
+import type { Interaction, ParamValues, SolverSettings } from '../core/model';
 import type { PlotSpec } from './plots';
 import type { SampleHistory } from './sampleHistory';
 import type { Stage, WorldRect } from './stage';
@@ -35,6 +35,8 @@ export interface ToolContext {
   /** Asks for the plots to be redrawn (a probe moved). */
   invalidatePlots(): void;
   params(): ParamValues;
+  /** The solver settings of the run on screen (null for models with their own stepper). */
+  solver(): SolverSettings | null;
 }
 
 export interface PointerInput {
