@@ -2,6 +2,7 @@ import type { Model } from '../core/model';
 import type { ModelView } from '../ui/modelView';
 import { heatPlate } from './heat-plate/model';
 import { kuramoto } from './kuramoto/model';
+import { powerGrid } from './power-grid/model';
 import { parabolaBall } from './parabola-ball/model';
 import { pulleyChaos } from './pulley-chaos/model';
 
@@ -16,6 +17,7 @@ export const entries: readonly ModelEntry[] = [
   { model: parabolaBall, loadView: () => import('./parabola-ball/view').then((m) => m.view) },
   { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => m.view) },
   { model: kuramoto, loadView: () => import('./kuramoto/view').then((m) => m.view) },
+  { model: powerGrid, loadView: () => import('./power-grid/view').then((m) => m.view) },
   { model: heatPlate, loadView: () => import('./heat-plate/view').then((m) => m.view) },
 ];
 

@@ -1,0 +1,132 @@
+import { type CrossingEvent, type OdeModel, type ParamValues, numberParam } from '../../core/model';
+import { equalArea } from './equalArea';
+import { lineEnergy, linePower, networkOf, operatingPoint } from './network';
+
+/**
+ * Swing equations of synchronous machines: Mi δ̈i + Di δ̇i = Pi − Σj aij sin(δi − δj), state δi and
+ * Δωi = δ̇i. A fault multiplies every line by fault_factor from t_fault to t_clear; the engine
+ * locates both switching times and restarts the integration there, so no step straddles a jump
+ * in the equations.
+ */
+
+const twoMachines = (p: ParamValues) => p.n === 2;
+const gridOnly = (p: ParamValues) => p.n !== 2;
+/** The fault exists when it lasts: t_clear > t_fault. */
+const hasFault = (p: ParamValues) => numberParam(p, 't_clear') > numberParam(p, 't_fault');
+
+export const powerGrid: OdeModel = {
+  kind: 'ode',
+  id: 'power-grid',
+  title: 'Power grid: swing equations and transient stability',
+  chapter: '3',
+  chapterTitle: 'Kuramoto oscillators and power networks',
+  summary: 'Synchronous machines swing against each other; a line fault cleared too late makes them slip out of step.',
+  params: [
+    { name: 'n', label: 'machines n', unit: '', kind: 'integer', min: 2, max: 50, default: 2, group: 'physical' },
+    { name: 'topology', label: 'network', unit: '', kind: 'choice', choices: ['pair', 'ring', 'star', 'complete'], default: 'pair', group: 'physical', relevantWhen: gridOnly },
+    { name: 'M1', label: 'inertia M₁ (odd machines)', unit: 's', kind: 'number', min: 0.1, max: 20, default: 1, group: 'physical' },
+    { name: 'M2', label: 'inertia M₂ (even machines)', unit: 's', kind: 'number', min: 0.1, max: 20, default: 1, group: 'physical' },
+    { name: 'D1', label: 'damping D₁', unit: '', kind: 'number', min: 0, max: 5, default: 0.1, group: 'physical' },
+    { name: 'D2', label: 'damping D₂', unit: '', kind: 'number', min: 0, max: 5, default: 0.1, group: 'physical' },
+    { name: 'P1', label: 'power P₁ (generators)', unit: 'p.u.', kind: 'number', min: -5, max: 5, default: 0.5, group: 'physical' },
+    { name: 'P2', label: 'power P₂ (loads)', unit: 'p.u.', kind: 'number', min: -5, max: 5, default: -0.5, group: 'physical' },
+    { name: 'a12', label: 'line capacity a₁₂', unit: 'p.u.', kind: 'number', min: 0, max: 10, default: 1, group: 'physical', relevantWhen: twoMachines },
+    { name: 'a', label: 'line capacity a', unit: 'p.u.', kind: 'number', min: 0, max: 10, default: 1, group: 'physical', relevantWhen: gridOnly },
+    { name: 't_fault', label: 'fault at', unit: 's', kind: 'number', min: 0, max: 10000, default: 5, group: 'initial' },
+    { name: 't_clear', label: 'cleared at', unit: 's', kind: 'number', min: 0, max: 10000, default: 5.2, group: 'initial' },
+    { name: 'fault_factor', label: 'lines during the fault ×', unit: '', kind: 'number', min: 0, max: 1, default: 0, group: 'initial' },
+  ],
+  presets: [
+    { name: 'stable-clearing', label: 'Undamped, cleared before the critical time (1.29 s)', values: { D1: 0, D2: 0, t_fault: 1, t_clear: 2.29 } },
+    { name: 'late-clearing', label: 'Undamped, cleared after the critical time (1.34 s)', values: { D1: 0, D2: 0, t_fault: 1, t_clear: 2.34 } },
+    { name: 'slipping', label: 'P > a₁₂: no equilibrium, the machines slip', values: { P1: 1.2, P2: -1.2, t_fault: 10000, t_clear: 10000 } },
+    { name: 'ring', label: 'Ring of 10 machines, partial fault', values: { n: 10, topology: 'ring', a: 2, fault_factor: 0.3, t_fault: 5, t_clear: 5.5 } },
+  ],
+  stateNames: ['delta_1', 'delta_2', 'domega_1', 'domega_2'],
+  stateNamesFor(p) {
+    const n = numberParam(p, 'n');
+    const index = Array.from({ length: n }, (_, i) => i + 1);
+    return [...index.map((i) => `delta_${i}`), ...index.map((i) => `domega_${i}`)];
+  },
+  observableNames: ['delta12', 'E'],
+  invariants: [{ observable: 'E', conservedWhen: (p) => numberParam(p, 'D1') === 0 && numberParam(p, 'D2') === 0 && (!hasFault(p) || numberParam(p, 'fault_factor') === 1) }],
+  eventNames: ['fault', 'clear'],
+  defaults: { tEnd: 30, every: 0.02 },
+  solverDefaults: { method: 'dop853', rtol: 1e-10, atol: 1e-12, dt: 0.001 },
+  checkParams(p) {
+    const n = numberParam(p, 'n');
+    if (n > 2 && p.topology === 'pair') return `topology = pair joins exactly two machines, not n = ${n}: choose ring, star or complete`;
+    if (numberParam(p, 't_clear') < numberParam(p, 't_fault')) return `t_clear = ${p.t_clear} s comes before t_fault = ${p.t_fault} s: a fault is cleared after it starts`;
+    return null;
+  },
+  warnings(p) {
+    return operatingPoint(networkOf(p)).synchronous
+      ? []
+      : ['These powers admit no synchronous state (the lines cannot carry them): the machines start at δ = 0 and slip.'];
+  },
+  create(p) {
+    const network = networkOf(p);
+    const { n, inertia, damping, power } = network;
+    const start = operatingPoint(network);
+    const tFault = numberParam(p, 't_fault');
+    const tClear = numberParam(p, 't_clear');
+    const faultFactor = numberParam(p, 'fault_factor');
+    const faulty = tClear > tFault;
+    /** 0 before the fault, 1 during it, 2 after: the closure's only state, switched by the events. */
+    let phase = faulty && tFault <= 0 ? 1 : 0;
+    const factor = () => (phase === 1 ? faultFactor : 1);
+    const flow = new Float64Array(n);
+    const recordAngles = (_t: number, y: Float64Array, out: Float64Array) => {
+      out[0] = y[0]! - y[1]!;
+      out[1] = y[n]! - y[n + 1]!;
+    };
+    const switching = (name: string, time: number, from: number): CrossingEvent => ({
+      name,
+      direction: 1,
+      action: 'jump',
+      valueNames: ['delta12', 'domega12'],
+      // Once switched, the function stays positive: a root located a few ulps early cannot fire twice.
+      value: (t) => (phase > from ? 1 : t - time),
+      values: recordAngles,
+      apply() {
+        phase = from + 1;
+        return null;
+      },
+    });
+    const events: CrossingEvent[] = [];
+    if (faulty && tFault > 0) events.push(switching('fault', tFault, 0));
+    if (faulty) events.push(switching('clear', tClear, 1));
+    return {
+      initialState() {
+        phase = faulty && tFault <= 0 ? 1 : 0;
+        const y = new Float64Array(2 * n);
+        y.set(start.delta);
+        y.fill(start.frequency, n);
+        return y;
+      },
+      derivative(_t, y, dydt) {
+        linePower(network, y, factor(), flow);
+        for (let i = 0; i < n; i++) {
+          const deviation = y[n + i]!;
+          dydt[i] = deviation;
+          dydt[n + i] = (power[i]! - damping[i]! * deviation - flow[i]!) / inertia[i]!;
+        }
+      },
+      observe(t, y, out) {
+        out[0] = y[0]! - y[1]!;
+        // By the time asked for, not the phase: samples are reported after the stepper has moved on.
+        let energy = lineEnergy(network, y, faulty && t >= tFault && t < tClear ? faultFactor : 1);
+        for (let i = 0; i < n; i++) energy += 0.5 * inertia[i]! * y[n + i]! ** 2 - power[i]! * y[i]!;
+        out[1] = energy;
+      },
+      events,
+    };
+  },
+  analysis(p) {
+    const start = operatingPoint(networkOf(p));
+    const base = { synchronous: start.synchronous, frequency: start.frequency };
+    if (numberParam(p, 'n') !== 2) return base;
+    const criterion = equalArea(numberParam(p, 'M1'), numberParam(p, 'M2'), numberParam(p, 'P1'), numberParam(p, 'P2'), numberParam(p, 'a12'), numberParam(p, 'fault_factor'));
+    return { ...base, ...(criterion ? { equalArea: criterion } : {}) };
+  },
+};
