@@ -11,7 +11,18 @@ export type PlotSpec =
   /** Relative drift (I − I0)/|I0| of observables against t. */
   | { readonly kind: 'drift'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[] }
   /** Traces the view builds itself from the latest state (a profile along a probe line). */
-  | { readonly kind: 'custom'; readonly id: string; readonly title: string; readonly xLabel: string; readonly yLabel: string; traces(data: PlotData): object[] };
+  | {
+      readonly kind: 'custom';
+      readonly id: string;
+      readonly title: string;
+      readonly xLabel: string;
+      readonly yLabel: string;
+      traces(data: PlotData): object[];
+      /** Show the traces' names (those with showlegend: false stay out). */
+      readonly legend?: boolean;
+      /** Layout settings merged over the shared ones (axis ranges, where the legend goes). */
+      layout?(params: ParamValues): Record<string, unknown>;
+    };
 
 type PlotlyModule = typeof import('plotly.js-basic-dist-min').default;
 
@@ -104,7 +115,7 @@ export class PlotPanel {
   }
 
   private async draw(spec: PlotSpec, data: PlotData): Promise<void> {
-    await this.plotly!.react(this.elements.get(spec.id)!, traces(spec, data), layout(spec), { displayModeBar: false, responsive: true });
+    await this.plotly!.react(this.elements.get(spec.id)!, traces(spec, data), layout(spec, data.params), { displayModeBar: false, responsive: true });
   }
 }
 
@@ -171,11 +182,11 @@ function traces(spec: PlotSpec, data: PlotData): object[] {
   }
 }
 
-function layout(spec: PlotSpec): object {
+function layout(spec: PlotSpec, params: ParamValues): object {
   const axisFont = { size: 15 };
   const xTitle = spec.kind === 'series' || spec.kind === 'drift' ? 't (s)' : spec.xLabel;
   const yTitle = spec.kind === 'series' ? spec.yLabel : spec.kind === 'drift' ? 'relative drift' : spec.yLabel;
-  return {
+  const shared = {
     title: { text: spec.title, font: { size: 17 }, x: 0.02, xanchor: 'left' },
     // Fixed margins: automatic ones make Plotly measure its text and redraw twice.
     margin: { l: 78, r: 16, t: 44, b: 56 },
@@ -189,10 +200,17 @@ function layout(spec: PlotSpec): object {
       nticks: 7,
       ...(spec.kind === 'series' && spec.logY ? { type: 'log', dtick: 1 } : {}),
     },
-    showlegend: (spec.kind === 'series' || spec.kind === 'drift') && spec.columns.length > 1,
+    showlegend: spec.kind === 'custom' ? spec.legend === true : (spec.kind === 'series' || spec.kind === 'drift') && spec.columns.length > 1,
     legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom', font: { size: 13 } },
     paper_bgcolor: '#ffffff',
     plot_bgcolor: '#fbfbfd',
     uirevision: spec.id,
   };
+  if (spec.kind !== 'custom' || !spec.layout) return shared;
+  const overrides = spec.layout(params);
+  const merged: Record<string, unknown> = { ...shared };
+  // One level deep: an axis or the legend keeps its shared settings and takes the given ones.
+  for (const [key, value] of Object.entries(overrides))
+    merged[key] = typeof value === 'object' && value !== null && typeof merged[key] === 'object' ? { ...(merged[key] as object), ...value } : value;
+  return merged;
 }

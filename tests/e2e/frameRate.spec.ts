@@ -69,3 +69,30 @@ test('a 257 × 257 plate keeps the page at 60 fps', async ({ page }) => {
   expect(fps).toBeGreaterThan(55);
   expect(longTasks).toEqual([]);
 });
+
+test('the Kuramoto ring with 10,000 oscillators drawn holds 60 fps with no long task', async ({ page }) => {
+  await openWarm(page, './?model=kuramoto&N=10000&K=2', 'sweep');
+  const { fps, longTasks } = await measure(page, 3000);
+  expect(fps).toBeGreaterThan(55);
+  expect(longTasks).toEqual([]);
+  await expect(page.getByTestId('clock-status')).toHaveText('');
+});
+
+test('the sweep of 20 K values takes less time on two workers than on one', async ({ page }) => {
+  test.skip((await page.evaluate(() => navigator.hardwareConcurrency)) < 2, 'one core: nothing to scale over');
+  await page.goto('./?model=kuramoto&N=2000&play=0');
+  await page.getByTestId('sweep').locator('summary').click();
+  await page.getByTestId('sweep-t_end').fill('100');
+  await page.getByTestId('sweep-t_end').press('Enter');
+  const sweep = async (workers: number) => {
+    await page.getByTestId('sweep-workers').fill(String(workers));
+    await page.getByTestId('sweep-workers').press('Enter');
+    await page.getByTestId('sweep-run').click();
+    await expect(page.getByTestId('sweep-status')).toContainText(`20 runs of t = 100 s on ${workers} worker`, { timeout: 120_000 });
+    return Number(await page.getByTestId('sweep-status').getAttribute('data-seconds'));
+  };
+  const one = await sweep(1);
+  const two = await sweep(2);
+  console.log(`sweep of 20 K values: ${one.toFixed(2)} s on one worker, ${two.toFixed(2)} s on two (${(one / two).toFixed(2)}×)`);
+  expect(two).toBeLessThan(0.75 * one);
+});

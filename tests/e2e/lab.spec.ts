@@ -6,6 +6,8 @@ test('the gallery lists each model by chapter and opens its page', async ({ page
   for (const [id, title] of [
     ['parabola-ball', 'Elastic ball on a parabola'],
     ['pulley-chaos', 'Two pulleys and a rubber rope'],
+    ['kuramoto', 'Kuramoto oscillators: synchronisation'],
+    ['power-grid', 'Power grid: swing equations and transient stability'],
   ]) {
     await page.goto('./');
     await page.getByTestId(`model-${id}`).click();
@@ -246,5 +248,93 @@ test.describe('heat plate', () => {
     await page.mouse.up();
     // Paused: the paint shows at once, without a step.
     await expect.poll(async () => Number(await page.getByTestId('observable-T_max').textContent())).toBeGreaterThan(100);
+  });
+});
+
+const observable = async (page: import('@playwright/test').Page, name: string) => Number(await page.getByTestId(`observable-${name}`).textContent());
+
+test.describe('kuramoto', () => {
+  test('above Kc the oscillators lock: r grows to about √(1 − Kc/K), the histogram shows the spike', async ({ page }) => {
+    await page.goto('./?model=kuramoto&N=2000&K=2&speed=20');
+    await expect(page.getByTestId('kc')).toContainText('Kc = 1');
+    await waitForTime(page, 30);
+    await expect.poll(() => observable(page, 'r'), { timeout: 20_000 }).toBeGreaterThan(0.6);
+    expect(await observable(page, 'r')).toBeLessThan(0.8);
+    // The histogram's tallest bar (the locked cluster) holds a large share of the oscillators.
+    await expect
+      .poll(async () => {
+        const heights = await page.getByTestId('plot-frequencies').locator('.trace.bars').last().locator('path').evaluateAll((paths) => paths.map((p) => p.getBoundingClientRect().height));
+        return Math.max(0, ...heights);
+      })
+      .toBeGreaterThan(100);
+  });
+
+  test('below Kc r stays of order 1/√N', async ({ page }) => {
+    await page.goto('./?model=kuramoto&N=5000&K=0.5&speed=20');
+    await waitForTime(page, 30);
+    expect(await observable(page, 'r')).toBeLessThan(0.06);
+  });
+
+  test('a bad N from the URL or a ring too small for its neighbours is named, and the last good state runs', async ({ page }) => {
+    await page.goto('./?model=kuramoto&N=200000');
+    await expect(page.getByTestId('error')).toContainText('N=200000 is not allowed');
+    await expect(page.getByTestId('param-N')).toHaveValue('200');
+    await page.getByTestId('param-coupling').selectOption('ring');
+    const field = page.getByTestId('param-k_neighbors');
+    await field.fill('150');
+    await field.press('Enter');
+    await expect(page.getByTestId('error')).toContainText('k_neighbors = 150 is not allowed with N = 200');
+    await expect(field).toHaveValue('10');
+    await waitForTime(page, 1);
+  });
+
+  test('the sweep runs r∞ against K across the worker pool with a progress bar and the theory curve', async ({ page }) => {
+    await page.goto('./?model=kuramoto&N=1000&sampling=quantile');
+    await page.getByTestId('sweep').locator('summary').click();
+    for (const [name, value] of [['count', '8'], ['t_end', '60'], ['K_max', '3']]) {
+      await page.getByTestId(`sweep-${name}`).fill(value);
+      await page.getByTestId(`sweep-${name}`).press('Enter');
+    }
+    await page.getByTestId('sweep-run').click();
+    await expect(page.getByTestId('sweep-status')).toContainText('8 runs of t = 60 s', { timeout: 60_000 });
+    await expect(page.getByTestId('sweep-progress')).toHaveJSProperty('value', 1);
+    const sweep = page.getByTestId('plot-sweep');
+    await expect(sweep.locator('.legendtext')).toContainText([/N = 1000/, /Kc = 1/, /theory/]);
+    await expect.poll(() => sweep.locator('.scatterlayer .trace').first().locator('path.point').count()).toBe(8);
+    // A bad sweep setting is named and refused.
+    await page.getByTestId('sweep-count').fill('1');
+    await page.getByTestId('sweep-count').press('Enter');
+    await expect(page.getByTestId('sweep-error')).toContainText('count=1 is not allowed');
+  });
+});
+
+test.describe('power grid', () => {
+  test('cleared before the critical time, the machines stay in step; the notes give the CCA and CCT', async ({ page }) => {
+    await page.goto('./?model=power-grid&speed=5');
+    await page.getByTestId('preset').selectOption('stable-clearing');
+    await expect(page.getByTestId('cct')).toContainText('critical clearing time tc = 1.315 s');
+    await expect(page.getByTestId('cct')).toContainText('79.6°');
+    await waitForTime(page, 12);
+    const equalArea = page.getByTestId('plot-equal-area');
+    await expect(equalArea.locator('.legendtext', { hasText: 'accelerating area' })).toBeVisible();
+    await expect(equalArea.locator('.legendtext', { hasText: 'decelerating area' })).toBeVisible();
+    expect(Math.abs(await observable(page, 'delta12'))).toBeLessThan(Math.PI);
+  });
+
+  test('cleared after it, they slip: δ12 runs away', async ({ page }) => {
+    await page.goto('./?model=power-grid&speed=5');
+    await page.getByTestId('preset').selectOption('late-clearing');
+    await expect(page.getByTestId('cct')).toContainText('longer than t');
+    await waitForTime(page, 8);
+    await expect.poll(() => observable(page, 'delta12'), { timeout: 20_000 }).toBeGreaterThan(2 * Math.PI);
+  });
+
+  test('a grid of ten machines on a ring runs, and a pair topology for it is refused by name', async ({ page }) => {
+    await page.goto('./?model=power-grid&n=10&topology=ring&speed=5');
+    await waitForTime(page, 3);
+    await expect(page.getByTestId('plot-frequencies').locator('.legendtext')).toHaveCount(8);
+    await page.getByTestId('param-topology').selectOption('pair');
+    await expect(page.getByTestId('error')).toContainText('topology = pair joins exactly two machines, not n = 10');
+    await expect(page.getByTestId('param-topology')).toHaveValue('ring');
   });
 });

@@ -250,6 +250,8 @@ export const view: ModelView = {
       title: 'Order parameter r(t)',
       xLabel: 't (s)',
       yLabel: 'r',
+      legend: true,
+      layout: () => ({ legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.98, yanchor: 'top', bgcolor: 'rgba(255,255,255,0.85)' } }),
       traces({ history, params }) {
         const t = history.column('t', history.length, 600);
         const r = history.column('r', history.length, 600);
@@ -269,6 +271,8 @@ export const view: ModelView = {
       title: 'Instantaneous frequencies θ̇ (natural ω in grey)',
       xLabel: 'frequency (rad/s)',
       yLabel: 'oscillators',
+      legend: true,
+      layout: () => ({ legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.98, yanchor: 'top', bgcolor: 'rgba(255,255,255,0.85)' }, barmode: 'overlay' }),
       traces({ state, params }) {
         const s = setupFor(params);
         if (!state) return [];
@@ -319,6 +323,8 @@ export const view: ModelView = {
       title: 'Sweep: r∞ against K',
       xLabel: 'K (rad/s)',
       yLabel: 'r∞',
+      legend: true,
+      layout: () => ({ legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.02, yanchor: 'bottom', bgcolor: 'rgba(255,255,255,0.85)' } }),
       traces() {
         if (!sweepResult)
           return [{ type: 'scatter', mode: 'text', x: [0.5], y: [0.5], text: ['Open “Sweep” under the ring and run it'], textfont: { size: 16, color: '#495057' }, hoverinfo: 'skip' }];

@@ -97,6 +97,7 @@ export const view: ModelView = {
       title: 'Frequency deviations Δωᵢ',
       xLabel: 't (s)',
       yLabel: 'Δω (rad/s)',
+      legend: true,
       traces({ history, params }) {
         const n = numberParam(params, 'n');
         const t = history.column('t', history.length, 600);
@@ -118,6 +119,19 @@ export const view: ModelView = {
       title: 'Power–angle curve and equal areas',
       xLabel: 'δ₁₂ (rad)',
       yLabel: 'power (p.u.)',
+      legend: true,
+      // Room above the curve for a one-row legend inside the plot; the curves are labelled where they run.
+      layout: (p) => {
+        const a = Math.max(numberParam(p, 'a12'), 0.1);
+        const f = numberParam(p, 'fault_factor');
+        const label = (x: number, y: number, text: string, color: string) => ({ x, y, text, showarrow: false, font: { size: 13, color }, xanchor: 'left', yanchor: 'bottom' });
+        return {
+          yaxis: { range: [-0.05 * a, 1.9 * a] },
+          xaxis: { range: [0, Math.PI] },
+          legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.99, yanchor: 'top', bgcolor: 'rgba(255,255,255,0.85)', font: { size: 12 } },
+          annotations: [label(0.15, 0.62 * a, 'a₁₂ sin δ', '#1a1a1a'), label(2.75, Math.abs(criterion(p)?.peq ?? 0), 'P', '#1f5fbf'), label(Math.PI / 2 - 0.3, f * a, `fault: ${f}·a₁₂ sin δ`, '#c92a2a')],
+        };
+      },
       traces({ history, events, params }) {
         if (numberParam(params, 'n') !== 2)
           return [{ type: 'scatter', mode: 'text', x: [1.5], y: [0.5], text: ['The equal-area criterion is for two machines'], textfont: { size: 15, color: '#495057' } }];
@@ -141,24 +155,24 @@ export const view: ModelView = {
           const gained = grid(d0, Math.min(clearing, Math.PI));
           traces.push(
             { type: 'scatter', mode: 'lines', x: gained, y: gained.map(() => p), line: { width: 0 }, showlegend: false, hoverinfo: 'skip' },
-            { type: 'scatter', mode: 'lines', name: 'accelerating area', x: gained, y: gained.map((d) => f * a * Math.sin(d)), fill: 'tonexty', fillcolor: 'rgba(201,42,42,0.35)', line: { width: 0 } },
+            { type: 'scatter', mode: 'lines', name: 'gained (accelerating area)', x: gained, y: gained.map((d) => f * a * Math.sin(d)), fill: 'tonexty', fillcolor: 'rgba(201,42,42,0.35)', line: { width: 0 } },
           );
         }
         const from = clearing !== null && clearing > d0 ? Math.min(clearing, dMax) : d0;
         const available = grid(from, dMax);
         traces.push(
           { type: 'scatter', mode: 'lines', x: available, y: available.map(() => p), line: { width: 0 }, showlegend: false, hoverinfo: 'skip' },
-          { type: 'scatter', mode: 'lines', name: 'decelerating area (available)', x: available, y: available.map((d) => a * Math.sin(d)), fill: 'tonexty', fillcolor: 'rgba(43,138,62,0.3)', line: { width: 0 } },
-          { type: 'scatter', mode: 'lines', name: 'a₁₂ sin δ', x, y: x.map((d) => a * Math.sin(d)), line: { color: '#1a1a1a', width: 2.5 } },
-          { type: 'scatter', mode: 'lines', name: `fault: ${f} a₁₂ sin δ`, x, y: x.map((d) => f * a * Math.sin(d)), line: { color: '#c92a2a', width: 2, dash: 'dash' } },
-          { type: 'scatter', mode: 'lines', name: `P = ${formatNumber(p, 3)}`, x: [0, Math.PI], y: [p, p], line: { color: '#1f5fbf', width: 2 } },
+          { type: 'scatter', mode: 'lines', name: 'available (decelerating area)', x: available, y: available.map((d) => a * Math.sin(d)), fill: 'tonexty', fillcolor: 'rgba(43,138,62,0.3)', line: { width: 0 } },
+          { type: 'scatter', mode: 'lines', name: 'a₁₂ sin δ', x, y: x.map((d) => a * Math.sin(d)), line: { color: '#1a1a1a', width: 2.5 }, showlegend: false },
+          { type: 'scatter', mode: 'lines', name: `fault: ${f} a₁₂ sin δ`, x, y: x.map((d) => f * a * Math.sin(d)), line: { color: '#c92a2a', width: 2, dash: 'dash' }, showlegend: false },
+          { type: 'scatter', mode: 'lines', name: `P = ${formatNumber(p, 3)}`, x: [0, Math.PI], y: [p, p], line: { color: '#1f5fbf', width: 2 }, showlegend: false },
         );
         if (c.criticalAngle !== null) {
           const critical = Math.abs(c.criticalAngle);
-          traces.push({ type: 'scatter', mode: 'lines', name: `critical clearing ${degrees(critical).toFixed(1)}°`, x: [critical, critical], y: [0, a * 1.05], line: { color: '#862e9c', width: 2, dash: 'dot' } });
+          traces.push({ type: 'scatter', mode: 'lines', name: `δc ${degrees(critical).toFixed(1)}°`, x: [critical, critical], y: [0, a * 1.05], line: { color: '#862e9c', width: 2, dash: 'dot' } });
         }
         const wrapped = now - 2 * Math.PI * Math.floor(now / (2 * Math.PI));
-        traces.push({ type: 'scatter', mode: 'markers', name: 'now', x: [wrapped], y: [a * Math.sin(wrapped) * (fault && !clear ? f : 1)], marker: { color: '#1a1a1a', size: 11 } });
+        traces.push({ type: 'scatter', mode: 'markers', name: 'now', showlegend: false, x: [wrapped], y: [a * Math.sin(wrapped) * (fault && !clear ? f : 1)], marker: { color: '#1a1a1a', size: 11 } });
         return traces;
       },
     },
