@@ -20,7 +20,7 @@ function rejects(argv: string[], pattern: RegExp) {
 describe('simlab list', () => {
   it('describes every model with its parameters, state names and presets', () => {
     const list = json(['list']);
-    expect(list.map((m: { id: string }) => m.id)).toEqual(['parabola-ball', 'pulley-chaos', 'heat-plate']);
+    expect(list.map((m: { id: string }) => m.id)).toEqual(['parabola-ball', 'pulley-chaos', 'kuramoto', 'power-grid', 'heat-plate']);
     const pulley = list[1];
     expect(pulley).toMatchObject({ id: 'pulley-chaos', chapter: 'A', state: ['x1', 'x2', 'v1', 'v2'] });
     expect(pulley.params[0]).toEqual({ name: 'omega', label: 'ω = √(k/m)', unit: 'rad/s', kind: 'number', min: 0.1, max: 5, default: 1 });
@@ -133,4 +133,27 @@ describe('simlab run heat-plate', () => {
     [['run', 'heat-plate', '--set', 'nx=10.5'], /nx=10.5/],
     [['run', 'heat-plate', '--method', 'rk4'], /--method does not apply to heat-plate/],
   ])('rejects %j with exit code 2', (argv, pattern) => rejects(argv, pattern));
+});
+
+describe('simlab run: models whose state depends on the parameters', () => {
+  it('kuramoto prints t, r, psi by default and every phase with --state', () => {
+    const compact = json(['run', 'kuramoto', '--set', 'N=1000', '--t-end', '2', '--every', '1']);
+    expect(compact.columns).toEqual(['t', 'r', 'psi']);
+    expect(compact.analysis.Kc).toBe(1);
+    const full = json(['run', 'kuramoto', '--set', 'N=5', '--set', 'M=1', '--t-end', '1', '--every', '1', '--state']);
+    expect(full.columns).toEqual(['t', ...[1, 2, 3, 4, 5].map((i) => `theta_${i}`), ...[1, 2, 3, 4, 5].map((i) => `dtheta_${i}`), 'r', 'psi']);
+    expect(full.rows[0]).toHaveLength(13);
+  });
+
+  it('kuramoto refuses a ring too small for its neighbours, naming both, on one line', () => {
+    rejects(['run', 'kuramoto', '--set', 'coupling=ring', '--set', 'N=10', '--set', 'k_neighbors=5'], /k_neighbors = 5 is not allowed with N = 10/);
+  });
+
+  it('power-grid prints each machine and the fault events, and reports the critical clearing time', () => {
+    const result = json(['run', 'power-grid', '--set', 'n=3', '--set', 'topology=ring', '--t-end', '6']);
+    expect(result.columns).toEqual(['t', 'delta_1', 'delta_2', 'delta_3', 'domega_1', 'domega_2', 'domega_3', 'delta12', 'E']);
+    expect(result.events.map((event: { name: string; t: number }) => [event.name, event.t])).toEqual([['fault', 5], ['clear', 5.2]]);
+    const pair = json(['run', 'power-grid', '--set', 'D1=0', '--set', 'D2=0', '--t-end', '1']);
+    expect(pair.analysis.equalArea.criticalTime).toBeCloseTo(1.3153, 4);
+  });
 });

@@ -307,7 +307,8 @@ export const view: ModelView = {
       traces({ state, params }) {
         const s = setupFor(params);
         if (!state) return [];
-        const stride = Math.max(1, Math.ceil(s.n / 1500));
+        // Each marker is an SVG node Plotly lays out on every redraw: a few hundred show the pattern.
+        const stride = Math.max(1, Math.ceil(s.n / 400));
         const x: number[] = [];
         const y: number[] = [];
         for (let i = 0; i < s.n; i += stride) {
