@@ -20,6 +20,8 @@ const USAGE = `usage: simlab list
 
 /** The most rows one run may print; beyond it the output is a mistake more often than a wish. */
 const MAX_ROWS = 5_000_000;
+/** The most values (rows × columns) one run may print: every phase of 100,000 oscillators adds up fast. */
+const MAX_CELLS = 50_000_000;
 
 export function runCommand(argv: readonly string[]): CommandResult {
   try {
@@ -162,6 +164,9 @@ function run(args: readonly string[]): CommandResult {
 
   const extras = new Set(FLAG_OPTIONS.filter((flag) => parsed.options.has(flag)).map((flag) => flag.slice(2)));
   const fullState = extras.delete('state');
+  const width = 1 + (fullState || !model.compactColumns ? (model.stateNamesFor?.(params) ?? model.stateNames).length : 0) + model.observableNames.length;
+  if ((tEnd / every) * width > MAX_CELLS)
+    throw new UsageError(`--t-end=${tEnd} with --every=${every} and ${width} columns gives more than ${MAX_CELLS} values: raise --every, lower --t-end or drop --state`);
   const result = runModel(model, params, { tEnd, every, solver, extras, fullState });
   const note = result.message ? `simlab: ${result.status === 'failed' ? 'error' : 'note'}: ${result.message}` : '';
   const code = result.status === 'failed' ? 1 : 0;

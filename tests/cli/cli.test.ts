@@ -145,6 +145,10 @@ describe('simlab run: models whose state depends on the parameters', () => {
     expect(full.rows[0]).toHaveLength(13);
   });
 
+  it('kuramoto refuses to print every phase of a huge run, saying what to change', () => {
+    rejects(['run', 'kuramoto', '--set', 'N=100000', '--t-end', '1000', '--every', '0.1', '--state'], /100003 columns gives more than 50000000 values: raise --every/);
+  });
+
   it('kuramoto refuses a ring too small for its neighbours, naming both, on one line', () => {
     rejects(['run', 'kuramoto', '--set', 'coupling=ring', '--set', 'N=10', '--set', 'k_neighbors=5'], /k_neighbors = 5 is not allowed with N = 10/);
   });
