@@ -20,6 +20,8 @@ export type PlotSpec =
       traces(data: PlotData): object[];
       /** Show the traces' names (those with showlegend: false stay out). */
       readonly legend?: boolean;
+      /** Changes only when the traces would (a sweep's progress): an unchanged plot is not redrawn. */
+      revision?(data: PlotData): unknown;
       /** Layout settings merged over the shared ones (axis ranges, where the legend goes). */
       layout?(params: ParamValues): Record<string, unknown>;
     };
@@ -54,6 +56,7 @@ export interface PlotData {
 export class PlotPanel {
   private readonly elements = new Map<string, HTMLElement>();
   private readonly stale = new Set<string>();
+  private readonly drawnRevisions = new Map<string, unknown>();
   private plotly: PlotlyModule | null = null;
   private drawing = false;
   private next = 0;
@@ -115,6 +118,11 @@ export class PlotPanel {
   }
 
   private async draw(spec: PlotSpec, data: PlotData): Promise<void> {
+    if (spec.kind === 'custom' && spec.revision) {
+      const revision = spec.revision(data);
+      if (this.drawnRevisions.has(spec.id) && this.drawnRevisions.get(spec.id) === revision) return;
+      this.drawnRevisions.set(spec.id, revision);
+    }
     await this.plotly!.react(this.elements.get(spec.id)!, traces(spec, data), layout(spec, data.params), { displayModeBar: false, responsive: true });
   }
 }

@@ -64,6 +64,8 @@ interface SweepResult {
 }
 
 let sweepResult: SweepResult | null = null;
+/** Counts sweeps started, so the plot redraws for a new sweep even at the same progress. */
+let sweepRevision = 0;
 let pool: SweepPool | null = null;
 
 const cores = typeof navigator !== 'undefined' ? Math.max(1, navigator.hardwareConcurrency || 1) : 1;
@@ -123,6 +125,7 @@ function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTM
       observable: 'r',
     }));
     const outcomes: (SweepOutcome | undefined)[] = new Array(count).fill(undefined);
+    sweepRevision++;
     sweepResult = {
       K,
       outcomes,
@@ -308,7 +311,7 @@ export const view: ModelView = {
         const s = setupFor(params);
         if (!state) return [];
         // Each marker is an SVG node Plotly lays out on every redraw: a few hundred show the pattern.
-        const stride = Math.max(1, Math.ceil(s.n / 400));
+        const stride = Math.max(1, Math.ceil(s.n / 250));
         const x: number[] = [];
         const y: number[] = [];
         for (let i = 0; i < s.n; i += stride) {
@@ -324,6 +327,7 @@ export const view: ModelView = {
       title: 'Sweep: r∞ against K',
       xLabel: 'K (rad/s)',
       yLabel: 'r∞',
+      revision: () => (sweepResult ? `${sweepRevision}:${sweepResult.outcomes.filter((outcome) => outcome !== undefined).length}` : 'none'),
       legend: true,
       layout: () => ({ legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.02, yanchor: 'bottom', bgcolor: 'rgba(255,255,255,0.85)' } }),
       traces() {
