@@ -53,6 +53,9 @@ function instantaneousFrequencies(s: Setup, state: Float64Array): Float64Array {
   return s.rates;
 }
 
+/** Kuramoto's r∞ = √(1 − Kc/K) is for the Lorentzian, all-to-all, first order. */
+const meanFieldTheoryHolds = (p: ParamValues) => p.dist === 'lorentzian' && p.coupling === 'all' && numberParam(p, 'M') === 0;
+
 // --- the r∞(K) sweep ---------------------------------------------------------------------------
 
 interface SweepResult {
@@ -130,7 +133,7 @@ function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTM
       K,
       outcomes,
       Kc: criticalCouplingOf(params),
-      lorentzian: params.dist === 'lorentzian',
+      lorentzian: meanFieldTheoryHolds(params),
       label: `N = ${params.N}, ${params.dist} γ = ${params.gamma}, ${params.coupling}${numberParam(params, 'M') > 0 ? `, M = ${params.M}` : ''}`,
     };
     const started = performance.now();
@@ -263,7 +266,7 @@ export const view: ModelView = {
         const span = t.length > 0 ? [t[0]!, t[t.length - 1]!] : [0, 1];
         const traces: object[] = [{ type: 'scatter', mode: 'lines', name: 'r', x: t, y: r, line: { color: '#1f5fbf', width: 2.5 } }];
         const level = (value: number, name: string, colour: string) => ({ type: 'scatter', mode: 'lines', name, x: span, y: [value, value], line: { color: colour, width: 2, dash: 'dash' } });
-        if (params.dist === 'lorentzian' && K > Kc) traces.push(level(Math.sqrt(1 - Kc / K), `√(1 − Kc/K), Kc = ${formatNumber(Kc, 3)}`, '#d9480f'));
+        if (meanFieldTheoryHolds(params) && K > Kc) traces.push(level(Math.sqrt(1 - Kc / K), `√(1 − Kc/K), Kc = ${formatNumber(Kc, 3)}`, '#d9480f'));
         else traces.push(level(1 / Math.sqrt(numberParam(params, 'N')), `1/√N (K ${K < Kc ? '<' : '≥'} Kc = ${formatNumber(Kc, 3)})`, '#495057'));
         return traces;
       },
@@ -332,7 +335,7 @@ export const view: ModelView = {
       layout: () => ({ legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.02, yanchor: 'bottom', bgcolor: 'rgba(255,255,255,0.85)' } }),
       traces() {
         if (!sweepResult)
-          return [{ type: 'scatter', mode: 'text', x: [0.5], y: [0.5], text: ['Open “Sweep” under the ring and run it'], textfont: { size: 16, color: '#495057' }, hoverinfo: 'skip' }];
+          return [{ type: 'scatter', mode: 'text', x: [0.5], y: [0.5], text: ['Open “Sweep” under the ring and run it'], textfont: { size: 16, color: '#495057' }, hoverinfo: 'skip', showlegend: false }];
         const { K, outcomes, Kc, lorentzian, label } = sweepResult;
         const shown = K.map((k, i) => [k, outcomes[i]] as const).filter(([, outcome]) => outcome !== undefined);
         const traces: object[] = [
@@ -369,7 +372,7 @@ export const view: ModelView = {
       <p data-testid="kc">For this distribution the critical coupling is <b>Kc = ${f(Kc)}</b> rad/s; here K = ${f(K)}
       (${K > Kc ? 'above' : K < Kc ? 'below' : 'right at'} it). Below Kc the phases stay spread and r only fluctuates, at about 1/√N = ${f(1 / Math.sqrt(numberParam(p, 'N')))}.
       Above it, the oscillators whose natural frequency is within K·r of the centre lock into one cluster (the spike in the
-      frequency histogram) and r grows${typeof analysis.rTheory === 'number' && K > Kc ? ` towards √(1 − Kc/K) = ${f(analysis.rTheory)} for the Lorentzian` : ''}.</p>
+      frequency histogram) and r grows${meanFieldTheoryHolds(p) && K > Kc ? ` towards √(1 − Kc/K) = ${f(analysis.rTheory)} for the Lorentzian` : ''}.</p>
       <p>Dots are coloured by natural frequency; past 300 oscillators they are spread over a band, slowest inside.
       The arrow is r e<sup>iψ</sup>. The uniform distribution locks abruptly, all at once near 4γ/π; the Lorentzian's
       r grows continuously from Kc. On the ring, identical oscillators settle into twisted travelling waves that
