@@ -372,7 +372,7 @@ export const view: ModelView = {
       <p data-testid="kc">For this distribution the critical coupling is <b>Kc = ${f(Kc)}</b> rad/s; here K = ${f(K)}
       (${K > Kc ? 'above' : K < Kc ? 'below' : 'right at'} it). Below Kc the phases stay spread and r only fluctuates, at about 1/√N = ${f(1 / Math.sqrt(numberParam(p, 'N')))}.
       Above it, the oscillators whose natural frequency is within K·r of the centre lock into one cluster (the spike in the
-      frequency histogram) and r grows${meanFieldTheoryHolds(p) && K > Kc ? ` towards √(1 − Kc/K) = ${f(analysis.rTheory)} for the Lorentzian` : ''}.</p>
+      frequency histogram) and r grows${meanFieldTheoryHolds(p) && K > Kc ? ` towards √(1 − Kc/K) = ${f(Math.sqrt(1 - Kc / K))} for the Lorentzian` : ''}.</p>
       <p>Dots are coloured by natural frequency; past 300 oscillators they are spread over a band, slowest inside.
       The arrow is r e<sup>iψ</sup>. The uniform distribution locks abruptly, all at once near 4γ/π; the Lorentzian's
       r grows continuously from Kc. On the ring, identical oscillators settle into twisted travelling waves that
