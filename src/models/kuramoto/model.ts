@@ -109,7 +109,7 @@ export const kuramoto: OdeModel = {
     return {
       Kc,
       // Kuramoto's self-consistency, exact for the Lorentzian as N → ∞ (all-to-all, M = 0).
-      ...(p.dist === 'lorentzian' ? { rTheory: K > Kc ? Math.sqrt(1 - Kc / K) : 0 } : {}),
+      ...(p.dist === 'lorentzian' && p.coupling === 'all' && numberParam(p, 'M') === 0 ? { rTheory: K > Kc ? Math.sqrt(1 - Kc / K) : 0 } : {}),
     };
   },
 };
