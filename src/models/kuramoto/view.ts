@@ -257,7 +257,8 @@ export const view: ModelView = {
       xLabel: 't (s)',
       yLabel: 'r',
       legend: true,
-      layout: () => ({ legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.98, yanchor: 'top', bgcolor: 'rgba(255,255,255,0.85)' } }),
+      // r lives in [0, 1]: a fixed axis does not jump as it grows; the legend sits above the plot.
+      layout: () => ({ yaxis: { range: [0, 1.05] } }),
       traces({ history, params }) {
         const t = history.column('t', history.length, 600);
         const r = history.column('r', history.length, 600);
@@ -332,10 +333,14 @@ export const view: ModelView = {
       yLabel: 'r∞',
       revision: () => (sweepResult ? `${sweepRevision}:${sweepResult.outcomes.filter((outcome) => outcome !== undefined).length}` : 'none'),
       legend: true,
-      layout: () => ({ legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.02, yanchor: 'bottom', bgcolor: 'rgba(255,255,255,0.85)' } }),
+      layout: () => ({
+        xaxis: { range: [0, (sweepResult?.K.at(-1) ?? numberParam(sweepSettings, 'K_max')) * 1.03] },
+        yaxis: { range: [0, 1.05] },
+        legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.02, yanchor: 'bottom', bgcolor: 'rgba(255,255,255,0.85)' },
+      }),
       traces() {
         if (!sweepResult)
-          return [{ type: 'scatter', mode: 'text', x: [0.5], y: [0.5], text: ['Open “Sweep” under the ring and run it'], textfont: { size: 16, color: '#495057' }, hoverinfo: 'skip', showlegend: false }];
+          return [{ type: 'scatter', mode: 'text', x: [numberParam(sweepSettings, 'K_max') / 2], y: [0.5], text: ['Open “Sweep” under the ring and run it'], textfont: { size: 16, color: '#495057' }, hoverinfo: 'skip', showlegend: false }];
         const { K, outcomes, Kc, lorentzian, label } = sweepResult;
         const shown = K.map((k, i) => [k, outcomes[i]] as const).filter(([, outcome]) => outcome !== undefined);
         const traces: object[] = [
