@@ -14,7 +14,7 @@ import { methods } from '../src/solvers/methods';
 import { ARENSTORF_PERIOD, arenstorf } from '../tests/solvers/problems';
 import { handwrittenPulleyDopri5 } from './handwrittenDopri5';
 import { heatPlateBench } from './heatPlate';
-import { kuramotoBench } from './kuramoto';
+import { kuramotoBench, kuramotoSweepBench } from './kuramoto';
 import { best } from './timing';
 
 const results: string[] = [];
@@ -160,6 +160,7 @@ const y0 = [1.6, -0.4, 0, 0];
 
 heatPlateBench(report);
 kuramotoBench(report);
+await kuramotoSweepBench(report);
 
 /**
  * Evaluations needed for `target` error, read off the work–precision envelope: points ordered by

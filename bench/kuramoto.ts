@@ -4,6 +4,10 @@ import { pairwiseCoupling } from '../src/models/kuramoto/coupling';
 import { kuramoto, oscillatorsOf } from '../src/models/kuramoto/model';
 import { ExplicitRungeKutta } from '../src/solvers/explicitRungeKutta';
 import { methods } from '../src/solvers/methods';
+import { availableParallelism } from 'node:os';
+import { threadSweepPort } from '../src/cli/threadSweepPort';
+import type { SweepJob } from '../src/engine/sweep';
+import { SweepPool } from '../src/engine/sweepPool';
 import { best } from './timing';
 
 type Report = (line: string) => void;
@@ -44,6 +48,31 @@ function handwrittenStepper(omega: Float64Array, K: number) {
     rate(stage, k4);
     for (let i = 0; i < n; i++) theta[i] = theta[i]! + (h / 6) * (k1[i]! + 2 * k2[i]! + 2 * k3[i]! + k4[i]!);
   };
+}
+
+/** The sweep of 20 K values on 1, 2, … worker threads: the pool the page uses, on the threads the command line uses. */
+export async function kuramotoSweepBench(report: Report): Promise<void> {
+  const threads = threadSweepPort(new URL('./sweepThread.mjs', import.meta.url));
+  const params = { ...defaultParams(kuramoto.params), N: 2000 };
+  const jobs: SweepJob[] = Array.from({ length: 20 }, (_, i) => ({
+    modelId: kuramoto.id,
+    params: { ...params, K: (3 * i) / 19 },
+    solver: kuramoto.solverDefaults,
+    tEnd: 100,
+    from: 50,
+    every: kuramoto.defaults.every,
+    observable: 'r',
+  }));
+  const counts = [...new Set([1, 2, Math.min(4, availableParallelism())])].filter((count) => count <= Math.max(2, availableParallelism()));
+  report(`Kuramoto sweep, 20 values of K (N = 2000, t = 100), ${availableParallelism()} cores (goal: the time scales down with the workers):`);
+  let single = 0;
+  for (const count of counts) {
+    const start = performance.now();
+    await new SweepPool(count, threads).run(jobs);
+    const seconds = (performance.now() - start) / 1000;
+    if (count === 1) single = seconds;
+    report(`  ${count} worker${count > 1 ? 's' : ' '}: ${seconds.toFixed(2)} s${count > 1 ? `, ${(single / seconds).toFixed(2)}× faster than one` : ''}`);
+  }
 }
 
 export function kuramotoBench(report: Report): void {

@@ -1,4 +1,5 @@
 import type { Model, ParamValues, SolverSettings } from '../core/model';
+import { findModel } from '../models/registry';
 import { createRun } from './createRun';
 
 /** One run of a parameter sweep: the long-time average of one observable. */
@@ -45,4 +46,15 @@ export function runSweepJob(model: Model, job: SweepJob): SweepOutcome {
   const mean = count > 0 ? sum / count : Number.NaN;
   const spread = count > 0 ? Math.sqrt(Math.max(0, sumSquares / count - mean * mean)) : Number.NaN;
   return { mean, spread, message: run.status === 'failed' ? run.message : null };
+}
+
+/** What a sweep worker (a Web Worker or a worker thread) answers to one job. */
+export function answerSweepJob({ id, job }: ToSweepWorker): FromSweepWorker {
+  try {
+    const model = findModel(job.modelId);
+    if (!model) throw new Error(`unknown model ${job.modelId}`);
+    return { id, kind: 'done', ...runSweepJob(model, job) };
+  } catch (error) {
+    return { id, kind: 'error', message: error instanceof Error ? error.message : String(error) };
+  }
 }

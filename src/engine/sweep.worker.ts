@@ -1,19 +1,6 @@
 /// <reference lib="webworker" />
-import { findModel } from '../models/registry';
-import { type FromSweepWorker, type ToSweepWorker, runSweepJob } from './sweep';
+import { type ToSweepWorker, answerSweepJob } from './sweep';
 
-/** A sweep worker: runs one job a message and answers with its outcome (or why it failed). */
-
+/** A sweep worker in the browser: one job a message, answered with its outcome or why it failed. */
 const scope = self as unknown as DedicatedWorkerGlobalScope;
-
-scope.onmessage = (event: MessageEvent<ToSweepWorker>) => {
-  const { id, job } = event.data;
-  try {
-    const model = findModel(job.modelId);
-    if (!model) throw new Error(`unknown model ${job.modelId}`);
-    const outcome = runSweepJob(model, job);
-    scope.postMessage({ id, kind: 'done', ...outcome } satisfies FromSweepWorker);
-  } catch (error) {
-    scope.postMessage({ id, kind: 'error', message: error instanceof Error ? error.message : String(error) } satisfies FromSweepWorker);
-  }
-};
+scope.onmessage = (event: MessageEvent<ToSweepWorker>) => scope.postMessage(answerSweepJob(event.data));

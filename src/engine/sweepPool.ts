@@ -7,17 +7,27 @@ export interface SweepProgress {
   readonly outcomes: readonly (SweepOutcome | undefined)[];
 }
 
+/** One worker as the pool sees it: a Web Worker in the browser, a worker thread on the command line. */
+export interface SweepPort {
+  post(message: ToSweepWorker): void;
+  listen(answer: (message: FromSweepWorker) => void, failure: (message: string) => void): void;
+  terminate(): void;
+}
+
 /**
  * Runs independent jobs across a pool of workers, each taking the next job as it finishes one,
  * so the wall time scales down with the number of workers. The workers are gone when it ends.
  */
 export class SweepPool {
-  private readonly workers: Worker[] = [];
+  private readonly workers: SweepPort[] = [];
   private cancelled = false;
 
-  constructor(readonly size: number) {}
+  constructor(
+    readonly size: number,
+    private readonly spawn: () => SweepPort,
+  ) {}
 
-  run(jobs: readonly SweepJob[], progress: (state: SweepProgress) => void): Promise<SweepOutcome[]> {
+  run(jobs: readonly SweepJob[], progress: (state: SweepProgress) => void = () => {}): Promise<SweepOutcome[]> {
     const outcomes: (SweepOutcome | undefined)[] = new Array(jobs.length).fill(undefined);
     let next = 0;
     let done = 0;
@@ -27,15 +37,15 @@ export class SweepPool {
         this.cancel();
         reject(new Error(message));
       };
-      const give = (worker: Worker) => {
+      const give = (worker: SweepPort) => {
         if (this.cancelled || next >= jobs.length) return;
         const id = next++;
-        worker.postMessage({ id, job: jobs[id]! } satisfies ToSweepWorker);
+        worker.post({ id, job: jobs[id]! });
       };
       for (let w = 0; w < Math.min(this.size, jobs.length); w++) {
-        const worker = new Worker(new URL('./sweep.worker.ts', import.meta.url), { type: 'module' });
-        worker.onmessage = (event: MessageEvent<FromSweepWorker>) => {
-          const answer = event.data;
+        const worker = this.spawn();
+        worker.listen((answer) => {
+          if (this.cancelled) return;
           if (answer.kind === 'error') return fail(answer.message);
           outcomes[answer.id] = { mean: answer.mean, spread: answer.spread, message: answer.message };
           done++;
@@ -44,8 +54,7 @@ export class SweepPool {
             this.cancel();
             resolve(outcomes as SweepOutcome[]);
           } else give(worker);
-        };
-        worker.onerror = (event) => fail(`a sweep worker failed: ${event.message || 'unknown error'}`);
+        }, fail);
         this.workers.push(worker);
         give(worker);
       }
@@ -58,4 +67,17 @@ export class SweepPool {
     for (const worker of this.workers) worker.terminate();
     this.workers.length = 0;
   }
+}
+
+/** A sweep worker in the browser (the bundler finds the worker through this `new URL`). */
+export function browserSweepWorker(): SweepPort {
+  const worker = new Worker(new URL('./sweep.worker.ts', import.meta.url), { type: 'module' });
+  return {
+    post: (message) => worker.postMessage(message),
+    listen(answer, failure) {
+      worker.onmessage = (event: MessageEvent<FromSweepWorker>) => answer(event.data);
+      worker.onerror = (event) => failure(`a sweep worker failed: ${event.message || 'unknown error'}`);
+    },
+    terminate: () => worker.terminate(),
+  };
 }

@@ -1,6 +1,9 @@
 import { execFileSync, spawnSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';
-import { runCommand } from '../../src/cli/commands';
+import { runCommand, runSweepCommand } from '../../src/cli/commands';
+import { threadSweepPort } from '../../src/cli/threadSweepPort';
+import { type FromSweepWorker, answerSweepJob } from '../../src/engine/sweep';
+import type { SweepPort } from '../../src/engine/sweepPool';
 
 function json(argv: string[]) {
   const result = runCommand(argv);
@@ -159,5 +162,63 @@ describe('simlab run: models whose state depends on the parameters', () => {
     expect(result.events.map((event: { name: string; t: number }) => [event.name, event.t])).toEqual([['fault', 5], ['clear', 5.2]]);
     const pair = json(['run', 'power-grid', '--set', 'D1=0', '--set', 'D2=0', '--t-end', '1']);
     expect(pair.analysis.equalArea.criticalTime).toBeCloseTo(1.3153, 4);
+  });
+});
+
+describe('simlab sweep', () => {
+  /** The pool's port, answered in this process: the sweep's logic without threads. */
+  const inProcess = (): SweepPort => {
+    let reply: (message: FromSweepWorker) => void = () => {};
+    return {
+      post: (message) => queueMicrotask(() => reply(answerSweepJob(message))),
+      listen: (answer) => (reply = answer),
+      terminate: () => {},
+    };
+  };
+  const sweep = async (args: string[]) => {
+    const result = await runSweepCommand(args, inProcess, 2);
+    return result;
+  };
+
+  it('averages the observable over the second half of one run per value, Kc and theory alongside', async () => {
+    const result = await sweep(['kuramoto', '--vary', 'K=1.5:3:4', '--set', 'N=20000', '--set', 'sampling=quantile', '--t-end', '100', '--every', '0.5']);
+    expect(result.code).toBe(0);
+    const output = JSON.parse(result.stdout);
+    expect(output.columns).toEqual(['K', 'r_mean', 'r_spread']);
+    expect(output.average).toEqual({ from: 50, to: 100 });
+    for (const [K, r] of output.rows) expect(Math.abs(r - Math.sqrt(1 - 1 / K))).toBeLessThan(5e-3);
+  });
+
+  it('prints CSV and rounds integer parameters', async () => {
+    const result = await sweep(['power-grid', '--vary', 'n=2:4:3', '--set', 'topology=complete', '--observable', 'delta12', '--t-end', '4', '--format', 'csv']);
+    expect(result.code).toBe(0);
+    expect(result.stdout.split('\n')[0]).toBe('n,delta12_mean,delta12_spread');
+    expect(result.stdout.trim().split('\n').slice(1).map((line) => Number(line.split(',')[0]))).toEqual([2, 3, 4]);
+  });
+
+  it.each([
+    [['kuramoto'], /sweep needs --vary name=from:to:count/],
+    [['kuramoto', '--vary', 'K=0:30:5'], /K=30 is not allowed: K must be a number from 0 to 10/],
+    [['kuramoto', '--vary', 'K=0:3:1'], /--vary count=1 is not allowed/],
+    [['kuramoto', '--vary', 'dist=0:1:3'], /only numeric parameters can be swept/],
+    [['kuramoto', '--vary', 'K=0:3:3', '--observable', 'E'], /--observable=E is not allowed: kuramoto's observables are r, psi/],
+    [['kuramoto', '--vary', 'K=0:3:3', '--t-end', '10', '--from', '10'], /--from=10 is not allowed/],
+    [['kuramoto', '--vary', 'N=10:30:3', '--set', 'coupling=ring', '--set', 'k_neighbors=6'], /--vary N=10: k_neighbors = 6 is not allowed with N = 10/],
+    [['kuramoto', '--vary', 'K=0:3:3', '--field'], /unknown option '--field' for sweep/],
+  ])('refuses %j on one line, exit 2', async (args, pattern) => {
+    const result = await sweep(args as string[]);
+    expect(result.code).toBe(2);
+    expect(result.stdout).toBe('');
+    expect(result.stderr.trim().split('\n')).toHaveLength(1);
+    expect(result.stderr).toMatch(pattern);
+  });
+
+  it('runs on real worker threads, as the command line does', async () => {
+    const threads = threadSweepPort(new URL('../../src/cli/sweepThread.ts', import.meta.url));
+    const result = await runSweepCommand(['kuramoto', '--vary', 'K=0:3:4', '--t-end', '20', '--workers', '2'], threads, 2);
+    expect(result.code).toBe(0);
+    const output = JSON.parse(result.stdout);
+    expect(output.workers).toBe(2);
+    expect(output.rows.map((row: number[]) => row[0])).toEqual([0, 1, 2, 3]);
   });
 });

@@ -1,7 +1,7 @@
 import { type ParamSpec, type ParamValues, numberParam } from '../../core/model';
 import { defaultParams } from '../../core/params';
 import type { SweepJob, SweepOutcome } from '../../engine/sweep';
-import { SweepPool } from '../../engine/sweepPool';
+import { SweepPool, browserSweepWorker } from '../../engine/sweepPool';
 import { ParamControl } from '../../ui/controls';
 import { formatNumber, h } from '../../ui/dom';
 import type { ModelView } from '../../ui/modelView';
@@ -137,7 +137,7 @@ function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTM
       label: `N = ${params.N}, ${params.dist} γ = ${params.gamma}, ${params.coupling}${numberParam(params, 'M') > 0 ? `, M = ${params.M}` : ''}`,
     };
     const started = performance.now();
-    pool = new SweepPool(workers);
+    pool = new SweepPool(workers, browserSweepWorker);
     start.textContent = 'Cancel sweep';
     progress.value = 0;
     status.textContent = `0 of ${count} runs…`;
