@@ -260,13 +260,41 @@ test.describe('kuramoto', () => {
     await waitForTime(page, 30);
     await expect.poll(() => observable(page, 'r'), { timeout: 20_000 }).toBeGreaterThan(0.6);
     expect(await observable(page, 'r')).toBeLessThan(0.8);
-    // The histogram's tallest bar (the locked cluster) holds a large share of the oscillators.
+    // The histogram's tallest bin (the locked cluster) holds most of the 2000 oscillators.
     await expect
-      .poll(async () => {
-        const heights = await page.getByTestId('plot-frequencies').locator('.trace.bars').last().locator('path').evaluateAll((paths) => paths.map((p) => p.getBoundingClientRect().height));
-        return Math.max(0, ...heights);
-      })
-      .toBeGreaterThan(100);
+      .poll(() =>
+        page.getByTestId('plot-frequencies').evaluate((element) => {
+          const traces = (element as HTMLElement & { data?: { name: string; y: number[] }[] }).data ?? [];
+          return Math.max(0, ...(traces.find((trace) => trace.name === 'θ̇ now')?.y ?? []));
+        }),
+      )
+      .toBeGreaterThan(1000);
+  });
+
+  test('on a ring of identical oscillators the phase strip shows the twisted wave as repeated colour bands', async ({ page }) => {
+    await page.goto('./?model=kuramoto&coupling=ring&gamma=0&K=2&N=400&k_neighbors=5&speed=20');
+    await waitForTime(page, 60);
+    // Hues along the strip, under the ring: a twisted state winds through the colour wheel at least once.
+    const hues = await page.getByTestId('stage').evaluate((canvas: HTMLCanvasElement) => {
+      const context = canvas.getContext('2d')!;
+      const ratio = canvas.width / canvas.getBoundingClientRect().width;
+      const y = Math.round((canvas.getBoundingClientRect().height - 30 - 9) * ratio);
+      const row = context.getImageData(0, y, canvas.width, 1).data;
+      const out: number[] = [];
+      for (let x = Math.round(20 * ratio); x < canvas.width - 20 * ratio; x += 4) {
+        const [r, g, b] = [row[4 * x]!, row[4 * x + 1]!, row[4 * x + 2]!];
+        out.push(Math.atan2(Math.sqrt(3) * (g - b), 2 * r - g - b));
+      }
+      return out;
+    });
+    let winding = 0;
+    for (let i = 1; i < hues.length; i++) {
+      let step = hues[i]! - hues[i - 1]!;
+      if (step > Math.PI) step -= 2 * Math.PI;
+      if (step < -Math.PI) step += 2 * Math.PI;
+      winding += step;
+    }
+    expect(Math.abs(winding) / (2 * Math.PI)).toBeGreaterThan(0.9);
   });
 
   test('below Kc r stays of order 1/√N', async ({ page }) => {

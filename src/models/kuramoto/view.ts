@@ -177,10 +177,62 @@ function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTM
 
 // --- drawing -----------------------------------------------------------------------------------
 
+/** The strip's pixels, one column an oscillator range, kept between frames. */
+let strip: { canvas: HTMLCanvasElement; context: CanvasRenderingContext2D; image: ImageData } | null = null;
+
+/**
+ * The phase along the ring as a strip under it, oscillator 1 at the left, each column coloured by
+ * θ mod 2π on a cyclic hue scale: travelling waves show as repeating rainbows, a locked cluster as
+ * one colour, incoherence as noise. (A Plotly scatter of that many points costs several times a frame.)
+ */
+function drawPhaseStrip(stage: Parameters<ModelView['draw']>[0]['stage'], state: Float64Array, n: number): void {
+  const context = stage.context;
+  const left = 12;
+  const width = Math.max(1, Math.floor(stage.width - 2 * left));
+  const height = 18;
+  const top = stage.height - height - 30;
+  if (!strip || strip.image.width !== width) {
+    const canvas = document.createElement('canvas');
+    canvas.width = width;
+    canvas.height = 1;
+    const stripContext = canvas.getContext('2d')!;
+    strip = { canvas, context: stripContext, image: stripContext.createImageData(width, 1) };
+  }
+  const pixels = strip.image.data;
+  for (let x = 0; x < width; x++) {
+    const theta = state[Math.min(n - 1, Math.floor((x * n) / width))]!;
+    const turn = theta / (2 * Math.PI) - Math.floor(theta / (2 * Math.PI));
+    hueToRgb(turn, pixels, 4 * x);
+  }
+  strip.context.putImageData(strip.image, 0, 0);
+  context.imageSmoothingEnabled = false;
+  context.drawImage(strip.canvas, left, top, width, height);
+  context.strokeStyle = '#495057';
+  context.lineWidth = 1;
+  context.strokeRect(left - 0.5, top - 0.5, width + 1, height + 1);
+  context.fillStyle = '#1a1a1a';
+  context.font = '500 14px system-ui, sans-serif';
+  context.textBaseline = 'top';
+  context.fillText(`phase along the ring, oscillator 1 … ${n} (colour: θ mod 2π)`, left, top + height + 6);
+}
+
+/** A saturated hue at `turn` ∈ [0, 1) of the colour wheel, written as RGBA at `offset` (no allocation: it runs per pixel). */
+function hueToRgb(turn: number, out: Uint8ClampedArray, offset: number): void {
+  const h = turn * 6;
+  const sector = Math.floor(h) % 6;
+  const up = 217 * (h - Math.floor(h));
+  const down = 217 - up;
+  const full = 217;
+  out[offset] = sector === 0 || sector === 5 ? full : sector === 1 ? down : sector === 4 ? up : 0;
+  out[offset + 1] = sector === 1 || sector === 2 ? full : sector === 0 ? up : sector === 3 ? down : 0;
+  out[offset + 2] = sector === 3 || sector === 4 ? full : sector === 2 ? up : sector === 5 ? down : 0;
+  out[offset + 3] = 255;
+}
+
 const RADIUS = 1;
 
 export const view: ModelView = {
-  world: () => ({ xMin: -1.35, xMax: 1.35, yMin: -1.3, yMax: 1.3 }),
+  world: () => ({ xMin: -1.35, xMax: 1.35, yMin: -1.55, yMax: 1.3 }),
   draw({ stage, state, observables, params }) {
     const s = setupFor(params);
     const context = stage.begin('#ffffff');
@@ -248,6 +300,7 @@ export const view: ModelView = {
     context.fillStyle = '#1a1a1a';
     context.font = '500 14px system-ui, sans-serif';
     context.fillText('slow   natural ω   fast', keyX + 2, 30);
+    drawPhaseStrip(stage, state, s.n);
   },
   plots: [
     {
@@ -268,7 +321,7 @@ export const view: ModelView = {
         const traces: object[] = [{ type: 'scatter', mode: 'lines', name: 'r', x: t, y: r, line: { color: '#1f5fbf', width: 2.5 } }];
         const level = (value: number, name: string, colour: string) => ({ type: 'scatter', mode: 'lines', name, x: span, y: [value, value], line: { color: colour, width: 2, dash: 'dash' } });
         if (meanFieldTheoryHolds(params) && K > Kc) traces.push(level(Math.sqrt(1 - Kc / K), `√(1 − Kc/K), Kc = ${formatNumber(Kc, 3)}`, '#d9480f'));
-        else traces.push(level(1 / Math.sqrt(numberParam(params, 'N')), `1/√N (K ${K < Kc ? '<' : '≥'} Kc = ${formatNumber(Kc, 3)})`, '#495057'));
+        else if (K < Kc) traces.push(level(1 / Math.sqrt(numberParam(params, 'N')), `1/√N (K < Kc = ${formatNumber(Kc, 3)})`, '#495057'));
         return traces;
       },
     },
@@ -279,7 +332,7 @@ export const view: ModelView = {
       xLabel: 'frequency (rad/s)',
       yLabel: 'oscillators',
       legend: true,
-      layout: () => ({ legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.98, yanchor: 'top', bgcolor: 'rgba(255,255,255,0.85)' }, barmode: 'overlay' }),
+      layout: () => ({ legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.98, yanchor: 'top', bgcolor: 'rgba(255,255,255,0.85)' } }),
       traces({ state, params }) {
         const s = setupFor(params);
         if (!state) return [];
@@ -298,31 +351,13 @@ export const view: ModelView = {
           }
           return counts;
         };
-        const centres = Array.from({ length: bins }, (_, b) => -half + (b + 0.5) * width);
+        // Step outlines, one SVG path a trace: bars would be a path a bin, several times the redraw.
+        const edges = Array.from({ length: bins + 1 }, (_, b) => -half + b * width);
+        const steps = (counts: number[]) => [...counts, counts[bins - 1]!];
         return [
-          { type: 'bar', name: 'natural ω', x: centres, y: count(s.omega), marker: { color: '#ced4da' }, width },
-          { type: 'bar', name: 'θ̇ now', x: centres, y: count(rates), marker: { color: '#1f5fbf', opacity: 0.85 }, width },
+          { type: 'scatter', mode: 'lines', name: 'natural ω', x: edges, y: steps(count(s.omega)), line: { shape: 'hv', color: '#adb5bd', width: 1.5 }, fill: 'tozeroy', fillcolor: 'rgba(173,181,189,0.45)' },
+          { type: 'scatter', mode: 'lines', name: 'θ̇ now', x: edges, y: steps(count(rates)), line: { shape: 'hv', color: '#1f5fbf', width: 2 }, fill: 'tozeroy', fillcolor: 'rgba(31,95,191,0.35)' },
         ];
-      },
-    },
-    {
-      kind: 'custom',
-      id: 'phases',
-      title: 'Phase along the ring',
-      xLabel: 'oscillator i',
-      yLabel: 'θ mod 2π',
-      traces({ state, params }) {
-        const s = setupFor(params);
-        if (!state) return [];
-        // Each marker is an SVG node Plotly lays out on every redraw: a few hundred show the pattern.
-        const stride = Math.max(1, Math.ceil(s.n / 250));
-        const x: number[] = [];
-        const y: number[] = [];
-        for (let i = 0; i < s.n; i += stride) {
-          x.push(i + 1);
-          y.push(state[i]! - 2 * Math.PI * Math.floor(state[i]! / (2 * Math.PI)));
-        }
-        return [{ type: 'scatter', mode: 'markers', name: 'θ', x, y, marker: { color: '#1f5fbf', size: s.n > 400 ? 3 : 5 } }];
       },
     },
     {
@@ -381,7 +416,7 @@ export const view: ModelView = {
       <p>Dots are coloured by natural frequency; past 300 oscillators they are spread over a band, slowest inside.
       The arrow is r e<sup>iψ</sup>. The uniform distribution locks abruptly, all at once near 4γ/π; the Lorentzian's
       r grows continuously from Kc. On the ring, identical oscillators settle into twisted travelling waves that
-      all-to-all coupling cannot show: see the phase along the ring.</p>
+      all-to-all coupling cannot show: see the strip under the ring, the phase of each oscillator in ring order.</p>
       <p>All-to-all coupling costs O(N) through r e<sup>iψ</sup>; the ring's sum over 2k neighbours is a sliding window of
       Σ cos θ and Σ sin θ, also O(N). RK4 with a fixed step: the Lorentzian's far tails turn faster than the step resolves,
       which leaves their phases wrong but r right, since drifting oscillators average out of it.</p>`;
