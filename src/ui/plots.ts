@@ -1,7 +1,13 @@
 import type { EventRecord, ParamValues } from '../core/model';
 import type { SampleHistory } from './sampleHistory';
 
-export type PlotSpec =
+/** What every kind of plot may add: layout settings merged over the shared ones (axis ranges, marked intervals). */
+interface PlotExtras {
+  layout?(params: ParamValues): Record<string, unknown>;
+}
+
+export type PlotSpec = PlotExtras &
+  (
   /** Columns against t over the last `window` seconds. */
   | { readonly kind: 'series'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[]; readonly yLabel: string; readonly window?: number; readonly logY?: boolean }
   /** One column against another (a path or phase plot), the newest `points` samples. */
@@ -22,9 +28,8 @@ export type PlotSpec =
       readonly legend?: boolean;
       /** Changes only when the traces would (a sweep's progress): an unchanged plot is not redrawn. */
       revision?(data: PlotData): unknown;
-      /** Layout settings merged over the shared ones (axis ranges, where the legend goes). */
-      layout?(params: ParamValues): Record<string, unknown>;
-    };
+    }
+  );
 
 type PlotlyModule = typeof import('plotly.js-basic-dist-min').default;
 
@@ -214,7 +219,7 @@ function layout(spec: PlotSpec, params: ParamValues): object {
     plot_bgcolor: '#fbfbfd',
     uirevision: spec.id,
   };
-  if (spec.kind !== 'custom' || !spec.layout) return shared;
+  if (!spec.layout) return shared;
   const overrides = spec.layout(params);
   const merged: Record<string, unknown> = { ...shared };
   // One level deep: an axis or the legend keeps its shared settings and takes the given ones.

@@ -336,6 +336,22 @@ test.describe('kuramoto', () => {
   });
 });
 
+test('a running sweep can be cancelled, and the page goes on', async ({ page }) => {
+  await page.goto('./?model=kuramoto&N=20000');
+  await page.getByTestId('sweep').locator('summary').click();
+  await page.getByTestId('sweep-t_end').fill('5000');
+  await page.getByTestId('sweep-t_end').press('Enter');
+  const run = page.getByTestId('sweep-run');
+  await run.click();
+  await expect(run).toHaveText('Cancel sweep');
+  await expect(page.getByTestId('sweep-status')).toContainText('0 of 20 runs');
+  await run.click();
+  await expect(page.getByTestId('sweep-status')).toHaveText('Sweep cancelled.');
+  await expect(run).toHaveText('Run sweep');
+  const before = await simTime(page);
+  await waitForTime(page, before + 0.5);
+});
+
 test.describe('power grid', () => {
   test('cleared before the critical time, the machines stay in step; the notes give the CCA and CCT', async ({ page }) => {
     await page.goto('./?model=power-grid&speed=5');

@@ -311,7 +311,15 @@ export const view: ModelView = {
       yLabel: 'r',
       legend: true,
       // r lives in [0, 1]: a fixed axis does not jump as it grows; the legend sits above the plot.
-      layout: () => ({ yaxis: { range: [0, 1.05] } }),
+      layout: (p) => {
+        const K = numberParam(p, 'K');
+        const Kc = criticalCouplingOf(p);
+        const verdict = K > Kc ? 'above Kc: locking' : K < Kc ? 'below Kc: incoherent' : 'at Kc';
+        return {
+          yaxis: { range: [0, 1.05] },
+          annotations: [{ xref: 'paper', yref: 'paper', x: 0.02, y: 0.97, xanchor: 'left', yanchor: 'top', showarrow: false, text: `K = ${formatNumber(K, 3)}, Kc = ${formatNumber(Kc, 3)}: ${verdict}`, font: { size: 14, color: '#1a1a1a' }, bgcolor: 'rgba(255,255,255,0.8)' }],
+        };
+      },
       traces({ history, params }) {
         const t = history.column('t', history.length, 600);
         const r = history.column('r', history.length, 600);

@@ -1,4 +1,4 @@
-import { numberParam } from '../../core/model';
+import { type ParamValues, numberParam } from '../../core/model';
 import { formatNumber } from '../../ui/dom';
 import type { ModelView } from '../../ui/modelView';
 import type { EqualArea } from './equalArea';
@@ -17,6 +17,14 @@ let cached: { params: object; criterion: EqualArea | undefined } | null = null;
 function criterion(params: Parameters<typeof criterionOf>[0]): EqualArea | undefined {
   if (!cached || cached.params !== params) cached = { params, criterion: criterionOf(params) };
   return cached.criterion;
+}
+
+/** The fault's interval, shaded behind a plot against time. */
+function faultBand(params: ParamValues): Record<string, unknown> {
+  const from = numberParam(params, 't_fault');
+  const to = numberParam(params, 't_clear');
+  if (!(to > from)) return {};
+  return { shapes: [{ type: 'rect', xref: 'x', yref: 'paper', x0: from, x1: to, y0: 0, y1: 1, fillcolor: 'rgba(201,42,42,0.14)', line: { width: 0 }, layer: 'below' }] };
 }
 
 export const view: ModelView = {
@@ -90,7 +98,7 @@ export const view: ModelView = {
     context.fillText('phasors rotate with δᵢ: the frame turns at the nominal frequency', 12, stage.height - 26);
   },
   plots: [
-    { kind: 'series', id: 'delta12', title: 'Angle difference δ₁₂ = δ₁ − δ₂', columns: ['delta12'], labels: ['δ₁₂'], yLabel: 'δ₁₂ (rad)' },
+    { kind: 'series', id: 'delta12', title: 'Angle difference δ₁₂ = δ₁ − δ₂', columns: ['delta12'], labels: ['δ₁₂'], yLabel: 'δ₁₂ (rad)', layout: faultBand },
     {
       kind: 'custom',
       id: 'frequencies',
@@ -98,6 +106,7 @@ export const view: ModelView = {
       xLabel: 't (s)',
       yLabel: 'Δω (rad/s)',
       legend: true,
+      layout: faultBand,
       traces({ history, params }) {
         const n = numberParam(params, 'n');
         const t = history.column('t', history.length, 600);
