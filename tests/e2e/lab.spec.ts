@@ -297,6 +297,12 @@ test.describe('kuramoto', () => {
     expect(Math.abs(winding) / (2 * Math.PI)).toBeGreaterThan(0.9);
   });
 
+  test('runs 100,000 oscillators: they lock, and a slowed clock says so', async ({ page }) => {
+    await page.goto('./?model=kuramoto&N=100000&K=2');
+    await expect.poll(() => observable(page, 'r'), { timeout: 30_000 }).toBeGreaterThan(0.6);
+    await expect(page.getByTestId('clock-status')).toHaveText(/^$|slowed: the physics keeps up with \d+% of the chosen speed/);
+  });
+
   test('below Kc r stays of order 1/√N', async ({ page }) => {
     await page.goto('./?model=kuramoto&N=5000&K=0.5&speed=20');
     await waitForTime(page, 30);

@@ -230,6 +230,8 @@ function hueToRgb(turn: number, out: Uint8ClampedArray, offset: number): void {
 }
 
 const RADIUS = 1;
+/** The most dots drawn a frame. */
+const MAX_DOTS = 10000;
 
 export const view: ModelView = {
   world: () => ({ xMin: -1.35, xMax: 1.35, yMin: -1.55, yMax: 1.3 }),
@@ -250,10 +252,13 @@ export const view: ModelView = {
     const band = s.n > 300 ? 0.16 * radius : 0;
     const size = s.n <= 300 ? 9 : s.n <= 3000 ? 4 : 2.5;
     context.globalAlpha = s.n > 3000 ? 0.65 : 1;
+    // Past MAX_DOTS, every k-th oscillator in frequency order stands for its neighbours: the
+    // picture is the same and the frame stays short. r and ψ always come from all of them.
+    const stride = Math.ceil(s.n / MAX_DOTS);
     for (let c = 0; c < PALETTE.length; c++) {
       context.fillStyle = PALETTE[c]!;
       context.beginPath();
-      for (let m = s.starts[c]!; m < s.starts[c + 1]!; m++) {
+      for (let m = s.starts[c]!; m < s.starts[c + 1]!; m += stride) {
         const i = s.members[m]!;
         const rho = radius + band * (s.rank[i]! - 0.5);
         const theta = state[i]!;
@@ -289,7 +294,7 @@ export const view: ModelView = {
     context.fillText(`r = ${r.toFixed(3)}`, 12, 10);
     context.font = '500 16px system-ui, sans-serif';
     context.fillText(`K = ${params.K},  Kc = ${formatNumber(criticalCouplingOf(params), 4)}`, 12, 34);
-    context.fillText(`N = ${s.n}`, 12, 56);
+    context.fillText(stride > 1 ? `N = ${s.n} (every ${stride}th drawn)` : `N = ${s.n}`, 12, 56);
     // Colour key.
     const keyWidth = 150;
     const keyX = stage.width - keyWidth - 14;
