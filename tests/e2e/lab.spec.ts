@@ -379,6 +379,17 @@ test.describe('power grid', () => {
     await expect.poll(() => observable(page, 'delta12'), { timeout: 20_000 }).toBeGreaterThan(2 * Math.PI);
   });
 
+  test('raising n from the two-machine default just works: a complete grid of three', async ({ page }) => {
+    await page.goto('./?model=power-grid&speed=5');
+    await expect(page.getByTestId('param-topology')).toBeHidden();
+    await page.getByTestId('param-n').fill('3');
+    await page.getByTestId('param-n').press('Enter');
+    await expect(page.getByTestId('error')).toBeHidden();
+    await expect(page.getByTestId('param-topology')).toHaveValue('complete');
+    await waitForTime(page, 1);
+    await expect(page.getByTestId('plot-frequencies').locator('.legendtext')).toHaveCount(3);
+  });
+
   test('a grid of ten machines on a ring runs, and a pair topology for it is refused by name', async ({ page }) => {
     await page.goto('./?model=power-grid&n=10&topology=ring&speed=5');
     await waitForTime(page, 3);

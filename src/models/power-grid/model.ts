@@ -23,7 +23,9 @@ export const powerGrid: OdeModel = {
   summary: 'Synchronous machines swing against each other; a line fault cleared too late makes them slip out of step.',
   params: [
     { name: 'n', label: 'machines n', unit: '', kind: 'integer', min: 2, max: 50, default: 2, group: 'physical' },
-    { name: 'topology', label: 'network', unit: '', kind: 'choice', choices: ['pair', 'ring', 'star', 'complete'], default: 'pair', group: 'physical', relevantWhen: gridOnly },
+    // Two machines share one line whatever the network; the default must still be valid once n grows
+    // (a slider dragged from 2 to 3 would otherwise meet an error on a control it cannot see yet).
+    { name: 'topology', label: 'network (n > 2)', unit: '', kind: 'choice', choices: ['pair', 'ring', 'star', 'complete'], default: 'complete', group: 'physical', relevantWhen: gridOnly },
     { name: 'M1', label: 'inertia M₁ (odd machines)', unit: 's', kind: 'number', min: 0.1, max: 20, default: 1, group: 'physical' },
     { name: 'M2', label: 'inertia M₂ (even machines)', unit: 's', kind: 'number', min: 0.1, max: 20, default: 1, group: 'physical' },
     { name: 'D1', label: 'damping D₁', unit: '', kind: 'number', min: 0, max: 5, default: 0.1, group: 'physical' },
