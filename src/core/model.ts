@@ -125,7 +125,7 @@ export interface ModelInfo {
   /** The page's sampling interval when it depends on the parameters (a fine grid takes small steps). */
   displayEvery?(params: ParamValues): number;
   /** Values that are allowed but ask for trouble (an explicit step above its limit): shown before the run. */
-  warnings?(params: ParamValues): string[];
+  warnings?(params: ParamValues, solver?: SolverSettings | null): string[];
 }
 
 /** A system of ODEs, advanced by the shared Runge–Kutta engine. */

@@ -229,7 +229,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     status.classList.remove('warn');
     stage.setWorld(view.world(state.params));
     notes.innerHTML = view.notes ? view.notes(state.params, analysisOf()) : '';
-    const warnings = model.warnings?.(state.params) ?? [];
+    const warnings = model.warnings?.(state.params, state.solver) ?? [];
     warning.replaceChildren(...warnings.map((text) => h('p', { text })));
     warning.hidden = warnings.length === 0;
     client.load(model.id, state.params, state.solver, model.displayEvery?.(state.params) ?? model.defaults.every);

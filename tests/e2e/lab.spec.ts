@@ -303,6 +303,13 @@ test.describe('kuramoto', () => {
     await expect(page.getByTestId('clock-status')).toHaveText(/^$|slowed: the physics keeps up with \d+% of the chosen speed/);
   });
 
+  test('too little inertia for the RK4 step: warned first, then the blow-up pauses with the reason', async ({ page }) => {
+    await page.goto('./?model=kuramoto&M=0.01');
+    await expect(page.getByTestId('warning')).toContainText('M = 0.01 s with an RK4 step of 0.05 s');
+    await expect(page.getByTestId('status')).toContainText('non-finite', { timeout: 20_000 });
+    await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
+  });
+
   test('below Kc r stays of order 1/√N', async ({ page }) => {
     await page.goto('./?model=kuramoto&N=5000&K=0.5&speed=20');
     await waitForTime(page, 30);

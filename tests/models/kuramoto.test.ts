@@ -135,3 +135,16 @@ describe('kuramoto: synchronisation', () => {
     expect(() => parseParam(findSpec(kuramoto.params, 'N')!, '200000')).toThrow(/N.*200000.*2.*100000/);
   });
 });
+
+describe('kuramoto: a step the inertia cannot take', () => {
+  it('warns before an RK4 step beyond 2.785·M, and that run does blow up and stop with the reason', () => {
+    const params = { ...base, N: 50, M: 0.01, K: 1 };
+    const warnings = kuramoto.warnings!(params, rk4(0.05));
+    expect(warnings[0]).toMatch(/M = 0.01 s with an RK4 step of 0.05 s.*dt < 2.785·M = 0.0279 s/);
+    expect(kuramoto.warnings!(params, rk4(0.02))).toEqual([]);
+    const result = runModel(kuramoto, params, { tEnd: 50, every: 1, solver: rk4(0.05) });
+    expect(result.status).toBe('failed');
+    expect(result.message).toMatch(/non-finite/);
+    expect(runModel(kuramoto, params, { tEnd: 50, every: 1, solver: rk4(0.02) }).status).toBe('completed');
+  });
+});

@@ -22,6 +22,8 @@ export function criticalCouplingOf(p: ParamValues): number {
 }
 
 const isRing = (p: ParamValues) => p.coupling === 'ring';
+/** Where RK4's stability region meets the negative real axis: h·λ ≥ −2.785. */
+const RK4_REAL_STABILITY = 2.785;
 
 export const kuramoto: OdeModel = {
   kind: 'ode',
@@ -66,6 +68,13 @@ export const kuramoto: OdeModel = {
     const k = numberParam(p, 'k_neighbors');
     if (isRing(p) && 2 * k >= n) return `k_neighbors = ${k} is not allowed with N = ${n}: a ring of N oscillators has at most (N − 1)/2 neighbours a side, so N must exceed 2·k_neighbors`;
     return null;
+  },
+  warnings(p, solver) {
+    const inertia = numberParam(p, 'M');
+    // RK4's stability interval on the negative real axis ends at −2.785: the velocities relax at rate 1/M.
+    if (inertia > 0 && solver?.method === 'rk4' && solver.dt > RK4_REAL_STABILITY * inertia)
+      return [`M = ${inertia} s with an RK4 step of ${solver.dt} s: the velocities relax at rate 1/M, which RK4 follows only for dt < 2.785·M = ${Number((RK4_REAL_STABILITY * inertia).toPrecision(3))} s. Expect this run to blow up; lower the step or raise M.`];
+    return [];
   },
   create(p) {
     const n = numberParam(p, 'N');
