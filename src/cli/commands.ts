@@ -209,8 +209,11 @@ function run(args: readonly string[]): CommandResult {
   const width = 1 + (fullState || !model.compactColumns ? (model.stateNamesFor?.(params) ?? model.stateNames).length : 0) + model.observableNames.length;
   if ((tEnd / every) * width > MAX_CELLS)
     throw new UsageError(`--t-end=${tEnd} with --every=${every} and ${width} columns gives more than ${MAX_CELLS} values: raise --every, lower --t-end or drop --state`);
-  const result = runModel(model, params, { tEnd, every, solver, extras, fullState });
-  const note = result.message ? `simlab: ${result.status === 'failed' ? 'error' : 'note'}: ${result.message}` : '';
+  const warnings = model.warnings?.(params, solver) ?? [];
+  const result = { ...runModel(model, params, { tEnd, every, solver, extras, fullState }), ...(warnings.length > 0 ? { warnings } : {}) };
+  // A failure the parameters were warned about says why, on the same one line.
+  const reason = result.status === 'failed' && warnings.length > 0 ? ` (${warnings[0]})` : '';
+  const note = result.message ? `simlab: ${result.status === 'failed' ? 'error' : 'note'}: ${result.message}${reason}` : '';
   return output(format, result, note, result.status === 'failed' ? 1 : 0);
 }
 

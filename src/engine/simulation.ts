@@ -174,7 +174,7 @@ export class Simulation implements SimulationRun {
     else this.stepper.denseAt(time, this.state);
     this.system.observe(time, this.state, this.observables);
     this.updateDrift();
-    if (!allFinite(this.state)) this.fail(`the solution became non-finite at t = ${time}`);
+    if (!allFinite(this.state)) this.fail(`the solution became non-finite at t = ${Number(time.toPrecision(10))} s`);
   }
 
   private emitSamples(limit: number, sink: SampleSink | undefined): void {
@@ -279,7 +279,7 @@ export class Simulation implements SimulationRun {
       this.lastJumpTime = time;
       if (reason !== null) this.haltPending = reason;
       else if (this.jumpStreak >= ZENO_STREAK)
-        this.haltPending = `${event.name} events accumulate at t = ${time} (Zeno behaviour): the run stops there`;
+        this.haltPending = `${event.name} events accumulate at t = ${Number(time.toPrecision(12))} s (Zeno behaviour): the run stops there`;
       this.jumpPending = true;
       return;
     }

@@ -157,14 +157,14 @@ export class ExplicitRungeKutta {
       // Land on tBound rather than leave a sliver step of round-off size after it.
       if (h >= remaining || remaining - h < 1e-8 * h) h = remaining;
       if (!(h > 16 * Number.EPSILON * Math.max(1, Math.abs(this.t)))) {
-        this.failure = `the step size fell to ${h.toExponential(2)} s at t = ${this.t}: the solution is blowing up or the problem is too stiff for an explicit method`;
+        this.failure = `the step size fell to ${h.toExponential(2)} s at t = ${Number(this.t.toPrecision(10))} s: the solution is blowing up or the problem is too stiff for an explicit method`;
         return false;
       }
       this.attempt(h);
       if (!this.adaptive) {
         this.lastError = this.tableau.error ? this.errorNorm(h) : 0;
         if (!this.finite()) {
-          this.failure = `the solution became non-finite at t = ${this.t + h}`;
+          this.failure = `the solution became non-finite at t = ${Number((this.t + h).toPrecision(10))} s`;
           return false;
         }
         this.accept(h);

@@ -152,6 +152,14 @@ describe('simlab run: models whose state depends on the parameters', () => {
     rejects(['run', 'kuramoto', '--set', 'N=100000', '--t-end', '1000', '--every', '0.1', '--state'], /100003 columns gives more than 50000000 values: raise --every/);
   });
 
+  it('kuramoto: a run the warning foresaw fails with exit 1 and says why on one line', () => {
+    const result = runCommand(['run', 'kuramoto', '--set', 'M=0.01', '--set', 'N=50', '--t-end', '50']);
+    expect(result.code).toBe(1);
+    expect(result.stderr.trim().split('\n')).toHaveLength(1);
+    expect(result.stderr).toMatch(/simlab: error: the solution became non-finite at t = .*\(M = 0.01 s with an RK4 step of 0.05 s/);
+    expect(JSON.parse(result.stdout).warnings).toHaveLength(1);
+  });
+
   it('kuramoto refuses a ring too small for its neighbours, naming both, on one line', () => {
     rejects(['run', 'kuramoto', '--set', 'coupling=ring', '--set', 'N=10', '--set', 'k_neighbors=5'], /k_neighbors = 5 is not allowed with N = 10/);
   });
