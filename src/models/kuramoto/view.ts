@@ -42,7 +42,8 @@ function setupFor(params: ParamValues): Setup {
   // Sorted by ω, the colour groups are consecutive runs of the order.
   const members = Int32Array.from(order);
   const system = kuramoto.create(params);
-  setup = { params, n, omega, members, starts, rank, rates: new Float64Array(system.initialState().length), derivative: system.derivative };
+  // Rates are only evaluated without inertia (with it, θ̇ is half the state), when the state is θ alone.
+  setup = { params, n, omega, members, starts, rank, rates: new Float64Array(n), derivative: system.derivative };
   return setup;
 }
 
