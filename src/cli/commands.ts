@@ -217,7 +217,6 @@ function run(args: readonly string[]): CommandResult {
   return output(format, result, note, result.status === 'failed' ? 1 : 0);
 }
 
-
 const SWEEP_OPTIONS = ['--preset', '--t-end', '--every', ...SOLVER_OPTIONS, '--format', '--vary', '--observable', '--from', '--workers'];
 /** More runs than this in one sweep is a typo more often than a wish. */
 const MAX_SWEEP_VALUES = 1000;

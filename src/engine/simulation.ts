@@ -26,7 +26,6 @@ export interface SimulationOptions {
 
 const NO_STATE = new Float64Array(0);
 
-
 /** Jumps closer together than this (relative to t) count as one accumulation (Zeno) streak. */
 const ZENO_SPACING = 1e-9;
 const ZENO_STREAK = 50;

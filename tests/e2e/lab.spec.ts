@@ -349,6 +349,19 @@ test.describe('kuramoto', () => {
   });
 });
 
+test('a sweep whose runs break down says which and why', async ({ page }) => {
+  await page.goto('./?model=kuramoto&M=0.01&play=0');
+  await page.getByTestId('sweep').locator('summary').click();
+  for (const [name, value] of [['count', '3'], ['t_end', '50']]) {
+    await page.getByTestId(`sweep-${name}`).fill(value);
+    await page.getByTestId(`sweep-${name}`).press('Enter');
+  }
+  await page.getByTestId('sweep-run').click();
+  await expect(page.getByTestId('sweep-status')).toContainText('3 runs of t = 50 s', { timeout: 30_000 });
+  // At K = 0 every oscillator starts at its fixed point θ̇ = ω and stays there; with coupling, RK4 blows up.
+  await expect(page.getByTestId('sweep-error')).toContainText(/2 of 3 runs failed; the first, K = 1.5: the solution became non-finite at t = [\d.]+ s/);
+});
+
 test('a running sweep can be cancelled, and the page goes on', async ({ page }) => {
   await page.goto('./?model=kuramoto&N=20000');
   await page.getByTestId('sweep').locator('summary').click();

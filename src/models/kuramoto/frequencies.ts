@@ -11,7 +11,7 @@ export type Sampling = 'random' | 'quantile';
  * A small, fast, seeded generator (mulberry32): every run from the same seed is the same run, in
  * the browser, in the worker and on the command line. Returns uniform numbers in [0, 1).
  */
-export function seededRandom(seed: number): () => number {
+function seededRandom(seed: number): () => number {
   let a = seed >>> 0;
   return () => {
     a = (a + 0x6d2b79f5) >>> 0;
@@ -23,7 +23,7 @@ export function seededRandom(seed: number): () => number {
 }
 
 /** g(0), the density at the centre: uniform on [−γ, γ], normal of deviation γ, Cauchy of half-width γ. */
-export function densityAtCentre(distribution: Distribution, gamma: number): number {
+function densityAtCentre(distribution: Distribution, gamma: number): number {
   switch (distribution) {
     case 'uniform':
       return 1 / (2 * gamma);

@@ -61,7 +61,8 @@ const meanFieldTheoryHolds = (p: ParamValues) => p.dist === 'lorentzian' && p.co
 
 interface SweepResult {
   readonly K: number[];
-  readonly outcomes: (SweepOutcome | undefined)[];
+  /** The pool's outcomes so far, by K (undefined: still running). */
+  outcomes: readonly (SweepOutcome | undefined)[];
   readonly Kc: number;
   readonly lorentzian: boolean;
   readonly label: string;
@@ -128,15 +129,15 @@ function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTM
       every: kuramoto.defaults.every,
       observable: 'r',
     }));
-    const outcomes: (SweepOutcome | undefined)[] = new Array(count).fill(undefined);
     sweepRevision++;
-    sweepResult = {
+    const result: SweepResult = {
       K,
-      outcomes,
+      outcomes: [],
       Kc: criticalCouplingOf(params),
       lorentzian: meanFieldTheoryHolds(params),
       label: `N = ${params.N}, ${params.dist} γ = ${params.gamma}, ${params.coupling}${numberParam(params, 'M') > 0 ? `, M = ${params.M}` : ''}`,
     };
+    sweepResult = result;
     const started = performance.now();
     pool = new SweepPool(workers, browserSweepWorker);
     start.textContent = 'Cancel sweep';
@@ -145,17 +146,24 @@ function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTM
     context.invalidatePlots();
     const running = pool;
     running
-      .run(jobs, ({ done, total, outcomes: sofar }) => {
-        sofar.forEach((outcome, i) => (outcomes[i] = outcome));
+      .run(jobs, ({ done, total, outcomes }) => {
+        result.outcomes = outcomes;
         progress.value = done / total;
         status.textContent = `${done} of ${total} runs…`;
         context.invalidatePlots();
       })
-      .then(() => {
+      .then((outcomes) => {
         if (pool !== running) return;
         const seconds = (performance.now() - started) / 1000;
         finish(`${count} runs of t = ${tEnd} s on ${workers} worker${workers > 1 ? 's' : ''}: ${seconds.toFixed(2)} s.`);
         status.dataset.seconds = String(seconds);
+        // A run that broke down has no r∞ to plot: say which and why instead of leaving a gap.
+        const failed = outcomes.findIndex((outcome) => outcome.message !== null);
+        if (failed >= 0) {
+          const failures = outcomes.filter((outcome) => outcome.message !== null).length;
+          error.textContent = `${failures} of ${count} runs failed; the first, K = ${formatNumber(K[failed]!, 4)}: ${outcomes[failed]!.message}`;
+          error.hidden = false;
+        }
       })
       .catch((failure: unknown) => {
         if (pool !== running) return;
@@ -169,7 +177,7 @@ function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTM
     'details',
     { class: 'tools sweep', 'data-testid': 'sweep' },
     h('summary', { text: 'Sweep: r∞ against K, in parallel' }),
-    h('p', { class: 'hint', text: 'Runs the current settings at evenly spaced K from 0, each on its own worker, and averages r over the second half of each run.' }),
+    h('p', { class: 'hint', text: 'Runs the current settings at evenly spaced K from 0, spread over the workers, and averages r over the second half of each run.' }),
     h('div', { class: 'sweep-controls' }, ...controls.map((control) => control.element)),
     h('div', { class: 'sweep-actions' }, start, progress, status),
     error,
@@ -385,7 +393,8 @@ export const view: ModelView = {
       layout: () => ({
         xaxis: { range: [0, (sweepResult?.K.at(-1) ?? numberParam(sweepSettings, 'K_max')) * 1.03] },
         yaxis: { range: [0, 1.05] },
-        legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.02, yanchor: 'bottom', bgcolor: 'rgba(255,255,255,0.85)' },
+        // Top left stays empty: r∞ is small below Kc.
+        legend: { orientation: 'v', x: 0.02, xanchor: 'left', y: 0.98, yanchor: 'top', bgcolor: 'rgba(255,255,255,0.85)' },
       }),
       traces() {
         if (!sweepResult)

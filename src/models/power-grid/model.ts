@@ -1,5 +1,5 @@
 import { type CrossingEvent, type OdeModel, type ParamValues, numberParam } from '../../core/model';
-import { equalArea } from './equalArea';
+import { type EqualArea, equalArea } from './equalArea';
 import { lineEnergy, linePower, networkOf, operatingPoint } from './network';
 
 /**
@@ -10,6 +10,12 @@ import { lineEnergy, linePower, networkOf, operatingPoint } from './network';
  */
 
 const twoMachines = (p: ParamValues) => p.n === 2;
+
+/** The equal-area figures of a two-machine run (null for more machines, or with no equilibrium). */
+export function equalAreaOf(p: ParamValues): EqualArea | null {
+  if (!twoMachines(p)) return null;
+  return equalArea(numberParam(p, 'M1'), numberParam(p, 'M2'), numberParam(p, 'P1'), numberParam(p, 'P2'), numberParam(p, 'a12'), numberParam(p, 'fault_factor'));
+}
 const gridOnly = (p: ParamValues) => p.n !== 2;
 /** The fault exists when it lasts: t_clear > t_fault. */
 const hasFault = (p: ParamValues) => numberParam(p, 't_clear') > numberParam(p, 't_fault');
@@ -126,9 +132,7 @@ export const powerGrid: OdeModel = {
   },
   analysis(p) {
     const start = operatingPoint(networkOf(p));
-    const base = { synchronous: start.synchronous, frequency: start.frequency };
-    if (numberParam(p, 'n') !== 2) return base;
-    const criterion = equalArea(numberParam(p, 'M1'), numberParam(p, 'M2'), numberParam(p, 'P1'), numberParam(p, 'P2'), numberParam(p, 'a12'), numberParam(p, 'fault_factor'));
-    return { ...base, ...(criterion ? { equalArea: criterion } : {}) };
+    const criterion = equalAreaOf(p);
+    return { synchronous: start.synchronous, frequency: start.frequency, ...(criterion ? { equalArea: criterion } : {}) };
   },
 };

@@ -6,8 +6,6 @@ import { type ParamValues, numberParam } from '../../core/model';
  * equal capacity a on a ring, a star around machine 1, or all pairs.
  */
 
-export type Topology = 'pair' | 'ring' | 'star' | 'complete';
-
 export interface Network {
   readonly n: number;
   readonly inertia: Float64Array;

@@ -2,20 +2,16 @@ import { type ParamValues, numberParam } from '../../core/model';
 import { formatNumber } from '../../ui/dom';
 import type { ModelView } from '../../ui/modelView';
 import type { EqualArea } from './equalArea';
-import { powerGrid } from './model';
+import { equalAreaOf } from './model';
 
 const GENERATOR = '#d9480f';
 const LOAD = '#1f5fbf';
 const degrees = (radians: number) => (radians * 180) / Math.PI;
 
-function criterionOf(params: Parameters<NonNullable<typeof powerGrid.analysis>>[0]): EqualArea | undefined {
-  return powerGrid.analysis!(params).equalArea as EqualArea | undefined;
-}
-
-/** Cache of the equal-area figures per parameter set: the power–angle plot redraws often. */
-let cached: { params: object; criterion: EqualArea | undefined } | null = null;
-function criterion(params: Parameters<typeof criterionOf>[0]): EqualArea | undefined {
-  if (!cached || cached.params !== params) cached = { params, criterion: criterionOf(params) };
+/** The equal-area figures of the parameters on screen, kept: the power–angle plot redraws often. */
+let cached: { params: ParamValues; criterion: EqualArea | null } | null = null;
+function criterion(params: ParamValues): EqualArea | null {
+  if (!cached || cached.params !== params) cached = { params, criterion: equalAreaOf(params) };
   return cached.criterion;
 }
 
