@@ -1,5 +1,8 @@
 import { defineConfig } from '@playwright/test';
 
+/** SIMLAB_PORT lets several checkouts run their browser tests side by side. */
+const port = Number(process.env.SIMLAB_PORT ?? 4173);
+
 // Debian's Chromium (browsers cannot be downloaded here); the flags keep it off the closed network.
 export default defineConfig({
   testDir: 'tests/e2e',
@@ -8,7 +11,7 @@ export default defineConfig({
   workers: 1,
   reporter: [['list'], ['json', { outputFile: 'test-results/e2e.json' }]],
   use: {
-    baseURL: 'http://127.0.0.1:4173/',
+    baseURL: `http://127.0.0.1:${port}/`,
     viewport: { width: 1400, height: 1000 },
     launchOptions: {
       executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
@@ -16,8 +19,8 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: 'npm run preview',
-    url: 'http://127.0.0.1:4173/',
+    command: `npx vite preview --host 127.0.0.1 --port ${port} --strictPort`,
+    url: `http://127.0.0.1:${port}/`,
     reuseExistingServer: !process.env.CI,
     timeout: 30_000,
   },

@@ -10,7 +10,7 @@ const browser = await chromium.launch({
 const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
 page.on('console', (message) => console.log(`console.${message.type()}: ${message.text()}`));
 page.on('pageerror', (error) => console.log(`pageerror: ${error.message}`));
-await page.goto(`http://127.0.0.1:4173/${query}`);
+await page.goto(`http://127.0.0.1:${process.env.SIMLAB_PORT ?? 4173}/${query}`);
 await page.waitForTimeout(Number(wait));
 await page.screenshot({ path: out, fullPage: true });
 await browser.close();
