@@ -101,14 +101,14 @@ const y0 = [1.6, -0.4, 0, 0];
     for (const tol of TOLERANCES) {
       const run = runModel(pulleyChaos, complex, { tEnd, every: tEnd, solver: { method, rtol: tol, atol: tol, dt: 0 } });
       const end = run.rows[run.rows.length - 1]!.slice(1, 5);
-      points.push([Math.max(...end.map((v, i) => Math.abs(v - truth[i]!))), run.stats.evaluations]);
+      points.push([Math.max(...end.map((v, i) => Math.abs(v - truth[i]!))), run.stats.evaluations!]);
     }
     curves.set(method, points);
   }
   for (const dt of [0.02, 0.01, 0.005, 0.0025, 0.00125]) {
     const run = runModel(pulleyChaos, complex, { tEnd, every: tEnd, solver: { method: 'rk4', rtol: 1, atol: 1, dt } });
     const end = run.rows[run.rows.length - 1]!.slice(1, 5);
-    (curves.get('rk4') ?? curves.set('rk4', []).get('rk4')!).push([Math.max(...end.map((v, i) => Math.abs(v - truth[i]!))), run.stats.evaluations]);
+    (curves.get('rk4') ?? curves.set('rk4', []).get('rk4')!).push([Math.max(...end.map((v, i) => Math.abs(v - truth[i]!))), run.stats.evaluations!]);
   }
   for (const target of [1e-4, 1e-6, 1e-8]) {
     const needed = [...curves].map(([method, points]) => `${method} ${evaluationsAt(points, target)}`);

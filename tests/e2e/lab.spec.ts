@@ -8,7 +8,7 @@ test('the gallery lists each model by chapter and opens its page', async ({ page
     ['pulley-chaos', 'Two pulleys and a rubber rope'],
     ['kuramoto', 'Kuramoto oscillators: synchronisation'],
     ['power-grid', 'Power grid: swing equations and transient stability'],
-  ]) {
+  ] as const) {
     await page.goto('./');
     await page.getByTestId(`model-${id}`).click();
     await expect(page.getByRole('heading', { level: 1 })).toHaveText(title);
@@ -332,7 +332,7 @@ test.describe('kuramoto', () => {
   test('the sweep runs r∞ against K across the worker pool with a progress bar and the theory curve', async ({ page }) => {
     await page.goto('./?model=kuramoto&N=1000&sampling=quantile');
     await page.getByTestId('sweep').locator('summary').click();
-    for (const [name, value] of [['count', '8'], ['t_end', '60'], ['K_max', '3']]) {
+    for (const [name, value] of [['count', '8'], ['t_end', '60'], ['K_max', '3']] as const) {
       await page.getByTestId(`sweep-${name}`).fill(value);
       await page.getByTestId(`sweep-${name}`).press('Enter');
     }
@@ -352,7 +352,7 @@ test.describe('kuramoto', () => {
 test('a sweep whose runs break down says which and why', async ({ page }) => {
   await page.goto('./?model=kuramoto&M=0.01&play=0');
   await page.getByTestId('sweep').locator('summary').click();
-  for (const [name, value] of [['count', '3'], ['t_end', '50']]) {
+  for (const [name, value] of [['count', '3'], ['t_end', '50']] as const) {
     await page.getByTestId(`sweep-${name}`).fill(value);
     await page.getByTestId(`sweep-${name}`).press('Enter');
   }

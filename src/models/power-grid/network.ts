@@ -52,8 +52,8 @@ export function linePower(network: Network, delta: Float64Array, factor: number,
     const i = network.from[l]!;
     const j = network.to[l]!;
     const flow = factor * network.capacity[l]! * Math.sin(delta[i]! - delta[j]!);
-    out[i] += flow;
-    out[j] -= flow;
+    out[i]! += flow;
+    out[j]! -= flow;
   }
 }
 
@@ -109,21 +109,21 @@ export function operatingPoint(network: Network): OperatingPoint {
       const j = network.to[l]!;
       const slope = network.capacity[l]! * Math.cos(delta[i]! - delta[j]!);
       // ∂flow_i/∂δi = +slope, ∂flow_i/∂δj = −slope (and the same for j); row and column 0 are δ1, fixed.
-      if (i > 0) jacobian[(i - 1) * (n - 1) + (i - 1)] += slope;
-      if (j > 0) jacobian[(j - 1) * (n - 1) + (j - 1)] += slope;
+      if (i > 0) jacobian[(i - 1) * (n - 1) + (i - 1)]! += slope;
+      if (j > 0) jacobian[(j - 1) * (n - 1) + (j - 1)]! += slope;
       if (i > 0 && j > 0) {
-        jacobian[(i - 1) * (n - 1) + (j - 1)] -= slope;
-        jacobian[(j - 1) * (n - 1) + (i - 1)] -= slope;
+        jacobian[(i - 1) * (n - 1) + (j - 1)]! -= slope;
+        jacobian[(j - 1) * (n - 1) + (i - 1)]! -= slope;
       }
     }
     if (!solveInPlace(jacobian, residual, n - 1)) break;
-    for (let i = 1; i < n; i++) delta[i] += residual[i - 1]!;
+    for (let i = 1; i < n; i++) delta[i]! += residual[i - 1]!;
   }
   // Only the branch where every line carries less than its capacity at an angle below π/2 is stable.
   for (let l = 0; l < network.from.length && synchronous; l++) if (Math.cos(delta[network.from[l]!]! - delta[network.to[l]!]!) <= 0) synchronous = false;
   if (!synchronous) delta.fill(0);
   const mean = sum(delta) / n;
-  for (let i = 0; i < n; i++) delta[i] -= mean;
+  for (let i = 0; i < n; i++) delta[i]! -= mean;
   return { delta, frequency: synchronous && damped ? share : 0, synchronous };
 }
 
@@ -146,8 +146,8 @@ function solveInPlace(a: Float64Array, b: Float64Array, n: number): boolean {
     for (let row = col + 1; row < n; row++) {
       const factor = a[row * n + col]! / a[col * n + col]!;
       if (factor === 0) continue;
-      for (let k = col; k < n; k++) a[row * n + k] -= factor * a[col * n + k]!;
-      b[row] -= factor * b[col]!;
+      for (let k = col; k < n; k++) a[row * n + k]! -= factor * a[col * n + k]!;
+      b[row]! -= factor * b[col]!;
     }
   }
   for (let row = n - 1; row >= 0; row--) {
