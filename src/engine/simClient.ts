@@ -45,6 +45,12 @@ export class SimClient {
     return true;
   }
 
+  /** Stops the worker; nothing is received after this. */
+  dispose(): void {
+    this.worker.terminate();
+    this.run++;
+  }
+
   private receive(message: FromWorker): void {
     if (message.run !== this.run) return;
     if (message.kind === 'loaded') this.handlers.loaded(message.columns, message.companionColumns);

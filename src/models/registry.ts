@@ -1,5 +1,5 @@
 import type { Model } from '../core/model';
-import type { ModelView } from '../ui/modelView';
+import type { ViewFactory } from '../ui/modelView';
 import { heatPlate } from './heat-plate/model';
 import { kuramoto } from './kuramoto/model';
 import { powerGrid } from './power-grid/model';
@@ -8,17 +8,17 @@ import { pulleyChaos } from './pulley-chaos/model';
 
 export interface ModelEntry {
   readonly model: Model;
-  /** The view loads only on the page (the worker and the command line never call this). */
-  readonly loadView: () => Promise<ModelView>;
+  /** The view's factory loads only on the page (the worker and the command line never call this). */
+  readonly loadView: () => Promise<ViewFactory>;
 }
 
 /** Every model of the lab, in catalogue order. Adding a model is a folder and one line here. */
 export const entries: readonly ModelEntry[] = [
-  { model: parabolaBall, loadView: () => import('./parabola-ball/view').then((m) => m.view) },
-  { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => m.view) },
-  { model: kuramoto, loadView: () => import('./kuramoto/view').then((m) => m.view) },
-  { model: powerGrid, loadView: () => import('./power-grid/view').then((m) => m.view) },
-  { model: heatPlate, loadView: () => import('./heat-plate/view').then((m) => m.view) },
+  { model: parabolaBall, loadView: () => import('./parabola-ball/view').then((m) => () => m.view) },
+  { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => () => m.view) },
+  { model: kuramoto, loadView: () => import('./kuramoto/view').then((m) => () => m.view) },
+  { model: powerGrid, loadView: () => import('./power-grid/view').then((m) => () => m.view) },
+  { model: heatPlate, loadView: () => import('./heat-plate/view').then((m) => () => m.view) },
 ];
 
 export const models: readonly Model[] = entries.map((entry) => entry.model);

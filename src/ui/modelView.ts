@@ -2,6 +2,8 @@ import type { Interaction, ParamValues, SolverSettings } from '../core/model';
 import type { PlotSpec } from './plots';
 import type { SampleHistory } from './sampleHistory';
 import type { Stage, WorldRect } from './stage';
+import type { SweepHook } from './sweepPanel';
+import type { Theme } from './theme';
 
 export interface DrawInput {
   readonly stage: Stage;
@@ -14,7 +16,10 @@ export interface DrawInput {
   readonly history: SampleHistory;
 }
 
-/** How a model looks: its canvas drawing, its plots and its explanations. Knows nothing of the solver. */
+/**
+ * How a model looks: its canvas drawing, its plots and its explanations. Knows nothing of the solver.
+ * One is created per lab (`ViewFactory`), so whatever it keeps between frames is its own.
+ */
 export interface ModelView {
   world(params: ParamValues): WorldRect;
   draw(input: DrawInput): void;
@@ -23,21 +28,30 @@ export interface ModelView {
   readonly equations: readonly string[];
   /** Extra explanation (HTML) built from the parameters and the model's analysis. */
   notes?(params: ParamValues, analysis: Record<string, unknown>): string;
-  /** Extra controls under the transport bar (painting tools); built once per page. */
-  tools?(context: ToolContext): HTMLElement;
+  /** Extra controls under the transport bar (painting tools); built once per view. */
+  tools?(context: ViewContext): HTMLElement;
   /** A pointer on the canvas, in world coordinates. Returns whether the view used it. */
-  pointer?(event: PointerInput, context: ToolContext): boolean;
+  pointer?(event: PointerInput, context: ViewContext): boolean;
+  /** The model's settings for the page's sweep panel; without it the page has none. */
+  readonly sweep?: SweepHook;
 }
 
-export interface ToolContext {
+/** What a view may use of its lab. */
+export interface ViewContext {
+  readonly theme: Theme;
+  params(): ParamValues;
+  /** The solver settings of the run on screen (null for models with their own stepper). */
+  solver(): SolverSettings | null;
   /** Sends an action to the running simulation. */
   interact(action: Interaction): void;
   /** Asks for the plots to be redrawn (a probe moved). */
   invalidatePlots(): void;
-  params(): ParamValues;
-  /** The solver settings of the run on screen (null for models with their own stepper). */
-  solver(): SolverSettings | null;
+  /** Work for when the lab is disposed (a pool to cancel, a listener to remove). */
+  onDispose(teardown: () => void): void;
 }
+
+/** A model's view module exports one of these; the registry loads it and the page calls it once per lab. */
+export type ViewFactory = (context: ViewContext) => ModelView;
 
 export interface PointerInput {
   readonly phase: 'down' | 'move' | 'up';

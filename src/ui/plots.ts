@@ -1,5 +1,6 @@
 import type { EventRecord, ParamValues } from '../core/model';
 import type { SampleHistory } from './sampleHistory';
+import type { Theme } from './theme';
 
 /** What every kind of plot may add: layout settings merged over the shared ones (axis ranges, marked intervals). */
 interface PlotExtras {
@@ -33,7 +34,6 @@ export type PlotSpec = PlotExtras &
 
 type PlotlyModule = typeof import('plotly.js-basic-dist-min').default;
 
-const COLORS = ['#1f5fbf', '#d9480f', '#2b8a3e', '#862e9c', '#c2255c', '#495057'];
 /** Poincaré maps keep this many points; older ones are dropped first. */
 const MAX_EVENT_POINTS = 20000;
 
@@ -66,7 +66,11 @@ export class PlotPanel {
   private drawing = false;
   private next = 0;
 
-  constructor(container: HTMLElement, private readonly specs: readonly PlotSpec[]) {
+  constructor(
+    container: HTMLElement,
+    private readonly specs: readonly PlotSpec[],
+    private readonly theme: Theme,
+  ) {
     for (const spec of specs) {
       const figure = document.createElement('figure');
       figure.className = 'plot';
@@ -122,20 +126,29 @@ export class PlotPanel {
     }
   }
 
+  /** Frees every plot's Plotly state; nothing is drawn after this. */
+  dispose(): void {
+    this.stale.clear();
+    for (const element of this.elements.values()) this.plotly?.purge(element);
+    this.plotly = null;
+  }
+
   private async draw(spec: PlotSpec, data: PlotData): Promise<void> {
     if (spec.kind === 'custom' && spec.revision) {
       const revision = spec.revision(data);
       if (this.drawnRevisions.has(spec.id) && this.drawnRevisions.get(spec.id) === revision) return;
       this.drawnRevisions.set(spec.id, revision);
     }
-    await this.plotly!.react(this.elements.get(spec.id)!, traces(spec, data), layout(spec, data.params), { displayModeBar: false, responsive: true });
+    if (!this.plotly) return;
+    await this.plotly.react(this.elements.get(spec.id)!, traces(spec, data, this.theme), layout(spec, data.params, this.theme), { displayModeBar: false, responsive: true });
   }
 }
 
 /** At most this many points a line trace: a plot is a few hundred pixels wide, more only cost time. */
 const MAX_LINE_POINTS = 600;
 
-function traces(spec: PlotSpec, data: PlotData): object[] {
+function traces(spec: PlotSpec, data: PlotData, theme: Theme): object[] {
+  const colours = theme.series;
   const { history } = data;
   switch (spec.kind) {
     case 'series': {
@@ -148,7 +161,7 @@ function traces(spec: PlotSpec, data: PlotData): object[] {
         name: spec.labels?.[i] ?? name,
         x: t,
         y: history.column(name, rows, MAX_LINE_POINTS),
-        line: { color: COLORS[i % COLORS.length], width: 2.5 },
+        line: { color: colours[i % colours.length], width: 2.5 },
       }));
     }
     case 'path':
@@ -159,7 +172,7 @@ function traces(spec: PlotSpec, data: PlotData): object[] {
           name: `${spec.y}(${spec.x})`,
           x: history.column(spec.x, spec.points),
           y: history.column(spec.y, spec.points),
-          line: { color: COLORS[0], width: 1.5 },
+          line: { color: colours[0], width: 1.5 },
         },
       ];
     case 'events': {
@@ -171,7 +184,7 @@ function traces(spec: PlotSpec, data: PlotData): object[] {
           name: spec.event,
           x: points.map((event) => event.values[spec.x]),
           y: points.map((event) => event.values[spec.y]),
-          marker: { color: COLORS[0], size: 4 },
+          marker: { color: colours[0], size: 4 },
         },
       ];
     }
@@ -188,14 +201,14 @@ function traces(spec: PlotSpec, data: PlotData): object[] {
           name: spec.labels?.[i] ?? `Δ${name}/|${name}₀|`,
           x: t,
           y: history.column(name, history.length, MAX_LINE_POINTS).map((value) => (value - initial) / scale),
-          line: { color: COLORS[i % COLORS.length], width: 2 },
+          line: { color: colours[i % colours.length], width: 2 },
         };
       });
     }
   }
 }
 
-function layout(spec: PlotSpec, params: ParamValues): object {
+function layout(spec: PlotSpec, params: ParamValues, theme: Theme): object {
   const axisFont = { size: 15 };
   const xTitle = spec.kind === 'series' || spec.kind === 'drift' ? 't (s)' : spec.xLabel;
   const yTitle = spec.kind === 'series' ? spec.yLabel : spec.kind === 'drift' ? 'relative drift' : spec.yLabel;
@@ -203,7 +216,7 @@ function layout(spec: PlotSpec, params: ParamValues): object {
     title: { text: spec.title, font: { size: 17 }, x: 0.02, xanchor: 'left' },
     // Fixed margins: automatic ones make Plotly measure its text and redraw twice.
     margin: { l: 78, r: 16, t: 44, b: 56 },
-    font: { family: 'system-ui, sans-serif', size: 14, color: '#1a1a1a' },
+    font: { family: theme.font.drawing, size: 14, color: theme.ink },
     // Few ticks: each is SVG text to lay out on every redraw, and a projector shows few anyway.
     xaxis: { title: { text: xTitle, font: axisFont }, zeroline: false, nticks: 7 },
     yaxis: {
@@ -215,8 +228,8 @@ function layout(spec: PlotSpec, params: ParamValues): object {
     },
     showlegend: spec.kind === 'custom' ? spec.legend === true : (spec.kind === 'series' || spec.kind === 'drift') && spec.columns.length > 1,
     legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom', font: { size: 13 } },
-    paper_bgcolor: '#ffffff',
-    plot_bgcolor: '#fbfbfd',
+    paper_bgcolor: theme.background,
+    plot_bgcolor: theme.plotBackground,
     uirevision: spec.id,
   };
   if (!spec.layout) return shared;

@@ -73,6 +73,11 @@ export class Stage {
     this.fit();
   }
 
+  /** Stops following the element's size. */
+  dispose(): void {
+    this.observer.disconnect();
+  }
+
   /** Changes whenever the canvas was resized or refitted (and so cleared): time to redraw. */
   version = 0;
 

@@ -1,0 +1,16 @@
+import { h } from './dom';
+import type { Lab } from './lab';
+
+/** The lab's messages for the reader (a refused value, a failed worker), dismissable. */
+export function alertPanel(lab: Lab): HTMLElement {
+  const alert = h('div', { role: 'alert', 'data-testid': 'error', class: 'alert', hidden: true });
+  const text = h('div', { class: 'messages' });
+  const dismiss = h('button', { class: 'dismiss', 'aria-label': 'Dismiss message', text: '×' });
+  alert.append(text, dismiss);
+  lab.listen(dismiss, 'click', () => (alert.hidden = true));
+  lab.on('messages', (messages) => {
+    if (messages.length > 0) text.replaceChildren(...messages.map((message) => h('p', { text: message })));
+    alert.hidden = messages.length === 0;
+  });
+  return alert;
+}

@@ -1,0 +1,271 @@
+import type { EventRecord, Interaction, ParamValue, ParamValues, SolverSettings } from '../core/model';
+import { applyPreset } from '../core/params';
+import type { Frame } from '../engine/protocol';
+import { SimClient } from '../engine/simClient';
+import type { ModelEntry } from '../models/registry';
+import { Store } from '../store/store';
+import type { LabState } from '../store/urlState';
+import { SampleHistory } from './sampleHistory';
+import type { Theme } from './theme';
+
+/** Wall time the worker may spend on one frame; the rest of the 16.7 ms frame is the page's. */
+export const FRAME_BUDGET_MS = 10;
+const HISTORY_ROWS = 20000;
+const MAX_EVENTS = 50000;
+/** How long the pace (simulated over asked-for time) is measured over before it is reported. */
+const PACE_WINDOW_MS = 1000;
+
+/** What a lab announces; panels subscribe with `lab.on`. */
+export interface LabEvents {
+  /** A run was started (parameters or solver changed, a reset, a preset): its state is in the store. */
+  restart: LabState;
+  /** The worker told the columns of the new run: `lab.history` was replaced. */
+  loaded: SampleHistory;
+  frame: Frame;
+  /** Messages for the reader (a rejected value, a failed worker); an empty list clears them. */
+  messages: readonly string[];
+  /** Once an animation frame, after the lab has advanced its clock and asked for the next frame. */
+  tick: number;
+  /** Something the plots show changed outside the run (a probe moved, a sweep progressed). */
+  invalidate: void;
+  /** The share of the chosen speed the physics kept up with over the last second while playing (1: all of it). */
+  pace: number;
+}
+
+type Listeners = { [K in keyof LabEvents]: Set<(value: LabEvents[K]) => void> };
+
+/**
+ * One simulation on a page: the store of its slow state (parameters, solver, speed, playing), the
+ * worker client, the sample history and events of the current run, and the clock that paces it.
+ * Panels and the view subscribe to it and drive it through its methods; `dispose()` stops the
+ * worker and the animation loop and removes every listener a part registered through it.
+ */
+export class Lab {
+  readonly store: Store<LabState>;
+  readonly model: ModelEntry['model'];
+  history: SampleHistory;
+  events: EventRecord[] = [];
+  /** Values of every column at t = 0 of the current run (for drift). */
+  initial = new Map<string, number>();
+  latest: Frame | null = null;
+  /** The simulated time the page asks the worker to reach. */
+  private clock = 0;
+  private readonly client: SimClient;
+  private readonly listeners: Listeners = { restart: new Set(), loaded: new Set(), frame: new Set(), messages: new Set(), tick: new Set(), invalidate: new Set(), pace: new Set() };
+  private readonly teardowns: (() => void)[] = [];
+  private companionStart = 0;
+  private companionValues: Float64Array | null = null;
+  private animation = 0;
+  private lastTick = 0;
+  private paceWindowStart = 0;
+  /** Simulated time that frames actually advanced in the current pace window. */
+  private pacedSim = 0;
+  private disposed = false;
+
+  constructor(
+    readonly entry: ModelEntry,
+    state: LabState,
+    readonly theme: Theme,
+    /** Query parameters the page keeps in its link besides the lab's state (embed=1). */
+    readonly linkExtras: Readonly<Record<string, string>> = {},
+  ) {
+    this.model = entry.model;
+    this.store = new Store<LabState>(state);
+    this.history = new SampleHistory(this.model.stateNames, 1);
+    this.client = new SimClient({
+      loaded: (columns, companionColumns) => {
+        this.history = new SampleHistory([...columns, ...companionColumns], HISTORY_ROWS);
+        this.companionStart = columns.length;
+        this.companionValues = companionColumns.length > 0 ? new Float64Array(companionColumns.length) : null;
+        this.emit('loaded', this.history);
+      },
+      frame: (frame) => this.receive(frame),
+      error: (message) => {
+        this.setPlaying(false);
+        this.report([message]);
+      },
+    });
+  }
+
+  get params(): ParamValues {
+    return this.store.get().params;
+  }
+
+  get solver(): SolverSettings | null {
+    return this.store.get().solver;
+  }
+
+  get playing(): boolean {
+    return this.store.get().playing;
+  }
+
+  /** The model's analysis of the current parameters (critical values, grid spacings). */
+  analysis(): Record<string, unknown> {
+    return this.model.analysis?.(this.params) ?? {};
+  }
+
+  /** The companion's values at the newest sample, if the model runs one beside the main run. */
+  companion(): Float64Array | null {
+    const values = this.companionValues;
+    if (!values || this.history.length === 0) return values;
+    for (let i = 0; i < values.length; i++) values[i] = this.history.at(this.history.length - 1, this.companionStart + i);
+    return values;
+  }
+
+  on<K extends keyof LabEvents>(kind: K, listener: (value: LabEvents[K]) => void): () => void {
+    const set = this.listeners[kind] as Set<(value: LabEvents[K]) => void>;
+    set.add(listener);
+    return () => set.delete(listener);
+  }
+
+  /** Calls `listener` with the store's state now and on every change, until `dispose()`. */
+  watch(listener: (state: LabState, previous: LabState | null) => void): void {
+    listener(this.store.get(), null);
+    this.own(this.store.subscribe(listener));
+  }
+
+  /** Asks for every plot to be redrawn. */
+  invalidatePlots(): void {
+    this.emit('invalidate', undefined);
+  }
+
+  /** Adds a DOM listener that `dispose()` removes. */
+  listen<T extends EventTarget>(target: T, type: string, handler: (event: Event) => void, options?: AddEventListenerOptions): void {
+    target.addEventListener(type, handler, options);
+    this.own(() => target.removeEventListener(type, handler, options));
+  }
+
+  /** Registers work for `dispose()` (a pool to cancel, an observer to disconnect). */
+  own(teardown: () => void): void {
+    this.teardowns.push(teardown);
+  }
+
+  /** Starts the first run and the animation loop. */
+  start(): void {
+    this.restart();
+    this.lastTick = performance.now();
+    this.paceWindowStart = this.lastTick;
+    this.animation = requestAnimationFrame(this.tick);
+  }
+
+  /** Starts the run again from t = 0 with the store's parameters and solver. */
+  restart(): void {
+    const state = this.store.get();
+    this.initial = new Map();
+    this.events = [];
+    this.latest = null;
+    this.clock = 0;
+    this.emit('restart', state);
+    this.client.load(this.model.id, state.params, state.solver, this.model.displayEvery?.(state.params) ?? this.model.defaults.every);
+    this.client.requestFrame(0, FRAME_BUDGET_MS);
+  }
+
+  /** Sets one parameter and restarts; refused (with the model's reason) if it conflicts with the others. */
+  setParam(name: string, value: ParamValue): boolean {
+    const params = { ...this.params, [name]: value };
+    const conflict = this.model.checkParams?.(params);
+    if (conflict) {
+      this.report([conflict]);
+      return false;
+    }
+    this.report([]);
+    this.store.set({ params });
+    this.restart();
+    return true;
+  }
+
+  applyPreset(name: string): void {
+    const preset = this.model.presets.find((p) => p.name === name);
+    if (!preset) return;
+    this.report([]);
+    this.store.set({ params: applyPreset(this.model.params, preset) });
+    this.restart();
+  }
+
+  setSolver(solver: SolverSettings): void {
+    this.report([]);
+    this.store.set({ solver });
+    this.restart();
+  }
+
+  setSpeed(speed: number): void {
+    this.store.set({ speed });
+  }
+
+  /** A run that has stopped stays paused. */
+  setPlaying(playing: boolean): void {
+    if (playing && this.latest && this.latest.status !== 'running') return;
+    this.store.set({ playing });
+  }
+
+  togglePlaying(): void {
+    this.setPlaying(!this.playing);
+  }
+
+  /** Pauses and advances one frame's worth of simulated time. */
+  step(): void {
+    this.setPlaying(false);
+    const latest = this.latest;
+    if (!latest || latest.status !== 'running') return;
+    const speed = this.store.get().speed;
+    this.clock = latest.t + (Number.isFinite(speed) ? speed / 60 : this.model.defaults.every);
+    this.client.requestFrame(this.clock, FRAME_BUDGET_MS);
+  }
+
+  /** Sends a pointer action to the run; paused, it asks for a frame at once so the change shows. */
+  interact(action: Interaction): void {
+    this.client.interact(action);
+    if (!this.playing && this.latest) this.client.requestFrame(this.latest.t, FRAME_BUDGET_MS);
+  }
+
+  report(messages: readonly string[]): void {
+    this.emit('messages', messages);
+  }
+
+  dispose(): void {
+    if (this.disposed) return;
+    this.disposed = true;
+    cancelAnimationFrame(this.animation);
+    this.client.dispose();
+    for (const teardown of this.teardowns.splice(0).reverse()) teardown();
+    for (const set of Object.values(this.listeners)) set.clear();
+  }
+
+  private emit<K extends keyof LabEvents>(kind: K, value: LabEvents[K]): void {
+    for (const listener of this.listeners[kind] as Set<(value: LabEvents[K]) => void>) listener(value);
+  }
+
+  private receive(frame: Frame): void {
+    if (this.initial.size === 0 && frame.samples.length > 0) this.history.columns.forEach((name, i) => this.initial.set(name, frame.samples[i]!));
+    if (this.latest) this.pacedSim += Math.max(0, frame.t - this.latest.t);
+    this.latest = frame;
+    this.history.push(frame.samples, frame.sampleWidth);
+    if (frame.events.length > 0) {
+      this.events.push(...frame.events);
+      if (this.events.length > MAX_EVENTS) this.events = this.events.slice(-MAX_EVENTS);
+    }
+    // The clock slows rather than the physics degrading: a frame cut short by its budget sets it back.
+    if (frame.cutShort) this.clock = frame.t;
+    if (frame.status !== 'running') this.setPlaying(false);
+    this.emit('frame', frame);
+  }
+
+  private readonly tick = (now: number): void => {
+    const elapsed = Math.min(0.1, (now - this.lastTick) / 1000);
+    this.lastTick = now;
+    const { speed, playing } = this.store.get();
+    const running = playing && this.latest !== null && this.latest.status === 'running';
+    if (running) {
+      this.clock += speed * elapsed;
+      this.client.requestFrame(this.clock, FRAME_BUDGET_MS);
+    }
+    if (now - this.paceWindowStart > PACE_WINDOW_MS) {
+      const pace = running && Number.isFinite(speed) ? this.pacedSim / (speed * ((now - this.paceWindowStart) / 1000)) : 1;
+      this.paceWindowStart = now;
+      this.pacedSim = 0;
+      this.emit('pace', pace);
+    }
+    this.emit('tick', now);
+    this.animation = requestAnimationFrame(this.tick);
+  };
+}

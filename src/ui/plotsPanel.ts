@@ -1,0 +1,49 @@
+import { h } from './dom';
+import type { Lab } from './lab';
+import { type PlotData, PlotPanel, type PlotSpec } from './plots';
+
+/** One plot is redrawn at a time, this often, so the plots refresh a few times a second. */
+const PLOT_INTERVAL_MS = 120;
+
+/** Runs `work` in a task of its own once the browser is idle (Safari has no requestIdleCallback). */
+function whenIdle(work: () => void): void {
+  if (typeof requestIdleCallback === 'function') requestIdleCallback(work, { timeout: 250 });
+  else setTimeout(work, 0);
+}
+
+export interface PlotsPanel {
+  readonly element: HTMLElement;
+  /** Resolves once every plot exists (empty): the run starts after it, so Plotly's long parse falls before. */
+  readonly ready: Promise<void>;
+}
+
+/** The grid of plots, redrawn one at a time in idle tasks whenever the run, the parameters or a view's state changed. */
+export function plotsPanel(lab: Lab, specs: readonly PlotSpec[]): PlotsPanel {
+  const element = h('section', { class: 'plots', 'aria-label': 'Plots' });
+  const plots = new PlotPanel(element, specs, lab.theme);
+  lab.own(() => plots.dispose());
+  const data = (): PlotData => ({ history: lab.history, events: lab.events, initial: lab.initial, state: lab.latest?.state ?? null, params: lab.params });
+
+  let dirty = true;
+  let lastPlot = 0;
+  let scheduled = false;
+  const invalidate = () => (dirty = true);
+  lab.on('frame', invalidate);
+  lab.on('restart', invalidate);
+  lab.on('invalidate', invalidate);
+  lab.on('tick', (now) => {
+    if (dirty && !plots.pending) {
+      dirty = false;
+      plots.invalidate();
+    }
+    if (!plots.pending || scheduled || now - lastPlot <= PLOT_INTERVAL_MS) return;
+    lastPlot = now;
+    scheduled = true;
+    // A plot redraw is the page's heaviest work: run it in its own task, when the frame is done.
+    whenIdle(() => {
+      scheduled = false;
+      void plots.drawNext(data());
+    });
+  });
+  return { element, ready: plots.createAll(data()) };
+}

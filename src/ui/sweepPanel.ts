@@ -1,0 +1,233 @@
+import type { ParamSpec, ParamValue, ParamValues } from '../core/model';
+import { numberParam } from '../core/model';
+import type { SweepJob, SweepOutcome } from '../engine/sweep';
+import { SweepPool, browserSweepWorker } from '../engine/sweepPool';
+import { ParamControl } from './controls';
+import { formatNumber, h } from './dom';
+import type { Lab } from './lab';
+import type { PlotSpec } from './plots';
+import type { Theme } from './theme';
+
+/** A model's settings for the sweep panel: what it varies and measures by default, and what it adds to the result. */
+export interface SweepHook {
+  /** The parameter varied by default. */
+  readonly parameter: string;
+  /** Its default range; the parameter's own range where not given. */
+  readonly from?: number;
+  readonly to?: number;
+  readonly count?: number;
+  /** The observable averaged by default. */
+  readonly observable: string;
+  /** Default run length (s); the model's command-line default where not given. */
+  readonly tEnd?: number;
+  /** The legend's name for the points, from the parameters the sweep ran with. */
+  label?(params: ParamValues): string;
+  /** Traces drawn with the points: a critical value, a theory curve. */
+  traces?(sweep: SweepRun, theme: Theme): object[];
+  /** Layout settings merged over the result plot's (an axis range, where the legend sits). */
+  layout?(sweep: SweepRun | null): Record<string, unknown>;
+}
+
+/** A sweep started from the panel: its settings, and the pool's outcomes as they arrive. */
+export interface SweepRun {
+  readonly parameter: string;
+  readonly observable: string;
+  /** The values of the parameter, one run each. */
+  readonly values: readonly number[];
+  /** The parameters the runs share (the page's when the sweep started). */
+  readonly params: ParamValues;
+  /** By value (undefined: still running). */
+  outcomes: readonly (SweepOutcome | undefined)[];
+}
+
+export interface SweepPanel {
+  readonly element: HTMLElement;
+  /** The result plot, for the page's plot grid. */
+  readonly plot: PlotSpec;
+}
+
+const cores = typeof navigator !== 'undefined' ? Math.max(1, navigator.hardwareConcurrency || 1) : 1;
+
+/**
+ * Runs the page's settings at evenly spaced values of one parameter across a pool of workers and
+ * plots the long-time average of an observable (with its fluctuation as error bars) against it.
+ */
+export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
+  const { model } = lab;
+  const varied = model.params.filter((spec) => spec.kind === 'number' || spec.kind === 'integer');
+  const status = h('p', { class: 'sweep-status', 'data-testid': 'sweep-status', role: 'status' });
+  const error = h('p', { class: 'sweep-error', role: 'alert', 'data-testid': 'sweep-error', hidden: true });
+  const progress = h('progress', { 'data-testid': 'sweep-progress', max: 1, value: 0 });
+  const start = h('button', { 'data-testid': 'sweep-run', text: 'Run sweep' });
+  const summary = h('summary');
+  const controlsBox = h('div', { class: 'sweep-controls' });
+  const showError = (message: string) => {
+    error.textContent = message;
+    error.hidden = false;
+  };
+  const sink = {
+    change: (name: string, value: ParamValue) => {
+      settings[name] = value;
+      error.hidden = true;
+      if (name === 'parameter' || name === 'observable') layOut();
+    },
+    reject: showError,
+  };
+
+  const parameterSpec = (): ParamSpec => varied.find((spec) => spec.name === settings.parameter) ?? varied[0]!;
+  const rangeSpecs = (spec: ParamSpec): ParamSpec[] => {
+    const isDefault = spec.name === hook.parameter;
+    const range = { unit: spec.unit, kind: spec.kind, min: spec.min, max: spec.max, scale: spec.scale } as const;
+    return [
+      { name: `${spec.name}_min`, label: `${spec.name} from`, default: (isDefault ? hook.from : undefined) ?? spec.min ?? 0, ...range },
+      { name: `${spec.name}_max`, label: `${spec.name} up to`, default: (isDefault ? hook.to : undefined) ?? spec.max ?? 1, ...range },
+    ];
+  };
+  const fixedSpecs: ParamSpec[] = [
+    { name: 'parameter', label: 'vary', unit: '', kind: 'choice', choices: varied.map((spec) => spec.name), default: hook.parameter },
+    { name: 'observable', label: 'average of', unit: '', kind: 'choice', choices: model.observableNames, default: hook.observable },
+    { name: 'count', label: 'values', unit: '', kind: 'integer', min: 2, max: 200, default: hook.count ?? 20 },
+    { name: 't_end', label: 'run length', unit: 's', kind: 'number', min: 1, max: 10000, default: hook.tEnd ?? model.defaults.tEnd },
+    { name: 'workers', label: 'workers', unit: '', kind: 'integer', min: 1, max: cores, default: cores },
+  ];
+  const settings: ParamValues = {};
+  for (const spec of fixedSpecs) settings[spec.name] = spec.default;
+  const rangeOf = (spec: ParamSpec) => rangeSpecs(spec).map((range) => (settings[range.name] ??= range.default));
+
+  /** The controls for the chosen parameter's range sit after the choice of parameter. */
+  function layOut(): void {
+    const specs = [fixedSpecs[0]!, ...rangeSpecs(parameterSpec()), ...fixedSpecs.slice(1)];
+    rangeOf(parameterSpec());
+    controlsBox.replaceChildren(...specs.map((spec) => new ParamControl(spec, settings[spec.name]!, sink, 'sweep').element));
+    summary.textContent = `Sweep: ${settings.observable}∞ against ${parameterSpec().name}, in parallel`;
+  }
+  layOut();
+
+  let result: SweepRun | null = null;
+  /** Counts sweeps started, so the plot redraws for a new sweep even at the same progress. */
+  let revision = 0;
+  let pool: SweepPool | null = null;
+  lab.own(() => pool?.cancel());
+
+  const finish = (text: string) => {
+    pool?.cancel();
+    pool = null;
+    start.textContent = 'Run sweep';
+    status.textContent = text;
+  };
+  lab.listen(start, 'click', () => {
+    if (pool) return finish('Sweep cancelled.');
+    const spec = parameterSpec();
+    const [from, to] = rangeOf(spec).map(Number) as [number, number];
+    if (!(to > from)) return showError(`${spec.name} up to must be above ${spec.name} from`);
+    const count = numberParam(settings, 'count');
+    const tEnd = numberParam(settings, 't_end');
+    const workers = numberParam(settings, 'workers');
+    const observable = String(settings.observable);
+    const params = lab.params;
+    const values = Array.from({ length: count }, (_, i) => {
+      const value = from + ((to - from) * i) / (count - 1);
+      return spec.kind === 'integer' ? Math.round(value) : value;
+    });
+    const jobs: SweepJob[] = values.map((value) => ({
+      modelId: model.id,
+      params: { ...params, [spec.name]: value },
+      solver: lab.solver,
+      tEnd,
+      from: tEnd / 2,
+      every: model.defaults.every,
+      observable,
+    }));
+    revision++;
+    const run: SweepRun = { parameter: spec.name, observable, values, params, outcomes: [] };
+    result = run;
+    const started = performance.now();
+    const running = new SweepPool(workers, browserSweepWorker);
+    pool = running;
+    start.textContent = 'Cancel sweep';
+    progress.value = 0;
+    error.hidden = true;
+    status.textContent = `0 of ${count} runs…`;
+    lab.invalidatePlots();
+    running
+      .run(jobs, ({ done, total, outcomes }) => {
+        run.outcomes = outcomes;
+        progress.value = done / total;
+        status.textContent = `${done} of ${total} runs…`;
+        lab.invalidatePlots();
+      })
+      .then((outcomes) => {
+        if (pool !== running) return;
+        const seconds = (performance.now() - started) / 1000;
+        finish(`${count} runs of t = ${tEnd} s on ${workers} worker${workers > 1 ? 's' : ''}: ${seconds.toFixed(2)} s.`);
+        status.dataset.seconds = String(seconds);
+        // A run that broke down has no average to plot: say which and why instead of leaving a gap.
+        const failed = outcomes.findIndex((outcome) => outcome.message !== null);
+        if (failed >= 0) {
+          const failures = outcomes.filter((outcome) => outcome.message !== null).length;
+          showError(`${failures} of ${count} runs failed; the first, ${spec.name} = ${formatNumber(values[failed]!, 4)}: ${outcomes[failed]!.message}`);
+        }
+      })
+      .catch((failure: unknown) => {
+        if (pool !== running) return;
+        finish('');
+        showError(`The sweep failed: ${failure instanceof Error ? failure.message : String(failure)}`);
+      });
+  });
+
+  const element = h(
+    'details',
+    { class: 'tools sweep', 'data-testid': 'sweep' },
+    summary,
+    h('p', { class: 'hint', text: 'Runs the current settings at evenly spaced values of the parameter, spread over the workers, and averages the observable over the second half of each run.' }),
+    controlsBox,
+    h('div', { class: 'sweep-actions' }, start, progress, status),
+    error,
+  );
+
+  const axisName = (name: string) => {
+    const spec = varied.find((candidate) => candidate.name === name);
+    return spec?.unit ? `${name} (${spec.unit})` : name;
+  };
+  const plot: PlotSpec = {
+    kind: 'custom',
+    get title() {
+      return `Sweep: ${result?.observable ?? settings.observable}∞ against ${result?.parameter ?? parameterSpec().name}`;
+    },
+    get xLabel() {
+      return axisName(result?.parameter ?? parameterSpec().name);
+    },
+    get yLabel() {
+      return `${result?.observable ?? settings.observable}∞`;
+    },
+    id: 'sweep',
+    legend: true,
+    revision: () => (result ? `${revision}:${result.outcomes.filter((outcome) => outcome !== undefined).length}` : `none:${summary.textContent}`),
+    layout: () => {
+      const [from, to] = result ? [result.values[0]!, result.values.at(-1)!] : rangeOf(parameterSpec()).map(Number);
+      return { xaxis: { range: [from, to! + (to! - from!) * 0.03] }, ...hook.layout?.(result) };
+    },
+    traces: () => {
+      if (!result) {
+        const [from, to] = rangeOf(parameterSpec()).map(Number) as [number, number];
+        return [{ type: 'scatter', mode: 'text', x: [(from + to) / 2], y: [0.5], text: ['Open “Sweep” under the animation and run it'], textfont: { size: 16, color: lab.theme.muted }, hoverinfo: 'skip', showlegend: false }];
+      }
+      const { values, outcomes } = result;
+      const shown = values.map((value, i) => [value, outcomes[i]] as const).filter((pair): pair is readonly [number, SweepOutcome] => pair[1] !== undefined);
+      const accent = lab.theme.accent;
+      return [
+        {
+          type: 'scatter',
+          mode: 'markers',
+          name: hook.label?.(result.params) ?? `${result.observable}∞`,
+          x: shown.map(([value]) => value),
+          y: shown.map(([, outcome]) => outcome.mean),
+          error_y: { type: 'data', array: shown.map(([, outcome]) => outcome.spread), visible: true, color: accent },
+          marker: { color: accent, size: 8 },
+        },
+        ...(hook.traces?.(result, lab.theme) ?? []),
+      ];
+    },
+  };
+  return { element, plot };
+}

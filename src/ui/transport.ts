@@ -1,0 +1,47 @@
+import { h } from './dom';
+import type { Lab } from './lab';
+import { onReadoutTick, setText } from './readouts';
+
+/** Simulated seconds per second; Infinity runs as fast as the worker can. */
+const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 5000, Number.POSITIVE_INFINITY];
+/** Below this share of the chosen speed, the page says the clock has slowed. */
+const SLOWED_PACE = 0.9;
+
+const speedValue = (speed: number) => (speed === Number.POSITIVE_INFINITY ? 'max' : String(speed));
+
+/** Play, step, reset, speed, the simulated time and whether the clock keeps up. */
+export function transportPanel(lab: Lab): HTMLElement {
+  const playButton = h('button', { 'data-testid': 'play', class: 'primary', 'aria-pressed': 'false', title: 'Play or pause (space)' });
+  const stepButton = h('button', { 'data-testid': 'step', text: 'Step ▸', title: 'Advance one frame (→)' });
+  const resetButton = h('button', { 'data-testid': 'reset', text: 'Reset', title: 'Start again from t = 0 (r)' });
+  const speedSelect = h('select', { 'data-testid': 'speed', 'aria-label': 'Speed (simulated seconds per second)' });
+  const simTime = h('output', { 'data-testid': 'sim-time', text: '0.000' });
+  const clockStatus = h('span', { 'data-testid': 'clock-status', class: 'clock' });
+
+  for (const value of [...new Set([...SPEEDS, lab.store.get().speed])].sort((a, b) => a - b))
+    speedSelect.append(h('option', { value: speedValue(value), text: value === Number.POSITIVE_INFINITY ? 'max' : `${value}×` }));
+  speedSelect.value = speedValue(lab.store.get().speed);
+  lab.listen(speedSelect, 'change', () => lab.setSpeed(speedSelect.value === 'max' ? Number.POSITIVE_INFINITY : Number(speedSelect.value)));
+  lab.listen(playButton, 'click', () => lab.togglePlaying());
+  lab.listen(stepButton, 'click', () => lab.step());
+  lab.listen(resetButton, 'click', () => lab.restart());
+
+  lab.watch((state) => {
+    playButton.textContent = state.playing ? '❚❚ Pause' : '▶ Play';
+    playButton.setAttribute('aria-pressed', String(state.playing));
+  });
+  lab.on('restart', () => setText(simTime, (0).toFixed(3)));
+  onReadoutTick(lab, (frame) => setText(simTime, frame.t.toFixed(3)));
+  lab.on('pace', (pace) => setText(clockStatus, pace < SLOWED_PACE ? `slowed: the physics keeps up with ${Math.round(100 * pace)}% of the chosen speed` : ''));
+
+  return h(
+    'div',
+    { class: 'transport' },
+    playButton,
+    stepButton,
+    resetButton,
+    h('label', { class: 'speed' }, 'Speed ', speedSelect),
+    h('span', { class: 'time' }, 't = ', simTime, ' s'),
+    clockStatus,
+  );
+}
