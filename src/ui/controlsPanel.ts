@@ -1,4 +1,5 @@
 import type { ParamGroup } from '../core/model';
+import type { LabState } from '../store/urlState';
 import { ParamControl } from './controls';
 import { h } from './dom';
 import type { Lab } from './lab';
@@ -28,10 +29,13 @@ export function controlsPanel(lab: Lab): HTMLElement[] {
     if (!groups.has(group)) groups.set(group, h('fieldset', { class: 'group' }, h('legend', { text: GROUP_TITLES[group] })));
     groups.get(group)!.append(control.element);
   }
-  // A preset or a reset may change any value: every control shows the run's.
-  lab.on('restart', (state) => {
+  // A preset may change any value, a reset drops what was typed and not entered. Other restarts
+  // leave the controls alone: one may be half typed in.
+  const showAll = (state: LabState) => {
     for (const [name, control] of controls) control.show(state.params[name]!);
-  });
+  };
+  lab.on('reset', showAll);
+  lab.listen(presetSelect, 'change', () => showAll(lab.store.get()));
   lab.watch((state) => {
     for (const spec of model.params) controls.get(spec.name)!.element.hidden = spec.relevantWhen ? !spec.relevantWhen(state.params) : false;
   });

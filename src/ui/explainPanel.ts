@@ -8,6 +8,8 @@ export function explainPanel(lab: Lab, view: ModelView): HTMLElement {
   const equations = h('div', { class: 'equations' });
   for (const tex of view.equations) equations.insertAdjacentHTML('beforeend', katex.renderToString(tex, { displayMode: true, throwOnError: false }));
   const notes = h('div', { class: 'notes', 'data-testid': 'notes' });
-  lab.on('restart', (state) => (notes.innerHTML = view.notes ? view.notes(state.params, lab.analysis()) : ''));
+  const write = () => (notes.innerHTML = view.notes ? view.notes(lab.params, lab.analysis()) : '');
+  write();
+  lab.on('restart', write);
   return h('section', { class: 'explain' }, h('h2', { text: 'Equations' }), equations, notes);
 }

@@ -12,6 +12,6 @@ export function bindKeys(lab: Lab): void {
     } else if (key.key === 'ArrowRight') {
       key.preventDefault();
       lab.step();
-    } else if ((key.key === 'r' || key.key === 'R') && !key.ctrlKey && !key.metaKey) lab.restart();
+    } else if ((key.key === 'r' || key.key === 'R') && !key.ctrlKey && !key.metaKey) lab.reset();
   });
 }

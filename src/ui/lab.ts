@@ -19,6 +19,8 @@ const PACE_WINDOW_MS = 1000;
 export interface LabEvents {
   /** A run was started (parameters or solver changed, a reset, a preset): its state is in the store. */
   restart: LabState;
+  /** The reader asked to start again (the reset button, the r key); a restart follows. */
+  reset: LabState;
   /** The worker told the columns of the new run: `lab.history` was replaced. */
   loaded: SampleHistory;
   frame: Frame;
@@ -51,7 +53,7 @@ export class Lab {
   /** The simulated time the page asks the worker to reach. */
   private clock = 0;
   private readonly client: SimClient;
-  private readonly listeners: Listeners = { restart: new Set(), loaded: new Set(), frame: new Set(), messages: new Set(), tick: new Set(), invalidate: new Set(), pace: new Set() };
+  private readonly listeners: Listeners = { restart: new Set(), reset: new Set(), loaded: new Set(), frame: new Set(), messages: new Set(), tick: new Set(), invalidate: new Set(), pace: new Set() };
   private readonly teardowns: (() => void)[] = [];
   private companionStart = 0;
   private companionValues: Float64Array | null = null;
@@ -158,6 +160,12 @@ export class Lab {
     this.emit('restart', state);
     this.client.load(this.model.id, state.params, state.solver, this.model.displayEvery?.(state.params) ?? this.model.defaults.every);
     this.client.requestFrame(0, FRAME_BUDGET_MS);
+  }
+
+  /** Starts again from t = 0 at the reader's request: what the controls show goes back to the run's settings. */
+  reset(): void {
+    this.emit('reset', this.store.get());
+    this.restart();
   }
 
   /** Sets one parameter and restarts; refused (with the model's reason) if it conflicts with the others. */

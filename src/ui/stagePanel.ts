@@ -1,3 +1,4 @@
+import type { LabState } from '../store/urlState';
 import { h } from './dom';
 import type { Lab } from './lab';
 import type { ModelView, ViewContext } from './modelView';
@@ -39,13 +40,18 @@ export function stagePanel(lab: Lab, view: ModelView, context: ViewContext): Sta
     lab.listen(canvas, 'pointerup', (event) => send('up', event as PointerEvent));
   }
 
+  const showWarnings = (state: LabState) => {
+    const warnings = model.warnings?.(state.params, state.solver) ?? [];
+    warning.replaceChildren(...warnings.map((text) => h('p', { text })));
+    warning.hidden = warnings.length === 0;
+  };
+  // Shown at once, not when the run starts (after the plots exist): a warning is about the settings.
+  showWarnings(lab.store.get());
   lab.on('restart', (state) => {
     status.textContent = '';
     status.classList.remove('warn');
     stage.setWorld(view.world(state.params));
-    const warnings = model.warnings?.(state.params, state.solver) ?? [];
-    warning.replaceChildren(...warnings.map((text) => h('p', { text })));
-    warning.hidden = warnings.length === 0;
+    showWarnings(state);
   });
   lab.on('frame', (latest) => {
     if (latest.status === 'running') return;

@@ -24,7 +24,7 @@ export function transportPanel(lab: Lab): HTMLElement {
   lab.listen(speedSelect, 'change', () => lab.setSpeed(speedSelect.value === 'max' ? Number.POSITIVE_INFINITY : Number(speedSelect.value)));
   lab.listen(playButton, 'click', () => lab.togglePlaying());
   lab.listen(stepButton, 'click', () => lab.step());
-  lab.listen(resetButton, 'click', () => lab.restart());
+  lab.listen(resetButton, 'click', () => lab.reset());
 
   lab.watch((state) => {
     playButton.textContent = state.playing ? '❚❚ Pause' : '▶ Play';
