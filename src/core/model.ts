@@ -74,7 +74,7 @@ export interface OdeSystem {
   readonly maxStep?: number;
 }
 
-export type MethodName = 'rk4' | 'dopri5' | 'dop853';
+export type MethodName = 'rk4' | 'dopri5' | 'dop853' | 'vern7' | 'vern9';
 
 export interface SolverSettings {
   method: MethodName;

@@ -1,4 +1,4 @@
-import type { Tableau } from './tableau';
+import { type ExtraStages, type Tableau, extraStagesOf } from './tableau';
 
 export type Derivative = (t: number, y: Float64Array, dydt: Float64Array) => void;
 
@@ -74,6 +74,7 @@ export class ExplicitRungeKutta {
   private readonly safety: number;
   private readonly minFactor: number;
   private readonly maxFactor: number;
+  private readonly extraStages: ExtraStages | undefined;
   private readonly extraRows: SparseRow[];
   private readonly errorRow: SparseRow | null;
   private readonly nodes: Float64Array;
@@ -86,15 +87,15 @@ export class ExplicitRungeKutta {
     private readonly options: StepperOptions,
   ) {
     this.n = n;
-    const extra = tableau.dense.kind === 'dop853' ? tableau.dense.extraC.length : 0;
-    const stageCount = tableau.stages + 1 + extra;
+    this.extraStages = extraStagesOf(tableau.dense);
+    this.extraRows = this.extraStages?.extraA.map(sparse) ?? [];
+    const stageCount = tableau.stages + 1 + this.extraRows.length;
     this.stageData = new Float64Array(stageCount * n);
     this.k = Array.from({ length: stageCount }, (_, s) => this.stageData.subarray(s * n, (s + 1) * n));
     this.rows = tableau.a.map(sparse);
     this.bRow = sparse(tableau.b);
     this.nodes = Float64Array.from(tableau.c);
     this.errorRow = tableau.error?.kind === 'embedded' ? sparse(tableau.error.e) : null;
-    this.extraRows = tableau.dense.kind === 'dop853' ? tableau.dense.extraA.map(sparse) : [];
     this.argument = new Float64Array(n);
     this.yNew = new Float64Array(n);
     this.hermite = [new Float64Array(n), new Float64Array(n), new Float64Array(n)];
@@ -344,6 +345,7 @@ export class ExplicitRungeKutta {
     const { n, k, yOld, y, tableau } = this;
     const h = this.hLast;
     const dense = tableau.dense;
+    this.evaluateExtraStages(h);
     if (dense.kind === 'polynomial') {
       const p = dense.p;
       for (let j = 0; j < this.denseRows.length; j++) {
@@ -357,12 +359,6 @@ export class ExplicitRungeKutta {
         }
       }
     } else if (dense.kind === 'dop853') {
-      const first = tableau.stages + 1;
-      for (let e = 0; e < this.extraRows.length; e++) {
-        combine(this.argument, yOld, h, this.extraRows[e]!, this.stageData, n);
-        this.derivative(this.tOld + dense.extraC[e]! * h, this.argument, k[first + e]!);
-      }
-      this.evaluations += this.extraRows.length;
       const [delta, second, third] = this.denseRows as [Float64Array, Float64Array, Float64Array];
       const fOld = k[0]!;
       const fNew = k[tableau.stages]!;
@@ -385,6 +381,19 @@ export class ExplicitRungeKutta {
       }
     }
     this.denseReady = true;
+  }
+
+  /** The stages only the dense output needs, from the accepted step's start. */
+  private evaluateExtraStages(h: number): void {
+    const extraC = this.extraStages?.extraC;
+    if (!extraC) return;
+    const { n, k, yOld } = this;
+    const first = this.tableau.stages + 1;
+    for (let e = 0; e < this.extraRows.length; e++) {
+      combine(this.argument, yOld, h, this.extraRows[e]!, this.stageData, n);
+      this.derivative(this.tOld + extraC[e]! * h, this.argument, k[first + e]!);
+    }
+    this.evaluations += this.extraRows.length;
   }
 
   private initialStep(): number {

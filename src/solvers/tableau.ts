@@ -39,21 +39,37 @@ export interface HermiteDense {
   readonly kind: 'hermite';
 }
 
-/** y(t0 + x h) = y0 + h Σ_j (Σ_i k_i p[i][j]) x^(j+1), over stages 0..stages. */
+/**
+ * Stages that only the dense output needs. They follow stage `stages` (f(t + h, y_new)) and are
+ * evaluated lazily, on the steps where an interpolated value is asked for.
+ */
+export interface ExtraStages {
+  readonly extraC: readonly number[];
+  /** Rows of the extra stages, over all previous stages (0..stages and earlier extras). */
+  readonly extraA: readonly (readonly number[])[];
+}
+
+/**
+ * y(t0 + x h) = y0 + h Σ_j (Σ_i k_i p[i][j]) x^(j+1), over stages 0..stages and then the extra
+ * stages, if any (Verner's interpolants are of this form).
+ */
 export interface PolynomialDense {
   readonly kind: 'polynomial';
   readonly order: number;
   readonly p: readonly (readonly number[])[];
+  readonly extra?: ExtraStages;
 }
 
 /** DOP853's 7th-order interpolant: three extra stages and the d matrix (rows for x^3..x^6 terms). */
-export interface Dop853Dense {
+export interface Dop853Dense extends ExtraStages {
   readonly kind: 'dop853';
   readonly order: number;
-  readonly extraC: readonly number[];
-  /** Rows of the extra stages, over all previous stages (0..stages and earlier extras). */
-  readonly extraA: readonly (readonly number[])[];
   readonly d: readonly (readonly number[])[];
+}
+
+/** The extra stages of a dense output, if it has any. */
+export function extraStagesOf(dense: Tableau['dense']): ExtraStages | undefined {
+  return dense.kind === 'dop853' ? dense : dense.kind === 'polynomial' ? dense.extra : undefined;
 }
 
 export interface ControllerConstants {

@@ -93,6 +93,9 @@ describe('error estimate', () => {
 describe('dense output', () => {
   for (const tableau of Object.values(methods)) {
     it(`${tableau.name}: is continuous across steps and matches the step ends`, () => {
+      // Round-off of a monomial interpolant grows with its coefficients (Vern9's reach 1e4).
+      const largest = tableau.dense.kind === 'polynomial' ? Math.max(...tableau.dense.p.flat().map(Math.abs)) : 0;
+      const roundOff = Math.max(1, largest / 100);
       const stepper = new ExplicitRungeKutta(tableau, kepler.derivative, kepler.n, { rtol: 1e-8, atol: 1e-10, fixedStep: 0.05 });
       stepper.reset(0, kepler.y0);
       const out = new Float64Array(4);
@@ -102,14 +105,15 @@ describe('dense output', () => {
         stepper.denseAt(stepper.tOld, out);
         if (previousEnd) expect(maxError(out, previousEnd)).toBeLessThan(1e-14);
         stepper.denseAt(stepper.t, out);
-        expect(maxError(out, stepper.y)).toBeLessThan(1e-13);
+        expect(maxError(out, stepper.y)).toBeLessThan(1e-13 * roundOff);
         previousEnd = stepper.y.slice();
       }
     });
 
     it(`${tableau.name}: interpolates inside a step to the order of its interpolant`, () => {
       const order = tableau.dense.kind === 'hermite' ? 3 : tableau.dense.order;
-      const errors = [0.4, 0.2].map((h) => {
+      // Steps where the finer one's error is still far above round-off.
+      const errors = (order >= 9 ? [1.6, 0.8] : [0.4, 0.2]).map((h) => {
         const stepper = new ExplicitRungeKutta(tableau, expSin.derivative, 1, { rtol: 1, atol: 1, fixedStep: h, adaptive: false });
         stepper.reset(1, expSin.exact(1));
         stepper.step(1 + h);

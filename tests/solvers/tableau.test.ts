@@ -47,7 +47,9 @@ describe.each(Object.values(methods))('tableau $name', (tableau) => {
     if (dense.kind !== 'polynomial') return;
     dense.p.forEach((row, i) => {
       const atOne = row.reduce((x, y) => x + y, 0);
-      expect(Math.abs(atOne - (tableau.b[i] ?? 0))).toBeLessThan(1e-13);
+      // The rounding bound of the sum, for rows of large coefficients (Vern9's reach 1e4).
+      const roundOff = 16 * Number.EPSILON * row.reduce((x, y) => x + Math.abs(y), 0);
+      expect(Math.abs(atOne - (tableau.b[i] ?? 0))).toBeLessThan(Math.max(1e-13, roundOff));
     });
   });
 });
