@@ -5,7 +5,7 @@
  */
 import { spawnSync } from 'node:child_process';
 import { applyPreset, defaultParams } from '../src/core/params';
-import type { MethodName } from '../src/core/model';
+import type { MethodName, SolverSettings } from '../src/core/model';
 import { runModel } from '../src/engine/run';
 import { Simulation } from '../src/engine/simulation';
 import { pulleyChaos } from '../src/models/pulley-chaos/model';
@@ -42,7 +42,8 @@ def f(t, y):
 y0 = [0.994, 0, 0, -2.00158510637908252240537862224]`,
 };
 
-const TOLERANCES = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12];
+/** y(20) of the pulley's 'complex' run from mpmath.odefun (Taylor series) at 24 significant digits. */
+const PULLEY_TRUTH_T20 = [-1.233087818201913902, -0.69124199891070071228, -0.39780635996650786228, -1.7462433033813853534];
 const complex = applyPreset(pulleyChaos.params, pulleyChaos.presets.find((p) => p.name === 'complex')!);
 const y0 = [1.6, -0.4, 0, 0];
 
@@ -92,34 +93,45 @@ const y0 = [1.6, -0.4, 0, 0];
 // --- 2. Work–precision on the chaotic pulley ----------------------------------------------------------
 {
   const tEnd = 20;
-  const reference = runModel(pulleyChaos, complex, { tEnd, every: tEnd, solver: { method: 'dop853', rtol: 1e-14, atol: 1e-16, dt: 0 } });
-  const truth = reference.rows[reference.rows.length - 1]!.slice(1, 5);
-  report(`\nwork–precision, pulley 'complex' preset, t = 0…${tEnd} (error: max |Δy| at t = ${tEnd} against DOP853 at rtol 1e-14):`);
+  // y(20) from mpmath's Taylor-series integrator (mpmath.odefun, 24 significant digits; its y(10)
+  // agrees with mpmath at 20 digits): independent of the code under test and exact far below the
+  // errors measured here. No double-precision run gets closer than about 1e-12 at t = 20, where
+  // the chaos has amplified round-off by ~1e4: the lines below print that floor.
+  const truth = PULLEY_TRUTH_T20;
+  report(`\nwork–precision, pulley 'complex' preset, t = 0…${tEnd} (error: max |Δy| at t = ${tEnd} against a 24-digit Taylor-series reference):`);
+  const tolerances = Array.from({ length: 19 }, (_, i) => 10 ** -(5 + i / 2));
   const curves = new Map<string, [number, number][]>();
-  for (const method of ['dopri5', 'dop853'] as MethodName[]) {
-    const points: [number, number][] = [];
-    for (const tol of TOLERANCES) {
-      const run = runModel(pulleyChaos, complex, { tEnd, every: tEnd, solver: { method, rtol: tol, atol: tol, dt: 0 } });
-      const end = run.rows[run.rows.length - 1]!.slice(1, 5);
-      points.push([Math.max(...end.map((v, i) => Math.abs(v - truth[i]!))), run.stats.evaluations!]);
-    }
-    curves.set(method, points);
-  }
-  for (const dt of [0.02, 0.01, 0.005, 0.0025, 0.00125]) {
-    const run = runModel(pulleyChaos, complex, { tEnd, every: tEnd, solver: { method: 'rk4', rtol: 1, atol: 1, dt } });
+  const endError = (solver: SolverSettings): [number, number] => {
+    const run = runModel(pulleyChaos, complex, { tEnd, every: tEnd, solver });
     const end = run.rows[run.rows.length - 1]!.slice(1, 5);
-    (curves.get('rk4') ?? curves.set('rk4', []).get('rk4')!).push([Math.max(...end.map((v, i) => Math.abs(v - truth[i]!))), run.stats.evaluations!]);
+    return [Math.max(...end.map((v, i) => Math.abs(v - truth[i]!))), run.stats.evaluations!];
+  };
+  for (const method of ['dopri5', 'dop853', 'vern7', 'vern9'] as MethodName[]) {
+    curves.set(method, tolerances.map((tol) => endError({ method, rtol: tol, atol: tol, dt: 0 })));
   }
-  for (const target of [1e-4, 1e-6, 1e-8]) {
-    const needed = [...curves].map(([method, points]) => `${method} ${evaluationsAt(points, target)}`);
-    report(`  evaluations for error ${target.toExponential(0)}: ${needed.join(', ')}`);
+  curves.set('rk4', [0.02, 0.01, 0.005, 0.0025, 0.00125].map((dt) => endError({ method: 'rk4', rtol: 1, atol: 1, dt })));
+  const scipy = scipyWorkPrecision('pulley', 'DOP853', tEnd, truth, tolerances);
+  if (scipy) curves.set('scipy DOP853', scipy);
+  const targets = [1e-4, 1e-6, 1e-8, 1e-9, 1e-10, 1e-11];
+  report(`  evaluations for error  ${targets.map((target) => target.toExponential(0).padStart(7)).join('')}`);
+  for (const [method, points] of curves) {
+    report(`    ${method.padEnd(20)}${targets.map((target) => count(evaluationsAt(points, target)).padStart(7)).join('')}`);
   }
-  const scipy = scipyWorkPrecision('pulley', 'DOP853', tEnd, truth, TOLERANCES);
+  const floor = (points: [number, number][]) => Math.min(...points.map(([error]) => error)).toExponential(1);
+  report(`  smallest error reached: ${[...curves].map(([method, points]) => `${method} ${floor(points)}`).join(', ')}`);
   if (scipy) {
     for (const target of [1e-6, 1e-8]) {
       const ours = evaluationsAt(curves.get('dop853')!, target);
       const theirs = evaluationsAt(scipy, target);
       report(`  DOP853 against scipy's DOP853 at error ${target.toExponential(0)}: ${ours} / ${theirs} evaluations = ${(ours / theirs).toFixed(2)}× (goal ≤ 1)`);
+    }
+    for (const method of ['vern7', 'vern9']) {
+      for (const target of [1e-10, 1e-11]) {
+        const ours = evaluationsAt(curves.get(method)!, target);
+        const theirs = evaluationsAt(scipy, target);
+        const ratio = Number.isNaN(theirs) ? `scipy's DOP853 does not reach it (smallest error ${floor(scipy)})` : `${(ours / theirs).toFixed(2)}×`;
+        report(`  ${method} against scipy's DOP853 at error ${target.toExponential(0)}: ${count(ours)} / ${count(theirs)} evaluations = ${ratio} (goal ≤ 0.9)`);
+      }
     }
   } else {
     report("  (scipy is not installed here: no same-run comparison with scipy's DOP853)");
@@ -161,6 +173,11 @@ const y0 = [1.6, -0.4, 0, 0];
 heatPlateBench(report);
 kuramotoBench(report);
 await kuramotoSweepBench(report);
+
+/** An evaluation count, or a dash where the curve never reaches the error. */
+function count(evaluations: number): string {
+  return Number.isNaN(evaluations) ? '—' : String(evaluations);
+}
 
 /**
  * Evaluations needed for `target` error, read off the work–precision envelope: points ordered by

@@ -72,6 +72,19 @@ describe('simlab run', () => {
     }
   });
 
+  it('runs the Verner pairs at tight tolerances to the same orbit as DOP853', () => {
+    const tight = ['--rtol', '1e-12', '--atol', '1e-12', '--t-end', '10', '--every', '10'];
+    const reference = json(['run', 'pulley-chaos', '--method', 'dop853', ...tight]);
+    for (const method of ['vern7', 'vern9']) {
+      const out = json(['run', 'pulley-chaos', '--method', method, ...tight]);
+      expect(out.solver).toMatchObject({ method, rtol: 1e-12, atol: 1e-12 });
+      expect(out.rows.at(-1)[0]).toBe(10);
+      // The chaos amplifies each run's ~1e-12 error by about 1e2 over t = 0…10.
+      out.rows.at(-1).slice(1, 5).forEach((v: number, i: number) => expect(Math.abs(v - reference.rows.at(-1)[i + 1])).toBeLessThan(1e-9));
+      expect(Math.abs(out.invariants.H.drift)).toBeLessThan(1e-10);
+    }
+  });
+
   it.each([
     [['run', 'nope'], /unknown model 'nope'.*parabola-ball/],
     [['run'], /needs a model id/],
