@@ -93,8 +93,8 @@ const y0 = [1.6, -0.4, 0, 0];
 // --- 2. Work–precision on the chaotic pulley ----------------------------------------------------------
 {
   const tEnd = 20;
-  // y(20) from mpmath's Taylor-series integrator (mpmath.odefun, 24 significant digits; its y(10)
-  // agrees with mpmath at 20 digits): independent of the code under test and exact far below the
+  // y(20) from mpmath's Taylor-series integrator (mpmath.odefun at 24 significant digits; at 30
+  // digits it gives the same 20 digits): independent of the code under test and exact far below the
   // errors measured here. No double-precision run gets closer than about 1e-12 at t = 20, where
   // the chaos has amplified round-off by ~1e4: the lines below print that floor.
   const truth = PULLEY_TRUTH_T20;
