@@ -1,4 +1,5 @@
 import type { Model } from '../core/model';
+import { checkParamNames } from '../store/urlState';
 import type { ModelView } from '../ui/modelView';
 import { heatPlate } from './heat-plate/model';
 import { kuramoto } from './kuramoto/model';
@@ -22,6 +23,7 @@ export const entries: readonly ModelEntry[] = [
 ];
 
 export const models: readonly Model[] = entries.map((entry) => entry.model);
+models.forEach(checkParamNames);
 
 export function findModel(id: string): Model | undefined {
   return models.find((model) => model.id === id);

@@ -1,4 +1,4 @@
-import type { MethodName, Model, ParamValues, SolverSettings } from '../core/model';
+import type { MethodName, Model, ModelInfo, ParamValues, SolverSettings } from '../core/model';
 import { ParamError, defaultParams, findSpec, parseParam } from '../core/params';
 import { solverSpecs, speedSpec } from '../core/solverSettings';
 
@@ -13,7 +13,22 @@ export interface LabState {
 }
 
 export const SOLVER_PREFIX = 'ode.';
-const RESERVED = new Set(['model', 'speed', 'play', 'embed']);
+/**
+ * The keys the link itself writes: the page's own and every solver setting. A parameter by one of
+ * these names would be overwritten in the link, so no model may have one (checked at registration).
+ */
+export const RESERVED_KEYS: readonly string[] = ['model', 'speed', 'play', 'embed', ...solverSpecs.map((spec) => SOLVER_PREFIX + spec.name)];
+
+/** Refuses a model whose parameter names the link cannot hold apart: a reserved key, the solver prefix, or a name used twice. */
+export function checkParamNames(model: ModelInfo): void {
+  const seen = new Set<string>();
+  for (const { name } of model.params) {
+    if (RESERVED_KEYS.includes(name) || name.startsWith(SOLVER_PREFIX))
+      throw new Error(`${model.id}: a parameter may not be named '${name}': the link keeps ${RESERVED_KEYS.join(', ')} and every ${SOLVER_PREFIX}* key for itself`);
+    if (seen.has(name)) throw new Error(`${model.id}: two parameters are named '${name}'`);
+    seen.add(name);
+  }
+}
 
 export function initialLabState(model: Model): LabState {
   return {
@@ -51,7 +66,6 @@ export function parseQuery(search: string, findModel: (id: string) => Model | un
     }
   };
   for (const [key, raw] of query) {
-    if (RESERVED.has(key)) continue;
     if (key.startsWith(SOLVER_PREFIX)) {
       const name = key.slice(SOLVER_PREFIX.length);
       const spec = findSpec(solverSpecs, name);
@@ -60,6 +74,7 @@ export function parseQuery(search: string, findModel: (id: string) => Model | un
       else attempt(() => setSolver(solver, name, parseParam({ ...spec, name: key }, raw)));
       continue;
     }
+    if (RESERVED_KEYS.includes(key)) continue;
     const spec = findSpec(model.params, key);
     if (!spec) {
       errors.push(`unknown parameter '${key}' for ${model.id} (ignored): parameters are ${model.params.map((p) => p.name).join(', ')}`);
