@@ -56,7 +56,7 @@ describe('heat-plate facts', () => {
       const exact = Math.exp(-alpha * Math.PI ** 2 * (1 + 4) * tEnd);
       return Math.abs(last(result)[column(result, 'T_center')]! - exact);
     });
-    for (let i = 1; i < errors.length; i++) expect(Math.log2(errors[i - 1]! / errors[i]!)).toBeCloseTo(2, 0.7);
+    for (let i = 1; i < errors.length; i++) expect(Math.abs(Math.log2(errors[i - 1]! / errors[i]!) - 2)).toBeLessThan(0.1);
   });
 
   for (const [scheme, order] of [
@@ -73,7 +73,7 @@ describe('heat-plate facts', () => {
         const result = run({ nx: n, ny: n, scheme, dt, ic: 'sine', T0: 1, T_bottom: 0, tol: 1e-13 }, tEnd, tEnd);
         return Math.abs(last(result)[column(result, 'T_center')]! - exact);
       });
-      for (let i = 1; i < errors.length; i++) expect(Math.log2(errors[i - 1]! / errors[i]!)).toBeCloseTo(order, 0.6);
+      for (let i = 1; i < errors.length; i++) expect(Math.abs(Math.log2(errors[i - 1]! / errors[i]!) - order)).toBeLessThan(0.125);
     });
   }
 
