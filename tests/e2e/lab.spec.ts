@@ -1,14 +1,10 @@
+import { models } from '../../src/models/registry';
 import { expect, simTime, test, waitForTime } from './fixtures';
 
 test('the gallery lists each model by chapter and opens its page', async ({ page, problems }) => {
   await page.goto('./');
   await expect(page.getByRole('heading', { name: /Chapter A/ })).toBeVisible();
-  for (const [id, title] of [
-    ['parabola-ball', 'Elastic ball on a parabola'],
-    ['pulley-chaos', 'Two pulleys and a rubber rope'],
-    ['kuramoto', 'Kuramoto oscillators: synchronisation'],
-    ['power-grid', 'Power grid: swing equations and transient stability'],
-  ] as const) {
+  for (const { id, title } of models) {
     await page.goto('./');
     await page.getByTestId(`model-${id}`).click();
     await expect(page.getByRole('heading', { level: 1 })).toHaveText(title);
@@ -298,9 +294,10 @@ test.describe('kuramoto', () => {
   });
 
   test('runs 100,000 oscillators: they lock, and a slowed clock says so', async ({ page }) => {
-    await page.goto('./?model=kuramoto&N=100000&K=2');
+    // 1000 simulated seconds a second is 20,000 RK4 steps of 100,000 phases a second: more than a worker can do, so the clock must slow.
+    await page.goto('./?model=kuramoto&N=100000&K=2&speed=1000');
     await expect.poll(() => observable(page, 'r'), { timeout: 30_000 }).toBeGreaterThan(0.6);
-    await expect(page.getByTestId('clock-status')).toHaveText(/^$|slowed: the physics keeps up with \d+% of the chosen speed/);
+    await expect(page.getByTestId('clock-status')).toHaveText(/^slowed: the physics keeps up with \d+% of the chosen speed$/);
   });
 
   test('too little inertia for the RK4 step: warned first, then the blow-up pauses with the reason', async ({ page }) => {
