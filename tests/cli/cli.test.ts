@@ -4,6 +4,7 @@ import { runCommand, runSweepCommand } from '../../src/cli/commands';
 import { threadSweepPort } from '../../src/cli/threadSweepPort';
 import { type FromSweepWorker, answerSweepJob } from '../../src/engine/sweep';
 import type { SweepPort } from '../../src/engine/sweepPool';
+import { models } from '../../src/models/registry';
 
 function json(argv: string[]) {
   const result = runCommand(argv);
@@ -23,7 +24,7 @@ function rejects(argv: string[], pattern: RegExp) {
 describe('simlab list', () => {
   it('describes every model with its parameters, state names and presets', () => {
     const list = json(['list']);
-    expect(list.map((m: { id: string }) => m.id)).toEqual(['parabola-ball', 'pulley-chaos', 'kuramoto', 'power-grid', 'heat-plate']);
+    expect(list.map((m: { id: string }) => m.id)).toEqual(models.map((model) => model.id));
     const pulley = list[1];
     expect(pulley).toMatchObject({ id: 'pulley-chaos', chapter: 'A', state: ['x1', 'x2', 'v1', 'v2'] });
     expect(pulley.params[0]).toEqual({ name: 'omega', label: 'ω = √(k/m)', unit: 'rad/s', kind: 'number', min: 0.1, max: 5, default: 1 });
