@@ -15,11 +15,11 @@ export interface ModelEntry {
 
 /** Every model of the lab, in catalogue order. Adding a model is a folder and one line here. */
 export const entries: readonly ModelEntry[] = [
-  { model: parabolaBall, loadView: () => import('./parabola-ball/view').then((m) => () => m.view) },
-  { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => () => m.view) },
-  { model: kuramoto, loadView: () => import('./kuramoto/view').then((m) => () => m.view) },
-  { model: powerGrid, loadView: () => import('./power-grid/view').then((m) => () => m.view) },
-  { model: heatPlate, loadView: () => import('./heat-plate/view').then((m) => () => m.view) },
+  { model: parabolaBall, loadView: () => import('./parabola-ball/view').then((m) => m.createView) },
+  { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => m.createView) },
+  { model: kuramoto, loadView: () => import('./kuramoto/view').then((m) => m.createView) },
+  { model: powerGrid, loadView: () => import('./power-grid/view').then((m) => m.createView) },
+  { model: heatPlate, loadView: () => import('./heat-plate/view').then((m) => m.createView) },
 ];
 
 export const models: readonly Model[] = entries.map((entry) => entry.model);

@@ -44,7 +44,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   const view = createView(context);
 
   const alert = alertPanel(lab);
-  const { stage, notices } = stagePanel(lab, view, context);
+  const { stage, notices } = stagePanel(lab, view);
   const sweep = view.sweep ? sweepPanel(lab, view.sweep) : null;
   const plots = plotsPanel(lab, sweep ? [...view.plots, sweep.plot] : view.plots);
   const share = h('a', { class: 'share', href: '#', 'data-testid': 'share', text: 'Link to this run' });

@@ -29,9 +29,9 @@ export interface ModelView {
   /** Extra explanation (HTML) built from the parameters and the model's analysis. */
   notes?(params: ParamValues, analysis: Record<string, unknown>): string;
   /** Extra controls under the transport bar (painting tools); built once per view. */
-  tools?(context: ViewContext): HTMLElement;
+  tools?(): HTMLElement;
   /** A pointer on the canvas, in world coordinates. Returns whether the view used it. */
-  pointer?(event: PointerInput, context: ViewContext): boolean;
+  pointer?(event: PointerInput): boolean;
   /** The model's settings for the page's sweep panel; without it the page has none. */
   readonly sweep?: SweepHook;
 }

@@ -1,7 +1,7 @@
 import type { LabState } from '../store/urlState';
 import { h } from './dom';
 import type { Lab } from './lab';
-import type { ModelView, ViewContext } from './modelView';
+import type { ModelView } from './modelView';
 import { Stage } from './stage';
 
 export interface StagePanel {
@@ -12,12 +12,12 @@ export interface StagePanel {
 }
 
 /** The canvas the view draws on each new frame, the pointer sent to the view, warnings and status. */
-export function stagePanel(lab: Lab, view: ModelView, context: ViewContext): StagePanel {
+export function stagePanel(lab: Lab, view: ModelView): StagePanel {
   const { model } = lab;
   const canvas = h('canvas', { 'data-testid': 'stage', 'aria-label': `${model.title} animation` });
   const status = h('div', { 'data-testid': 'status', role: 'status', class: 'status' });
   const warning = h('div', { 'data-testid': 'warning', class: 'warning', hidden: true });
-  const tools = view.tools?.(context) ?? null;
+  const tools = view.tools?.() ?? null;
   const frame = h('div', { class: 'stage' }, canvas);
 
   const stage = new Stage(canvas, view.world(lab.params));
@@ -28,7 +28,7 @@ export function stagePanel(lab: Lab, view: ModelView, context: ViewContext): Sta
       const rect = canvas.getBoundingClientRect();
       const x = stage.worldX(event.clientX - rect.left);
       const y = stage.worldY(event.clientY - rect.top);
-      const used = pointer({ phase, x, y, unitsPerPixel: 1 / stage.pixelsPerUnit }, context);
+      const used = pointer({ phase, x, y, unitsPerPixel: 1 / stage.pixelsPerUnit });
       canvas.style.cursor = used ? 'crosshair' : 'default';
       return used;
     };

@@ -25,7 +25,7 @@ export interface SweepHook {
   /** Traces drawn with the points: a critical value, a theory curve. */
   traces?(sweep: SweepRun, theme: Theme): object[];
   /** Layout settings merged over the result plot's (an axis range, where the legend sits). */
-  layout?(sweep: SweepRun | null): Record<string, unknown>;
+  layout?(sweep: SweepRun | null, theme: Theme): Record<string, unknown>;
 }
 
 /** A sweep started from the panel: its settings, and the pool's outcomes as they arrive. */
@@ -205,7 +205,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     revision: () => (result ? `${revision}:${result.outcomes.filter((outcome) => outcome !== undefined).length}` : `none:${summary.textContent}`),
     layout: () => {
       const [from, to] = result ? [result.values[0]!, result.values.at(-1)!] : rangeOf(parameterSpec()).map(Number);
-      return { xaxis: { range: [from, to! + (to! - from!) * 0.03] }, ...hook.layout?.(result) };
+      return { xaxis: { range: [from, to! + (to! - from!) * 0.03] }, ...hook.layout?.(result, lab.theme) };
     },
     traces: () => {
       if (!result) {

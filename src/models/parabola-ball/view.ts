@@ -1,10 +1,11 @@
 import { numberParam } from '../../core/model';
-import type { ModelView } from '../../ui/modelView';
+import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle, strokeCurve } from '../../ui/stage';
+import { canvasFont, translucent } from '../../ui/theme';
 
 const TRAIL = 90;
 
-export const view: ModelView = {
+export const createView: ViewFactory = ({ theme }) => ({
   world(p) {
     const a = numberParam(p, 'a');
     const g = numberParam(p, 'g');
@@ -17,7 +18,7 @@ export const view: ModelView = {
   },
   draw({ stage, state, companion, params, history }) {
     const a = numberParam(params, 'a');
-    const context = stage.begin('#ffffff');
+    const context = stage.begin(theme.background);
     const left = -20;
     const right = 20;
     // Floor: shade below y = a x².
@@ -29,9 +30,9 @@ export const view: ModelView = {
     }
     context.lineTo(stage.screenX(right), stage.height);
     context.closePath();
-    context.fillStyle = '#e9ecef';
+    context.fillStyle = theme.fill;
     context.fill();
-    context.strokeStyle = '#343a40';
+    context.strokeStyle = theme.dark;
     context.lineWidth = 3;
     strokeCurve(stage, (x) => a * x * x, left, right, 400);
 
@@ -39,7 +40,7 @@ export const view: ModelView = {
     const xi = history.index('x');
     const yi = history.index('y');
     const from = Math.max(0, history.length - TRAIL);
-    context.strokeStyle = 'rgba(31, 95, 191, 0.35)';
+    context.strokeStyle = translucent(theme.accent, 0.35);
     context.lineWidth = 2;
     context.beginPath();
     for (let i = from; i < history.length; i++) {
@@ -53,23 +54,23 @@ export const view: ModelView = {
     if (companion) {
       context.beginPath();
       context.arc(stage.screenX(companion[0]!), stage.screenY(companion[1]!), 10, 0, 2 * Math.PI);
-      context.strokeStyle = '#d9480f';
+      context.strokeStyle = theme.contrast;
       context.lineWidth = 3;
       context.stroke();
     }
-    fillCircle(stage, state[0]!, state[1]!, 10, '#1f5fbf', '#0b2e66');
+    fillCircle(stage, state[0]!, state[1]!, 10, theme.accent, theme.accentDeep);
 
-    context.font = '600 17px system-ui, sans-serif';
+    context.font = canvasFont(theme, 600, 17);
     context.textBaseline = 'middle';
-    context.fillStyle = '#1f5fbf';
+    context.fillStyle = theme.accent;
     context.beginPath();
     context.arc(22, 22, 8, 0, 2 * Math.PI);
     context.fill();
-    context.fillStyle = '#1a1a1a';
+    context.fillStyle = theme.ink;
     context.fillText('impacts located on the dense output', 38, 22);
     context.beginPath();
     context.arc(22, 50, 8, 0, 2 * Math.PI);
-    context.strokeStyle = '#d9480f';
+    context.strokeStyle = theme.contrast;
     context.lineWidth = 3;
     context.stroke();
     context.fillText('naive: step, detect penetration, reflect', 38, 50);
@@ -99,4 +100,4 @@ export const view: ModelView = {
       it only stays constant if every reflection happens at the true impact point.
       ${numberParam(p, 'e') < 1 ? '<br><b>Here e &lt; 1, so neither E nor K is conserved.</b>' : ''}</p>`;
   },
-};
+});

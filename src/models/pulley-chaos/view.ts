@@ -1,8 +1,9 @@
 import { numberParam } from '../../core/model';
-import type { ModelView } from '../../ui/modelView';
+import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle, strokeCurve } from '../../ui/stage';
+import { canvasFont } from '../../ui/theme';
 
-export const view: ModelView = {
+export const createView: ViewFactory = ({ theme }) => ({
   world(p) {
     const omega = numberParam(p, 'omega');
     const x1 = numberParam(p, 'x1');
@@ -17,30 +18,30 @@ export const view: ModelView = {
     return { xMin: -half, xMax: half, yMin: -top, yMax: top };
   },
   draw({ stage, state }) {
-    const context = stage.begin('#ffffff');
+    const context = stage.begin(theme.background);
     const x1 = state[0]!;
     const x2 = state[1]!;
     const y1 = x1 * x1 + 1;
     const y2 = -x2 * x2 - 1;
     context.lineCap = 'round';
     context.lineWidth = 5;
-    context.strokeStyle = '#343a40';
+    context.strokeStyle = theme.dark;
     strokeCurve(stage, (x) => x * x + 1, -5, 5);
-    context.strokeStyle = '#5c7cfa';
+    context.strokeStyle = theme.secondary;
     strokeCurve(stage, (x) => -x * x - 1, -5, 5);
-    context.strokeStyle = '#c92a2a';
+    context.strokeStyle = theme.danger;
     context.lineWidth = 3.5;
     context.beginPath();
     context.moveTo(stage.screenX(x1), stage.screenY(y1));
     context.lineTo(stage.screenX(x2), stage.screenY(y2));
     context.stroke();
-    fillCircle(stage, x1, y1, 12, '#ced4da', '#212529');
-    fillCircle(stage, x2, y2, 12, '#ced4da', '#212529');
-    context.font = '600 17px system-ui, sans-serif';
-    context.fillStyle = '#1a1a1a';
+    fillCircle(stage, x1, y1, 12, theme.line, theme.strong);
+    fillCircle(stage, x2, y2, 12, theme.line, theme.strong);
+    context.font = canvasFont(theme, 600, 17);
+    context.fillStyle = theme.ink;
     context.textBaseline = 'top';
     context.fillText('cable  y = x² + 1', 12, 10);
-    context.fillStyle = '#364fc7';
+    context.fillStyle = theme.secondaryDeep;
     context.textBaseline = 'bottom';
     context.fillText('handle  y = −x² − 1', 12, stage.height - 10);
   },
@@ -74,4 +75,4 @@ export const view: ModelView = {
       <p>The Poincaré map marks (x₁, v₁) each time v₂ crosses zero upward: closed curves for
       regular motion, a scattered cloud for chaos (the “complex” preset).</p>`;
   },
-};
+});
