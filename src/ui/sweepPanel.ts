@@ -210,7 +210,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     traces: () => {
       if (!result) {
         const [from, to] = rangeOf(parameterSpec()).map(Number) as [number, number];
-        return [{ type: 'scatter', mode: 'text', x: [(from + to) / 2], y: [0.5], text: ['Open “Sweep” under the animation and run it'], textfont: { size: 16, color: lab.theme.muted }, hoverinfo: 'skip', showlegend: false }];
+        return [{ type: 'scatter', mode: 'text', x: [(from + to) / 2], y: [0.5], text: ['Open “Sweep” above the plots<br>and run it'], textfont: { size: 16, color: lab.theme.muted }, hoverinfo: 'skip', showlegend: false }];
       }
       const { values, outcomes } = result;
       const shown = values.map((value, i) => [value, outcomes[i]] as const).filter((pair): pair is readonly [number, SweepOutcome] => pair[1] !== undefined);
