@@ -1,7 +1,6 @@
 /** Heat-plate figures for `npm run bench`: kernels against a memory-bound triad, solvers against multigrid. */
-import { defaultParams } from '../src/core/params';
 import { HeatPlate } from '../src/models/heat-plate/plate';
-import { heatPlate, plateSettings } from '../src/models/heat-plate/model';
+import { type PlateParams, plateParams, plateSettings } from '../src/models/heat-plate/model';
 import { type Boundaries, GridOperator } from '../src/pde/gridOperator';
 import { SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../src/pde/linearSolvers';
 import { Multigrid } from '../src/pde/multigrid';
@@ -59,7 +58,7 @@ export function heatPlateBench(report: Report): void {
   for (const n of [129, 257, 513]) {
     const { op, b, x } = system(n, 100);
     const cold = new Multigrid(op).solve(x, b, 1e-8, 50);
-    const params = { ...defaultParams(heatPlate.params), nx: n, ny: n, dt: (100 * (1 / (n - 1)) ** 2) / 1e-4, scheme: 'crank-nicolson' };
+    const params = { ...plateParams.defaults, nx: n, ny: n, dt: (100 * (1 / (n - 1)) ** 2) / 1e-4, scheme: 'crank-nicolson' as const };
     const plate = new HeatPlate(plateSettings(params), { every: 0 });
     plate.advanceTo(2 * plate.dt);
     report(`  ${n}²: cold ${cold.iterations} cycles (residual ${cold.residual.toExponential(1)}), warm ${plate.observables[3]} cycles (goal ≤ 8–10)`);
@@ -99,7 +98,7 @@ export function heatPlateBench(report: Report): void {
   // Interleaved rounds, best of each: the machine's noise hits both sides alike.
   for (const n of [257, 513]) {
     const limit = (1 / (n - 1)) ** 2 / (4 * 1e-4);
-    const make = (scheme: string, dt: number) => new HeatPlate(plateSettings({ ...defaultParams(heatPlate.params), nx: n, ny: n, scheme, dt }), { every: 0 });
+    const make = (scheme: PlateParams['scheme'], dt: number) => new HeatPlate(plateSettings({ ...plateParams.defaults, nx: n, ny: n, scheme, dt }), { every: 0 });
     for (const fourier of [0.25, 10]) {
       const explicit = make('explicit', limit);
       explicit.advanceTo(5 * limit);

@@ -1,7 +1,6 @@
 /** Kuramoto figures for `npm run bench`: the engine's RK4 step against a hand-written one, mean field against pairwise. */
-import { defaultParams } from '../src/core/params';
 import { pairwiseCoupling } from '../src/models/kuramoto/coupling';
-import { kuramoto, oscillatorsOf } from '../src/models/kuramoto/model';
+import { kuramoto, kuramotoParams, oscillatorsOf } from '../src/models/kuramoto/model';
 import { ExplicitRungeKutta } from '../src/solvers/explicitRungeKutta';
 import { methods } from '../src/solvers/methods';
 import { availableParallelism } from 'node:os';
@@ -53,7 +52,7 @@ function handwrittenStepper(omega: Float64Array, K: number) {
 /** The sweep of 20 K values on 1, 2, … worker threads: the pool the page uses, on the threads the command line uses. */
 export async function kuramotoSweepBench(report: Report): Promise<void> {
   const threads = threadSweepPort(new URL('./sweepThread.mjs', import.meta.url));
-  const params = { ...defaultParams(kuramoto.params), N: 2000 };
+  const params = { ...kuramotoParams.defaults, N: 2000 };
   const jobs: SweepJob[] = Array.from({ length: 20 }, (_, i) => ({
     modelId: kuramoto.id,
     params: { ...params, K: (3 * i) / 19 },
@@ -77,7 +76,7 @@ export async function kuramotoSweepBench(report: Report): Promise<void> {
 
 export function kuramotoBench(report: Report): void {
   {
-    const params = { ...defaultParams(kuramoto.params), N: 100000, K: 2 };
+    const params = { ...kuramotoParams.defaults, N: 100000, K: 2 };
     const system = kuramoto.create(params);
     const y0 = system.initialState();
     const dt = 0.05;
@@ -98,7 +97,7 @@ export function kuramotoBench(report: Report): void {
   }
   {
     const n = 1000;
-    const params = { ...defaultParams(kuramoto.params), N: n, K: 2 };
+    const params = { ...kuramotoParams.defaults, N: n, K: 2 };
     const system = kuramoto.create(params);
     const theta = system.initialState();
     const out = new Float64Array(n);

@@ -29,17 +29,23 @@ export interface ParamSpec {
 
 export type ParamGroup = 'physical' | 'initial' | 'numerics' | 'boundary';
 
-export interface Preset {
+/**
+ * Everything below is generic in the model's parameter record P (from `defineParams`, see
+ * paramBuilders.ts) and its analysis A; the defaults are the erased forms that the engine, worker,
+ * page and command line hold every model as. Methods are declared as methods, so a typed model is
+ * one of the erased ones: the values it receives have passed validation against its own specs.
+ */
+export interface Preset<P = ParamValues> {
   readonly name: string;
   readonly label: string;
   /** Values that differ from the defaults; everything else is reset to its default. */
-  readonly values: ParamValues;
+  readonly values: Partial<P>;
 }
 
 /** An observable that should stay constant, possibly only for some parameter values. */
-export interface Invariant {
+export interface Invariant<P = ParamValues> {
   readonly observable: string;
-  conservedWhen?(params: ParamValues): boolean;
+  conservedWhen?(params: P): boolean;
 }
 
 /**
@@ -93,60 +99,65 @@ export interface RunDefaults {
   readonly speed?: number;
 }
 
+/** What a model's analysis may hold: named figures, printed in the command line's JSON. */
+export type Analysis = Record<string, unknown>;
+
 /** What every model declares, whatever advances it. */
-export interface ModelInfo {
+export interface ModelInfo<P = ParamValues, A extends object = Analysis> {
   readonly id: string;
   readonly title: string;
   /** Chapter label as in the catalogue, e.g. 'A' or '2'. */
   readonly chapter: string;
   readonly chapterTitle: string;
   readonly summary: string;
+  /** From `defineParams(...).specs`: the one list that validation, URL, command line and controls read. */
   readonly params: readonly ParamSpec[];
-  readonly presets: readonly Preset[];
+  readonly presets: readonly Preset<P>[];
   /** The state's names; when its size depends on the parameters, `stateNamesFor` gives them instead. */
   readonly stateNames: readonly string[];
   /** The state's names for these parameter values (N oscillators: theta_1 … theta_N). */
-  stateNamesFor?(params: ParamValues): readonly string[];
+  stateNamesFor?(params: P): readonly string[];
   /**
    * The state is too large to print every sample (100,000 phases): output rows hold t and the
    * observables only, unless the whole state is asked for (the command line's --state).
    */
   readonly compactColumns?: boolean;
   readonly observableNames: readonly string[];
-  readonly invariants: readonly Invariant[];
+  readonly invariants: readonly Invariant<P>[];
   readonly eventNames: readonly string[];
   readonly defaults: RunDefaults;
-  analysis?(params: ParamValues): Record<string, unknown>;
+  /** Figures computed from the parameters alone (critical values, grid spacing), for the page and the command line. */
+  analysis?(params: P): A;
   /**
    * Checks that hold between parameters (a ball must start above the floor). Returns a message
    * naming the parameters and values, or null. Runs after each value passed its own range check.
    */
-  checkParams?(params: ParamValues): string | null;
+  checkParams?(params: P): string | null;
   /** The page's sampling interval when it depends on the parameters (a fine grid takes small steps). */
-  displayEvery?(params: ParamValues): number;
+  displayEvery?(params: P): number;
   /** Values that are allowed but ask for trouble (an explicit step above its limit): shown before the run. */
-  warnings?(params: ParamValues, solver?: SolverSettings | null): string[];
+  warnings?(params: P, solver?: SolverSettings | null): string[];
 }
 
 /** A system of ODEs, advanced by the shared Runge–Kutta engine. */
-export interface OdeModel extends ModelInfo {
+export interface OdeModel<P = ParamValues, A extends object = Analysis> extends ModelInfo<P, A> {
   readonly kind: 'ode';
   readonly solverDefaults: SolverSettings;
-  create(params: ParamValues): OdeSystem;
+  create(params: P): OdeSystem;
   /** A second, simpler simulation run beside the model for comparison (the naive method). */
-  readonly companion?: Companion;
+  readonly companion?: Companion<P>;
 }
 
 /**
  * A model with its own stepper (a PDE on a grid, particles): it implements the simulation surface
  * directly. `state` is then what the view draws (the temperature field, the particles).
  */
-export interface FieldModel extends ModelInfo {
+export interface FieldModel<P = ParamValues, A extends object = Analysis> extends ModelInfo<P, A> {
   readonly kind: 'field';
-  createRun(params: ParamValues, options: { readonly every: number; readonly tEnd?: number }): SimulationRun;
+  createRun(params: P, options: { readonly every: number; readonly tEnd?: number }): SimulationRun;
 }
 
-export type Model = OdeModel | FieldModel;
+export type Model<P = ParamValues, A extends object = Analysis> = OdeModel<P, A> | FieldModel<P, A>;
 
 export type RunStatus = 'running' | 'halted' | 'failed';
 
@@ -201,20 +212,13 @@ export interface SimulationRun {
   extras?(options: ReadonlySet<string>): Record<string, unknown>;
 }
 
-export interface Companion {
+export interface Companion<P = ParamValues> {
   readonly title: string;
   readonly columns: readonly string[];
-  create(params: ParamValues): CompanionRun;
+  create(params: P): CompanionRun;
 }
 
 export interface CompanionRun {
   advanceTo(t: number): void;
   values(out: Float64Array): void;
-}
-
-/** Reads a numeric parameter that validation has already checked. */
-export function numberParam(params: ParamValues, name: string): number {
-  const value = params[name];
-  if (typeof value !== 'number') throw new Error(`parameter ${name} is not a number`);
-  return value;
 }

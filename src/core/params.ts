@@ -62,8 +62,11 @@ export function findSpec(specs: readonly ParamSpec[], name: string): ParamSpec |
   return specs.find((spec) => spec.name === name);
 }
 
-export function applyPreset(specs: readonly ParamSpec[], preset: Preset): ParamValues {
-  return { ...defaultParams(specs), ...preset.values };
+/** The defaults with the preset's values over them: the model's record, when specs and preset are one model's. */
+export function applyPreset<P = ParamValues>(specs: readonly ParamSpec[], preset: Preset<P>): P {
+  const values = defaultParams(specs);
+  for (const [name, value] of Object.entries(preset.values)) if (value !== undefined) values[name] = value as ParamValue;
+  return values as P;
 }
 
 /** Whether `a` and `b` give every parameter the same value. */

@@ -1,40 +1,44 @@
-import type { Interaction, ParamValues, SolverSettings } from '../core/model';
+import type { Analysis, Interaction, ParamValues, SolverSettings } from '../core/model';
 import type { PlotSpec } from './plots';
 import type { SampleHistory } from './sampleHistory';
 import type { Stage, WorldRect } from './stage';
 
-export interface DrawInput {
+export interface DrawInput<P = ParamValues> {
   readonly stage: Stage;
   readonly t: number;
   readonly state: Float64Array;
   readonly observables: Float64Array;
   /** The companion's values at the newest sample, if the model has one. */
   readonly companion: Float64Array | null;
-  readonly params: ParamValues;
+  readonly params: P;
   readonly history: SampleHistory;
 }
 
-/** How a model looks: its canvas drawing, its plots and its explanations. Knows nothing of the solver. */
-export interface ModelView {
-  world(params: ParamValues): WorldRect;
-  draw(input: DrawInput): void;
-  readonly plots: readonly PlotSpec[];
+/**
+ * How a model looks: its canvas drawing, its plots and its explanations. Knows nothing of the solver.
+ * P and A are the model's parameter record and analysis (`ModelView<PulleyParams, PulleyAnalysis>`),
+ * so a view reads `params.omega` and `analysis.linearFrequencies` typed; the page holds views erased.
+ */
+export interface ModelView<P = ParamValues, A = Analysis> {
+  world(params: P): WorldRect;
+  draw(input: DrawInput<P>): void;
+  readonly plots: readonly PlotSpec<P>[];
   /** Display-mode TeX, one equation an entry. */
   readonly equations: readonly string[];
   /** Extra explanation (HTML) built from the parameters and the model's analysis. */
-  notes?(params: ParamValues, analysis: Record<string, unknown>): string;
+  notes?(params: P, analysis: A): string;
   /** Extra controls under the transport bar (painting tools); built once per page. */
-  tools?(context: ToolContext): HTMLElement;
+  tools?(context: ToolContext<P>): HTMLElement;
   /** A pointer on the canvas, in world coordinates. Returns whether the view used it. */
-  pointer?(event: PointerInput, context: ToolContext): boolean;
+  pointer?(event: PointerInput, context: ToolContext<P>): boolean;
 }
 
-export interface ToolContext {
+export interface ToolContext<P = ParamValues> {
   /** Sends an action to the running simulation. */
   interact(action: Interaction): void;
   /** Asks for the plots to be redrawn (a probe moved). */
   invalidatePlots(): void;
-  params(): ParamValues;
+  params(): P;
   /** The solver settings of the run on screen (null for models with their own stepper). */
   solver(): SolverSettings | null;
 }

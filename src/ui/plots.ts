@@ -2,11 +2,12 @@ import type { EventRecord, ParamValues } from '../core/model';
 import type { SampleHistory } from './sampleHistory';
 
 /** What every kind of plot may add: layout settings merged over the shared ones (axis ranges, marked intervals). */
-interface PlotExtras {
-  layout?(params: ParamValues): Record<string, unknown>;
+interface PlotExtras<P> {
+  layout?(params: P): Record<string, unknown>;
 }
 
-export type PlotSpec = PlotExtras &
+/** A plot of a model whose parameter record is P (see ModelView). */
+export type PlotSpec<P = ParamValues> = PlotExtras<P> &
   (
   /** Columns against t over the last `window` seconds. */
   | { readonly kind: 'series'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[]; readonly yLabel: string; readonly window?: number; readonly logY?: boolean }
@@ -23,11 +24,11 @@ export type PlotSpec = PlotExtras &
       readonly title: string;
       readonly xLabel: string;
       readonly yLabel: string;
-      traces(data: PlotData): object[];
+      traces(data: PlotData<P>): object[];
       /** Show the traces' names (those with showlegend: false stay out). */
       readonly legend?: boolean;
       /** Changes only when the traces would (a sweep's progress): an unchanged plot is not redrawn. */
-      revision?(data: PlotData): unknown;
+      revision?(data: PlotData<P>): unknown;
     }
   );
 
@@ -44,14 +45,14 @@ function loadPlotly(): Promise<PlotlyModule> {
   return plotlyPromise;
 }
 
-export interface PlotData {
+export interface PlotData<P = ParamValues> {
   readonly history: SampleHistory;
   readonly events: readonly EventRecord[];
   /** Observables' values at t = 0 of the current run, for drift. */
   readonly initial: ReadonlyMap<string, number>;
   /** The newest state the worker sent (for custom plots), and the run's parameters. */
   readonly state: Float64Array | null;
-  readonly params: ParamValues;
+  readonly params: P;
 }
 
 /**

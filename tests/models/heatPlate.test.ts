@@ -1,13 +1,12 @@
 import { lusolve, matrix } from 'mathjs';
 import { describe, expect, it } from 'vitest';
-import { defaultParams } from '../../src/core/params';
 import { runModel } from '../../src/engine/run';
-import { heatPlate } from '../../src/models/heat-plate/model';
+import { heatPlate, plateParams } from '../../src/models/heat-plate/model';
 import { type Boundaries, GridOperator } from '../../src/pde/gridOperator';
 import { SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../../src/pde/linearSolvers';
 import { Multigrid } from '../../src/pde/multigrid';
 
-const defaults = defaultParams(heatPlate.params);
+const defaults = plateParams.defaults;
 const allEdges = (values: Record<string, number | string>) =>
   Object.fromEntries(['left', 'right', 'bottom', 'top'].flatMap((edge) => Object.entries(values).map(([key, value]) => [`${key}_${edge}`, value])));
 

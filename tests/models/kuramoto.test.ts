@@ -1,13 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import type { ParamValues } from '../../src/core/model';
-import { defaultParams, parseParam, findSpec } from '../../src/core/params';
+import { parseParam, findSpec } from '../../src/core/params';
 import { runModel } from '../../src/engine/run';
 import { runSweepJob } from '../../src/engine/sweep';
 import { Coupling, pairwiseCoupling } from '../../src/models/kuramoto/coupling';
 import { criticalCoupling, oscillators, quantile, standardNormalQuantile } from '../../src/models/kuramoto/frequencies';
-import { kuramoto } from '../../src/models/kuramoto/model';
+import { kuramoto, kuramotoParams } from '../../src/models/kuramoto/model';
 
-const base = defaultParams(kuramoto.params);
+const base = kuramotoParams.defaults;
 const rk4 = (dt: number) => ({ method: 'rk4' as const, rtol: 1e-6, atol: 1e-8, dt });
 
 /** Time average of r over [from, tEnd]. */

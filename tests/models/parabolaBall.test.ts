@@ -1,9 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { defaultParams } from '../../src/core/params';
 import { runModel } from '../../src/engine/run';
-import { NAIVE_STEP, parabolaBall, reflect } from '../../src/models/parabola-ball/model';
+import { NAIVE_STEP, ballParams, parabolaBall, reflect } from '../../src/models/parabola-ball/model';
 
-const defaults = defaultParams(parabolaBall.params);
+const defaults = ballParams.defaults;
 const run = (overrides: Record<string, number>, tEnd: number, every = 0.5) =>
   runModel(parabolaBall, { ...defaults, ...overrides }, { tEnd, every, solver: parabolaBall.solverDefaults });
 

@@ -1,10 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { defaultParams } from '../../src/core/params';
 import { type RunResult, runModel } from '../../src/engine/run';
 import { equalArea } from '../../src/models/power-grid/equalArea';
-import { powerGrid } from '../../src/models/power-grid/model';
+import { gridParams, powerGrid } from '../../src/models/power-grid/model';
 
-const base = defaultParams(powerGrid.params);
+const base = gridParams.defaults;
 const undamped = { ...base, D1: 0, D2: 0 };
 const column = (result: RunResult, name: string) => result.rows.map((row) => row[result.columns.indexOf(name)]!);
 const noFault = { t_fault: 10000, t_clear: 10000 };
@@ -44,7 +43,7 @@ describe('power-grid: the equal-area criterion (D = 0, full outage)', () => {
   const criticalTime = Math.sqrt((2 * 0.5 * (criticalAngle - delta0)) / P);
 
   it('gives the closed-form critical clearing angle and time', () => {
-    const analysis = powerGrid.analysis!({ ...undamped, P1: P, P2: -P }).equalArea as ReturnType<typeof equalArea>;
+    const analysis = powerGrid.analysis!({ ...undamped, P1: P, P2: -P }).equalArea;
     expect(analysis!.criticalAngle).toBeCloseTo(criticalAngle, 12);
     expect(analysis!.criticalTime).toBeCloseTo(criticalTime, 12);
   });

@@ -1,9 +1,9 @@
 import { describe, expect, it } from 'vitest';
-import { applyPreset, defaultParams } from '../../src/core/params';
+import { applyPreset } from '../../src/core/params';
 import { runModel } from '../../src/engine/run';
-import { pulleyChaos } from '../../src/models/pulley-chaos/model';
+import { pulleyChaos, pulleyParams } from '../../src/models/pulley-chaos/model';
 
-const defaults = defaultParams(pulleyChaos.params);
+const defaults = pulleyParams.defaults;
 const solver = pulleyChaos.solverDefaults;
 
 /** Angular frequency from the mean spacing of upward zero crossings of x1. */
@@ -28,7 +28,7 @@ describe('pulley-chaos', () => {
   }
 
   it('reports the linear frequencies in its analysis', () => {
-    const analysis = pulleyChaos.analysis!({ ...defaults, omega: 2 }) as { linearFrequencies: { symmetric: number; antisymmetric: number } };
+    const analysis = pulleyChaos.analysis!({ ...defaults, omega: 2 });
     expect(analysis.linearFrequencies.symmetric).toBe(4);
     expect(analysis.linearFrequencies.antisymmetric).toBeCloseTo(2 * Math.sqrt(6), 14);
   });

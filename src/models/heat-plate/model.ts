@@ -1,85 +1,119 @@
-import { type FieldModel, type ParamSpec, type ParamValues, numberParam } from '../../core/model';
+import type { FieldModel } from '../../core/model';
+import { type ParamBuilder, type ParamsOf, choice, defineParams, int, num } from '../../core/paramBuilders';
 import { type Boundaries, type BoundaryKind, EDGES, type EdgeName } from '../../pde/gridOperator';
-import type { SolverName } from '../../pde/linearSolvers';
-import { FOURIER_LIMIT, HeatPlate, type InitialShape, type PlateSettings, type Scheme, explicitLimit, fourierNumber, gridSpacing } from './plate';
+import { FOURIER_LIMIT, HeatPlate, type PlateSettings, explicitLimit, fourierNumber, gridSpacing } from './plate';
 
 const EDGE_LABEL: Record<EdgeName, string> = { left: 'Left', right: 'Right', bottom: 'Bottom', top: 'Top' };
 
+
+type EdgeControls<E extends EdgeName> = { readonly [K in `bc_${E}`]: ParamBuilder<BoundaryKind> } & {
+  readonly [K in `T_${E}` | `q_${E}` | `h_${E}` | `Tinf_${E}`]: ParamBuilder<number>;
+};
+
 /** The five controls of one edge; each shows only where its condition uses it. */
-function edgeParams(edge: EdgeName): ParamSpec[] {
-  const kindIs = (kind: BoundaryKind) => (p: ParamValues) => p[`bc_${edge}`] === kind;
+function edgeParams<E extends EdgeName>(edge: E): EdgeControls<E> {
   const label = EDGE_LABEL[edge];
-  return [
-    { name: `bc_${edge}`, label: `${label} edge`, unit: '', kind: 'choice', choices: ['dirichlet', 'neumann', 'robin'], default: 'dirichlet', group: 'boundary' },
-    { name: `T_${edge}`, label: `${label}: temperature`, unit: '°C', kind: 'number', min: -100, max: 1000, default: edge === 'bottom' ? 100 : 0, group: 'boundary', relevantWhen: kindIs('dirichlet') },
-    { name: `q_${edge}`, label: `${label}: inward flux (0 = insulated)`, unit: 'W/m²', kind: 'number', min: -1e6, max: 1e6, default: 0, group: 'boundary', relevantWhen: kindIs('neumann') },
-    { name: `h_${edge}`, label: `${label}: film coefficient h`, unit: 'W/m²/K', kind: 'number', min: 0, max: 1e5, default: 10, group: 'boundary', relevantWhen: kindIs('robin') },
-    { name: `Tinf_${edge}`, label: `${label}: ambient T∞`, unit: '°C', kind: 'number', min: -100, max: 1000, default: 0, group: 'boundary', relevantWhen: kindIs('robin') },
-  ];
+  return {
+    [`bc_${edge}`]: choice(['dirichlet', 'neumann', 'robin'] as const, { label: `${label} edge`, default: 'dirichlet', group: 'boundary' }),
+    [`T_${edge}`]: num({ label: `${label}: temperature`, unit: '°C', min: -100, max: 1000, default: edge === 'bottom' ? 100 : 0, group: 'boundary' }),
+    [`q_${edge}`]: num({ label: `${label}: inward flux (0 = insulated)`, unit: 'W/m²', min: -1e6, max: 1e6, default: 0, group: 'boundary' }),
+    [`h_${edge}`]: num({ label: `${label}: film coefficient h`, unit: 'W/m²/K', min: 0, max: 1e5, default: 10, group: 'boundary' }),
+    [`Tinf_${edge}`]: num({ label: `${label}: ambient T∞`, unit: '°C', min: -100, max: 1000, default: 0, group: 'boundary' }),
+  } as EdgeControls<E>;
 }
 
-export function plateSettings(p: ParamValues): PlateSettings {
-  const conductivity = numberParam(p, 'k');
+type EdgeKinds = { readonly [K in `bc_${EdgeName}`]: BoundaryKind };
+/** Each edge's value controls show where its condition reads them. */
+function edgeRelevance<E extends EdgeName>(edge: E) {
+  const kindIs = (kind: BoundaryKind) => (p: EdgeKinds) => p[`bc_${edge}`] === kind;
+  type Shown = (p: EdgeKinds) => boolean;
+  return { [`T_${edge}`]: kindIs('dirichlet'), [`q_${edge}`]: kindIs('neumann'), [`h_${edge}`]: kindIs('robin'), [`Tinf_${edge}`]: kindIs('robin') } as {
+    readonly [K in `T_${E}` | `q_${E}` | `h_${E}` | `Tinf_${E}`]: Shown;
+  };
+}
+
+const implicit = (p: { readonly scheme: string }) => p.scheme !== 'explicit';
+
+export const plateParams = defineParams(
+  {
+    Lx: num({ label: 'Width Lx', unit: 'm', min: 0.01, max: 10, default: 1, group: 'physical' }),
+    Ly: num({ label: 'Height Ly', unit: 'm', min: 0.01, max: 10, default: 1, group: 'physical' }),
+    alpha: num({ label: 'Diffusivity α', unit: 'm²/s', min: 1e-7, max: 1, default: 1e-4, scale: 'log', group: 'physical' }),
+    k: num({ label: 'Conductivity k', unit: 'W/m/K', min: 0.01, max: 500, default: 1, scale: 'log', group: 'physical' }),
+    T0: num({ label: 'Initial temperature T₀', unit: '°C', min: -100, max: 1000, default: 0, group: 'initial' }),
+    ic: choice(['uniform', 'sine', 'hot-spot'] as const, { label: 'Initial shape', default: 'uniform', group: 'initial' }),
+    nx: int({ label: 'Nodes in x', min: 3, max: 1025, default: 65, group: 'numerics' }),
+    ny: int({ label: 'Nodes in y', min: 3, max: 1025, default: 65, group: 'numerics' }),
+    scheme: choice(['explicit', 'implicit', 'crank-nicolson'] as const, { label: 'Time scheme', default: 'crank-nicolson', group: 'numerics' }),
+    dt: num({ label: 'Time step Δt (0 = explicit limit)', unit: 's', min: 0, max: 1e6, default: 0, scale: 'log', group: 'numerics' }),
+    solver: choice(['jacobi', 'gauss-seidel', 'sor', 'cg', 'multigrid'] as const, { label: 'Linear solver', default: 'multigrid', group: 'numerics' }),
+    sor_omega: num({ label: 'SOR ω', min: 1, max: 1.99, default: 1.8, group: 'numerics' }),
+    tol: num({ label: 'Solver tolerance', min: 1e-12, max: 1e-2, default: 1e-8, scale: 'log', group: 'numerics' }),
+    ...edgeParams('left'),
+    ...edgeParams('right'),
+    ...edgeParams('bottom'),
+    ...edgeParams('top'),
+  },
+  { solver: implicit, sor_omega: (p) => implicit(p) && p.solver === 'sor', tol: implicit, ...edgeRelevance('left'), ...edgeRelevance('right'), ...edgeRelevance('bottom'), ...edgeRelevance('top') },
+);
+export type PlateParams = ParamsOf<typeof plateParams>;
+
+export function plateSettings(p: PlateParams): PlateSettings {
+  const conductivity = p.k;
   const boundaries = Object.fromEntries(
     EDGES.map((edge) => [
       edge,
       {
-        kind: p[`bc_${edge}`] as BoundaryKind,
-        temperature: numberParam(p, `T_${edge}`),
-        flux: numberParam(p, `q_${edge}`),
-        beta: numberParam(p, `h_${edge}`) / conductivity,
-        ambient: numberParam(p, `Tinf_${edge}`),
+        kind: p[`bc_${edge}`],
+        temperature: p[`T_${edge}`],
+        flux: p[`q_${edge}`],
+        beta: p[`h_${edge}`] / conductivity,
+        ambient: p[`Tinf_${edge}`],
       },
     ]),
   ) as unknown as Boundaries;
   return {
-    nx: numberParam(p, 'nx'),
-    ny: numberParam(p, 'ny'),
-    Lx: numberParam(p, 'Lx'),
-    Ly: numberParam(p, 'Ly'),
-    alpha: numberParam(p, 'alpha'),
+    nx: p.nx,
+    ny: p.ny,
+    Lx: p.Lx,
+    Ly: p.Ly,
+    alpha: p.alpha,
     conductivity,
-    scheme: p.scheme as Scheme,
-    solver: p.solver as SolverName,
-    sorOmega: numberParam(p, 'sor_omega'),
-    tol: numberParam(p, 'tol'),
-    dt: numberParam(p, 'dt'),
-    T0: numberParam(p, 'T0'),
-    initial: p.ic as InitialShape,
+    scheme: p.scheme,
+    solver: p.solver,
+    sorOmega: p.sor_omega,
+    tol: p.tol,
+    dt: p.dt,
+    T0: p.T0,
+    initial: p.ic,
     boundaries,
   };
 }
 
-const implicit = (p: ParamValues) => p.scheme !== 'explicit';
-const allEdges = (values: (edge: EdgeName) => ParamValues) => Object.assign({}, ...EDGES.map(values)) as ParamValues;
+export function plateAnalysis(p: PlateParams) {
+  const settings = plateSettings(p);
+  const { dx, dy } = gridSpacing(settings);
+  const limit = explicitLimit(settings);
+  const dt = settings.dt > 0 ? settings.dt : limit;
+  return { dx, dy, dt, explicitLimit: limit, fourier: fourierNumber(settings, dt), fourierLimit: FOURIER_LIMIT };
+}
+export type PlateAnalysis = ReturnType<typeof plateAnalysis>;
+
+/** Preset values given to every edge at once. */
+const allEdges = (values: (edge: EdgeName) => Partial<PlateParams>) => Object.assign({}, ...EDGES.map(values)) as Partial<PlateParams>;
 
 /**
  * The largest grid the page offers: 1025² is 8 MB a field, which the worker can step but a frame
  * cannot ship 60 times a second; the command line takes the full range.
  */
-export const heatPlate: FieldModel = {
+export const heatPlate: FieldModel<PlateParams, PlateAnalysis> = {
   kind: 'field',
   id: 'heat-plate',
   title: 'Heat conduction in a plate',
   chapter: '7',
   chapterTitle: 'Heat transfer and reaction kinetics',
   summary: 'A 2-D plate by explicit, implicit and Crank–Nicolson steps, any mix of boundary conditions, and five linear solvers up to multigrid.',
-  params: [
-    { name: 'Lx', label: 'Width Lx', unit: 'm', kind: 'number', min: 0.01, max: 10, default: 1, group: 'physical' },
-    { name: 'Ly', label: 'Height Ly', unit: 'm', kind: 'number', min: 0.01, max: 10, default: 1, group: 'physical' },
-    { name: 'alpha', label: 'Diffusivity α', unit: 'm²/s', kind: 'number', min: 1e-7, max: 1, default: 1e-4, scale: 'log', group: 'physical' },
-    { name: 'k', label: 'Conductivity k', unit: 'W/m/K', kind: 'number', min: 0.01, max: 500, default: 1, scale: 'log', group: 'physical' },
-    { name: 'T0', label: 'Initial temperature T₀', unit: '°C', kind: 'number', min: -100, max: 1000, default: 0, group: 'initial' },
-    { name: 'ic', label: 'Initial shape', unit: '', kind: 'choice', choices: ['uniform', 'sine', 'hot-spot'], default: 'uniform', group: 'initial' },
-    { name: 'nx', label: 'Nodes in x', unit: '', kind: 'integer', min: 3, max: 1025, default: 65, group: 'numerics' },
-    { name: 'ny', label: 'Nodes in y', unit: '', kind: 'integer', min: 3, max: 1025, default: 65, group: 'numerics' },
-    { name: 'scheme', label: 'Time scheme', unit: '', kind: 'choice', choices: ['explicit', 'implicit', 'crank-nicolson'], default: 'crank-nicolson', group: 'numerics' },
-    { name: 'dt', label: 'Time step Δt (0 = explicit limit)', unit: 's', kind: 'number', min: 0, max: 1e6, default: 0, scale: 'log', group: 'numerics' },
-    { name: 'solver', label: 'Linear solver', unit: '', kind: 'choice', choices: ['jacobi', 'gauss-seidel', 'sor', 'cg', 'multigrid'], default: 'multigrid', group: 'numerics', relevantWhen: implicit },
-    { name: 'sor_omega', label: 'SOR ω', unit: '', kind: 'number', min: 1, max: 1.99, default: 1.8, group: 'numerics', relevantWhen: (p) => implicit(p) && p.solver === 'sor' },
-    { name: 'tol', label: 'Solver tolerance', unit: '', kind: 'number', min: 1e-12, max: 1e-2, default: 1e-8, scale: 'log', group: 'numerics', relevantWhen: implicit },
-    ...EDGES.flatMap(edgeParams),
-  ],
+  params: plateParams.specs,
   presets: [
     { name: 'hot-base', label: 'Heat source at the base (bottom 100 °C)', values: {} },
     { name: 'sine-decay', label: 'Sine mode decaying, all edges 0 °C', values: { ic: 'sine', T0: 100, T_bottom: 0 } },
@@ -102,20 +136,14 @@ export const heatPlate: FieldModel = {
   eventNames: [],
   defaults: { tEnd: 600, every: 10, speed: 200 },
   createRun: (params, options) => new HeatPlate(plateSettings(params), options),
-  analysis(p) {
-    const settings = plateSettings(p);
-    const { dx, dy } = gridSpacing(settings);
-    const limit = explicitLimit(settings);
-    const dt = settings.dt > 0 ? settings.dt : limit;
-    return { dx, dy, dt, explicitLimit: limit, fourier: fourierNumber(settings, dt), fourierLimit: FOURIER_LIMIT };
-  },
+  analysis: plateAnalysis,
   displayEvery(p) {
     // Every 20 steps, and at least every 10 s: plots fill in whether a step is 10 s or 10 ms.
-    const { dt } = this.analysis!(p) as { dt: number };
+    const { dt } = plateAnalysis(p);
     return Math.min(10, 20 * dt);
   },
   warnings(p) {
-    const { fourier, explicitLimit: limit, dt } = this.analysis!(p) as { fourier: number; explicitLimit: number; dt: number };
+    const { fourier, explicitLimit: limit, dt } = plateAnalysis(p);
     return p.scheme === 'explicit' && fourier > FOURIER_LIMIT
       ? [
           `Δt = ${dt.toPrecision(4)} s is above the explicit limit ${limit.toPrecision(4)} s: Fo = ${Number(fourier.toPrecision(3))} > ${FOURIER_LIMIT}. The explicit scheme will blow up, and the run stops when it does.`,

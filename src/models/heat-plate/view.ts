@@ -1,8 +1,8 @@
-import { numberParam, type ParamValues } from '../../core/model';
 import { EDGES } from '../../pde/gridOperator';
 import { h } from '../../ui/dom';
 import type { ModelView } from '../../ui/modelView';
 import type { Stage } from '../../ui/stage';
+import type { PlateAnalysis, PlateParams } from './model';
 
 /** Where the probe line is, as a fraction of the plate's height; the view's own state. */
 let probeFraction = 0.5;
@@ -34,11 +34,11 @@ function colour(fraction: number, out: Uint8ClampedArray, offset: number): void 
 }
 
 /** The colour scale: every temperature the parameters name, widened if the field leaves it. */
-function temperatureRange(p: ParamValues, field: Float64Array): [number, number] {
-  const values = [numberParam(p, 'T0'), 0];
+function temperatureRange(p: PlateParams, field: Float64Array): [number, number] {
+  const values = [p.T0, 0];
   for (const edge of EDGES) {
-    if (p[`bc_${edge}`] === 'dirichlet') values.push(numberParam(p, `T_${edge}`));
-    if (p[`bc_${edge}`] === 'robin') values.push(numberParam(p, `Tinf_${edge}`));
+    if (p[`bc_${edge}`] === 'dirichlet') values.push(p[`T_${edge}`]);
+    if (p[`bc_${edge}`] === 'robin') values.push(p[`Tinf_${edge}`]);
   }
   let lo = Math.min(...values);
   let hi = Math.max(...values);
@@ -114,19 +114,15 @@ function drawIsotherms(stage: Stage, field: Float64Array, nx: number, ny: number
   context.stroke();
 }
 
-export const view: ModelView = {
+export const view: ModelView<PlateParams, PlateAnalysis> = {
   world(p) {
-    const Lx = numberParam(p, 'Lx');
-    const Ly = numberParam(p, 'Ly');
+    const { Lx, Ly } = p;
     // Room on the right for the colour bar.
     return { xMin: -0.04 * Lx, xMax: Lx * 1.28, yMin: -0.05 * Ly, yMax: Ly * 1.05 };
   },
   draw({ stage, state, params }) {
     const context = stage.begin('#ffffff');
-    const nx = numberParam(params, 'nx');
-    const ny = numberParam(params, 'ny');
-    const Lx = numberParam(params, 'Lx');
-    const Ly = numberParam(params, 'Ly');
+    const { nx, ny, Lx, Ly } = params;
     if (state.length !== nx * ny) return;
     const [lo, hi] = temperatureRange(params, state);
     // One image pixel per node, or per every k-th node on grids finer than the screen shows.
@@ -208,9 +204,7 @@ export const view: ModelView = {
     return h('div', { class: 'tools' }, mode, h('label', {}, 'value ', value), h('label', {}, 'radius (m) ', radius));
   },
   pointer(event, context) {
-    const p = context.params();
-    const Lx = numberParam(p, 'Lx');
-    const Ly = numberParam(p, 'Ly');
+    const { Lx, Ly } = context.params();
     const inside = event.x >= 0 && event.x <= Lx && event.y >= 0 && event.y <= Ly;
     if (event.phase === 'up') {
       const used = draggingProbe || painting;
@@ -239,10 +233,7 @@ export const view: ModelView = {
       xLabel: 'x (m)',
       yLabel: 'T (°C)',
       traces({ state, params }) {
-        const nx = numberParam(params, 'nx');
-        const ny = numberParam(params, 'ny');
-        const Lx = numberParam(params, 'Lx');
-        const Ly = numberParam(params, 'Ly');
+        const { nx, ny, Lx, Ly } = params;
         if (!state || state.length !== nx * ny) return [];
         const j = Math.round(probeFraction * (ny - 1));
         const x = Array.from({ length: nx }, (_, i) => (i * Lx) / (nx - 1));
@@ -261,7 +252,7 @@ export const view: ModelView = {
     String.raw`\text{Neumann: } -k\,\partial_n T = -q_{\text{in}},\qquad \text{Robin: } -k\,\partial_n T = h\,(T - T_\infty),\qquad \mathrm{Fo} = \frac{\alpha\,\Delta t}{2}\Big(\frac{1}{\Delta x^2} + \frac{1}{\Delta y^2}\Big) \le \tfrac14`,
   ],
   notes(p, analysis) {
-    const a = analysis as { dx: number; dy: number; dt: number; explicitLimit: number; fourier: number; fourierLimit: number };
+    const a = analysis;
     const f = (v: number) => Number(v.toPrecision(4));
     const explicit = p.scheme === 'explicit';
     return `<h3>Grid and time step</h3>

@@ -1,21 +1,20 @@
-import { type ParamSpec, type ParamValues, numberParam } from '../../core/model';
-import { defaultParams } from '../../core/params';
+import { defineParams, int, num } from '../../core/paramBuilders';
 import type { SweepJob, SweepOutcome } from '../../engine/sweep';
 import { SweepPool, browserSweepWorker } from '../../engine/sweepPool';
 import { ParamControl } from '../../ui/controls';
 import { formatNumber, h } from '../../ui/dom';
 import type { ModelView } from '../../ui/modelView';
-import { criticalCouplingOf, kuramoto, oscillatorsOf } from './model';
+import { type KuramotoAnalysis, type KuramotoParams, criticalCouplingOf, kuramoto, kuramotoState, meanFieldTheoryHolds, oscillatorsOf, phaseVelocities } from './model';
 
 /** Colours from the slowest (violet) to the fastest (dark red) natural frequency, by rank: every one dark enough to see on white. */
 const PALETTE = ['#30123b', '#4145ab', '#4675ed', '#39a2fc', '#1bcfd4', '#24b383', '#4aa83a', '#a3b21c', '#e0a021', '#f36315', '#d02f05', '#7a0403'];
 
 /**
  * What the view derives once per parameter set: the natural frequencies, the oscillators grouped
- * by colour (one canvas path a colour), each one's rank, and a system to evaluate θ̇ with.
+ * by colour (one canvas path a colour), each one's rank, and the model's θ̇ of a state.
  */
 interface Setup {
-  readonly params: ParamValues;
+  readonly params: KuramotoParams;
   readonly n: number;
   readonly omega: Float64Array;
   /** Oscillator indices sorted by colour; colour c owns members[starts[c]..starts[c + 1]). */
@@ -23,15 +22,16 @@ interface Setup {
   readonly starts: Int32Array;
   /** Rank of ωi among all, in [0, 1]. */
   readonly rank: Float64Array;
-  readonly rates: Float64Array;
-  readonly derivative: (t: number, y: Float64Array, dydt: Float64Array) => void;
+  readonly velocities: (state: Float64Array) => Float64Array;
+  /** Where the phases start in the state. */
+  readonly theta: number;
 }
 
 let setup: Setup | null = null;
 
-function setupFor(params: ParamValues): Setup {
+function setupFor(params: KuramotoParams): Setup {
   if (setup && setup.params === params) return setup;
-  const n = numberParam(params, 'N');
+  const n = params.N;
   const { omega } = oscillatorsOf(params);
   const order = Array.from({ length: n }, (_, i) => i).sort((a, b) => omega[a]! - omega[b]!);
   const rank = new Float64Array(n);
@@ -41,21 +41,9 @@ function setupFor(params: ParamValues): Setup {
   for (let c = 0; c <= colours; c++) starts[c] = Math.round((c * n) / colours);
   // Sorted by ω, the colour groups are consecutive runs of the order.
   const members = Int32Array.from(order);
-  const system = kuramoto.create(params);
-  // Rates are only evaluated without inertia (with it, θ̇ is half the state), when the state is θ alone.
-  setup = { params, n, omega, members, starts, rank, rates: new Float64Array(n), derivative: system.derivative };
+  setup = { params, n, omega, members, starts, rank, velocities: phaseVelocities(params, omega), theta: kuramotoState(params).offset.theta };
   return setup;
 }
-
-/** θ̇ of every oscillator now: the state's second half with inertia, f(θ) without. */
-function instantaneousFrequencies(s: Setup, state: Float64Array): Float64Array {
-  if (numberParam(s.params, 'M') > 0) return state.subarray(s.n, 2 * s.n);
-  s.derivative(0, state, s.rates);
-  return s.rates;
-}
-
-/** Kuramoto's r∞ = √(1 − Kc/K) is for the Lorentzian, all-to-all, first order. */
-const meanFieldTheoryHolds = (p: ParamValues) => p.dist === 'lorentzian' && p.coupling === 'all' && numberParam(p, 'M') === 0;
 
 // --- the r∞(K) sweep ---------------------------------------------------------------------------
 
@@ -74,15 +62,17 @@ let sweepRevision = 0;
 let pool: SweepPool | null = null;
 
 const cores = typeof navigator !== 'undefined' ? Math.max(1, navigator.hardwareConcurrency || 1) : 1;
-const sweepSpecs: ParamSpec[] = [
-  { name: 'K_max', label: 'K up to', unit: 'rad/s', kind: 'number', min: 0.01, max: 10, default: 3 },
-  { name: 'count', label: 'values of K', unit: '', kind: 'integer', min: 2, max: 200, default: 20 },
-  { name: 't_end', label: 'run length', unit: 's', kind: 'number', min: 1, max: 10000, default: 200 },
-  { name: 'workers', label: 'workers', unit: '', kind: 'integer', min: 1, max: cores, default: cores },
-];
-const sweepSettings = defaultParams(sweepSpecs);
+const sweepParams = defineParams({
+  K_max: num({ label: 'K up to', unit: 'rad/s', min: 0.01, max: 10, default: 3 }),
+  count: int({ label: 'values of K', min: 2, max: 200, default: 20 }),
+  t_end: num({ label: 'run length', unit: 's', min: 1, max: 10000, default: 200 }),
+  workers: int({ label: 'workers', min: 1, max: cores, default: cores }),
+});
+const sweepSpecs = sweepParams.specs;
+type SweepName = keyof typeof sweepParams.defaults;
+const sweepSettings: Record<SweepName, number> = { ...sweepParams.defaults };
 
-function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTMLElement {
+function sweepTool(context: Parameters<NonNullable<KuramotoView['tools']>>[0]): HTMLElement {
   const status = h('p', { class: 'sweep-status', 'data-testid': 'sweep-status', role: 'status' });
   const error = h('p', { class: 'sweep-error', role: 'alert', 'data-testid': 'sweep-error', hidden: true });
   const progress = h('progress', { 'data-testid': 'sweep-progress', max: 1, value: 0, 'aria-label': 'Sweep progress' });
@@ -91,10 +81,11 @@ function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTM
     (spec) =>
       new ParamControl(
         spec,
-        sweepSettings[spec.name]!,
+        sweepSettings[spec.name as SweepName],
         {
+          // The control has parsed the value against its spec: a number in range.
           change: (name, value) => {
-            sweepSettings[name] = value;
+            sweepSettings[name as SweepName] = value as number;
             error.hidden = true;
           },
           reject: (message) => {
@@ -115,10 +106,7 @@ function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTM
   start.addEventListener('click', () => {
     if (pool) return finish('Sweep cancelled.');
     const params = context.params();
-    const count = numberParam(sweepSettings, 'count');
-    const kMax = numberParam(sweepSettings, 'K_max');
-    const tEnd = numberParam(sweepSettings, 't_end');
-    const workers = numberParam(sweepSettings, 'workers');
+    const { count, K_max: kMax, t_end: tEnd, workers } = sweepSettings;
     const K = Array.from({ length: count }, (_, i) => (kMax * i) / (count - 1));
     const jobs: SweepJob[] = K.map((value) => ({
       modelId: kuramoto.id,
@@ -135,7 +123,7 @@ function sweepTool(context: Parameters<NonNullable<ModelView['tools']>>[0]): HTM
       outcomes: [],
       Kc: criticalCouplingOf(params),
       lorentzian: meanFieldTheoryHolds(params),
-      label: `N = ${params.N}, ${params.dist} γ = ${params.gamma}, ${params.coupling}${numberParam(params, 'M') > 0 ? `, M = ${params.M}` : ''}`,
+      label: `N = ${params.N}, ${params.dist} γ = ${params.gamma}, ${params.coupling}${params.M > 0 ? `, M = ${params.M}` : ''}`,
     };
     sweepResult = result;
     const started = performance.now();
@@ -242,7 +230,9 @@ const RADIUS = 1;
 /** The most dots drawn a frame. */
 const MAX_DOTS = 10000;
 
-export const view: ModelView = {
+type KuramotoView = ModelView<KuramotoParams, KuramotoAnalysis>;
+
+export const view: KuramotoView = {
   world: () => ({ xMin: -1.35, xMax: 1.35, yMin: -1.55, yMax: 1.3 }),
   draw({ stage, state, observables, params }) {
     const s = setupFor(params);
@@ -270,7 +260,7 @@ export const view: ModelView = {
       for (let m = s.starts[c]!; m < s.starts[c + 1]!; m += stride) {
         const i = s.members[m]!;
         const rho = radius + band * (s.rank[i]! - 0.5);
-        const theta = state[i]!;
+        const theta = state[s.theta + i]!;
         context.rect(cx + rho * Math.cos(theta) - size / 2, cy - rho * Math.sin(theta) - size / 2, size, size);
       }
       context.fill();
@@ -314,7 +304,7 @@ export const view: ModelView = {
     context.fillStyle = '#1a1a1a';
     context.font = '500 14px system-ui, sans-serif';
     context.fillText('slow   natural ω   fast', keyX + 2, 30);
-    drawPhaseStrip(stage, state, s.n);
+    drawPhaseStrip(stage, state.subarray(s.theta, s.theta + s.n), s.n);
   },
   plots: [
     {
@@ -326,7 +316,7 @@ export const view: ModelView = {
       legend: true,
       // r lives in [0, 1]: a fixed axis does not jump as it grows; the legend sits above the plot.
       layout: (p) => {
-        const K = numberParam(p, 'K');
+        const { K } = p;
         const Kc = criticalCouplingOf(p);
         const verdict = K > Kc ? 'above Kc: locking' : K < Kc ? 'below Kc: incoherent' : 'at Kc';
         return {
@@ -338,12 +328,12 @@ export const view: ModelView = {
         const t = history.column('t', history.length, 600);
         const r = history.column('r', history.length, 600);
         const Kc = criticalCouplingOf(params);
-        const K = numberParam(params, 'K');
+        const { K } = params;
         const span = t.length > 0 ? [t[0]!, t[t.length - 1]!] : [0, 1];
         const traces: object[] = [{ type: 'scatter', mode: 'lines', name: 'r', x: t, y: r, line: { color: '#1f5fbf', width: 2.5 } }];
         const level = (value: number, name: string, colour: string) => ({ type: 'scatter', mode: 'lines', name, x: span, y: [value, value], line: { color: colour, width: 2, dash: 'dash' } });
         if (meanFieldTheoryHolds(params) && K > Kc) traces.push(level(Math.sqrt(1 - Kc / K), `√(1 − Kc/K), Kc = ${formatNumber(Kc, 3)}`, '#d9480f'));
-        else if (K < Kc) traces.push(level(1 / Math.sqrt(numberParam(params, 'N')), `1/√N (K < Kc = ${formatNumber(Kc, 3)})`, '#495057'));
+        else if (K < Kc) traces.push(level(1 / Math.sqrt(params.N), `1/√N (K < Kc = ${formatNumber(Kc, 3)})`, '#495057'));
         return traces;
       },
     },
@@ -358,9 +348,8 @@ export const view: ModelView = {
       traces({ state, params }) {
         const s = setupFor(params);
         if (!state) return [];
-        const rates = instantaneousFrequencies(s, state);
-        const gamma = numberParam(params, 'gamma');
-        const K = numberParam(params, 'K');
+        const rates = s.velocities(state);
+        const { gamma, K } = params;
         // The distribution's body: the Lorentzian's tails run far out and would flatten the spike.
         const half = Math.max(gamma * (params.dist === 'uniform' ? 1.25 : 4), 0.2 + 0.1 * K);
         const bins = 61;
@@ -391,14 +380,14 @@ export const view: ModelView = {
       revision: () => (sweepResult ? `${sweepRevision}:${sweepResult.outcomes.filter((outcome) => outcome !== undefined).length}` : 'none'),
       legend: true,
       layout: () => ({
-        xaxis: { range: [0, (sweepResult?.K.at(-1) ?? numberParam(sweepSettings, 'K_max')) * 1.03] },
+        xaxis: { range: [0, (sweepResult?.K.at(-1) ?? sweepSettings.K_max) * 1.03] },
         yaxis: { range: [0, 1.05] },
         // Top left stays empty: r∞ is small below Kc.
         legend: { orientation: 'v', x: 0.02, xanchor: 'left', y: 0.98, yanchor: 'top', bgcolor: 'rgba(255,255,255,0.85)' },
       }),
       traces() {
         if (!sweepResult)
-          return [{ type: 'scatter', mode: 'text', x: [numberParam(sweepSettings, 'K_max') / 2], y: [0.5], text: ['Open “Sweep” under the ring and run it'], textfont: { size: 16, color: '#495057' }, hoverinfo: 'skip', showlegend: false }];
+          return [{ type: 'scatter', mode: 'text', x: [sweepSettings.K_max / 2], y: [0.5], text: ['Open “Sweep” under the ring and run it'], textfont: { size: 16, color: '#495057' }, hoverinfo: 'skip', showlegend: false }];
         const { K, outcomes, Kc, lorentzian, label } = sweepResult;
         const shown = K.map((k, i) => [k, outcomes[i]] as const).filter(([, outcome]) => outcome !== undefined);
         const traces: object[] = [
@@ -428,12 +417,12 @@ export const view: ModelView = {
     String.raw`K_c = \frac{2}{\pi g(0)}:\quad \text{uniform } \tfrac{4\gamma}{\pi},\quad \text{normal } \gamma\sqrt{8/\pi},\quad \text{Lorentzian } 2\gamma;\qquad r_\infty = \sqrt{1 - K_c/K}\ \text{(Lorentzian)}`,
   ],
   notes(p, analysis) {
-    const Kc = analysis.Kc as number;
-    const K = numberParam(p, 'K');
+    const { Kc } = analysis;
+    const { K } = p;
     const f = (v: number) => formatNumber(v, 4);
     return `<h3>What to look for</h3>
       <p data-testid="kc">For this distribution the critical coupling is <b>Kc = ${f(Kc)}</b> rad/s; here K = ${f(K)}
-      (${K > Kc ? 'above' : K < Kc ? 'below' : 'right at'} it). Below Kc the phases stay spread and r only fluctuates, at about 1/√N = ${f(1 / Math.sqrt(numberParam(p, 'N')))}.
+      (${K > Kc ? 'above' : K < Kc ? 'below' : 'right at'} it). Below Kc the phases stay spread and r only fluctuates, at about 1/√N = ${f(1 / Math.sqrt(p.N))}.
       Above it, the oscillators whose natural frequency is within K·r of the centre lock into one cluster (the spike in the
       frequency histogram) and r grows${meanFieldTheoryHolds(p) && K > Kc ? ` towards √(1 − Kc/K) = ${f(Math.sqrt(1 - Kc / K))} for the Lorentzian` : ''}.</p>
       <p>Dots are coloured by natural frequency; past 300 oscillators they are spread over a band, slowest inside.

@@ -1,4 +1,6 @@
-import { type CompanionRun, type OdeModel, type ParamValues, numberParam } from '../../core/model';
+import type { CompanionRun, OdeModel } from '../../core/model';
+import { type ParamsOf, defineParams, num } from '../../core/paramBuilders';
+import { stateLayout } from '../../core/stateLayout';
 
 /**
  * A point ball under gravity above the floor y = a x², reflected at each impact.
@@ -11,12 +13,30 @@ import { type CompanionRun, type OdeModel, type ParamValues, numberParam } from 
  * makes it a sharp test of event location.
  */
 
+export const ballParams = defineParams({
+  a: num({ label: 'Floor curvature a', unit: '1/m', min: 0.1, max: 5, default: 1, group: 'physical' }),
+  g: num({ label: 'Gravity g', unit: 'm/s²', min: 0, max: 20, default: 9.81, group: 'physical' }),
+  e: num({ label: 'Restitution e', min: 0, max: 1, default: 1, group: 'physical' }),
+  x0: num({ label: 'x₀', unit: 'm', min: -2, max: 2, default: 0.3, group: 'initial' }),
+  y0: num({ label: 'y₀', unit: 'm', min: 0, max: 5, default: 1.5, group: 'initial' }),
+  vx0: num({ label: 'vx₀', unit: 'm/s', min: -5, max: 5, default: 0, group: 'initial' }),
+  vy0: num({ label: 'vy₀', unit: 'm/s', min: -5, max: 5, default: 0, group: 'initial' }),
+});
+export type BallParams = ParamsOf<typeof ballParams>;
+
+const STATE = ['x', 'y', 'vx', 'vy'] as const;
+export const ballState = stateLayout(STATE);
+const { x: X, y: Y, vx: VX, vy: VY } = ballState;
+
 function energy(g: number, y: Float64Array): number {
-  return 0.5 * (y[2]! * y[2]! + y[3]! * y[3]!) + g * y[1]!;
+  return 0.5 * (y[VX]! * y[VX]! + y[VY]! * y[VY]!) + g * y[Y]!;
 }
 
 function secondIntegral(a: number, g: number, y: Float64Array): number {
-  const [x, height, vx, vy] = y as unknown as [number, number, number, number];
+  const x = y[X]!;
+  const height = y[Y]!;
+  const vx = y[VX]!;
+  const vy = y[VY]!;
   const focus = 1 / (4 * a);
   const angular = x * vy - (height - focus) * vx;
   return vx * angular + 0.5 * g * x * x;
@@ -52,52 +72,60 @@ class NaiveBall implements CompanionRun {
     const s = this.state;
     const dt = NAIVE_STEP;
     while ((this.steps + 1) * dt <= time + 1e-12) {
-      s[0] = s[0]! + s[2]! * dt;
-      s[1] = s[1]! + s[3]! * dt - 0.5 * this.g * dt * dt;
-      s[3] = s[3]! - this.g * dt;
-      const floor = this.a * s[0]! * s[0]!;
-      if (s[1]! < floor) {
-        if (s[2]! * (-2 * this.a * s[0]!) + s[3]! < 0) reflect(this.a, this.e, s[0]!, s, 2);
-        s[1] = floor;
+      s[X] = s[X]! + s[VX]! * dt;
+      s[Y] = s[Y]! + s[VY]! * dt - 0.5 * this.g * dt * dt;
+      s[VY] = s[VY]! - this.g * dt;
+      const floor = this.a * s[X]! * s[X]!;
+      if (s[Y]! < floor) {
+        if (s[VX]! * (-2 * this.a * s[X]!) + s[VY]! < 0) reflect(this.a, this.e, s[X]!, s, VX);
+        s[Y] = floor;
       }
       this.steps++;
     }
   }
   values(out: Float64Array): void {
-    out[0] = this.state[0]!;
-    out[1] = this.state[1]!;
+    out[0] = this.state[X]!;
+    out[1] = this.state[Y]!;
     out[2] = energy(this.g, this.state);
     out[3] = secondIntegral(this.a, this.g, this.state);
   }
 }
 
-function initialState(p: ParamValues): Float64Array {
-  return Float64Array.of(numberParam(p, 'x0'), numberParam(p, 'y0'), numberParam(p, 'vx0'), numberParam(p, 'vy0'));
+function initialState(p: BallParams): Float64Array {
+  const y = new Float64Array(STATE.length);
+  y[X] = p.x0;
+  y[Y] = p.y0;
+  y[VX] = p.vx0;
+  y[VY] = p.vy0;
+  return y;
 }
 
-export const parabolaBall: OdeModel = {
+/** The highest the ball can rise, E/g, or null without gravity. */
+export function ceilingHeight(p: BallParams): number | null {
+  return p.g > 0 ? energy(p.g, initialState(p)) / p.g : null;
+}
+
+export function ballAnalysis(p: BallParams) {
+  const y0 = initialState(p);
+  return { focusHeight: 1 / (4 * p.a), E0: energy(p.g, y0), K0: secondIntegral(p.a, p.g, y0) };
+}
+export type BallAnalysis = ReturnType<typeof ballAnalysis>;
+
+export const parabolaBall: OdeModel<BallParams, BallAnalysis> = {
   kind: 'ode',
   id: 'parabola-ball',
   title: 'Elastic ball on a parabola',
   chapter: 'A',
   chapterTitle: 'The Art of Computer Simulation',
   summary: 'A ball dropped onto a parabola-shaped floor: impacts located exactly, against the naive step-and-reflect method.',
-  params: [
-    { name: 'a', label: 'Floor curvature a', unit: '1/m', kind: 'number', min: 0.1, max: 5, default: 1, group: 'physical' },
-    { name: 'g', label: 'Gravity g', unit: 'm/s²', kind: 'number', min: 0, max: 20, default: 9.81, group: 'physical' },
-    { name: 'e', label: 'Restitution e', unit: '', kind: 'number', min: 0, max: 1, default: 1, group: 'physical' },
-    { name: 'x0', label: 'x₀', unit: 'm', kind: 'number', min: -2, max: 2, default: 0.3, group: 'initial' },
-    { name: 'y0', label: 'y₀', unit: 'm', kind: 'number', min: 0, max: 5, default: 1.5, group: 'initial' },
-    { name: 'vx0', label: 'vx₀', unit: 'm/s', kind: 'number', min: -5, max: 5, default: 0, group: 'initial' },
-    { name: 'vy0', label: 'vy₀', unit: 'm/s', kind: 'number', min: -5, max: 5, default: 0, group: 'initial' },
-  ],
+  params: ballParams.specs,
   presets: [
     { name: 'default', label: 'Drop off-centre', values: {} },
     { name: 'vertical', label: 'Drop on the axis (1-D bouncing)', values: { x0: 0, y0: 1.5 } },
     { name: 'throw', label: 'Sideways throw', values: { x0: -1, y0: 2, vx0: 2, vy0: 1 } },
     { name: 'lossy', label: 'Lossy floor (e = 0.8)', values: { e: 0.8 } },
   ],
-  stateNames: ['x', 'y', 'vx', 'vy'],
+  stateNames: STATE,
   observableNames: ['E', 'K'],
   invariants: [
     { observable: 'E', conservedWhen: (p) => p.e === 1 },
@@ -107,25 +135,21 @@ export const parabolaBall: OdeModel = {
   defaults: { tEnd: 20, every: 0.01 },
   solverDefaults: { method: 'dopri5', rtol: 1e-9, atol: 1e-12, dt: 0.001 },
   checkParams(p) {
-    const a = numberParam(p, 'a');
-    const x0 = numberParam(p, 'x0');
-    const y0 = numberParam(p, 'y0');
+    const { a, x0, y0 } = p;
     const floor = a * x0 * x0;
     return y0 > floor
       ? null
       : `y0=${y0} is not above the floor at x0=${x0}: with a=${a} the floor there is at a·x0² = ${floor.toPrecision(4)} m, so y0 must be larger`;
   },
   create(p) {
-    const a = numberParam(p, 'a');
-    const g = numberParam(p, 'g');
-    const e = numberParam(p, 'e');
+    const { a, g, e } = p;
     return {
       initialState: () => initialState(p),
       derivative(_t, y, dydt) {
-        dydt[0] = y[2]!;
-        dydt[1] = y[3]!;
-        dydt[2] = 0;
-        dydt[3] = -g;
+        dydt[X] = y[VX]!;
+        dydt[Y] = y[VY]!;
+        dydt[VX] = 0;
+        dydt[VY] = -g;
       },
       observe(_t, y, out) {
         out[0] = energy(g, y);
@@ -140,13 +164,13 @@ export const parabolaBall: OdeModel = {
           direction: -1,
           action: 'jump',
           valueNames: ['x', 'y', 'vx', 'vy'],
-          value: (_t, y) => y[1]! - a * y[0]! * y[0]!,
+          value: (_t, y) => y[Y]! - a * y[X]! * y[X]!,
           values(_t, y, out) {
             out.set(y);
           },
           apply(t, y) {
-            const incoming = reflect(a, e, y[0]!, y, 2);
-            const speed = Math.hypot(y[2]!, y[3]!);
+            const incoming = reflect(a, e, y[X]!, y, VX);
+            const speed = Math.hypot(y[VX]!, y[VY]!);
             // An outgoing normal speed at round-off level means the ball now slides along the floor.
             return e * Math.abs(incoming) <= 1e-9 * Math.max(1, speed)
               ? `the ball stays on the floor at t = ${t.toFixed(6)} s (e = ${e}): this model covers flight and impacts, not sliding`
@@ -156,15 +180,10 @@ export const parabolaBall: OdeModel = {
       ],
     };
   },
-  analysis(p) {
-    const a = numberParam(p, 'a');
-    const g = numberParam(p, 'g');
-    const y0 = initialState(p);
-    return { focusHeight: 1 / (4 * a), E0: energy(g, y0), K0: secondIntegral(a, g, y0) };
-  },
+  analysis: ballAnalysis,
   companion: {
     title: 'Naive method: fixed step, detect penetration, reflect',
     columns: ['naive_x', 'naive_y', 'naive_E', 'naive_K'],
-    create: (p) => new NaiveBall(numberParam(p, 'a'), numberParam(p, 'g'), numberParam(p, 'e'), initialState(p)),
+    create: (p) => new NaiveBall(p.a, p.g, p.e, initialState(p)),
   },
 };

@@ -1,22 +1,19 @@
-import { numberParam } from '../../core/model';
 import type { ModelView } from '../../ui/modelView';
 import { fillCircle, strokeCurve } from '../../ui/stage';
+import { type BallAnalysis, type BallParams, ballState, ceilingHeight } from './model';
 
 const TRAIL = 90;
 
-export const view: ModelView = {
+export const view: ModelView<BallParams, BallAnalysis> = {
   world(p) {
-    const a = numberParam(p, 'a');
-    const g = numberParam(p, 'g');
-    const y0 = numberParam(p, 'y0');
-    const speed2 = numberParam(p, 'vx0') ** 2 + numberParam(p, 'vy0') ** 2;
+    const { a } = p;
     // The ball never rises above E/g; show that height and the floor up to it.
-    const top = Math.min(8, g > 0 ? y0 + speed2 / (2 * g) : y0 + 2) * 1.08 + 0.1;
-    const half = Math.min(8, Math.max(Math.abs(numberParam(p, 'x0')) + 0.3, Math.sqrt(top / a)));
+    const top = Math.min(8, ceilingHeight(p) ?? p.y0 + 2) * 1.08 + 0.1;
+    const half = Math.min(8, Math.max(Math.abs(p.x0) + 0.3, Math.sqrt(top / a)));
     return { xMin: -half, xMax: half, yMin: -0.15 * top, yMax: top };
   },
   draw({ stage, state, companion, params, history }) {
-    const a = numberParam(params, 'a');
+    const { a } = params;
     const context = stage.begin('#ffffff');
     const left = -20;
     const right = 20;
@@ -57,7 +54,7 @@ export const view: ModelView = {
       context.lineWidth = 3;
       context.stroke();
     }
-    fillCircle(stage, state[0]!, state[1]!, 10, '#1f5fbf', '#0b2e66');
+    fillCircle(stage, state[ballState.x]!, state[ballState.y]!, 10, '#1f5fbf', '#0b2e66');
 
     context.font = '600 17px system-ui, sans-serif';
     context.textBaseline = 'middle';
@@ -86,7 +83,7 @@ export const view: ModelView = {
     String.raw`E = \tfrac12\left(v_x^2 + v_y^2\right) + g y,\qquad K = v_x L + \tfrac12 g x^2,\quad L = x v_y - (y - f)\,v_x,\quad f = \frac{1}{4a}`,
   ],
   notes(p, analysis) {
-    const focus = Number(analysis.focusHeight).toPrecision(3);
+    const focus = analysis.focusHeight.toPrecision(3);
     return `<h3>Collision detection is the key</h3>
       <p>The blue ball's impacts are located: the solver finds the root of <i>y − a x²</i> on the
       step's continuous extension, to about 10<sup>−13</sup> s, and reflects the velocity there. The
@@ -97,6 +94,6 @@ export const view: ModelView = {
       <p>With <i>e</i> = 1 the gravitational billiard in a parabola is integrable: besides the energy
       <i>E</i>, the quantity <i>K</i> (built on the focus height <i>f</i> = ${focus} m) is conserved, and
       it only stays constant if every reflection happens at the true impact point.
-      ${numberParam(p, 'e') < 1 ? '<br><b>Here e &lt; 1, so neither E nor K is conserved.</b>' : ''}</p>`;
+      ${p.e < 1 ? '<br><b>Here e &lt; 1, so neither E nor K is conserved.</b>' : ''}</p>`;
   },
 };

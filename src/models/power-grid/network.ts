@@ -1,4 +1,4 @@
-import { type ParamValues, numberParam } from '../../core/model';
+import type { GridParams } from './model';
 
 /**
  * The machines and lines of a grid: machine i (1-based) is a generator (M1, D1, P1) when odd and a
@@ -17,23 +17,23 @@ export interface Network {
   readonly capacity: Float64Array;
 }
 
-export function networkOf(p: ParamValues): Network {
-  const n = numberParam(p, 'n');
+export function networkOf(p: GridParams): Network {
+  const { n } = p;
   const inertia = new Float64Array(n);
   const damping = new Float64Array(n);
   const power = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     const generator = i % 2 === 0;
-    inertia[i] = numberParam(p, generator ? 'M1' : 'M2');
-    damping[i] = numberParam(p, generator ? 'D1' : 'D2');
-    power[i] = numberParam(p, generator ? 'P1' : 'P2');
+    inertia[i] = generator ? p.M1 : p.M2;
+    damping[i] = generator ? p.D1 : p.D2;
+    power[i] = generator ? p.P1 : p.P2;
   }
   const lines: [number, number][] = [];
   if (n === 2) lines.push([0, 1]);
   else if (p.topology === 'ring') for (let i = 0; i < n; i++) lines.push([i, (i + 1) % n]);
   else if (p.topology === 'star') for (let i = 1; i < n; i++) lines.push([0, i]);
   else for (let i = 0; i < n; i++) for (let j = i + 1; j < n; j++) lines.push([i, j]);
-  const a = n === 2 ? numberParam(p, 'a12') : numberParam(p, 'a');
+  const a = n === 2 ? p.a12 : p.a;
   return {
     n,
     inertia,

@@ -1,32 +1,31 @@
-import { type ParamValues, numberParam } from '../../core/model';
 import { formatNumber } from '../../ui/dom';
 import type { ModelView } from '../../ui/modelView';
 import type { EqualArea } from './equalArea';
-import { equalAreaOf } from './model';
+import { type GridAnalysis, type GridParams, equalAreaOf, gridState } from './model';
 
 const GENERATOR = '#d9480f';
 const LOAD = '#1f5fbf';
 const degrees = (radians: number) => (radians * 180) / Math.PI;
 
 /** The equal-area figures of the parameters on screen, kept: the power–angle plot redraws often. */
-let cached: { params: ParamValues; criterion: EqualArea | null } | null = null;
-function criterion(params: ParamValues): EqualArea | null {
+let cached: { params: GridParams; criterion: EqualArea | null } | null = null;
+function criterion(params: GridParams): EqualArea | null {
   if (!cached || cached.params !== params) cached = { params, criterion: equalAreaOf(params) };
   return cached.criterion;
 }
 
 /** The fault's interval, shaded behind a plot against time. */
-function faultBand(params: ParamValues): Record<string, unknown> {
-  const from = numberParam(params, 't_fault');
-  const to = numberParam(params, 't_clear');
+function faultBand(params: GridParams): Record<string, unknown> {
+  const { t_fault: from, t_clear: to } = params;
   if (!(to > from)) return {};
   return { shapes: [{ type: 'rect', xref: 'x', yref: 'paper', x0: from, x1: to, y0: 0, y1: 1, fillcolor: 'rgba(201,42,42,0.14)', line: { width: 0 }, layer: 'below' }] };
 }
 
-export const view: ModelView = {
+export const view: ModelView<GridParams, GridAnalysis> = {
   world: () => ({ xMin: -1.45, xMax: 1.45, yMin: -1.3, yMax: 1.3 }),
   draw({ stage, t, state, params }) {
-    const n = numberParam(params, 'n');
+    const { n } = params;
+    const { delta: DELTA } = gridState(params).offset;
     const context = stage.begin('#ffffff');
     const cx = stage.screenX(0);
     const cy = stage.screenY(0);
@@ -43,8 +42,8 @@ export const view: ModelView = {
 
     if (n === 2) {
       // The angle between the two phasors: δ12.
-      const a1 = state[0]!;
-      const a2 = state[1]!;
+      const a1 = state[DELTA]!;
+      const a2 = state[DELTA + 1]!;
       context.strokeStyle = '#2b8a3e';
       context.lineWidth = 3;
       context.beginPath();
@@ -54,7 +53,7 @@ export const view: ModelView = {
     }
     context.lineCap = 'round';
     for (let i = n - 1; i >= 0; i--) {
-      const angle = state[i]!;
+      const angle = state[DELTA + i]!;
       const generator = i % 2 === 0;
       const length = radius * (generator ? 1 : 0.82);
       const x = cx + length * Math.cos(angle);
@@ -75,8 +74,7 @@ export const view: ModelView = {
       }
     }
 
-    const tFault = numberParam(params, 't_fault');
-    const tClear = numberParam(params, 't_clear');
+    const { t_fault: tFault, t_clear: tClear } = params;
     const faulted = tClear > tFault && t >= tFault && t < tClear;
     const cleared = tClear > tFault && t >= tClear;
     context.textBaseline = 'top';
@@ -85,7 +83,7 @@ export const view: ModelView = {
     context.fillText(faulted ? `FAULT: lines × ${params.fault_factor}` : cleared ? 'fault cleared' : tClear > tFault ? `fault at t = ${tFault} s` : 'no fault', 12, 10);
     context.fillStyle = '#1a1a1a';
     context.font = '500 16px system-ui, sans-serif';
-    if (n === 2) context.fillText(`δ₁₂ = ${formatNumber(state[0]! - state[1]!, 4)} rad = ${degrees(state[0]! - state[1]!).toFixed(1)}°`, 12, 34);
+    if (n === 2) context.fillText(`δ₁₂ = ${formatNumber(state[DELTA]! - state[DELTA + 1]!, 4)} rad = ${degrees(state[DELTA]! - state[DELTA + 1]!).toFixed(1)}°`, 12, 34);
     context.fillStyle = GENERATOR;
     context.fillText('● generators (odd)', stage.width - 170, 10);
     context.fillStyle = LOAD;
@@ -104,7 +102,7 @@ export const view: ModelView = {
       legend: true,
       layout: faultBand,
       traces({ history, params }) {
-        const n = numberParam(params, 'n');
+        const { n } = params;
         const t = history.column('t', history.length, 600);
         const colours = [GENERATOR, LOAD];
         return Array.from({ length: n }, (_, i) => ({
@@ -127,8 +125,8 @@ export const view: ModelView = {
       legend: true,
       // Room above the curve for a one-row legend inside the plot; the curves are labelled where they run.
       layout: (p) => {
-        const a = Math.max(numberParam(p, 'a12'), 0.1);
-        const f = numberParam(p, 'fault_factor');
+        const a = Math.max(p.a12, 0.1);
+        const f = p.fault_factor;
         const label = (x: number, y: number, text: string, color: string) => ({ x, y, text, showarrow: false, font: { size: 13, color }, xanchor: 'left', yanchor: 'bottom' });
         return {
           yaxis: { range: [-0.05 * a, 1.9 * a] },
@@ -138,10 +136,9 @@ export const view: ModelView = {
         };
       },
       traces({ history, events, params }) {
-        if (numberParam(params, 'n') !== 2)
+        if (params.n !== 2)
           return [{ type: 'scatter', mode: 'text', x: [1.5], y: [0.5], text: ['The equal-area criterion is for two machines'], textfont: { size: 15, color: '#495057' } }];
-        const a = numberParam(params, 'a12');
-        const f = numberParam(params, 'fault_factor');
+        const { a12: a, fault_factor: f } = params;
         const c = criterion(params);
         if (!c) return [{ type: 'scatter', mode: 'text', x: [1.5], y: [0.5], text: ['No equilibrium: P exceeds what the line carries'], textfont: { size: 15, color: '#495057' } }];
         const sign = c.peq < 0 ? -1 : 1;
@@ -191,11 +188,11 @@ export const view: ModelView = {
   ],
   notes(p, analysis) {
     const f = (v: number) => formatNumber(v, 4);
-    const c = analysis.equalArea as EqualArea | undefined;
-    const duration = numberParam(p, 't_clear') - numberParam(p, 't_fault');
-    const synchronous = analysis.synchronous as boolean;
+    const c = analysis.equalArea;
+    const duration = p.t_clear - p.t_fault;
+    const { synchronous } = analysis;
     let criterionText = '';
-    if (numberParam(p, 'n') !== 2) criterionText = '<p>With more than two machines there is no single power–angle curve: watch the frequency deviations.</p>';
+    if (p.n !== 2) criterionText = '<p>With more than two machines there is no single power–angle curve: watch the frequency deviations.</p>';
     else if (!c) criterionText = '<p data-testid="cct">No equilibrium: |P<sub>eq</sub>| ≥ a₁₂, so there is no operating point to lose.</p>';
     else if (c.criticalTime === null) criterionText = `<p data-testid="cct">δ₀ = ${f(c.delta0)} rad. The faulted lines still hold the machine before π − δ₀: it stays synchronous however long the fault lasts (for D = 0).</p>`;
     else {

@@ -1,4 +1,6 @@
-import { type OdeModel, numberParam } from '../../core/model';
+import type { OdeModel } from '../../core/model';
+import { type ParamsOf, defineParams, num } from '../../core/paramBuilders';
+import { stateLayout } from '../../core/stateLayout';
 
 /**
  * Two pulleys of mass m run on the parabolic cable y = x² + 1 and handle y = −x² − 1 (lengths in
@@ -9,20 +11,48 @@ import { type OdeModel, numberParam } from '../../core/model';
  * (The slides' H drops the square on the second velocity.)
  */
 
-export const pulleyChaos: OdeModel = {
+export const pulleyParams = defineParams({
+  omega: num({ label: 'ω = √(k/m)', unit: 'rad/s', min: 0.1, max: 5, default: 1, group: 'physical' }),
+  x1: num({ label: 'x₁(0)', unit: 'c', min: -4, max: 4, default: 1.6, group: 'initial' }),
+  x2: num({ label: 'x₂(0)', unit: 'c', min: -4, max: 4, default: -0.4, group: 'initial' }),
+  v1: num({ label: 'v₁(0)', unit: 'c/s', min: -10, max: 10, default: 0, group: 'initial' }),
+  v2: num({ label: 'v₂(0)', unit: 'c/s', min: -10, max: 10, default: 0, group: 'initial' }),
+});
+export type PulleyParams = ParamsOf<typeof pulleyParams>;
+
+const STATE = ['x1', 'x2', 'v1', 'v2'] as const;
+export const pulleyState = stateLayout(STATE);
+const { x1: X1, x2: X2, v1: V1, v2: V2 } = pulleyState;
+
+/** H for the state (x₁, x₂, v₁, v₂): conserved, and with 2H/ω² a bound on how far the pulleys go. */
+export function pulleyEnergy(omega2: number, x1: number, x2: number, v1: number, v2: number): number {
+  const s = x1 * x1 + x2 * x2 + 2;
+  return 0.5 * ((1 + 4 * x1 * x1) * v1 * v1 + (1 + 4 * x2 * x2) * v2 * v2) + 0.5 * omega2 * ((x1 - x2) ** 2 + s * s);
+}
+
+/** The farthest |x| either pulley can reach with these initial values: H ≥ ½ω²(x² + 2)² for each. */
+export function pulleyReach(p: PulleyParams): number {
+  const omega2 = p.omega ** 2;
+  return Math.sqrt(Math.max(0, Math.sqrt((2 * pulleyEnergy(omega2, p.x1, p.x2, p.v1, p.v2)) / omega2) - 2));
+}
+
+export function pulleyAnalysis(p: PulleyParams) {
+  const { omega } = p;
+  return {
+    linearFrequencies: { symmetric: 2 * omega, antisymmetric: Math.sqrt(6) * omega },
+    linearPeriods: { symmetric: Math.PI / omega, antisymmetric: (2 * Math.PI) / (Math.sqrt(6) * omega) },
+  };
+}
+export type PulleyAnalysis = ReturnType<typeof pulleyAnalysis>;
+
+export const pulleyChaos: OdeModel<PulleyParams, PulleyAnalysis> = {
   kind: 'ode',
   id: 'pulley-chaos',
   title: 'Two pulleys and a rubber rope',
   chapter: 'A',
   chapterTitle: 'The Art of Computer Simulation',
   summary: 'A frictionless two-pulley system that is periodic for small motion and chaotic for large, with a live Poincaré map.',
-  params: [
-    { name: 'omega', label: 'ω = √(k/m)', unit: 'rad/s', kind: 'number', min: 0.1, max: 5, default: 1, group: 'physical' },
-    { name: 'x1', label: 'x₁(0)', unit: 'c', kind: 'number', min: -4, max: 4, default: 1.6, group: 'initial' },
-    { name: 'x2', label: 'x₂(0)', unit: 'c', kind: 'number', min: -4, max: 4, default: -0.4, group: 'initial' },
-    { name: 'v1', label: 'v₁(0)', unit: 'c/s', kind: 'number', min: -10, max: 10, default: 0, group: 'initial' },
-    { name: 'v2', label: 'v₂(0)', unit: 'c/s', kind: 'number', min: -10, max: 10, default: 0, group: 'initial' },
-  ],
+  params: pulleyParams.specs,
   presets: [
     { name: 'linear-symmetric', label: 'Linear, symmetric (0.2, 0.2)', values: { x1: 0.2, x2: 0.2 } },
     { name: 'linear', label: 'Linear (0.4, −0.2)', values: { x1: 0.4, x2: -0.2 } },
@@ -30,34 +60,36 @@ export const pulleyChaos: OdeModel = {
     { name: 'nonlinear-simple', label: 'Nonlinear simple (1.6, −0.8)', values: { x1: 1.6, x2: -0.8 } },
     { name: 'complex', label: 'Complex (1.6, −0.4)', values: { x1: 1.6, x2: -0.4 } },
   ],
-  stateNames: ['x1', 'x2', 'v1', 'v2'],
+  stateNames: STATE,
   observableNames: ['H'],
   invariants: [{ observable: 'H' }],
   eventNames: ['poincare'],
   defaults: { tEnd: 100, every: 0.05 },
   solverDefaults: { method: 'dop853', rtol: 1e-11, atol: 1e-12, dt: 0.001 },
   create(p) {
-    const omega2 = numberParam(p, 'omega') ** 2;
+    const omega2 = p.omega ** 2;
     return {
-      initialState: () => Float64Array.of(numberParam(p, 'x1'), numberParam(p, 'x2'), numberParam(p, 'v1'), numberParam(p, 'v2')),
+      initialState: () => {
+        const y = new Float64Array(STATE.length);
+        y[X1] = p.x1;
+        y[X2] = p.x2;
+        y[V1] = p.v1;
+        y[V2] = p.v2;
+        return y;
+      },
       derivative(_t, y, dydt) {
-        const x1 = y[0]!;
-        const x2 = y[1]!;
-        const v1 = y[2]!;
-        const v2 = y[3]!;
+        const x1 = y[X1]!;
+        const x2 = y[X2]!;
+        const v1 = y[V1]!;
+        const v2 = y[V2]!;
         const s = x1 * x1 + x2 * x2 + 2;
-        dydt[0] = v1;
-        dydt[1] = v2;
-        dydt[2] = -(4 * x1 * v1 * v1 + omega2 * (x1 - x2 + 2 * x1 * s)) / (1 + 4 * x1 * x1);
-        dydt[3] = -(4 * x2 * v2 * v2 + omega2 * (x2 - x1 + 2 * x2 * s)) / (1 + 4 * x2 * x2);
+        dydt[X1] = v1;
+        dydt[X2] = v2;
+        dydt[V1] = -(4 * x1 * v1 * v1 + omega2 * (x1 - x2 + 2 * x1 * s)) / (1 + 4 * x1 * x1);
+        dydt[V2] = -(4 * x2 * v2 * v2 + omega2 * (x2 - x1 + 2 * x2 * s)) / (1 + 4 * x2 * x2);
       },
       observe(_t, y, out) {
-        const x1 = y[0]!;
-        const x2 = y[1]!;
-        const v1 = y[2]!;
-        const v2 = y[3]!;
-        const s = x1 * x1 + x2 * x2 + 2;
-        out[0] = 0.5 * ((1 + 4 * x1 * x1) * v1 * v1 + (1 + 4 * x2 * x2) * v2 * v2) + 0.5 * omega2 * ((x1 - x2) ** 2 + s * s);
+        out[0] = pulleyEnergy(omega2, y[X1]!, y[X2]!, y[V1]!, y[V2]!);
       },
       events: [
         {
@@ -65,21 +97,15 @@ export const pulleyChaos: OdeModel = {
           direction: 1,
           action: 'record',
           valueNames: ['x1', 'v1', 'x2'],
-          value: (_t, y) => y[3]!,
+          value: (_t, y) => y[V2]!,
           values(_t, y, out) {
-            out[0] = y[0]!;
-            out[1] = y[2]!;
-            out[2] = y[1]!;
+            out[0] = y[X1]!;
+            out[1] = y[V1]!;
+            out[2] = y[X2]!;
           },
         },
       ],
     };
   },
-  analysis(p) {
-    const omega = numberParam(p, 'omega');
-    return {
-      linearFrequencies: { symmetric: 2 * omega, antisymmetric: Math.sqrt(6) * omega },
-      linearPeriods: { symmetric: Math.PI / omega, antisymmetric: (2 * Math.PI) / (Math.sqrt(6) * omega) },
-    };
-  },
+  analysis: pulleyAnalysis,
 };

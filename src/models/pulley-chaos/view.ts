@@ -1,25 +1,18 @@
-import { numberParam } from '../../core/model';
 import type { ModelView } from '../../ui/modelView';
 import { fillCircle, strokeCurve } from '../../ui/stage';
+import { type PulleyAnalysis, type PulleyParams, pulleyReach, pulleyState } from './model';
 
-export const view: ModelView = {
+export const view: ModelView<PulleyParams, PulleyAnalysis> = {
   world(p) {
-    const omega = numberParam(p, 'omega');
-    const x1 = numberParam(p, 'x1');
-    const x2 = numberParam(p, 'x2');
-    const v1 = numberParam(p, 'v1');
-    const v2 = numberParam(p, 'v2');
-    const s = x1 * x1 + x2 * x2 + 2;
-    // 2H/ω² bounds (x² + 2)² for either pulley, so it bounds how far they can go.
-    const reach2 = (x1 - x2) ** 2 + s * s + ((1 + 4 * x1 * x1) * v1 * v1 + (1 + 4 * x2 * x2) * v2 * v2) / (omega * omega);
-    const half = Math.min(4, Math.sqrt(Math.max(0.3, Math.sqrt(reach2) - 2)) * 1.1 + 0.25);
+    // However they move, the pulleys stay within the reach their energy allows.
+    const half = Math.min(4, Math.max(Math.sqrt(0.3), pulleyReach(p)) * 1.1 + 0.25);
     const top = (half * half + 1) * 1.05;
     return { xMin: -half, xMax: half, yMin: -top, yMax: top };
   },
   draw({ stage, state }) {
     const context = stage.begin('#ffffff');
-    const x1 = state[0]!;
-    const x2 = state[1]!;
+    const x1 = state[pulleyState.x1]!;
+    const x2 = state[pulleyState.x2]!;
     const y1 = x1 * x1 + 1;
     const y2 = -x2 * x2 - 1;
     context.lineCap = 'round';
@@ -57,8 +50,8 @@ export const view: ModelView = {
     String.raw`H = \tfrac12\left[\left(1+4x_1^2\right)v_1^2 + \left(1+4x_2^2\right)v_2^2\right] + \tfrac12\omega^2\left[(x_1 - x_2)^2 + \left(x_1^2 + x_2^2 + 2\right)^2\right]`,
   ],
   notes(p, analysis) {
-    const omega = numberParam(p, 'omega');
-    const frequencies = analysis.linearFrequencies as { symmetric: number; antisymmetric: number };
+    const { omega } = p;
+    const frequencies = analysis.linearFrequencies;
     const f = (value: number) => value.toPrecision(4);
     return `<h3>Think before you compute</h3>
       <ul>
