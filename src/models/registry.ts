@@ -1,4 +1,4 @@
-import type { Model } from '../core/model';
+import type { Analysis, Model, ParamValues } from '../core/model';
 import type { ModelView } from '../ui/modelView';
 import { heatPlate } from './heat-plate/model';
 import { kuramoto } from './kuramoto/model';
@@ -12,13 +12,18 @@ export interface ModelEntry {
   readonly loadView: () => Promise<ModelView>;
 }
 
+/** A model with its view: the view must be typed for the model's parameter record and analysis. */
+function entry<P extends ParamValues, A extends Analysis>(model: Model<P, A>, loadView: () => Promise<ModelView<P, A>>): ModelEntry {
+  return { model, loadView };
+}
+
 /** Every model of the lab, in catalogue order. Adding a model is a folder and one line here. */
 export const entries: readonly ModelEntry[] = [
-  { model: parabolaBall, loadView: () => import('./parabola-ball/view').then((m) => m.view) },
-  { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => m.view) },
-  { model: kuramoto, loadView: () => import('./kuramoto/view').then((m) => m.view) },
-  { model: powerGrid, loadView: () => import('./power-grid/view').then((m) => m.view) },
-  { model: heatPlate, loadView: () => import('./heat-plate/view').then((m) => m.view) },
+  entry(parabolaBall, () => import('./parabola-ball/view').then((m) => m.view)),
+  entry(pulleyChaos, () => import('./pulley-chaos/view').then((m) => m.view)),
+  entry(kuramoto, () => import('./kuramoto/view').then((m) => m.view)),
+  entry(powerGrid, () => import('./power-grid/view').then((m) => m.view)),
+  entry(heatPlate, () => import('./heat-plate/view').then((m) => m.view)),
 ];
 
 export const models: readonly Model[] = entries.map((entry) => entry.model);
