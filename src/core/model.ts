@@ -5,6 +5,8 @@
  * plain numbers from its closure instead of looking them up in a dictionary every call.
  */
 
+import type { MethodName } from '../solvers/methods';
+
 export type ParamValue = number | string;
 export type ParamValues = Record<string, ParamValue>;
 
@@ -43,44 +45,81 @@ export interface Invariant {
 }
 
 /**
+ * Discrete state the engine keeps beside y (fault on or off, in contact or not, valve open or
+ * shut): one integer per declared mode, passed to the derivative, the observables and the events.
+ * Only events switch modes, and the engine restarts the integration where they do, so no step
+ * straddles a change of the equations.
+ */
+export interface ModeSpec {
+  readonly name: string;
+  readonly initial: number;
+}
+
+/** The mode values, in the system's `modes` order. Read-only except inside an event's `apply`. */
+export type Modes = Int32Array;
+
+/** What an event reports when it happens: its name and values of the state at that moment. */
+export interface ReportedEvent {
+  readonly name: string;
+  /** Names of the values written by `values`, as reported in the event record. */
+  readonly valueNames: readonly string[];
+  /** Writes the event's reported values (for a jump: after the jump). */
+  values(t: number, y: Float64Array, out: Float64Array, modes: Modes): void;
+}
+
+/**
  * A function of the state whose zero crossings matter. The engine locates each crossing on the
  * dense output of the step in which it happens.
  * - record: store the crossing (a Poincaré point) and go on;
  * - stop: end the integration at the crossing;
- * - jump: `apply` changes the state in place (an impact) and the integration restarts there.
+ * - jump: `apply` changes the state and/or the modes in place (an impact, a contact made) and the
+ *   integration restarts there.
  */
-export interface CrossingEvent {
-  readonly name: string;
+export interface CrossingEvent extends ReportedEvent {
   /** +1: only upward crossings (negative to positive), -1: only downward, 0: both. */
   readonly direction: -1 | 0 | 1;
   readonly action: 'record' | 'stop' | 'jump';
-  /** Names of the values written by `values`, as reported in the event record. */
-  readonly valueNames: readonly string[];
-  value(t: number, y: Float64Array): number;
-  /** Writes the event's reported values (for a jump: after the jump). */
-  values(t: number, y: Float64Array, out: Float64Array): void;
-  /** For jump events: changes y in place. Returns a reason to halt, or null to go on. */
-  apply?(t: number, y: Float64Array): string | null;
+  value(t: number, y: Float64Array, modes: Modes): number;
+  /** For jump events: changes y and modes in place. Returns a reason to halt, or null to go on. */
+  apply?(t: number, y: Float64Array, modes: Modes): string | null;
+}
+
+/**
+ * A time known in advance where the equations change (a fault, a drive switched on, a load
+ * removed): the stepper lands on it exactly, `apply` switches modes (or changes y), and the
+ * integration restarts there. One at or before the start is applied to the initial state, unrecorded.
+ */
+export interface TimeEvent extends ReportedEvent {
+  readonly time: number;
+  /** Changes modes (or y) in place. Returns a reason to halt, or null to go on. */
+  apply(t: number, y: Float64Array, modes: Modes): string | null;
 }
 
 export interface OdeSystem {
   initialState(): Float64Array;
   /** Must not allocate: it runs in the innermost loop. */
-  derivative(t: number, y: Float64Array, dydt: Float64Array): void;
-  /** Writes the observables, in `observableNames` order. */
-  observe(t: number, y: Float64Array, out: Float64Array): void;
+  derivative(t: number, y: Float64Array, dydt: Float64Array, modes?: Modes): void;
+  /**
+   * ∂f_i/∂y_j into jacobian[i·n + j] (row-major n×n), for implicit methods; without it the engine
+   * uses finite differences. Must not allocate.
+   */
+  jacobian?(t: number, y: Float64Array, jacobian: Float64Array, modes?: Modes): void;
+  /** Writes the observables, in `observableNames` order, for the modes at time t. */
+  observe(t: number, y: Float64Array, out: Float64Array, modes?: Modes): void;
   readonly events: readonly CrossingEvent[];
+  readonly timeEvents?: readonly TimeEvent[];
+  readonly modes?: readonly ModeSpec[];
   /** Largest step the adaptive solver may take (e.g. to keep a plot smooth); default unlimited. */
   readonly maxStep?: number;
 }
 
-export type MethodName = 'rk4' | 'dopri5' | 'dop853';
+export type { MethodName };
 
 export interface SolverSettings {
   method: MethodName;
   rtol: number;
   atol: number;
-  /** Step of the fixed-step method (rk4). */
+  /** Step of the fixed-step methods (rk4). */
   dt: number;
 }
 

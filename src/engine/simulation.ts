@@ -2,6 +2,7 @@ import type {
   CrossingEvent,
   EventRecord,
   InvariantDrift,
+  Modes,
   OdeModel,
   OdeSystem,
   ParamValues,
@@ -9,10 +10,12 @@ import type {
   SampleSink,
   SimulationRun,
   SolverSettings,
+  ReportedEvent,
+  TimeEvent,
 } from '../core/model';
-import { ExplicitRungeKutta } from '../solvers/explicitRungeKutta';
 import { crosses, cubicAt, cubicCriticalPoints, locateRoot } from '../solvers/events';
-import { methods } from '../solvers/methods';
+import { findMethod } from '../solvers/methods';
+import { type Stepper, type StepperProblem, type StepperStats, stepperStats } from '../solvers/stepper';
 
 export interface SimulationOptions {
   readonly solver: SolverSettings;
@@ -32,15 +35,21 @@ const ZENO_STREAK = 50;
 
 /**
  * A model, its parameters and a solver: advances in time, samples output at exact times from the
- * dense output, locates crossing events, applies impacts and tracks the drift of the invariants.
- * The stepper runs ahead freely; what is reported (state, samples, events) never passes the
- * requested time, so the trajectory does not depend on how the caller slices time.
+ * dense output, locates crossing events, lands on time events, applies impacts and mode switches
+ * and tracks the drift of the invariants. The stepper runs ahead freely; what is reported (state,
+ * modes, samples, events) never passes the requested time, so the trajectory does not depend on
+ * how the caller slices time.
+ *
+ * Modes are right-continuous: a sample or report exactly at a switching time sees the new modes
+ * (the state there is the one before a jump, as for impacts).
  */
 export class Simulation implements SimulationRun {
   readonly system: OdeSystem;
-  readonly stepper: ExplicitRungeKutta;
+  readonly stepper: Stepper;
   readonly columns: readonly string[];
   readonly state: Float64Array;
+  /** The modes at the reported time `t`. */
+  readonly modes: Modes;
   readonly observables: Float64Array;
   readonly drift: InvariantDrift[];
   t: number;
@@ -48,6 +57,13 @@ export class Simulation implements SimulationRun {
   message: string | null = null;
 
   private readonly events: readonly CrossingEvent[];
+  /** Time events after the start, in time order (equal times in declaration order). */
+  private readonly timeEvents: readonly TimeEvent[];
+  private nextTimeEvent = 0;
+  /** The modes the stepper integrates with: those of the current segment, up to `segmentEnd`. */
+  private readonly stepperModes: Modes;
+  /** The modes after the pending jump, taking over when the integration restarts. */
+  private readonly jumpModes: Modes;
   private readonly eventBefore: Float64Array;
   private readonly eventAfter: Float64Array;
   private readonly candidateOffsets: Float64Array;
@@ -70,17 +86,29 @@ export class Simulation implements SimulationRun {
   private jumpStreak = 0;
 
   constructor(readonly model: OdeModel, readonly params: ParamValues, options: SimulationOptions) {
-    this.system = model.create(params);
-    const y0 = this.system.initialState();
+    const system = model.create(params);
+    this.system = system;
+    const y0 = system.initialState();
     const n = y0.length;
-    const tableau = methods[options.solver.method];
-    this.stepper = new ExplicitRungeKutta(tableau, this.system.derivative, n, {
-      rtol: options.solver.rtol,
-      atol: options.solver.atol,
-      fixedStep: options.solver.dt,
-      ...(this.system.maxStep !== undefined ? { maxStep: this.system.maxStep } : {}),
-    });
     this.t0 = 0;
+    const modeSpecs = system.modes ?? [];
+    this.stepperModes = Int32Array.from(modeSpecs, (mode) => mode.initial);
+    this.jumpModes = Int32Array.from(this.stepperModes);
+    this.modes = Int32Array.from(this.stepperModes);
+    const modes = this.stepperModes;
+    const { derivative, jacobian } = system;
+    const problem: StepperProblem = {
+      n,
+      derivative: (t, y, dydt) => derivative(t, y, dydt, modes),
+      ...(jacobian ? { jacobian: (t: number, y: Float64Array, out: Float64Array) => jacobian(t, y, out, modes) } : {}),
+      ...(system.maxStep !== undefined ? { maxStep: system.maxStep } : {}),
+    };
+    this.stepper = findMethod(options.solver.method).create(problem, options.solver);
+    const timeEvents = [...(system.timeEvents ?? [])].sort((a, b) => a.time - b.time);
+    // Switches at or before the start set up the initial modes (and state): nothing to record.
+    for (const event of timeEvents) if (event.time <= this.t0) event.apply(this.t0, y0, modes);
+    this.timeEvents = timeEvents.filter((event) => event.time > this.t0);
+    this.modes.set(modes);
     this.t = 0;
     this.every = options.every;
     this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
@@ -103,7 +131,7 @@ export class Simulation implements SimulationRun {
     this.stepper.reset(this.t0, y0);
     this.segmentEnd = this.t0;
     this.state.set(y0);
-    this.system.observe(this.t0, y0, this.observables);
+    system.observe(this.t0, y0, this.observables, this.modes);
     this.driftIndex = Int32Array.from(model.invariants.map((inv) => model.observableNames.indexOf(inv.observable)));
     this.drift = model.invariants.map((inv, i) => ({
       name: inv.observable,
@@ -144,17 +172,46 @@ export class Simulation implements SimulationRun {
       }
       if (this.jumpPending) {
         this.jumpPending = false;
+        this.stepperModes.set(this.jumpModes);
         this.stepper.restart(this.segmentEnd, this.jumpState);
         this.evaluateEvents(this.segmentEnd, this.jumpState, this.eventBefore);
       }
-      if (!this.stepper.step(this.tEnd)) {
-        this.report(this.stepper.t);
-        this.fail(this.stepper.failure ?? 'the solver stopped');
-        return true;
+      // A crossing may have restarted the integration right on the next switching time.
+      if (!this.timeEventDue()) {
+        const bound = this.nextTimeEvent < this.timeEvents.length ? Math.min(this.tEnd, this.timeEvents[this.nextTimeEvent]!.time) : this.tEnd;
+        if (!this.stepper.step(bound)) {
+          this.report(this.stepper.t);
+          this.fail(this.stepper.failure ?? 'the solver stopped');
+          return true;
+        }
+        this.segmentEnd = this.stepper.t;
+        if (this.events.length > 0) this.detectEvents();
       }
-      this.segmentEnd = this.stepper.t;
-      if (this.events.length > 0) this.detectEvents();
+      if (!this.jumpPending && this.haltPending === null && this.timeEventDue()) this.applyTimeEvents();
     }
+  }
+
+  /** Whether the integration stands on the next time event (landing on it may leave an ulp either side). */
+  private timeEventDue(): boolean {
+    if (this.nextTimeEvent >= this.timeEvents.length) return false;
+    const time = this.timeEvents[this.nextTimeEvent]!.time;
+    return this.stepper.t >= time - 4 * Number.EPSILON * Math.abs(time);
+  }
+
+  /** Applies every time event due now, as one jump: the integration restarts from their combined effect. */
+  private applyTimeEvents(): void {
+    const time = this.timeEvents[this.nextTimeEvent]!.time;
+    if (time === this.stepper.t) this.jumpState.set(this.stepper.y);
+    else this.stepper.denseAt(time, this.jumpState);
+    this.jumpModes.set(this.stepperModes);
+    for (; this.nextTimeEvent < this.timeEvents.length && this.timeEvents[this.nextTimeEvent]!.time === time; this.nextTimeEvent++) {
+      const event = this.timeEvents[this.nextTimeEvent]!;
+      const reason = event.apply(time, this.jumpState, this.jumpModes);
+      this.pending.push(this.record(event, time, this.jumpState, this.jumpModes));
+      if (reason !== null && this.haltPending === null) this.haltPending = reason;
+    }
+    this.segmentEnd = time;
+    this.jumpPending = true;
   }
 
   /** Events reported since the last call, in time order. */
@@ -162,16 +219,21 @@ export class Simulation implements SimulationRun {
     return this.pending.splice(0, this.pending.length);
   }
 
-  get stats(): { steps: number; rejected: number; evaluations: number } {
-    const { steps, rejected, evaluations } = this.stepper;
-    return { steps, rejected, evaluations };
+  get stats(): StepperStats {
+    return stepperStats(this.stepper);
+  }
+
+  /** The modes at a reported time: those after the pending switch when it happens right then. */
+  private modesAt(time: number): Modes {
+    return this.jumpPending && time === this.segmentEnd ? this.jumpModes : this.stepperModes;
   }
 
   private report(time: number): void {
     this.t = time;
     if (time === this.stepper.t && !this.jumpPending) this.state.set(this.stepper.y);
     else this.stepper.denseAt(time, this.state);
-    this.system.observe(time, this.state, this.observables);
+    this.modes.set(this.modesAt(time));
+    this.system.observe(time, this.state, this.observables, this.modes);
     this.updateDrift();
     if (!allFinite(this.state)) this.fail(`the solution became non-finite at t = ${Number(time.toPrecision(10))} s`);
   }
@@ -181,7 +243,7 @@ export class Simulation implements SimulationRun {
       const time = this.t0 + this.sampleIndex * this.every;
       if (time > limit) return;
       this.stepper.denseAt(time, this.probe);
-      this.system.observe(time, this.probe, this.observables);
+      this.system.observe(time, this.probe, this.observables, this.modesAt(time));
       this.updateDrift();
       sink?.(time, this.sampleState, this.observables);
       this.sampleIndex++;
@@ -199,7 +261,7 @@ export class Simulation implements SimulationRun {
   }
 
   private evaluateEvents(t: number, y: Float64Array, out: Float64Array): void {
-    for (let e = 0; e < this.events.length; e++) out[e] = this.events[e]!.value(t, y);
+    for (let e = 0; e < this.events.length; e++) out[e] = this.events[e]!.value(t, y, this.stepperModes);
   }
 
   /**
@@ -218,7 +280,7 @@ export class Simulation implements SimulationRun {
     for (let e = 0; e < events.length; e++) {
       const event = events[e]!;
       const g0 = eventBefore[e]!;
-      const g1 = event.value(stepper.t, stepper.y);
+      const g1 = event.value(stepper.t, stepper.y, this.stepperModes);
       eventAfter[e] = g1;
       eventBefore[e] = g1;
       const d0 = this.scaledSlope(event, start, stepper.yOld, stepper.slopeAtStart, g0, h);
@@ -263,17 +325,18 @@ export class Simulation implements SimulationRun {
       const event = events[this.candidateEvents[i]!]!;
       stepper.denseAtOffset(offset, this.jumpState);
       if (event.action === 'record') {
-        this.pending.push(this.record(event, time, this.jumpState));
+        this.pending.push(this.record(event, time, this.jumpState, this.stepperModes));
         continue;
       }
       this.segmentEnd = time;
       if (event.action === 'stop') {
-        this.pending.push(this.record(event, time, this.jumpState));
+        this.pending.push(this.record(event, time, this.jumpState, this.stepperModes));
         this.haltPending = `stopped at the ${event.name} event, t = ${time}`;
         return;
       }
-      const reason = event.apply ? event.apply(time, this.jumpState) : null;
-      this.pending.push(this.record(event, time, this.jumpState));
+      this.jumpModes.set(this.stepperModes);
+      const reason = event.apply ? event.apply(time, this.jumpState, this.jumpModes) : null;
+      this.pending.push(this.record(event, time, this.jumpState, this.jumpModes));
       this.jumpStreak = time - this.lastJumpTime < ZENO_SPACING * Math.max(1, Math.abs(time)) ? this.jumpStreak + 1 : 0;
       this.lastJumpTime = time;
       if (reason !== null) this.haltPending = reason;
@@ -289,18 +352,18 @@ export class Simulation implements SimulationRun {
     const delta = 1e-7 * h;
     const probe = this.probe;
     for (let i = 0; i < probe.length; i++) probe[i] = y[i]! + delta * f[i]!;
-    return ((event.value(t + delta, probe) - g) / delta) * h;
+    return ((event.value(t + delta, probe, this.stepperModes) - g) / delta) * h;
   }
 
   /** The event function on the method's own dense output, at an offset from the step start. */
   private accurateValue(event: CrossingEvent, offset: number): number {
     this.stepper.denseAtOffset(offset, this.probe);
-    return event.value(this.stepper.tOld + offset, this.probe);
+    return event.value(this.stepper.tOld + offset, this.probe, this.stepperModes);
   }
 
-  private record(event: CrossingEvent, t: number, y: Float64Array): EventRecord {
+  private record(event: ReportedEvent, t: number, y: Float64Array, modes: Modes): EventRecord {
     const out = new Float64Array(event.valueNames.length);
-    event.values(t, y, out);
+    event.values(t, y, out, modes);
     const values: Record<string, number> = {};
     event.valueNames.forEach((name, i) => (values[name] = out[i]!));
     return { name: event.name, t, values };

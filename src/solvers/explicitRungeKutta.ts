@@ -1,3 +1,4 @@
+import type { Stepper } from './stepper';
 import type { Tableau } from './tableau';
 
 export type Derivative = (t: number, y: Float64Array, dydt: Float64Array) => void;
@@ -38,7 +39,7 @@ function sparse(row: readonly number[]): SparseRow {
  * After `step()` the interval [tOld, t] is the last accepted step and `denseAt` interpolates inside
  * it; the interpolant stays valid until the next call to `step()` or `restart()`.
  */
-export class ExplicitRungeKutta {
+export class ExplicitRungeKutta implements Stepper {
   readonly n: number;
   t = 0;
   tOld = 0;

@@ -1,8 +1,67 @@
-import type { MethodName } from '../core/model';
+import type { SolverSettings } from '../core/model';
 import { dop853 } from './dop853';
 import { dormandPrince54 } from './dormandPrince54';
+import { ExplicitRungeKutta } from './explicitRungeKutta';
 import { rk4 } from './rk4';
+import type { StepperFactory } from './stepper';
 import type { Tableau } from './tableau';
 
-export const methods: Record<MethodName, Tableau> = { rk4, dopri5: dormandPrince54, dop853 };
-export const methodNames = Object.keys(methods) as MethodName[];
+/** The numeric solver settings (everything but the method itself). */
+export type SolverSettingName = Exclude<keyof SolverSettings, 'method'>;
+
+/** One integration method as the engine, the URL, the command line and the page know it. */
+export interface MethodEntry<Name extends string = string> {
+  readonly name: Name;
+  readonly label: string;
+  /** Fixed: steps of the `dt` setting; adaptive: steps chosen by an error estimate against rtol and atol. */
+  readonly stepControl: 'fixed' | 'adaptive';
+  readonly formulation: 'explicit' | 'implicit';
+  /** The settings that change what the method computes. */
+  readonly settings: readonly SolverSettingName[];
+  readonly create: StepperFactory;
+  /** The Butcher tableau, for Runge–Kutta methods given as one. */
+  readonly tableau?: Tableau;
+}
+
+const adaptiveSettings: readonly SolverSettingName[] = ['rtol', 'atol'];
+const fixedSettings: readonly SolverSettingName[] = ['dt'];
+
+/** An explicit Runge–Kutta method from its tableau: adaptive exactly when the tableau has an error estimate. */
+function explicitRungeKutta<const Name extends string>(name: Name, tableau: Tableau): MethodEntry<Name> & { readonly tableau: Tableau } {
+  const adaptive = tableau.error !== undefined;
+  return {
+    name,
+    label: tableau.title,
+    stepControl: adaptive ? 'adaptive' : 'fixed',
+    formulation: 'explicit',
+    settings: adaptive ? adaptiveSettings : fixedSettings,
+    tableau,
+    create: (problem, settings) =>
+      new ExplicitRungeKutta(tableau, problem.derivative, problem.n, {
+        rtol: settings.rtol,
+        atol: settings.atol,
+        fixedStep: settings.dt,
+        ...(problem.maxStep !== undefined ? { maxStep: problem.maxStep } : {}),
+      }),
+  };
+}
+
+/** Every integration method, in the order they are offered. Registering a method is one line here. */
+export const methodTable = [
+  explicitRungeKutta('rk4', rk4),
+  explicitRungeKutta('dopri5', dormandPrince54),
+  explicitRungeKutta('dop853', dop853),
+] as const;
+
+export type MethodName = (typeof methodTable)[number]['name'];
+
+export const methodNames: readonly MethodName[] = methodTable.map((method) => method.name);
+
+export function findMethod(name: MethodName): MethodEntry<MethodName> {
+  const method = methodTable.find((entry) => entry.name === name);
+  if (!method) throw new Error(`unknown method '${name}'`);
+  return method;
+}
+
+/** The Butcher tableaux of the table's Runge–Kutta methods, by method name (their tests loop over these). */
+export const methods = Object.fromEntries(methodTable.map((method) => [method.name, method.tableau])) as Record<MethodName, Tableau>;
