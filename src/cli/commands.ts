@@ -1,11 +1,11 @@
-import type { MethodName, Model, ParamValue, ParamValues, SolverSettings } from '../core/model';
+import type { Model, ParamValue, ParamValues, SolverSettings } from '../core/model';
 import { solverSpecs } from '../core/solverSettings';
 import { ParamError, applyPreset, defaultParams, findSpec, parseParam } from '../core/params';
 import { runModel } from '../engine/run';
 import type { SweepJob } from '../engine/sweep';
 import { type SweepPort, SweepPool } from '../engine/sweepPool';
 import { findModel, models } from '../models/registry';
-import { methodNames } from '../solvers/methods';
+import { type MethodEntry, methodTable } from '../solvers/methods';
 
 export interface CommandResult {
   stdout: string;
@@ -16,9 +16,12 @@ export interface CommandResult {
 /** A usage error: reported as one line on stderr, exit code 2. */
 class UsageError extends Error {}
 
+/** The solver flags, one per solver setting: `--method a|b|c`, then `--name NAME` for the numeric ones. */
+const SOLVER_USAGE = solverSpecs.map((spec) => `[--${spec.name} ${spec.choices ? spec.choices.join('|') : spec.name.toUpperCase()}]`).join(' ');
+
 const USAGE = `usage: simlab list
        simlab run <model> [--set name=value]... [--preset NAME] [--t-end T] [--every DT]
-                  [--method ${methodNames.join('|')}] [--dt H] [--rtol R] [--atol A] [--format json|csv] [--field] [--state]
+                  ${SOLVER_USAGE} [--format json|csv] [--field] [--state]
        simlab sweep <model> --vary name=from:to:count [--observable NAME] [--from T0] [--workers N]
                   [--set name=value]... [--preset NAME] [--t-end T] [--every DT] [solver options] [--format json|csv]`;
 
@@ -84,7 +87,12 @@ function describeModel(model: Model) {
     events: model.eventNames,
     presets: model.presets.map((preset) => ({ name: preset.name, label: preset.label, values: preset.values })),
     defaults: { ...model.defaults, ...(model.kind === 'ode' ? { solver: model.solverDefaults } : {}) },
+    ...(model.kind === 'ode' ? { methods: methodTable.map(describeMethod) } : {}),
   };
+}
+
+function describeMethod(method: MethodEntry) {
+  return { name: method.name, label: method.label, steps: method.stepControl, formulation: method.formulation, settings: method.settings };
 }
 
 interface RunArguments {
@@ -94,7 +102,7 @@ interface RunArguments {
   options: Map<string, string>;
 }
 
-const SOLVER_OPTIONS = ['--method', '--dt', '--rtol', '--atol'];
+const SOLVER_OPTIONS = solverSpecs.map((spec) => `--${spec.name}`);
 const VALUE_OPTIONS = ['--preset', '--t-end', '--every', ...SOLVER_OPTIONS, '--format'];
 /** Options that switch on an extra output: the heat plate's final field, every phase of the Kuramoto ring. */
 const FLAG_OPTIONS = ['--field', '--state'];
@@ -163,16 +171,12 @@ function modelAndParams(parsed: RunArguments): { model: Model; params: ParamValu
   return { model, params };
 }
 
-/** The solver from --method, --dt, --rtol, --atol over the model's defaults; refused for field models. */
+/** The solver from the solver flags (--method, --rtol, ...) over the model's defaults; refused for field models. */
 function solverFor(model: Model, options: Map<string, string>): SolverSettings | null {
   if (model.kind === 'ode') {
     const fallback = model.solverDefaults;
-    return {
-      method: solverOption(options, 'method', fallback.method) as MethodName,
-      rtol: solverOption(options, 'rtol', fallback.rtol) as number,
-      atol: solverOption(options, 'atol', fallback.atol) as number,
-      dt: solverOption(options, 'dt', fallback.dt) as number,
-    };
+    const settings = solverSpecs.map((spec) => [spec.name, solverOption(options, spec.name, fallback[spec.name as keyof SolverSettings])]);
+    return Object.fromEntries(settings) as SolverSettings;
   }
   const given = SOLVER_OPTIONS.find((flag) => options.has(flag));
   if (given) throw new UsageError(`${given} does not apply to ${model.id}: it has its own stepper, set its numerics with --set (parameters: ${model.params.map((p) => p.name).join(', ')})`);

@@ -1,4 +1,4 @@
-import type { MethodName, Model, ParamValues, SolverSettings } from '../core/model';
+import type { Model, ParamValues, SolverSettings } from '../core/model';
 import { ParamError, defaultParams, findSpec, parseParam } from '../core/params';
 import { solverSpecs, speedSpec } from '../core/solverSettings';
 
@@ -57,7 +57,7 @@ export function parseQuery(search: string, findModel: (id: string) => Model | un
       const spec = findSpec(solverSpecs, name);
       if (!solver) errors.push(`${key} does not apply to ${model.id} (ignored): it has its own stepper`);
       else if (!spec) errors.push(`unknown solver setting '${key}' (ignored): settings are ${solverSpecs.map((s) => SOLVER_PREFIX + s.name).join(', ')}`);
-      else attempt(() => setSolver(solver, name, parseParam({ ...spec, name: key }, raw)));
+      else attempt(() => setSolver(solver, spec.name, parseParam({ ...spec, name: key }, raw)));
       continue;
     }
     const spec = findSpec(model.params, key);
@@ -83,23 +83,17 @@ export function parseQuery(search: string, findModel: (id: string) => Model | un
   return { state: { modelId: model.id, params, solver, speed, playing }, errors };
 }
 
+/** Sets one solver setting; `parseParam` has checked the value against that setting's spec. */
 function setSolver(solver: SolverSettings, name: string, value: number | string): void {
-  if (name === 'method') solver.method = value as MethodName;
-  else if (name === 'rtol') solver.rtol = value as number;
-  else if (name === 'atol') solver.atol = value as number;
-  else if (name === 'dt') solver.dt = value as number;
+  (solver as unknown as Record<string, number | string>)[name] = value;
 }
 
 export function toQuery(state: LabState, model: Model, extra: Record<string, string> = {}): string {
   const query = new URLSearchParams();
   query.set('model', model.id);
   for (const spec of model.params) query.set(spec.name, String(state.params[spec.name] ?? spec.default));
-  if (state.solver) {
-    query.set(`${SOLVER_PREFIX}method`, state.solver.method);
-    query.set(`${SOLVER_PREFIX}rtol`, String(state.solver.rtol));
-    query.set(`${SOLVER_PREFIX}atol`, String(state.solver.atol));
-    query.set(`${SOLVER_PREFIX}dt`, String(state.solver.dt));
-  }
+  const solver = state.solver;
+  if (solver) for (const spec of solverSpecs) query.set(`${SOLVER_PREFIX}${spec.name}`, String(solver[spec.name as keyof SolverSettings]));
   query.set('speed', state.speed === Number.POSITIVE_INFINITY ? 'max' : String(state.speed));
   query.set('play', state.playing ? '1' : '0');
   for (const [key, value] of Object.entries(extra)) query.set(key, value);

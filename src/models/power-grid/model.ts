@@ -1,13 +1,16 @@
-import { type CrossingEvent, type OdeModel, type ParamValues, numberParam } from '../../core/model';
+import { type Modes, type OdeModel, type ParamValues, type TimeEvent, numberParam } from '../../core/model';
 import { type EqualArea, equalArea } from './equalArea';
 import { lineEnergy, linePower, networkOf, operatingPoint } from './network';
 
 /**
  * Swing equations of synchronous machines: Mi δ̈i + Di δ̇i = Pi − Σj aij sin(δi − δj), state δi and
- * Δωi = δ̇i. A fault multiplies every line by fault_factor from t_fault to t_clear; the engine
- * locates both switching times and restarts the integration there, so no step straddles a jump
- * in the equations.
+ * Δωi = δ̇i. A fault multiplies every line by fault_factor from t_fault to t_clear: the fault is
+ * a mode, switched by two time events, so the stepper lands on both times, restarts there, and no
+ * step straddles a jump in the equations.
  */
+
+/** The one mode: 1 while the fault is on. */
+const FAULT = 0;
 
 const twoMachines = (p: ParamValues) => p.n === 2;
 
@@ -80,54 +83,46 @@ export const powerGrid: OdeModel = {
     const tClear = numberParam(p, 't_clear');
     const faultFactor = numberParam(p, 'fault_factor');
     const faulty = tClear > tFault;
-    /** 0 before the fault, 1 during it, 2 after: the closure's only state, switched by the events. */
-    let phase = faulty && tFault <= 0 ? 1 : 0;
-    const factor = () => (phase === 1 ? faultFactor : 1);
     const flow = new Float64Array(n);
     const recordAngles = (_t: number, y: Float64Array, out: Float64Array) => {
       out[0] = y[0]! - y[1]!;
       out[1] = y[n]! - y[n + 1]!;
     };
-    const switching = (name: string, time: number, from: number): CrossingEvent => ({
+    const switching = (name: string, time: number, faultOn: number): TimeEvent => ({
       name,
-      direction: 1,
-      action: 'jump',
+      time,
       valueNames: ['delta12', 'domega12'],
-      // Once switched, the function stays positive: a root located a few ulps early cannot fire twice.
-      value: (t) => (phase > from ? 1 : t - time),
       values: recordAngles,
-      apply() {
-        phase = from + 1;
+      apply(_t, _y, modes) {
+        modes[FAULT] = faultOn;
         return null;
       },
     });
-    const events: CrossingEvent[] = [];
-    if (faulty && tFault > 0) events.push(switching('fault', tFault, 0));
-    if (faulty) events.push(switching('clear', tClear, 1));
+    const lineFactor = (modes: Modes) => (modes[FAULT] === 1 ? faultFactor : 1);
     return {
       initialState() {
-        phase = faulty && tFault <= 0 ? 1 : 0;
         const y = new Float64Array(2 * n);
         y.set(start.delta);
         y.fill(start.frequency, n);
         return y;
       },
-      derivative(_t, y, dydt) {
-        linePower(network, y, factor(), flow);
+      modes: [{ name: 'fault', initial: 0 }],
+      timeEvents: faulty ? [switching('fault', tFault, 1), switching('clear', tClear, 0)] : [],
+      derivative(_t, y, dydt, modes) {
+        linePower(network, y, lineFactor(modes!), flow);
         for (let i = 0; i < n; i++) {
           const deviation = y[n + i]!;
           dydt[i] = deviation;
           dydt[n + i] = (power[i]! - damping[i]! * deviation - flow[i]!) / inertia[i]!;
         }
       },
-      observe(t, y, out) {
+      observe(_t, y, out, modes) {
         out[0] = y[0]! - y[1]!;
-        // By the time asked for, not the phase: samples are reported after the stepper has moved on.
-        let energy = lineEnergy(network, y, faulty && t >= tFault && t < tClear ? faultFactor : 1);
+        let energy = lineEnergy(network, y, lineFactor(modes!));
         for (let i = 0; i < n; i++) energy += 0.5 * inertia[i]! * y[n + i]! ** 2 - power[i]! * y[i]!;
         out[1] = energy;
       },
-      events,
+      events: [],
     };
   },
   analysis(p) {

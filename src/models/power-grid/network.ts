@@ -1,4 +1,5 @@
 import { type ParamValues, numberParam } from '../../core/model';
+import { LuFactorization } from '../../solvers/linalg';
 
 /**
  * The machines and lines of a grid: machine i (1-based) is a generator (M1, D1, P1) when odd and a
@@ -91,6 +92,7 @@ export function operatingPoint(network: Network): OperatingPoint {
   const flow = new Float64Array(n);
   const jacobian = new Float64Array((n - 1) * (n - 1));
   const residual = new Float64Array(n - 1);
+  const lu = new LuFactorization(n - 1);
   let synchronous = false;
   for (let iteration = 0; iteration < 50; iteration++) {
     linePower(network, delta, 1, flow);
@@ -116,7 +118,8 @@ export function operatingPoint(network: Network): OperatingPoint {
         jacobian[(j - 1) * (n - 1) + (i - 1)]! -= slope;
       }
     }
-    if (!solveInPlace(jacobian, residual, n - 1)) break;
+    if (!lu.factor(jacobian)) break;
+    lu.solve(residual);
     for (let i = 1; i < n; i++) delta[i]! += residual[i - 1]!;
   }
   // Only the branch where every line carries less than its capacity at an angle below π/2 is stable.
@@ -125,35 +128,4 @@ export function operatingPoint(network: Network): OperatingPoint {
   const mean = sum(delta) / n;
   for (let i = 0; i < n; i++) delta[i]! -= mean;
   return { delta, frequency: synchronous && damped ? share : 0, synchronous };
-}
-
-/** Solves A x = b by Gaussian elimination with partial pivoting, b becoming x; false if A is singular. */
-function solveInPlace(a: Float64Array, b: Float64Array, n: number): boolean {
-  for (let col = 0; col < n; col++) {
-    let pivot = col;
-    for (let row = col + 1; row < n; row++) if (Math.abs(a[row * n + col]!) > Math.abs(a[pivot * n + col]!)) pivot = row;
-    if (Math.abs(a[pivot * n + col]!) < 1e-14) return false;
-    if (pivot !== col) {
-      for (let k = 0; k < n; k++) {
-        const swap = a[col * n + k]!;
-        a[col * n + k] = a[pivot * n + k]!;
-        a[pivot * n + k] = swap;
-      }
-      const swap = b[col]!;
-      b[col] = b[pivot]!;
-      b[pivot] = swap;
-    }
-    for (let row = col + 1; row < n; row++) {
-      const factor = a[row * n + col]! / a[col * n + col]!;
-      if (factor === 0) continue;
-      for (let k = col; k < n; k++) a[row * n + k]! -= factor * a[col * n + k]!;
-      b[row]! -= factor * b[col]!;
-    }
-  }
-  for (let row = n - 1; row >= 0; row--) {
-    let value = b[row]!;
-    for (let k = row + 1; k < n; k++) value -= a[row * n + k]! * b[k]!;
-    b[row] = value / a[row * n + row]!;
-  }
-  return true;
 }
