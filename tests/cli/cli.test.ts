@@ -4,6 +4,7 @@ import { runCommand, runSweepCommand } from '../../src/cli/commands';
 import { threadSweepPort } from '../../src/cli/threadSweepPort';
 import { type FromSweepWorker, answerSweepJob } from '../../src/engine/sweep';
 import type { SweepPort } from '../../src/engine/sweepPool';
+import { methodNames } from '../../src/solvers/methods';
 
 function json(argv: string[]) {
   const result = runCommand(argv);
@@ -28,6 +29,16 @@ describe('simlab list', () => {
     expect(pulley).toMatchObject({ id: 'pulley-chaos', chapter: 'A', state: ['x1', 'x2', 'v1', 'v2'] });
     expect(pulley.params[0]).toEqual({ name: 'omega', label: 'ω = √(k/m)', unit: 'rad/s', kind: 'number', min: 0.1, max: 5, default: 1 });
     expect(pulley.presets.map((p: { name: string }) => p.name)).toContain('complex');
+  });
+
+  it('lists the integration methods of the method table for ODE models, and none for a field model', () => {
+    const list = json(['list']);
+    const pulley = list[1];
+    expect(pulley.methods.map((m: { name: string }) => m.name)).toEqual(methodNames);
+    expect(pulley.methods[0]).toEqual({ name: 'rk4', label: 'Classic RK4 (fixed step)', steps: 'fixed', formulation: 'explicit', settings: ['dt'] });
+    expect(pulley.methods[1]).toMatchObject({ name: 'dopri5', steps: 'adaptive', settings: ['rtol', 'atol'] });
+    expect(list.find((m: { id: string }) => m.id === 'heat-plate').methods).toBeUndefined();
+    expect(runCommand(['--help']).stdout).toContain(`[--method ${methodNames.join('|')}] [--rtol RTOL] [--atol ATOL] [--dt DT]`);
   });
 });
 

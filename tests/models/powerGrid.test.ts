@@ -112,6 +112,28 @@ describe('power-grid: energy', () => {
     expect(Math.max(...column(result, 'domega_1').map(Math.abs))).toBeGreaterThan(0.05);
   });
 
+  it('is conserved within each phase of a partial fault, measured with the lines of that phase, and jumps at the switches', () => {
+    // Undamped, the energy with the lines as they are is constant between switches; at t_fault the
+    // potential term drops to fault_factor of itself, at t_clear it comes back. Samples fall on both
+    // switching times, which belong to the phase they start (the fault is on at t_fault, off at t_clear).
+    const result = runModel(powerGrid, { ...undamped, fault_factor: 0.5, t_fault: 1, t_clear: 2 }, { tEnd: 4, every: 0.25, solver: null });
+    const t = column(result, 't');
+    const energy = column(result, 'E');
+    const phase = (lo: number, hi: number) => energy.filter((_, i) => t[i]! >= lo && t[i]! < hi);
+    const before = phase(0, 1);
+    const during = phase(1, 2);
+    const after = phase(2, 5);
+    expect(during[0]).toBe(energy[t.indexOf(1)]);
+    for (const values of [before, during, after]) expect(Math.max(...values) - Math.min(...values)).toBeLessThan(1e-10);
+    // δ is continuous at t_fault, so the jump is the potential term's lost half: 0.5 a12 (1 − cos δ12).
+    const delta12 = column(result, 'delta12')[t.indexOf(1)]!;
+    expect(before[0]! - during[0]!).toBeCloseTo(0.5 * (1 - Math.cos(delta12)), 10);
+    expect(result.events.map((event) => [event.name, event.t])).toEqual([
+      ['fault', 1],
+      ['clear', 2],
+    ]);
+  });
+
   it('rejects a pair topology for more than two machines and a fault cleared before it starts', () => {
     expect(powerGrid.checkParams!({ ...base, n: 5, topology: 'pair' })).toMatch(/topology = pair.*n = 5/);
     expect(powerGrid.checkParams!({ ...base, t_fault: 5, t_clear: 4 })).toMatch(/t_clear = 4.*t_fault = 5/);

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { ExplicitRungeKutta } from '../../src/solvers/explicitRungeKutta';
-import { methods } from '../../src/solvers/methods';
+import { solverSettingApplies, solverSpecs } from '../../src/core/solverSettings';
+import { methodNames, methodTable, methods } from '../../src/solvers/methods';
+import { type Stepper, stepperStats } from '../../src/solvers/stepper';
 import type { Tableau } from '../../src/solvers/tableau';
 import { ARENSTORF_PERIOD, type Problem, arenstorf, expSin, kepler, maxError, oscillator } from './problems';
 
@@ -125,4 +127,39 @@ describe('dense output', () => {
       expect(Math.log2(errors[0]! / errors[1]!)).toBeGreaterThan(order + 1 - 0.5);
     });
   }
+});
+
+describe('the method table', () => {
+  it('registers each tableau under its own name, adaptive exactly when it has an error estimate', () => {
+    for (const method of methodTable) {
+      expect(method.tableau.name).toBe(method.name);
+      expect(method.stepControl).toBe(method.tableau.error ? 'adaptive' : 'fixed');
+      expect(method.settings).toEqual(method.stepControl === 'adaptive' ? ['rtol', 'atol'] : ['dt']);
+    }
+    expect(methodNames).toEqual(methodTable.map((method) => method.name));
+    expect(solverSpecs.find((spec) => spec.name === 'method')!.choices).toEqual(methodNames);
+  });
+
+  it('tells the solver panel which settings apply to which method', () => {
+    expect(solverSettingApplies('rk4', 'dt')).toBe(true);
+    expect(solverSettingApplies('rk4', 'rtol')).toBe(false);
+    expect(solverSettingApplies('dop853', 'atol')).toBe(true);
+    expect(solverSettingApplies('dopri5', 'dt')).toBe(false);
+    for (const name of methodNames) expect(solverSettingApplies(name, 'method')).toBe(true);
+  });
+
+  it('makes through each factory a Stepper that honours its settings: fixed steps of dt, or the tolerance', () => {
+    for (const method of methodTable) {
+      const problem = { n: oscillator.n, derivative: oscillator.derivative, maxStep: 0.5 };
+      const stepper: Stepper = method.create(problem, { method: method.name, rtol: 1e-9, atol: 1e-12, dt: 0.01 });
+      stepper.reset(0, oscillator.y0);
+      while (stepper.t < 2) {
+        expect(stepper.step(2)).toBe(true);
+        expect(stepper.hLast).toBeLessThanOrEqual(method.stepControl === 'fixed' ? 0.01 + 1e-15 : 0.5);
+      }
+      expect(stepper.t).toBeCloseTo(2, 14);
+      expect(maxError(stepper.y, oscillator.exact(2))).toBeLessThan(method.stepControl === 'fixed' ? 1e-9 : 1e-8);
+      expect(stepperStats(stepper)).toEqual({ steps: stepper.steps, rejected: stepper.rejected, evaluations: stepper.evaluations });
+    }
+  });
 });

@@ -19,6 +19,17 @@ describe('URL state', () => {
     expect(parsed.state).toEqual({ ...state, solver: { method: 'rk4', rtol: 1e-7, atol: 1e-9, dt: 0.002 } });
   });
 
+  it('writes the solver keys as links have always had them: ode.method, ode.rtol, ode.atol, ode.dt', () => {
+    const state = { ...initialLabState(pulleyChaos), solver: { method: 'dop853' as const, rtol: 1e-11, atol: 1e-12, dt: 0.001 } };
+    const query = new URLSearchParams(toQuery(state, pulleyChaos));
+    expect([...query].filter(([key]) => key.startsWith('ode.'))).toEqual([
+      ['ode.method', 'dop853'],
+      ['ode.rtol', '1e-11'],
+      ['ode.atol', '1e-12'],
+      ['ode.dt', '0.001'],
+    ]);
+  });
+
   it('names the parameter, the value and the range of a bad value, and uses the default', () => {
     const { state, errors } = parseQuery('?model=pulley-chaos&omega=12&x1=abc&ode.method=euler&speed=0', findModel);
     expect(state!.solver).not.toBeNull();
