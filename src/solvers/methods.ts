@@ -5,6 +5,8 @@ import { ExplicitRungeKutta } from './explicitRungeKutta';
 import { rk4 } from './rk4';
 import type { StepperFactory } from './stepper';
 import type { Tableau } from './tableau';
+import { vern7 } from './vern7';
+import { vern9 } from './vern9';
 
 /** The numeric solver settings (everything but the method itself). */
 export type SolverSettingName = Exclude<keyof SolverSettings, 'method'>;
@@ -51,6 +53,8 @@ export const methodTable = [
   explicitRungeKutta('rk4', rk4),
   explicitRungeKutta('dopri5', dormandPrince54),
   explicitRungeKutta('dop853', dop853),
+  explicitRungeKutta('vern7', vern7),
+  explicitRungeKutta('vern9', vern9),
 ] as const;
 
 export type MethodName = (typeof methodTable)[number]['name'];
