@@ -1,7 +1,7 @@
 /** Heat-plate figures for `npm run bench`: kernels against a memory-bound triad, solvers against multigrid. */
 import { defaultParams } from '../src/core/params';
-import { HeatPlate } from '../src/models/heat-plate/plate';
-import { heatPlate, plateSettings } from '../src/models/heat-plate/model';
+import { FieldSimulation } from '../src/engine/fieldSimulation';
+import { heatPlate } from '../src/models/heat-plate/model';
 import { type Boundaries, GridOperator } from '../src/pde/gridOperator';
 import { SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../src/pde/linearSolvers';
 import { Multigrid } from '../src/pde/multigrid';
@@ -60,7 +60,7 @@ export function heatPlateBench(report: Report): void {
     const { op, b, x } = system(n, 100);
     const cold = new Multigrid(op).solve(x, b, 1e-8, 50);
     const params = { ...defaultParams(heatPlate.params), nx: n, ny: n, dt: (100 * (1 / (n - 1)) ** 2) / 1e-4, scheme: 'crank-nicolson' };
-    const plate = new HeatPlate(plateSettings(params), { every: 0 });
+    const plate = new FieldSimulation(heatPlate, params, heatPlate.create(params), { every: 0 });
     plate.advanceTo(2 * plate.dt);
     report(`  ${n}²: cold ${cold.iterations} cycles (residual ${cold.residual.toExponential(1)}), warm ${plate.observables[3]} cycles (goal ≤ 8–10)`);
   }
@@ -99,7 +99,10 @@ export function heatPlateBench(report: Report): void {
   // Interleaved rounds, best of each: the machine's noise hits both sides alike.
   for (const n of [257, 513]) {
     const limit = (1 / (n - 1)) ** 2 / (4 * 1e-4);
-    const make = (scheme: string, dt: number) => new HeatPlate(plateSettings({ ...defaultParams(heatPlate.params), nx: n, ny: n, scheme, dt }), { every: 0 });
+    const make = (scheme: string, dt: number) => {
+      const params = { ...defaultParams(heatPlate.params), nx: n, ny: n, scheme, dt };
+      return new FieldSimulation(heatPlate, params, heatPlate.create(params), { every: 0 });
+    };
     for (const fourier of [0.25, 10]) {
       const explicit = make('explicit', limit);
       explicit.advanceTo(5 * limit);

@@ -133,17 +133,53 @@ export interface OdeModel extends ModelInfo {
   readonly kind: 'ode';
   readonly solverDefaults: SolverSettings;
   create(params: ParamValues): OdeSystem;
-  /** A second, simpler simulation run beside the model for comparison (the naive method). */
-  readonly companion?: Companion;
+  /** Simulations run beside the model for comparison, in this order (the naive method). */
+  readonly companions?: readonly Companion[];
 }
 
 /**
- * A model with its own stepper (a PDE on a grid, particles): it implements the simulation surface
- * directly. `state` is then what the view draws (the temperature field, the particles).
+ * A model with its own fixed-step stepper (a PDE on a grid, particles). The engine's field driver
+ * runs it: samples at exact multiples of the output interval, invariant drift, the wall-clock
+ * deadline, the last step landing on the end time, and a failed status on non-finite numbers.
  */
 export interface FieldModel extends ModelInfo {
   readonly kind: 'field';
-  createRun(params: ParamValues, options: { readonly every: number; readonly tEnd?: number }): SimulationRun;
+  create(params: ParamValues): FieldSystem;
+  /** Simulations run beside the model for comparison, in this order. */
+  readonly companions?: readonly Companion[];
+}
+
+/**
+ * What a field model supplies to the driver. `state` is what the view draws (the temperature
+ * field, the particles); field runs tabulate t and the observables, never the state.
+ */
+export interface FieldSystem {
+  /** The current state. A stepper may swap buffers, so the driver reads this after every step. */
+  readonly state: Float64Array;
+  /** The step (s). Whole steps end on exact multiples of it; a shorter last step ends on tEnd. */
+  readonly dt: number;
+  /**
+   * Advances `state` from t to t + dt (dt is `this.dt`, or the shorter last step). Must not
+   * allocate. Returns null, or why the run must stop (a solve that did not converge, an
+   * instability seen coming): the run then ends as failed at t + dt with that message.
+   */
+  step(t: number, dt: number): string | null;
+  /** Writes the observables at time t (`observableNames` order). May cost a sweep: called only where reported. */
+  observe(t: number, out: Float64Array): void;
+  /**
+   * Observables that describe the last step rather than the state at an instant (a linear
+   * solver's iterations): samples take them from the step across the sample time, uninterpolated.
+   */
+  readonly stepObservables?: readonly string[];
+  /** The model's own counters, reported in `stats` after the driver's `steps`. */
+  counters?(): Record<string, number>;
+  /**
+   * A pointer action on the canvas. Returns true when it changed the state or the forcing on
+   * purpose (painting heat): the invariants are then measured from the new values on.
+   */
+  interact?(action: Interaction): boolean;
+  /** Extra data for the command line's JSON (e.g. the final field), by option name. */
+  extras?(options: ReadonlySet<string>): Record<string, unknown>;
 }
 
 export type Model = OdeModel | FieldModel;
@@ -201,14 +237,24 @@ export interface SimulationRun {
   extras?(options: ReadonlySet<string>): Record<string, unknown>;
 }
 
+/**
+ * A simulation run side by side with the model (a naive method, a twin started a hair apart, an
+ * exact solution). Its values join every sample row after the model's columns, in the order of
+ * the model's `companions`.
+ */
 export interface Companion {
+  /** Identifies the companion (e.g. 'naive'); its column names should carry it as a prefix. */
+  readonly name: string;
   readonly title: string;
+  /** Its own output columns, distinct from the model's and every other companion's. */
   readonly columns: readonly string[];
   create(params: ParamValues): CompanionRun;
 }
 
 export interface CompanionRun {
+  /** Advances to t (never backwards: t grows from sample to sample). */
   advanceTo(t: number): void;
+  /** Writes the values at the current time, in `columns` order. */
   values(out: Float64Array): void;
 }
 

@@ -101,7 +101,7 @@ export const heatPlate: FieldModel = {
   invariants: [{ observable: 'T_mean', conservedWhen: (p) => EDGES.every((edge) => p[`bc_${edge}`] === 'neumann' && p[`q_${edge}`] === 0) }],
   eventNames: [],
   defaults: { tEnd: 600, every: 10, speed: 200 },
-  createRun: (params, options) => new HeatPlate(plateSettings(params), options),
+  create: (params) => new HeatPlate(plateSettings(params)),
   analysis(p) {
     const settings = plateSettings(p);
     const { dx, dy } = gridSpacing(settings);

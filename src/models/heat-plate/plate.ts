@@ -1,4 +1,4 @@
-import type { EventRecord, Interaction, InvariantDrift, RunStatus, SampleSink, SimulationRun } from '../../core/model';
+import type { FieldSystem, Interaction } from '../../core/model';
 import { type Boundaries, EDGES, GridOperator } from '../../pde/gridOperator';
 import { type SolveResult, type SolverName, SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../../pde/linearSolvers';
 import { Multigrid } from '../../pde/multigrid';
@@ -74,9 +74,8 @@ class StepKit {
 }
 
 const MAX_SWEEPS = 20000;
-const EMPTY = new Float64Array(0);
 const MAX_CYCLES = 100;
-export const PLATE_COLUMNS = ['t', 'T_center', 'T_mean', 'T_max', 'iterations', 'residual'] as const;
+const EXPLICIT_STEP: SolveResult = Object.freeze({ iterations: 0, residual: 0, converged: true });
 
 /**
  * 2-D transient conduction, ∂T/∂t = α∇²T + q/(ρ c_p), by the θ-method on the node grid:
@@ -85,18 +84,13 @@ export const PLATE_COLUMNS = ['t', 'T_center', 'T_mean', 'T_max', 'iterations', 
  * part of the boundary rows and ρ c_p = k/α. Implicit steps are solved by the chosen iterative
  * solver, warm-started from the last field, to a relative residual `tol`.
  */
-export class HeatPlate implements SimulationRun {
-  readonly columns: readonly string[] = PLATE_COLUMNS;
+export class HeatPlate implements FieldSystem {
   state: Float64Array;
-  readonly observables = new Float64Array(5);
-  readonly drift: InvariantDrift[];
-  t = 0;
-  status: RunStatus = 'running';
-  message: string | null = null;
   readonly dt: number;
   readonly fourier: number;
+  /** The solver's iterations and residual describe a step, not an instant. */
+  readonly stepObservables = ['iterations', 'residual'] as const;
 
-  private steps = 0;
   private totalIterations = 0;
   private next: Float64Array;
   /** Two steps back, for the implicit schemes' extrapolated warm start. */
@@ -110,24 +104,16 @@ export class HeatPlate implements SimulationRun {
   private readonly rhsOperator: GridOperator;
   private readonly workspace: SolverWorkspace;
   private lastSolve: SolveResult = { iterations: 0, residual: 0, converged: true };
-  private readonly every: number;
-  private readonly tEnd: number;
-  private sampleIndex = 0;
-  private readonly previous = new Float64Array(5);
-  private readonly sampleRow = new Float64Array(5);
-  private observablesFresh = false;
   private readonly blowUpBound: number;
   /** How many whole steps back `next` and `older` hold valid fields (0–2), for the warm start. */
   private history = 0;
 
-  constructor(private readonly settings: PlateSettings, options: { every: number; tEnd?: number }) {
+  constructor(private readonly settings: PlateSettings) {
     const { nx, ny } = settings;
     const { dx, dy } = gridSpacing(settings);
     const size = nx * ny;
     this.dt = settings.dt > 0 ? settings.dt : explicitLimit(settings);
     this.fourier = fourierNumber(settings, this.dt);
-    this.every = options.every;
-    this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
     this.state = new Float64Array(size);
     this.next = new Float64Array(size);
     this.older = new Float64Array(size);
@@ -145,77 +131,18 @@ export class HeatPlate implements SimulationRun {
     for (const edge of EDGES) bound = Math.max(bound, Math.abs(b[edge].temperature), Math.abs(b[edge].ambient));
     // A stable scheme keeps T near this range; a thousand times beyond it is the instability.
     this.blowUpBound = 1e3 * bound;
-    this.computeObservables();
-    const insulated = EDGES.every((edge) => b[edge].kind === 'neumann' && b[edge].flux === 0);
-    this.drift = [{ name: 'T_mean', initial: this.observables[1]!, current: 0, largest: 0, conserved: insulated }];
   }
 
-  get stats(): Readonly<Record<string, number>> {
-    return { steps: this.steps, iterations: this.totalIterations };
-  }
-
-  /**
-   * Steps while the next step ends by `target` (the reported time is the last step's). Samples at
-   * multiples of `every` interpolate the observables linearly between the two steps around them.
-   * Returns false when the deadline cut the advance short.
-   */
-  advanceTo(target: number, sink?: SampleSink, deadline?: number): boolean {
-    const goal = Math.min(target, this.tEnd);
-    if (this.every > 0 && this.sampleIndex === 0) {
-      sink?.(0, EMPTY, this.observables);
-      this.sampleIndex = 1;
-    }
-    let complete = true;
-    for (;;) {
-      if (this.status !== 'running') break;
-      const kit = this.kitFor(goal);
-      if (!kit) break;
-      if (deadline !== undefined && performance.now() > deadline) {
-        complete = false;
-        break;
-      }
-      // Observables cost a sweep of the grid: only around sample times.
-      const end = kit === this.kit ? this.nextTime() : this.tEnd;
-      const sampleDue = this.every > 0 && this.sampleIndex * this.every <= end * (1 + 1e-12);
-      if (sampleDue) {
-        if (!this.observablesFresh) this.computeObservables();
-        this.previous.set(this.observables);
-      }
-      const before = this.t;
-      this.step(kit);
-      if (this.status !== 'running') break;
-      if (sampleDue) this.emitSamples(before, sink);
-    }
-    if (!this.observablesFresh) this.computeObservables();
-    this.updateDrift();
-    return complete;
-  }
-
-  private emitSamples(before: number, sink: SampleSink | undefined): void {
-    this.computeObservables();
-    const row = this.sampleRow;
-    for (;;) {
-      const time = this.sampleIndex * this.every;
-      if (time > this.t * (1 + 1e-12)) return;
-      const fraction = (time - before) / (this.t - before);
-      for (let k = 0; k < 3; k++) row[k] = this.previous[k]! + fraction * (this.observables[k]! - this.previous[k]!);
-      row[3] = this.observables[3]!;
-      row[4] = this.observables[4]!;
-      sink?.(time, EMPTY, row);
-      this.sampleIndex++;
-    }
-  }
-
-  drainEvents(): EventRecord[] {
-    return [];
+  counters(): Record<string, number> {
+    return { iterations: this.totalIterations };
   }
 
   /** Paints a disc of temperature or of heat source (W/m³) onto the plate. */
-  interact(action: Interaction): void {
+  interact(action: Interaction): boolean {
     const { nx, ny } = this.settings;
     const { dx, dy } = gridSpacing(this.settings);
     const target = action.kind === 'paint-source' ? this.source : action.kind === 'paint-temperature' ? this.state : null;
-    if (!target) return;
+    if (!target) return false;
     const fixed = this.rhsOperator.fixed;
     for (let j = 0; j < ny; j++) {
       for (let i = 0; i < nx; i++) {
@@ -229,31 +156,12 @@ export class HeatPlate implements SimulationRun {
       this.kit.updateForcing(this.source);
       this.finalKit?.updateForcing(this.source);
     }
-    this.observablesFresh = false;
-    this.computeObservables();
-    // Painting changes the heat content on purpose: measure drift from here on.
-    const entry = this.drift[0]!;
-    (entry as { initial: number }).initial = this.observables[1]!;
-    entry.current = 0;
-    entry.largest = 0;
+    return true;
   }
 
   extras(options: ReadonlySet<string>): Record<string, unknown> {
     if (!options.has('field')) return {};
     return { field: { nx: this.settings.nx, ny: this.settings.ny, values: Array.from(this.state) } };
-  }
-
-  private nextTime(): number {
-    return (this.steps + 1) * this.dt;
-  }
-
-  /** The step to take next toward `goal`: a whole step, the partial one onto tEnd, or none. */
-  private kitFor(goal: number): StepKit | null {
-    if (this.nextTime() <= goal * (1 + 1e-12)) return this.kit;
-    const remaining = this.tEnd - this.t;
-    if (goal < this.tEnd || remaining <= 1e-9 * this.dt) return null;
-    this.finalKit ??= new StepKit(this.settings, remaining, this.boundaryTerms, this.source);
-    return this.finalKit;
   }
 
   private initialise(): void {
@@ -274,14 +182,16 @@ export class HeatPlate implements SimulationRun {
     }
   }
 
-  private step(kit: StepKit): void {
+  /** One θ-step of Δt = dt: the whole step, or the shorter last one onto tEnd. */
+  step(t: number, dt: number): string | null {
+    const kit = dt === this.dt ? this.kit : (this.finalKit ??= new StepKit(this.settings, dt, this.boundaryTerms, this.source));
     const { state } = this;
     const { forcing } = kit;
     const n = state.length;
     if (!kit.lhs) {
       kit.rhsOperator.apply(state, this.next);
       if (kit.hasForcing) for (let p = 0; p < n; p++) this.next[p] = this.next[p]! + forcing[p]!;
-      this.lastSolve = { iterations: 0, residual: 0, converged: true };
+      this.lastSolve = EXPLICIT_STEP;
       const old = this.state;
       this.state = this.next;
       this.next = old;
@@ -303,17 +213,9 @@ export class HeatPlate implements SimulationRun {
       this.state = guess;
       this.history = kit === this.kit ? Math.min(2, this.history + 1) : 0;
     }
-    this.steps++;
-    // Whole steps land on multiples of Δt exactly; a final partial step lands on tEnd.
-    this.t = kit === this.kit ? this.steps * this.dt : this.tEnd;
-    this.observablesFresh = false;
-    if (!this.lastSolve.converged) {
-      this.computeObservables();
-      this.status = 'failed';
-      this.message = `${this.settings.solver} did not reach the relative residual ${this.settings.tol} at t = ${format(this.t)} s (it stopped at ${this.lastSolve.residual.toExponential(2)} after ${this.lastSolve.iterations} ${this.settings.solver === 'multigrid' ? 'V-cycles' : 'iterations'}): choose multigrid, or a looser tol`;
-      return;
-    }
-    if (this.settings.scheme === 'explicit' && this.fourier > FOURIER_LIMIT) this.checkStability();
+    if (!this.lastSolve.converged)
+      return `${this.settings.solver} did not reach the relative residual ${this.settings.tol} at t = ${format(t + dt)} s (it stopped at ${this.lastSolve.residual.toExponential(2)} after ${this.lastSolve.iterations} ${this.settings.solver === 'multigrid' ? 'V-cycles' : 'iterations'}): choose multigrid, or a looser tol`;
+    return this.settings.scheme === 'explicit' && this.fourier > FOURIER_LIMIT ? this.checkStability(t + dt) : null;
   }
 
   private solve(kit: StepKit, x: Float64Array, b: Float64Array): SolveResult {
@@ -334,20 +236,19 @@ export class HeatPlate implements SimulationRun {
   }
 
   /** Stops an unstable explicit run while its numbers are still finite, and says why. */
-  private checkStability(): void {
+  private checkStability(t: number): string | null {
     let largest = 0;
     for (let p = 0; p < this.state.length; p++) {
       const value = Math.abs(this.state[p]!);
       if (!(value <= largest)) largest = value;
     }
-    if (largest <= this.blowUpBound) return;
-    // Show the last finite field as it is; the observables say how far it went.
-    this.computeObservables();
-    this.status = 'failed';
-    this.message = `the explicit scheme is unstable at Fourier number Fo = ${format(this.fourier)} > ${FOURIER_LIMIT} (Δt = ${format(this.dt)} s, limit ${format(explicitLimit(this.settings))} s): |T| reached ${largest.toExponential(2)} °C at t = ${format(this.t)} s, so the run stopped. Lower Δt or choose an implicit scheme`;
+    if (largest <= this.blowUpBound) return null;
+    // The last finite field stays on show; the observables say how far it went.
+    return `the explicit scheme is unstable at Fourier number Fo = ${format(this.fourier)} > ${FOURIER_LIMIT} (Δt = ${format(this.dt)} s, limit ${format(explicitLimit(this.settings))} s): |T| reached ${largest.toExponential(2)} °C at t = ${format(t)} s, so the run stopped. Lower Δt or choose an implicit scheme`;
   }
 
-  private computeObservables(): void {
+  /** T_center, T_mean, T_max, and the last step's iterations and residual. */
+  observe(_t: number, out: Float64Array): void {
     const { nx, ny } = this.settings;
     const T = this.state;
     const weight = this.rhsOperator.weight;
@@ -365,20 +266,11 @@ export class HeatPlate implements SimulationRun {
     const j0 = Math.floor((ny - 1) / 2);
     const j1 = Math.ceil((ny - 1) / 2);
     const centre = 0.25 * (T[j0 * nx + i0]! + T[j0 * nx + i1]! + T[j1 * nx + i0]! + T[j1 * nx + i1]!);
-    const out = this.observables;
     out[0] = centre;
     out[1] = sum / total;
     out[2] = largest;
     out[3] = this.lastSolve.iterations;
     out[4] = this.lastSolve.residual;
-    this.observablesFresh = true;
-  }
-
-  private updateDrift(): void {
-    const entry = this.drift[0]!;
-    const drift = entry.initial === 0 ? this.observables[1]! : (this.observables[1]! - entry.initial) / Math.abs(entry.initial);
-    entry.current = drift;
-    entry.largest = Math.max(entry.largest, Math.abs(drift));
   }
 }
 

@@ -1,0 +1,248 @@
+import type {
+  EventRecord,
+  FieldModel,
+  FieldSystem,
+  Interaction,
+  InvariantDrift,
+  ParamValues,
+  RunStatus,
+  SampleSink,
+  SimulationRun,
+} from '../core/model';
+
+export interface FieldSimulationOptions {
+  /** Output sampling interval; samples fall on exact multiples of it. 0 = no samples. */
+  readonly every: number;
+  /** The last step is shortened to end exactly here. */
+  readonly tEnd?: number;
+}
+
+/** Field runs tabulate t and the observables; the state is what the view draws. */
+const NO_STATE = new Float64Array(0);
+
+/** Step ends and sample times within this relative distance count as the same time. */
+const TIME_SLACK = 1e-12;
+/** A remainder before tEnd shorter than this fraction of a step is not worth a step. */
+const NEGLIGIBLE_STEP = 1e-9;
+
+type Drift = { -readonly [K in keyof InvariantDrift]: InvariantDrift[K] };
+
+/**
+ * The fixed-step driver of field models. The model steps its state; the driver decides the
+ * steps, samples the observables at exact multiples of `every` (interpolated linearly between
+ * the two step ends around each sample, since a field step has no dense output), tracks the
+ * invariants' drift, keeps to the caller's deadline and lands the last step on tEnd. The state is
+ * checked after every step and the observables wherever they are computed: a run whose numbers
+ * stop being finite ends as failed at that time and never reports them as a sample.
+ * Observables may cost a sweep of the field, so they are computed only around sample times and
+ * where the run reports.
+ */
+export class FieldSimulation implements SimulationRun {
+  readonly columns: readonly string[];
+  readonly observables: Float64Array;
+  readonly drift: readonly InvariantDrift[];
+  t = 0;
+  status: RunStatus = 'running';
+  message: string | null = null;
+  readonly dt: number;
+
+  private readonly drifts: Drift[];
+  private readonly driftIndex: Int32Array;
+  /** 1 where a sample interpolates the observable, 0 where it takes the step's value. */
+  private readonly interpolated: Uint8Array;
+  /** The observables at the start of a step that crosses a sample time. */
+  private readonly before: Float64Array;
+  private readonly sampleRow: Float64Array;
+  private readonly every: number;
+  private readonly tEnd: number;
+  private steps = 0;
+  private sampleIndex = 0;
+  private observed = false;
+
+  constructor(readonly model: FieldModel, params: ParamValues, readonly system: FieldSystem, options: FieldSimulationOptions) {
+    const names = model.observableNames;
+    this.columns = ['t', ...names];
+    this.dt = system.dt;
+    if (!(this.dt > 0 && Number.isFinite(this.dt))) throw new Error(`${model.id}: the time step ${this.dt} is not a positive number`);
+    this.every = options.every;
+    this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
+    this.observables = new Float64Array(names.length);
+    this.before = new Float64Array(names.length);
+    this.sampleRow = new Float64Array(names.length);
+    const stepwise = system.stepObservables ?? [];
+    for (const name of stepwise) if (!names.includes(name)) throw new Error(`${model.id}: step observable ${name} is not an observable`);
+    this.interpolated = Uint8Array.from(names.map((name) => (stepwise.includes(name) ? 0 : 1)));
+    this.driftIndex = Int32Array.from(model.invariants.map((inv) => names.indexOf(inv.observable)));
+    this.drifts = model.invariants.map((inv) => ({
+      name: inv.observable,
+      initial: 0,
+      current: 0,
+      largest: 0,
+      conserved: inv.conservedWhen ? inv.conservedWhen(params) : true,
+    }));
+    this.drift = this.drifts;
+    if (!allFinite(system.state)) {
+      this.fail('the initial state is not finite');
+      return;
+    }
+    this.observe();
+    this.rebaseDrift();
+  }
+
+  get state(): Float64Array {
+    return this.system.state;
+  }
+
+  get stats(): Readonly<Record<string, number>> {
+    return { steps: this.steps, ...this.system.counters?.() };
+  }
+
+  /**
+   * Steps while the next step ends by `target` (the reported time is the last step's end, or tEnd).
+   * Returns false when the deadline (a performance.now() value) cut the advance short.
+   */
+  advanceTo(target: number, sink?: SampleSink, deadline?: number): boolean {
+    if (this.status !== 'running') return true;
+    const goal = Math.min(target, this.tEnd);
+    if (this.every > 0 && this.sampleIndex === 0) {
+      this.observe();
+      if (this.status !== 'running') return true;
+      sink?.(0, NO_STATE, this.observables);
+      this.sampleIndex = 1;
+    }
+    let complete = true;
+    for (;;) {
+      const dt = this.nextStep(goal);
+      if (dt === 0) break;
+      // A field step costs far more than reading the clock.
+      if (deadline !== undefined && performance.now() > deadline) {
+        complete = false;
+        break;
+      }
+      const start = this.t;
+      const end = dt === this.dt ? (this.steps + 1) * this.dt : this.tEnd;
+      const sampleDue = this.every > 0 && this.sampleIndex * this.every <= end * (1 + TIME_SLACK);
+      if (sampleDue) {
+        this.observe();
+        if (this.status !== 'running') break;
+        this.before.set(this.observables);
+      }
+      const failure = this.system.step(start, dt);
+      this.steps++;
+      // Whole steps end on exact multiples of dt, not on a sum that gathers round-off.
+      this.t = end;
+      this.observed = false;
+      if (failure !== null) {
+        this.observe();
+        this.fail(failure);
+        break;
+      }
+      if (!allFinite(this.system.state)) {
+        this.fail(`the state became non-finite at t = ${format(end)} s (step ${this.steps}, Δt = ${format(dt)} s): the run stopped there`);
+        this.observe();
+        break;
+      }
+      if (sampleDue) this.emitSamples(start, sink);
+      if (this.status !== 'running') break;
+    }
+    this.observe();
+    return complete;
+  }
+
+  drainEvents(): EventRecord[] {
+    return [];
+  }
+
+  interact(action: Interaction): void {
+    if (!this.system.interact?.(action)) return;
+    this.observed = false;
+    this.observe();
+    // The change was made on purpose (painting heat): measure drift from here on.
+    this.rebaseDrift();
+  }
+
+  extras(options: ReadonlySet<string>): Record<string, unknown> {
+    return this.system.extras?.(options) ?? {};
+  }
+
+  /** The next step toward `goal`: a whole step, the shorter one onto tEnd, or 0 for none. */
+  private nextStep(goal: number): number {
+    if ((this.steps + 1) * this.dt <= goal * (1 + TIME_SLACK)) return this.dt;
+    const remaining = this.tEnd - this.t;
+    if (goal < this.tEnd || remaining <= NEGLIGIBLE_STEP * this.dt) return 0;
+    return remaining;
+  }
+
+  /** Samples due in the step that just ended at `this.t`, which began at `start`. */
+  private emitSamples(start: number, sink: SampleSink | undefined): void {
+    this.observe();
+    if (this.status !== 'running') return;
+    const { before, observables, interpolated, sampleRow: row } = this;
+    for (;;) {
+      const time = this.sampleIndex * this.every;
+      if (time > this.t * (1 + TIME_SLACK)) return;
+      const fraction = (time - start) / (this.t - start);
+      for (let k = 0; k < row.length; k++) row[k] = interpolated[k] ? before[k]! + fraction * (observables[k]! - before[k]!) : observables[k]!;
+      sink?.(time, NO_STATE, row);
+      this.sampleIndex++;
+    }
+  }
+
+  /** Brings the observables and the drift up to the current state, once per state. */
+  private observe(): void {
+    if (this.observed) return;
+    this.observed = true;
+    this.system.observe(this.t, this.observables);
+    for (let k = 0; k < this.observables.length; k++) {
+      if (Number.isFinite(this.observables[k]!)) continue;
+      if (this.status === 'running') this.fail(`${this.model.observableNames[k]} became non-finite at t = ${format(this.t)} s: the run stopped there`);
+      return;
+    }
+    for (let i = 0; i < this.drifts.length; i++) {
+      const entry = this.drifts[i]!;
+      const value = this.observables[this.driftIndex[i]!]!;
+      const drift = entry.initial === 0 ? value : (value - entry.initial) / Math.abs(entry.initial);
+      entry.current = drift;
+      if (Math.abs(drift) > entry.largest) entry.largest = Math.abs(drift);
+    }
+  }
+
+  private rebaseDrift(): void {
+    for (let i = 0; i < this.drifts.length; i++) {
+      const entry = this.drifts[i]!;
+      entry.initial = this.observables[this.driftIndex[i]!]!;
+      entry.current = 0;
+      entry.largest = 0;
+    }
+  }
+
+  private fail(message: string): void {
+    this.status = 'failed';
+    this.message = message;
+  }
+}
+
+/**
+ * Every value finite: 0·x is 0 for finite x and NaN otherwise, so a sum tells. Four sums break
+ * the chain of dependent additions: it runs once a step, at a few per cent of an explicit step.
+ */
+function allFinite(values: Float64Array): boolean {
+  let s0 = 0;
+  let s1 = 0;
+  let s2 = 0;
+  let s3 = 0;
+  const whole = values.length - (values.length & 3);
+  let i = 0;
+  for (; i < whole; i += 4) {
+    s0 += values[i]! * 0;
+    s1 += values[i + 1]! * 0;
+    s2 += values[i + 2]! * 0;
+    s3 += values[i + 3]! * 0;
+  }
+  for (; i < values.length; i++) s0 += values[i]! * 0;
+  return s0 + s1 + s2 + s3 === 0;
+}
+
+function format(value: number): string {
+  return Number(value.toPrecision(4)).toString();
+}
