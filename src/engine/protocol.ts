@@ -1,23 +1,56 @@
-import type { ParamValues, SolverSettings } from '../core/model';
-import type { EventRecord, Interaction, RunStatus } from '../core/model';
+import type { EventRecord, Interaction, ParamValues, RunStatus, SolverSettings } from '../core/model';
 
 /**
- * Messages between the page and the simulation worker. Every run is numbered (`run`): the page
- * drops frames of a run it has replaced, so a reload or a slider drag never shows stale data.
+ * Messages between the page and the simulation worker, typed on both sides: the page sends only
+ * `ToWorker`, the worker posts only `FromWorker`. Every run is numbered (`run`): the page drops
+ * frames of a run it has replaced, so a reload or a slider drag never shows stale data.
  */
-export type ToWorker =
-  | { kind: 'load'; run: number; modelId: string; params: ParamValues; solver: SolverSettings | null; every: number }
-  /** A pointer action on the canvas (painting a field); the next frame shows its effect. */
-  | { kind: 'interact'; run: number; action: Interaction }
-  /** Advance to `target` (simulated seconds) within `budgetMs` of wall time, then send a frame. */
-  | {
-      kind: 'advance';
-      run: number;
-      target: number;
-      budgetMs: number;
-      /** State buffers of earlier frames the page is done with, handed back for reuse. */
-      recycled: ArrayBuffer[];
-    };
+export type ToWorker = LoadMessage | InteractMessage | AdvanceMessage;
+
+/** Starts a new run (and its companions); answered by `loaded` or `error`. */
+export interface LoadMessage {
+  readonly kind: 'load';
+  readonly run: number;
+  readonly modelId: string;
+  readonly params: ParamValues;
+  readonly solver: SolverSettings | null;
+  readonly every: number;
+}
+
+/** A pointer action on the canvas (painting a field); the next frame shows its effect. */
+export interface InteractMessage {
+  readonly kind: 'interact';
+  readonly run: number;
+  readonly action: Interaction;
+}
+
+/** Advance to `target` (simulated seconds) within `budgetMs` of wall time, then send a frame. */
+export interface AdvanceMessage {
+  readonly kind: 'advance';
+  readonly run: number;
+  readonly target: number;
+  readonly budgetMs: number;
+  /** State buffers of earlier frames the page is done with, handed back for reuse. */
+  readonly recycled: ArrayBuffer[];
+}
+
+export type FromWorker = LoadedMessage | Frame | ErrorMessage;
+
+/** A companion as the page sees it: its sample columns follow the run's and earlier companions'. */
+export interface CompanionColumns {
+  readonly name: string;
+  readonly title: string;
+  readonly columns: readonly string[];
+}
+
+export interface LoadedMessage {
+  readonly kind: 'loaded';
+  readonly run: number;
+  /** The run's own columns: t, the state names (unless compact), the observables. */
+  readonly columns: readonly string[];
+  /** In the order their columns appear in each sample row. */
+  readonly companions: readonly CompanionColumns[];
+}
 
 export interface DriftReading {
   readonly name: string;
@@ -35,7 +68,10 @@ export interface Frame {
   readonly cutShort: boolean;
   readonly state: Float64Array;
   readonly observables: Float64Array;
-  /** Samples since the last frame, row-major, `sampleWidth` values a row: t, state, observables, companion. */
+  /**
+   * Samples since the last frame, row-major, `sampleWidth` values a row: the run's columns, then
+   * each companion's columns in the order of `loaded.companions`.
+   */
   readonly samples: Float64Array;
   readonly sampleWidth: number;
   readonly events: readonly EventRecord[];
@@ -47,7 +83,9 @@ export interface Frame {
   readonly computeMs: number;
 }
 
-export type FromWorker =
-  | { kind: 'loaded'; run: number; columns: readonly string[]; companionColumns: readonly string[] }
-  | Frame
-  | { kind: 'error'; run: number; message: string };
+/** The load or a step failed (an unknown model, a model that threw). */
+export interface ErrorMessage {
+  readonly kind: 'error';
+  readonly run: number;
+  readonly message: string;
+}

@@ -2,17 +2,22 @@
 import type { CompanionRun, SimulationRun } from '../core/model';
 import { findModel } from '../models/registry';
 import { createRun } from './createRun';
-import type { FromWorker, ToWorker } from './protocol';
+import type { AdvanceMessage, FromWorker, LoadMessage, ToWorker } from './protocol';
 
 /**
- * The worker owns the running simulation; the page only asks for frames and draws them. Samples
- * are collected into one growing buffer and shipped as a transferable each frame.
+ * The worker owns the running simulation and its companions; the page only asks for frames and
+ * draws them. Samples are collected into one growing buffer and shipped as a transferable each frame.
  */
 const scope = self as unknown as DedicatedWorkerGlobalScope;
 
+interface RunningCompanion {
+  readonly run: CompanionRun;
+  /** Its values at the latest sample, written in place. */
+  readonly values: Float64Array;
+}
+
 let simulation: SimulationRun | null = null;
-let companion: CompanionRun | null = null;
-let companionValues = new Float64Array(0);
+let companions: RunningCompanion[] = [];
 let run = -1;
 let sampleWidth = 0;
 let buffer = new Float64Array(0);
@@ -43,66 +48,86 @@ function collect(t: number, state: Float64Array, observables: Float64Array): voi
   filled += state.length;
   buffer.set(observables, filled);
   filled += observables.length;
-  if (companion) {
-    companion.advanceTo(t);
-    companion.values(companionValues);
-    buffer.set(companionValues, filled);
-    filled += companionValues.length;
+  for (const companion of companions) {
+    companion.run.advanceTo(t);
+    companion.run.values(companion.values);
+    buffer.set(companion.values, filled);
+    filled += companion.values.length;
   }
+}
+
+function load(message: LoadMessage): void {
+  const model = findModel(message.modelId);
+  if (!model) throw new Error(`unknown model ${message.modelId}`);
+  run = message.run;
+  simulation = createRun(model, message.params, { solver: message.solver, every: message.every });
+  const specs = model.companions ?? [];
+  const taken = new Set(simulation.columns);
+  for (const spec of specs)
+    for (const column of spec.columns) {
+      if (taken.has(column)) throw new Error(`${model.id}: companion ${spec.name} repeats the column ${column}`);
+      taken.add(column);
+    }
+  companions = specs.map((spec) => ({ run: spec.create(message.params), values: new Float64Array(spec.columns.length) }));
+  sampleWidth = taken.size;
+  filled = 0;
+  post({ kind: 'loaded', run, columns: simulation.columns, companions: specs.map(({ name, title, columns }) => ({ name, title, columns })) });
+}
+
+function advance(message: AdvanceMessage): void {
+  pool.push(...message.recycled);
+  if (pool.length > 4) pool.splice(0, pool.length - 4);
+  if (!simulation || message.run !== run) return;
+  const started = performance.now();
+  filled = 0;
+  const complete = simulation.advanceTo(message.target, collect, started + message.budgetMs);
+  const samples = buffer.slice(0, filled);
+  const state = stateCopy(simulation.state);
+  const observables = simulation.observables.slice();
+  post(
+    {
+      kind: 'frame',
+      run,
+      t: simulation.t,
+      target: message.target,
+      cutShort: !complete,
+      state,
+      observables,
+      samples,
+      sampleWidth,
+      events: simulation.drainEvents(),
+      stats: simulation.stats,
+      drift: simulation.drift.map(({ name, current, largest, conserved }) => ({ name, current, largest, conserved })),
+      status: simulation.status,
+      message: simulation.message,
+      computeMs: performance.now() - started,
+    },
+    [samples.buffer, state.buffer, observables.buffer],
+  );
 }
 
 scope.onmessage = (event: MessageEvent<ToWorker>) => {
   const message = event.data;
   try {
-    if (message.kind === 'load') {
-      const model = findModel(message.modelId);
-      if (!model) throw new Error(`unknown model ${message.modelId}`);
-      run = message.run;
-      simulation = createRun(model, message.params, { solver: message.solver, every: message.every });
-      const companionSpec = model.kind === 'ode' ? model.companion : undefined;
-      companion = companionSpec ? companionSpec.create(message.params) : null;
-      companionValues = new Float64Array(companionSpec?.columns.length ?? 0);
-      sampleWidth = simulation.columns.length + companionValues.length;
-      filled = 0;
-      post({ kind: 'loaded', run, columns: simulation.columns, companionColumns: companionSpec?.columns ?? [] });
-      return;
-    }
-    if (message.kind === 'interact') {
-      if (simulation && message.run === run) simulation.interact?.(message.action);
-      return;
-    }
-    if (message.kind === 'advance') {
-      pool.push(...message.recycled);
-      if (pool.length > 4) pool.splice(0, pool.length - 4);
-      if (!simulation || message.run !== run) return;
-      const started = performance.now();
-      filled = 0;
-      const complete = simulation.advanceTo(message.target, collect, started + message.budgetMs);
-      const samples = buffer.slice(0, filled);
-      const state = stateCopy(simulation.state);
-      const observables = simulation.observables.slice();
-      post(
-        {
-          kind: 'frame',
-          run,
-          t: simulation.t,
-          target: message.target,
-          cutShort: !complete,
-          state,
-          observables,
-          samples,
-          sampleWidth,
-          events: simulation.drainEvents(),
-          stats: simulation.stats,
-          drift: simulation.drift.map(({ name, current, largest, conserved }) => ({ name, current, largest, conserved })),
-          status: simulation.status,
-          message: simulation.message,
-          computeMs: performance.now() - started,
-        },
-        [samples.buffer, state.buffer, observables.buffer],
-      );
+    switch (message.kind) {
+      case 'load':
+        load(message);
+        return;
+      case 'interact':
+        if (simulation && message.run === run) simulation.interact?.(message.action);
+        return;
+      case 'advance':
+        advance(message);
+        return;
+      default:
+        unhandled(message);
     }
   } catch (error) {
     post({ kind: 'error', run: message.run, message: error instanceof Error ? error.message : String(error) });
   }
 };
+
+/** A message kind added to `ToWorker` but not handled above is a compile error here. */
+function unhandled(message: never): never {
+  throw new Error(`unknown message ${JSON.stringify(message)}`);
+}

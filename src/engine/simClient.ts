@@ -1,9 +1,9 @@
 import type { Interaction, ParamValues, SolverSettings } from '../core/model';
-import type { Frame, FromWorker } from './protocol';
-
+import type { CompanionColumns, Frame, FromWorker, ToWorker } from './protocol';
 
 export interface SimClientHandlers {
-  loaded(columns: readonly string[], companionColumns: readonly string[]): void;
+  /** A run started: its columns, then its companions, whose columns follow in each sample row. */
+  loaded(columns: readonly string[], companions: readonly CompanionColumns[]): void;
   frame(frame: Frame): void;
   error(message: string): void;
 }
@@ -27,13 +27,13 @@ export class SimClient {
   }
 
   interact(action: Interaction): void {
-    this.worker.postMessage({ kind: 'interact', run: this.run, action });
+    this.send({ kind: 'interact', run: this.run, action });
   }
 
   load(modelId: string, params: ParamValues, solver: SolverSettings | null, every: number): void {
     this.run++;
     this.inFlight = false;
-    this.worker.postMessage({ kind: 'load', run: this.run, modelId, params, solver, every });
+    this.send({ kind: 'load', run: this.run, modelId, params, solver, every });
   }
 
   /** Asks for the next frame unless one is still on its way. Returns whether it asked. */
@@ -41,22 +41,38 @@ export class SimClient {
     if (this.inFlight) return false;
     this.inFlight = true;
     const recycled = this.spent.splice(0, this.spent.length);
-    this.worker.postMessage({ kind: 'advance', run: this.run, target, budgetMs, recycled }, recycled);
+    this.send({ kind: 'advance', run: this.run, target, budgetMs, recycled }, recycled);
     return true;
+  }
+
+  private send(message: ToWorker, transfer: Transferable[] = []): void {
+    this.worker.postMessage(message, transfer);
   }
 
   private receive(message: FromWorker): void {
     if (message.run !== this.run) return;
-    if (message.kind === 'loaded') this.handlers.loaded(message.columns, message.companionColumns);
-    else if (message.kind === 'frame') {
-      this.inFlight = false;
-      // The page draws the newest frame; the one before it is free to go back to the worker.
-      if (this.current && this.current.state.buffer.byteLength > 0) this.spent.push(this.current.state.buffer as ArrayBuffer);
-      this.current = message;
-      this.handlers.frame(message);
-    } else {
-      this.inFlight = false;
-      this.handlers.error(message.message);
+    switch (message.kind) {
+      case 'loaded':
+        this.handlers.loaded(message.columns, message.companions);
+        return;
+      case 'frame':
+        this.inFlight = false;
+        // The page draws the newest frame; the one before it is free to go back to the worker.
+        if (this.current && this.current.state.buffer.byteLength > 0) this.spent.push(this.current.state.buffer as ArrayBuffer);
+        this.current = message;
+        this.handlers.frame(message);
+        return;
+      case 'error':
+        this.inFlight = false;
+        this.handlers.error(message.message);
+        return;
+      default:
+        return unhandled(message);
     }
   }
+}
+
+/** A message kind added to `FromWorker` but not handled above is a compile error here. */
+function unhandled(message: never): never {
+  throw new Error(`unknown message from the simulation worker: ${JSON.stringify(message)}`);
 }

@@ -187,7 +187,8 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   let pacedSim = 0;
 
   const client = new SimClient({
-    loaded(columns, companionColumns) {
+    loaded(columns, companions) {
+      const companionColumns = companions.flatMap((companion) => companion.columns);
       history = new SampleHistory([...columns, ...companionColumns], HISTORY_ROWS);
       companionStart = columns.length;
       companion = companionColumns.length > 0 ? new Float64Array(companionColumns.length) : null;

@@ -60,7 +60,7 @@ describe('parabola-ball', () => {
   it('shows the naive method losing the invariants the located impacts keep', () => {
     const params = { ...defaults };
     const result = run({}, 20, NAIVE_STEP * 10);
-    const naive = parabolaBall.companion!.create(params);
+    const naive = parabolaBall.companions![0]!.create(params);
     const values = new Float64Array(4);
     naive.advanceTo(20);
     naive.values(values);

@@ -162,9 +162,12 @@ export const parabolaBall: OdeModel = {
     const y0 = initialState(p);
     return { focusHeight: 1 / (4 * a), E0: energy(g, y0), K0: secondIntegral(a, g, y0) };
   },
-  companion: {
-    title: 'Naive method: fixed step, detect penetration, reflect',
-    columns: ['naive_x', 'naive_y', 'naive_E', 'naive_K'],
-    create: (p) => new NaiveBall(numberParam(p, 'a'), numberParam(p, 'g'), numberParam(p, 'e'), initialState(p)),
-  },
+  companions: [
+    {
+      name: 'naive',
+      title: 'Naive method: fixed step, detect penetration, reflect',
+      columns: ['naive_x', 'naive_y', 'naive_E', 'naive_K'],
+      create: (p) => new NaiveBall(numberParam(p, 'a'), numberParam(p, 'g'), numberParam(p, 'e'), initialState(p)),
+    },
+  ],
 };
