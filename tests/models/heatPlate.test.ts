@@ -97,6 +97,22 @@ describe('heat-plate facts', () => {
     expect(heatPlate.warnings!({ ...defaults, scheme: 'explicit' })).toEqual([]);
   });
 
+  it('stops an explicit run that a Robin edge makes unstable at Fo = 1/4, while its numbers are finite', () => {
+    // Today's run to 3600 s grows to 1e307 and then to NaN; it must end as failed, not completed.
+    const result = run({ scheme: 'explicit', bc_left: 'robin', h_left: 50 }, 3600, 10);
+    expect(result.status).toBe('failed');
+    expect(result.message).toMatch(/unstable at Δt = 0\.6104 s: .*Robin.*t = \d+(\.\d+)? s/);
+    for (const row of result.rows) for (const value of row) expect(Number.isFinite(value)).toBe(true);
+  });
+
+  it('runs the explicit scheme stably with a Robin edge below the bound 2/(α(4/Δx² + 4/Δy² + 2β/Δx))', () => {
+    const h = 1 / 64;
+    const dt = 2 / (1e-4 * (8 / (h * h) + (2 * 50) / h));
+    const result = run({ scheme: 'explicit', bc_left: 'robin', h_left: 50, dt }, 3600, 100);
+    expect(result.status).toBe('completed');
+    for (const row of result.rows) expect(row[column(result, 'T_max')]!).toBeLessThanOrEqual(100);
+  });
+
   it('runs the explicit scheme at its limit (dt = 0) stably', () => {
     const result = run({ scheme: 'explicit' }, 2000, 100);
     expect(result.status).toBe('completed');

@@ -1,5 +1,5 @@
 import type { FieldSystem, Interaction } from '../../core/model';
-import { type Boundaries, EDGES, GridOperator } from '../../pde/gridOperator';
+import { type Boundaries, EDGES, type EdgeName, GridOperator } from '../../pde/gridOperator';
 import { type SolveResult, type SolverName, SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../../pde/linearSolvers';
 import { Multigrid } from '../../pde/multigrid';
 
@@ -34,6 +34,19 @@ export function gridSpacing(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly'>): 
 export function explicitLimit(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' | 'alpha'>): number {
   const { dx, dy } = gridSpacing(s);
   return 1 / (2 * s.alpha * (1 / (dx * dx) + 1 / (dy * dy)));
+}
+
+/**
+ * A step below which the explicit scheme is stable with the Robin edges too: a Robin row of L_h
+ * gains 2β/Δ on its diagonal, and by Gershgorin's bound the largest eigenvalue of −L_h is at most
+ * 4/Δx² + 4/Δy² plus 2β/Δ for each Robin edge through a node, so forward Euler is stable for
+ * Δt ≤ 2/(α·bound). A sufficient limit, not the exact one; without Robin edges it is `explicitLimit`.
+ */
+export function explicitLimitWithEdges(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' | 'alpha' | 'boundaries'>): number {
+  const { dx, dy } = gridSpacing(s);
+  const robin = (edge: EdgeName) => (s.boundaries[edge].kind === 'robin' ? s.boundaries[edge].beta : 0);
+  const bound = 4 / (dx * dx) + 4 / (dy * dy) + (2 * Math.max(robin('left'), robin('right'))) / dx + (2 * Math.max(robin('bottom'), robin('top'))) / dy;
+  return 2 / (s.alpha * bound);
 }
 
 export function fourierNumber(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' | 'alpha'>, dt: number): number {
@@ -105,6 +118,8 @@ export class HeatPlate implements FieldSystem {
   private readonly workspace: SolverWorkspace;
   private lastSolve: SolveResult = { iterations: 0, residual: 0, converged: true };
   private readonly blowUpBound: number;
+  /** The explicit step is above its limit (by Fo, or by the Robin edges'): watch for the blow-up. */
+  private readonly guarded: boolean;
   /** How many whole steps back `next` and `older` hold valid fields (0–2), for the warm start. */
   private history = 0;
 
@@ -131,6 +146,7 @@ export class HeatPlate implements FieldSystem {
     for (const edge of EDGES) bound = Math.max(bound, Math.abs(b[edge].temperature), Math.abs(b[edge].ambient));
     // A stable scheme keeps T near this range; a thousand times beyond it is the instability.
     this.blowUpBound = 1e3 * bound;
+    this.guarded = settings.scheme === 'explicit' && this.dt > explicitLimitWithEdges(settings) * (1 + 1e-12);
   }
 
   counters(): Record<string, number> {
@@ -215,7 +231,7 @@ export class HeatPlate implements FieldSystem {
     }
     if (!this.lastSolve.converged)
       return `${this.settings.solver} did not reach the relative residual ${this.settings.tol} at t = ${format(t + dt)} s (it stopped at ${this.lastSolve.residual.toExponential(2)} after ${this.lastSolve.iterations} ${this.settings.solver === 'multigrid' ? 'V-cycles' : 'iterations'}): choose multigrid, or a looser tol`;
-    return this.settings.scheme === 'explicit' && this.fourier > FOURIER_LIMIT ? this.checkStability(t + dt) : null;
+    return this.guarded ? this.checkStability(t + dt) : null;
   }
 
   private solve(kit: StepKit, x: Float64Array, b: Float64Array): SolveResult {
@@ -244,7 +260,10 @@ export class HeatPlate implements FieldSystem {
     }
     if (largest <= this.blowUpBound) return null;
     // The last finite field stays on show; the observables say how far it went.
-    return `the explicit scheme is unstable at Fourier number Fo = ${format(this.fourier)} > ${FOURIER_LIMIT} (Δt = ${format(this.dt)} s, limit ${format(explicitLimit(this.settings))} s): |T| reached ${largest.toExponential(2)} °C at t = ${format(t)} s, so the run stopped. Lower Δt or choose an implicit scheme`;
+    const reached = `|T| reached ${largest.toExponential(2)} °C at t = ${format(t)} s, so the run stopped. Lower Δt or choose an implicit scheme`;
+    return this.fourier > FOURIER_LIMIT
+      ? `the explicit scheme is unstable at Fourier number Fo = ${format(this.fourier)} > ${FOURIER_LIMIT} (Δt = ${format(this.dt)} s, limit ${format(explicitLimit(this.settings))} s): ${reached}`
+      : `the explicit scheme is unstable at Δt = ${format(this.dt)} s: Fo = ${format(this.fourier)} is within ${FOURIER_LIMIT}, but the Robin edges' film coefficients lower the limit (Δt ≤ ${format(explicitLimitWithEdges(this.settings))} s is stable for certain). ${reached}`;
   }
 
   /** T_center, T_mean, T_max, and the last step's iterations and residual. */
