@@ -19,10 +19,10 @@ function parameterSets(model: Model): [string, ParamValues][] {
   return [['defaults', defaultParams(model.params)], ...model.presets.map((preset): [string, ParamValues] => [`preset ${preset.name}`, applyPreset(model.params, preset)])];
 }
 
-/** The columns the page's sample history holds for these parameters: the run's, then its companion's. */
+/** The columns the page's sample history holds for these parameters: the run's, then its companions'. */
 function plottableColumns(model: Model, params: ParamValues): readonly string[] {
   const run = createRun(model, params, { solver: null, every: model.defaults.every });
-  return [...run.columns, ...(model.kind === 'ode' ? (model.companion?.columns ?? []) : [])];
+  return [...run.columns, ...(model.companions ?? []).flatMap((companion) => companion.columns)];
 }
 
 /** The value names of each event the model's system declares for these parameters. */
