@@ -5,6 +5,8 @@
  * plain numbers from its closure instead of looking them up in a dictionary every call.
  */
 
+import type { MethodName } from '../solvers/methods';
+
 export type ParamValue = number | string;
 export type ParamValues = Record<string, ParamValue>;
 
@@ -49,44 +51,81 @@ export interface Invariant<P = ParamValues> {
 }
 
 /**
+ * Discrete state the engine keeps beside y (fault on or off, in contact or not, valve open or
+ * shut): one integer per declared mode, passed to the derivative, the observables and the events.
+ * Only events switch modes, and the engine restarts the integration where they do, so no step
+ * straddles a change of the equations.
+ */
+export interface ModeSpec {
+  readonly name: string;
+  readonly initial: number;
+}
+
+/** The mode values, in the system's `modes` order. Read-only except inside an event's `apply`. */
+export type Modes = Int32Array;
+
+/** What an event reports when it happens: its name and values of the state at that moment. */
+export interface ReportedEvent {
+  readonly name: string;
+  /** Names of the values written by `values`, as reported in the event record. */
+  readonly valueNames: readonly string[];
+  /** Writes the event's reported values (for a jump: after the jump). */
+  values(t: number, y: Float64Array, out: Float64Array, modes: Modes): void;
+}
+
+/**
  * A function of the state whose zero crossings matter. The engine locates each crossing on the
  * dense output of the step in which it happens.
  * - record: store the crossing (a Poincaré point) and go on;
  * - stop: end the integration at the crossing;
- * - jump: `apply` changes the state in place (an impact) and the integration restarts there.
+ * - jump: `apply` changes the state and/or the modes in place (an impact, a contact made) and the
+ *   integration restarts there.
  */
-export interface CrossingEvent {
-  readonly name: string;
+export interface CrossingEvent extends ReportedEvent {
   /** +1: only upward crossings (negative to positive), -1: only downward, 0: both. */
   readonly direction: -1 | 0 | 1;
   readonly action: 'record' | 'stop' | 'jump';
-  /** Names of the values written by `values`, as reported in the event record. */
-  readonly valueNames: readonly string[];
-  value(t: number, y: Float64Array): number;
-  /** Writes the event's reported values (for a jump: after the jump). */
-  values(t: number, y: Float64Array, out: Float64Array): void;
-  /** For jump events: changes y in place. Returns a reason to halt, or null to go on. */
-  apply?(t: number, y: Float64Array): string | null;
+  value(t: number, y: Float64Array, modes: Modes): number;
+  /** For jump events: changes y and modes in place. Returns a reason to halt, or null to go on. */
+  apply?(t: number, y: Float64Array, modes: Modes): string | null;
+}
+
+/**
+ * A time known in advance where the equations change (a fault, a drive switched on, a load
+ * removed): the stepper lands on it exactly, `apply` switches modes (or changes y), and the
+ * integration restarts there. One at or before the start is applied to the initial state, unrecorded.
+ */
+export interface TimeEvent extends ReportedEvent {
+  readonly time: number;
+  /** Changes modes (or y) in place. Returns a reason to halt, or null to go on. */
+  apply(t: number, y: Float64Array, modes: Modes): string | null;
 }
 
 export interface OdeSystem {
   initialState(): Float64Array;
   /** Must not allocate: it runs in the innermost loop. */
-  derivative(t: number, y: Float64Array, dydt: Float64Array): void;
-  /** Writes the observables, in `observableNames` order. */
-  observe(t: number, y: Float64Array, out: Float64Array): void;
+  derivative(t: number, y: Float64Array, dydt: Float64Array, modes?: Modes): void;
+  /**
+   * ∂f_i/∂y_j into jacobian[i·n + j] (row-major n×n), for implicit methods; without it the engine
+   * uses finite differences. Must not allocate.
+   */
+  jacobian?(t: number, y: Float64Array, jacobian: Float64Array, modes?: Modes): void;
+  /** Writes the observables, in `observableNames` order, for the modes at time t. */
+  observe(t: number, y: Float64Array, out: Float64Array, modes?: Modes): void;
   readonly events: readonly CrossingEvent[];
+  readonly timeEvents?: readonly TimeEvent[];
+  readonly modes?: readonly ModeSpec[];
   /** Largest step the adaptive solver may take (e.g. to keep a plot smooth); default unlimited. */
   readonly maxStep?: number;
 }
 
-export type MethodName = 'rk4' | 'dopri5' | 'dop853';
+export type { MethodName };
 
 export interface SolverSettings {
   method: MethodName;
   rtol: number;
   atol: number;
-  /** Step of the fixed-step method (rk4). */
+  /** Step of the fixed-step methods (rk4). */
   dt: number;
 }
 
@@ -144,17 +183,53 @@ export interface OdeModel<P = ParamValues, A extends object = Analysis> extends 
   readonly kind: 'ode';
   readonly solverDefaults: SolverSettings;
   create(params: P): OdeSystem;
-  /** A second, simpler simulation run beside the model for comparison (the naive method). */
-  readonly companion?: Companion<P>;
+  /** Simulations run beside the model for comparison, in this order (the naive method). */
+  readonly companions?: readonly Companion<P>[];
 }
 
 /**
- * A model with its own stepper (a PDE on a grid, particles): it implements the simulation surface
- * directly. `state` is then what the view draws (the temperature field, the particles).
+ * A model with its own fixed-step stepper (a PDE on a grid, particles). The engine's field driver
+ * runs it: samples at exact multiples of the output interval, invariant drift, the wall-clock
+ * deadline, the last step landing on the end time, and a failed status on non-finite numbers.
  */
 export interface FieldModel<P = ParamValues, A extends object = Analysis> extends ModelInfo<P, A> {
   readonly kind: 'field';
-  createRun(params: P, options: { readonly every: number; readonly tEnd?: number }): SimulationRun;
+  create(params: P): FieldSystem;
+  /** Simulations run beside the model for comparison, in this order. */
+  readonly companions?: readonly Companion<P>[];
+}
+
+/**
+ * What a field model supplies to the driver. `state` is what the view draws (the temperature
+ * field, the particles); field runs tabulate t and the observables, never the state.
+ */
+export interface FieldSystem {
+  /** The current state. A stepper may swap buffers, so the driver reads this after every step. */
+  readonly state: Float64Array;
+  /** The step (s). Whole steps end on exact multiples of it; a shorter last step ends on tEnd. */
+  readonly dt: number;
+  /**
+   * Advances `state` from t to t + dt (dt is `this.dt`, or the shorter last step). Must not
+   * allocate. Returns null, or why the run must stop (a solve that did not converge, an
+   * instability seen coming): the run then ends as failed at t + dt with that message.
+   */
+  step(t: number, dt: number): string | null;
+  /** Writes the observables at time t (`observableNames` order). May cost a sweep: called only where reported. */
+  observe(t: number, out: Float64Array): void;
+  /**
+   * Observables that describe the last step rather than the state at an instant (a linear
+   * solver's iterations): samples take them from the step across the sample time, uninterpolated.
+   */
+  readonly stepObservables?: readonly string[];
+  /** The model's own counters, reported in `stats` after the driver's `steps`. */
+  counters?(): Record<string, number>;
+  /**
+   * A pointer action on the canvas. Returns true when it changed the state or the forcing on
+   * purpose (painting heat): the invariants are then measured from the new values on.
+   */
+  interact?(action: Interaction): boolean;
+  /** Extra data for the command line's JSON (e.g. the final field), by option name. */
+  extras?(options: ReadonlySet<string>): Record<string, unknown>;
 }
 
 export type Model<P = ParamValues, A extends object = Analysis> = OdeModel<P, A> | FieldModel<P, A>;
@@ -212,13 +287,23 @@ export interface SimulationRun {
   extras?(options: ReadonlySet<string>): Record<string, unknown>;
 }
 
+/**
+ * A simulation run side by side with the model (a naive method, a twin started a hair apart, an
+ * exact solution). Its values join every sample row after the model's columns, in the order of
+ * the model's `companions`.
+ */
 export interface Companion<P = ParamValues> {
+  /** Identifies the companion (e.g. 'naive'); its column names should carry it as a prefix. */
+  readonly name: string;
   readonly title: string;
+  /** Its own output columns, distinct from the model's and every other companion's. */
   readonly columns: readonly string[];
   create(params: P): CompanionRun;
 }
 
 export interface CompanionRun {
+  /** Advances to t (never backwards: t grows from sample to sample). */
   advanceTo(t: number): void;
+  /** Writes the values at the current time, in `columns` order. */
   values(out: Float64Array): void;
 }

@@ -1,4 +1,4 @@
-import type { MethodName, Model, ParamValues, SolverSettings } from '../core/model';
+import type { Model, ModelInfo, ParamValues, SolverSettings } from '../core/model';
 import { ParamError, defaultParams, findSpec, parseParam } from '../core/params';
 import { solverSpecs, speedSpec } from '../core/solverSettings';
 
@@ -13,7 +13,22 @@ export interface LabState {
 }
 
 export const SOLVER_PREFIX = 'ode.';
-const RESERVED = new Set(['model', 'speed', 'play', 'embed']);
+/**
+ * The keys the link itself writes: the page's own and every solver setting. A parameter by one of
+ * these names would be overwritten in the link, so no model may have one (checked at registration).
+ */
+export const RESERVED_KEYS: readonly string[] = ['model', 'speed', 'play', 'embed', ...solverSpecs.map((spec) => SOLVER_PREFIX + spec.name)];
+
+/** Refuses a model whose parameter names the link cannot hold apart: a reserved key, the solver prefix, or a name used twice. */
+export function checkParamNames(model: ModelInfo): void {
+  const seen = new Set<string>();
+  for (const { name } of model.params) {
+    if (RESERVED_KEYS.includes(name) || name.startsWith(SOLVER_PREFIX))
+      throw new Error(`${model.id}: a parameter may not be named '${name}': the link keeps ${RESERVED_KEYS.join(', ')} and every ${SOLVER_PREFIX}* key for itself`);
+    if (seen.has(name)) throw new Error(`${model.id}: two parameters are named '${name}'`);
+    seen.add(name);
+  }
+}
 
 export function initialLabState(model: Model): LabState {
   return {
@@ -51,15 +66,15 @@ export function parseQuery(search: string, findModel: (id: string) => Model | un
     }
   };
   for (const [key, raw] of query) {
-    if (RESERVED.has(key)) continue;
     if (key.startsWith(SOLVER_PREFIX)) {
       const name = key.slice(SOLVER_PREFIX.length);
       const spec = findSpec(solverSpecs, name);
       if (!solver) errors.push(`${key} does not apply to ${model.id} (ignored): it has its own stepper`);
       else if (!spec) errors.push(`unknown solver setting '${key}' (ignored): settings are ${solverSpecs.map((s) => SOLVER_PREFIX + s.name).join(', ')}`);
-      else attempt(() => setSolver(solver, name, parseParam({ ...spec, name: key }, raw)));
+      else attempt(() => setSolver(solver, spec.name, parseParam({ ...spec, name: key }, raw)));
       continue;
     }
+    if (RESERVED_KEYS.includes(key)) continue;
     const spec = findSpec(model.params, key);
     if (!spec) {
       errors.push(`unknown parameter '${key}' for ${model.id} (ignored): parameters are ${model.params.map((p) => p.name).join(', ')}`);
@@ -83,23 +98,17 @@ export function parseQuery(search: string, findModel: (id: string) => Model | un
   return { state: { modelId: model.id, params, solver, speed, playing }, errors };
 }
 
+/** Sets one solver setting; `parseParam` has checked the value against that setting's spec. */
 function setSolver(solver: SolverSettings, name: string, value: number | string): void {
-  if (name === 'method') solver.method = value as MethodName;
-  else if (name === 'rtol') solver.rtol = value as number;
-  else if (name === 'atol') solver.atol = value as number;
-  else if (name === 'dt') solver.dt = value as number;
+  (solver as unknown as Record<string, number | string>)[name] = value;
 }
 
 export function toQuery(state: LabState, model: Model, extra: Record<string, string> = {}): string {
   const query = new URLSearchParams();
   query.set('model', model.id);
   for (const spec of model.params) query.set(spec.name, String(state.params[spec.name] ?? spec.default));
-  if (state.solver) {
-    query.set(`${SOLVER_PREFIX}method`, state.solver.method);
-    query.set(`${SOLVER_PREFIX}rtol`, String(state.solver.rtol));
-    query.set(`${SOLVER_PREFIX}atol`, String(state.solver.atol));
-    query.set(`${SOLVER_PREFIX}dt`, String(state.solver.dt));
-  }
+  const solver = state.solver;
+  if (solver) for (const spec of solverSpecs) query.set(`${SOLVER_PREFIX}${spec.name}`, String(solver[spec.name as keyof SolverSettings]));
   query.set('speed', state.speed === Number.POSITIVE_INFINITY ? 'max' : String(state.speed));
   query.set('play', state.playing ? '1' : '0');
   for (const [key, value] of Object.entries(extra)) query.set(key, value);

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { ExplicitRungeKutta } from '../../src/solvers/explicitRungeKutta';
-import { methods } from '../../src/solvers/methods';
+import { solverSettingApplies, solverSpecs } from '../../src/core/solverSettings';
+import { methodNames, methodTable, methods } from '../../src/solvers/methods';
+import { type Stepper, stepperStats } from '../../src/solvers/stepper';
 import type { Tableau } from '../../src/solvers/tableau';
 import { ARENSTORF_PERIOD, type Problem, arenstorf, expSin, kepler, maxError, oscillator } from './problems';
 
@@ -93,6 +95,9 @@ describe('error estimate', () => {
 describe('dense output', () => {
   for (const tableau of Object.values(methods)) {
     it(`${tableau.name}: is continuous across steps and matches the step ends`, () => {
+      // Round-off of a monomial interpolant grows with its coefficients (Vern9's reach 1e4).
+      const largest = tableau.dense.kind === 'polynomial' ? Math.max(...tableau.dense.p.flat().map(Math.abs)) : 0;
+      const roundOff = Math.max(1, largest / 100);
       const stepper = new ExplicitRungeKutta(tableau, kepler.derivative, kepler.n, { rtol: 1e-8, atol: 1e-10, fixedStep: 0.05 });
       stepper.reset(0, kepler.y0);
       const out = new Float64Array(4);
@@ -102,14 +107,15 @@ describe('dense output', () => {
         stepper.denseAt(stepper.tOld, out);
         if (previousEnd) expect(maxError(out, previousEnd)).toBeLessThan(1e-14);
         stepper.denseAt(stepper.t, out);
-        expect(maxError(out, stepper.y)).toBeLessThan(1e-13);
+        expect(maxError(out, stepper.y)).toBeLessThan(1e-13 * roundOff);
         previousEnd = stepper.y.slice();
       }
     });
 
     it(`${tableau.name}: interpolates inside a step to the order of its interpolant`, () => {
       const order = tableau.dense.kind === 'hermite' ? 3 : tableau.dense.order;
-      const errors = [0.4, 0.2].map((h) => {
+      // Steps where the finer one's error is still far above round-off.
+      const errors = (order >= 9 ? [1.6, 0.8] : [0.4, 0.2]).map((h) => {
         const stepper = new ExplicitRungeKutta(tableau, expSin.derivative, 1, { rtol: 1, atol: 1, fixedStep: h, adaptive: false });
         stepper.reset(1, expSin.exact(1));
         stepper.step(1 + h);
@@ -125,4 +131,39 @@ describe('dense output', () => {
       expect(Math.log2(errors[0]! / errors[1]!)).toBeGreaterThan(order + 1 - 0.5);
     });
   }
+});
+
+describe('the method table', () => {
+  it('registers each tableau under its own name, adaptive exactly when it has an error estimate', () => {
+    for (const method of methodTable) {
+      expect(method.tableau.name).toBe(method.name);
+      expect(method.stepControl).toBe(method.tableau.error ? 'adaptive' : 'fixed');
+      expect(method.settings).toEqual(method.stepControl === 'adaptive' ? ['rtol', 'atol'] : ['dt']);
+    }
+    expect(methodNames).toEqual(methodTable.map((method) => method.name));
+    expect(solverSpecs.find((spec) => spec.name === 'method')!.choices).toEqual(methodNames);
+  });
+
+  it('tells the solver panel which settings apply to which method', () => {
+    expect(solverSettingApplies('rk4', 'dt')).toBe(true);
+    expect(solverSettingApplies('rk4', 'rtol')).toBe(false);
+    expect(solverSettingApplies('dop853', 'atol')).toBe(true);
+    expect(solverSettingApplies('dopri5', 'dt')).toBe(false);
+    for (const name of methodNames) expect(solverSettingApplies(name, 'method')).toBe(true);
+  });
+
+  it('makes through each factory a Stepper that honours its settings: fixed steps of dt, or the tolerance', () => {
+    for (const method of methodTable) {
+      const problem = { n: oscillator.n, derivative: oscillator.derivative, maxStep: 0.5 };
+      const stepper: Stepper = method.create(problem, { method: method.name, rtol: 1e-9, atol: 1e-12, dt: 0.01 });
+      stepper.reset(0, oscillator.y0);
+      while (stepper.t < 2) {
+        expect(stepper.step(2)).toBe(true);
+        expect(stepper.hLast).toBeLessThanOrEqual(method.stepControl === 'fixed' ? 0.01 + 1e-15 : 0.5);
+      }
+      expect(stepper.t).toBeCloseTo(2, 14);
+      expect(maxError(stepper.y, oscillator.exact(2))).toBeLessThan(method.stepControl === 'fixed' ? 1e-9 : 1e-8);
+      expect(stepperStats(stepper)).toEqual({ steps: stepper.steps, rejected: stepper.rejected, evaluations: stepper.evaluations });
+    }
+  });
 });

@@ -135,7 +135,7 @@ export const heatPlate: FieldModel<PlateParams, PlateAnalysis> = {
   invariants: [{ observable: 'T_mean', conservedWhen: (p) => EDGES.every((edge) => p[`bc_${edge}`] === 'neumann' && p[`q_${edge}`] === 0) }],
   eventNames: [],
   defaults: { tEnd: 600, every: 10, speed: 200 },
-  createRun: (params, options) => new HeatPlate(plateSettings(params), options),
+  create: (params) => new HeatPlate(plateSettings(params)),
   analysis: plateAnalysis,
   displayEvery(p) {
     // Every 20 steps, and at least every 10 s: plots fill in whether a step is 10 s or 10 ms.

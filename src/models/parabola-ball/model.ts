@@ -181,9 +181,12 @@ export const parabolaBall: OdeModel<BallParams, BallAnalysis> = {
     };
   },
   analysis: ballAnalysis,
-  companion: {
-    title: 'Naive method: fixed step, detect penetration, reflect',
-    columns: ['naive_x', 'naive_y', 'naive_E', 'naive_K'],
-    create: (p) => new NaiveBall(p.a, p.g, p.e, initialState(p)),
-  },
+  companions: [
+    {
+      name: 'naive',
+      title: 'Naive method: fixed step, detect penetration, reflect',
+      columns: ['naive_x', 'naive_y', 'naive_E', 'naive_K'],
+      create: (p) => new NaiveBall(p.a, p.g, p.e, initialState(p)),
+    },
+  ],
 };
