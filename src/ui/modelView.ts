@@ -1,45 +1,47 @@
-import type { Interaction, ParamValues, SolverSettings } from '../core/model';
+import type { Analysis, Interaction, ParamValues, SolverSettings } from '../core/model';
 import type { PlotSpec } from './plots';
 import type { SampleHistory } from './sampleHistory';
 import type { Stage, WorldRect } from './stage';
 import type { SweepHook } from './sweepPanel';
 import type { Theme } from './theme';
 
-export interface DrawInput {
+export interface DrawInput<P = ParamValues> {
   readonly stage: Stage;
   readonly t: number;
   readonly state: Float64Array;
   readonly observables: Float64Array;
   /** The companion's values at the newest sample, if the model has one. */
   readonly companion: Float64Array | null;
-  readonly params: ParamValues;
+  readonly params: P;
   readonly history: SampleHistory;
 }
 
 /**
  * How a model looks: its canvas drawing, its plots and its explanations. Knows nothing of the solver.
+ * P and A are the model's parameter record and analysis (`ModelView<PulleyParams, PulleyAnalysis>`),
+ * so a view reads `params.omega` and `analysis.linearFrequencies` typed; the page holds views erased.
  * One is created per lab (`ViewFactory`), so whatever it keeps between frames is its own.
  */
-export interface ModelView {
-  world(params: ParamValues): WorldRect;
-  draw(input: DrawInput): void;
-  readonly plots: readonly PlotSpec[];
+export interface ModelView<P = ParamValues, A = Analysis> {
+  world(params: P): WorldRect;
+  draw(input: DrawInput<P>): void;
+  readonly plots: readonly PlotSpec<P>[];
   /** Display-mode TeX, one equation an entry. */
   readonly equations: readonly string[];
   /** Extra explanation (HTML) built from the parameters and the model's analysis. */
-  notes?(params: ParamValues, analysis: Record<string, unknown>): string;
+  notes?(params: P, analysis: A): string;
   /** Extra controls under the transport bar (painting tools); built once per view. */
-  tools?(context: ViewContext): HTMLElement;
+  tools?(context: ViewContext<P>): HTMLElement;
   /** A pointer on the canvas, in world coordinates. Returns whether the view used it. */
-  pointer?(event: PointerInput, context: ViewContext): boolean;
+  pointer?(event: PointerInput, context: ViewContext<P>): boolean;
   /** The model's settings for the page's sweep panel; without it the page has none. */
-  readonly sweep?: SweepHook;
+  readonly sweep?: SweepHook<P>;
 }
 
 /** What a view may use of its lab. */
-export interface ViewContext {
+export interface ViewContext<P = ParamValues> {
   readonly theme: Theme;
-  params(): ParamValues;
+  params(): P;
   /** The solver settings of the run on screen (null for models with their own stepper). */
   solver(): SolverSettings | null;
   /** Sends an action to the running simulation. */
@@ -51,7 +53,7 @@ export interface ViewContext {
 }
 
 /** A model's view module exports one of these; the registry loads it and the page calls it once per lab. */
-export type ViewFactory = (context: ViewContext) => ModelView;
+export type ViewFactory<P = ParamValues, A = Analysis> = (context: ViewContext<P>) => ModelView<P, A>;
 
 export interface PointerInput {
   readonly phase: 'down' | 'move' | 'up';
