@@ -1,4 +1,4 @@
-import type { Model } from '../core/model';
+import type { Analysis, Model, ParamValues } from '../core/model';
 import { checkParamNames } from '../store/urlState';
 import type { ViewFactory } from '../ui/modelView';
 import { heatPlate } from './heat-plate/model';
@@ -13,13 +13,21 @@ export interface ModelEntry {
   readonly loadView: () => Promise<ViewFactory>;
 }
 
+/**
+ * A model with its view factory, which must be typed for the model's parameter record and analysis.
+ * The page holds them erased: it calls the factory with a context whose params() are this model's.
+ */
+function entry<P extends ParamValues, A extends Analysis>(model: Model<P, A>, loadView: () => Promise<ViewFactory<P, A>>): ModelEntry {
+  return { model, loadView: loadView as unknown as () => Promise<ViewFactory> };
+}
+
 /** Every model of the lab, in catalogue order. Adding a model is a folder and one line here. */
 export const entries: readonly ModelEntry[] = [
-  { model: parabolaBall, loadView: () => import('./parabola-ball/view').then((m) => m.createView) },
-  { model: pulleyChaos, loadView: () => import('./pulley-chaos/view').then((m) => m.createView) },
-  { model: kuramoto, loadView: () => import('./kuramoto/view').then((m) => m.createView) },
-  { model: powerGrid, loadView: () => import('./power-grid/view').then((m) => m.createView) },
-  { model: heatPlate, loadView: () => import('./heat-plate/view').then((m) => m.createView) },
+  entry(parabolaBall, () => import('./parabola-ball/view').then((m) => m.createView)),
+  entry(pulleyChaos, () => import('./pulley-chaos/view').then((m) => m.createView)),
+  entry(kuramoto, () => import('./kuramoto/view').then((m) => m.createView)),
+  entry(powerGrid, () => import('./power-grid/view').then((m) => m.createView)),
+  entry(heatPlate, () => import('./heat-plate/view').then((m) => m.createView)),
 ];
 
 export const models: readonly Model[] = entries.map((entry) => entry.model);

@@ -75,7 +75,8 @@ export class Lab {
     this.store = new Store<LabState>(state);
     this.history = new SampleHistory(this.model.stateNames, 1);
     this.client = new SimClient({
-      loaded: (columns, companionColumns) => {
+      loaded: (columns, companions) => {
+        const companionColumns = companions.flatMap((companion) => companion.columns);
         this.history = new SampleHistory([...columns, ...companionColumns], HISTORY_ROWS);
         this.companionStart = columns.length;
         this.companionValues = companionColumns.length > 0 ? new Float64Array(companionColumns.length) : null;

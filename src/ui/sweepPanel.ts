@@ -1,5 +1,4 @@
 import type { ParamSpec, ParamValue, ParamValues } from '../core/model';
-import { numberParam } from '../core/model';
 import type { SweepJob, SweepOutcome } from '../engine/sweep';
 import { SweepPool, browserSweepWorker } from '../engine/sweepPool';
 import { ParamControl } from './controls';
@@ -9,7 +8,7 @@ import type { PlotSpec } from './plots';
 import type { Theme } from './theme';
 
 /** A model's settings for the sweep panel: what it varies and measures by default, and what it adds to the result. */
-export interface SweepHook {
+export interface SweepHook<P = ParamValues> {
   /** The parameter varied by default. */
   readonly parameter: string;
   /** Its default range; the parameter's own range where not given. */
@@ -21,21 +20,21 @@ export interface SweepHook {
   /** Default run length (s); the model's command-line default where not given. */
   readonly tEnd?: number;
   /** The legend's name for the points, from the parameters the sweep ran with. */
-  label?(params: ParamValues): string;
+  label?(params: P): string;
   /** Traces drawn with the points: a critical value, a theory curve. */
-  traces?(sweep: SweepRun, theme: Theme): object[];
+  traces?(sweep: SweepRun<P>, theme: Theme): object[];
   /** Layout settings merged over the result plot's (an axis range, where the legend sits). */
-  layout?(sweep: SweepRun | null, theme: Theme): Record<string, unknown>;
+  layout?(sweep: SweepRun<P> | null, theme: Theme): Record<string, unknown>;
 }
 
 /** A sweep started from the panel: its settings, and the pool's outcomes as they arrive. */
-export interface SweepRun {
+export interface SweepRun<P = ParamValues> {
   readonly parameter: string;
   readonly observable: string;
   /** The values of the parameter, one run each. */
   readonly values: readonly number[];
   /** The parameters the runs share (the page's when the sweep started). */
-  readonly params: ParamValues;
+  readonly params: P;
   /** By value (undefined: still running). */
   outcomes: readonly (SweepOutcome | undefined)[];
 }
@@ -120,9 +119,9 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     const spec = parameterSpec();
     const [from, to] = rangeOf(spec).map(Number) as [number, number];
     if (!(to > from)) return showError(`${spec.name} up to must be above ${spec.name} from`);
-    const count = numberParam(settings, 'count');
-    const tEnd = numberParam(settings, 't_end');
-    const workers = numberParam(settings, 'workers');
+    const count = Number(settings.count);
+    const tEnd = Number(settings.t_end);
+    const workers = Number(settings.workers);
     const observable = String(settings.observable);
     const params = lab.params;
     const values = Array.from({ length: count }, (_, i) => {

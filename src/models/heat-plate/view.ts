@@ -1,9 +1,9 @@
-import { numberParam, type ParamValues } from '../../core/model';
 import { EDGES } from '../../pde/gridOperator';
 import { h } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import type { Stage } from '../../ui/stage';
 import { type Theme, canvasFont, translucent } from '../../ui/theme';
+import type { PlateAnalysis, PlateParams } from './model';
 
 type Ramp = Theme['fieldRamp'];
 
@@ -22,11 +22,11 @@ function colour(RAMP: Ramp, fraction: number, out: Uint8ClampedArray, offset: nu
 }
 
 /** The colour scale: every temperature the parameters name, widened if the field leaves it. */
-function temperatureRange(p: ParamValues, field: Float64Array): [number, number] {
-  const values = [numberParam(p, 'T0'), 0];
+function temperatureRange(p: PlateParams, field: Float64Array): [number, number] {
+  const values = [p.T0, 0];
   for (const edge of EDGES) {
-    if (p[`bc_${edge}`] === 'dirichlet') values.push(numberParam(p, `T_${edge}`));
-    if (p[`bc_${edge}`] === 'robin') values.push(numberParam(p, `Tinf_${edge}`));
+    if (p[`bc_${edge}`] === 'dirichlet') values.push(p[`T_${edge}`]);
+    if (p[`bc_${edge}`] === 'robin') values.push(p[`Tinf_${edge}`]);
   }
   let lo = Math.min(...values);
   let hi = Math.max(...values);
@@ -99,7 +99,7 @@ function drawIsotherms(stage: Stage, stroke: string, field: Float64Array, nx: nu
 }
 
 /** One view per lab: the probe line, the pointer's gesture, the brush and the image buffer are its own. */
-export const createView: ViewFactory = (host) => {
+export const createView: ViewFactory<PlateParams, PlateAnalysis> = (host) => {
   const { theme } = host;
   /** Where the probe line is, as a fraction of the plate's height. */
   let probeFraction = 0.5;
@@ -114,17 +114,13 @@ export const createView: ViewFactory = (host) => {
 
   return {
     world(p) {
-      const Lx = numberParam(p, 'Lx');
-      const Ly = numberParam(p, 'Ly');
+      const { Lx, Ly } = p;
       // Room on the right for the colour bar.
       return { xMin: -0.04 * Lx, xMax: Lx * 1.28, yMin: -0.05 * Ly, yMax: Ly * 1.05 };
     },
     draw({ stage, state, params }) {
       const context = stage.begin(theme.background);
-      const nx = numberParam(params, 'nx');
-      const ny = numberParam(params, 'ny');
-      const Lx = numberParam(params, 'Lx');
-      const Ly = numberParam(params, 'Ly');
+      const { nx, ny, Lx, Ly } = params;
       if (state.length !== nx * ny) return;
       const [lo, hi] = temperatureRange(params, state);
       // One image pixel per node, or per every k-th node on grids finer than the screen shows.
@@ -208,9 +204,7 @@ export const createView: ViewFactory = (host) => {
       return h('div', { class: 'tools' }, mode, h('label', {}, 'value ', value), h('label', {}, 'radius (m) ', radius));
     },
     pointer(event) {
-      const p = host.params();
-      const Lx = numberParam(p, 'Lx');
-      const Ly = numberParam(p, 'Ly');
+      const { Lx, Ly } = host.params();
       const inside = event.x >= 0 && event.x <= Lx && event.y >= 0 && event.y <= Ly;
       if (event.phase === 'up') {
         const used = draggingProbe || painting;
@@ -239,10 +233,7 @@ export const createView: ViewFactory = (host) => {
         xLabel: 'x (m)',
         yLabel: 'T (°C)',
         traces({ state, params }) {
-          const nx = numberParam(params, 'nx');
-          const ny = numberParam(params, 'ny');
-          const Lx = numberParam(params, 'Lx');
-          const Ly = numberParam(params, 'Ly');
+          const { nx, ny, Lx, Ly } = params;
           if (!state || state.length !== nx * ny) return [];
           const j = Math.round(probeFraction * (ny - 1));
           const x = Array.from({ length: nx }, (_, i) => (i * Lx) / (nx - 1));
@@ -261,7 +252,7 @@ export const createView: ViewFactory = (host) => {
       String.raw`\text{Neumann: } -k\,\partial_n T = -q_{\text{in}},\qquad \text{Robin: } -k\,\partial_n T = h\,(T - T_\infty),\qquad \mathrm{Fo} = \frac{\alpha\,\Delta t}{2}\Big(\frac{1}{\Delta x^2} + \frac{1}{\Delta y^2}\Big) \le \tfrac14`,
     ],
     notes(p, analysis) {
-      const a = analysis as { dx: number; dy: number; dt: number; explicitLimit: number; fourier: number; fourierLimit: number };
+      const a = analysis;
       const f = (v: number) => Number(v.toPrecision(4));
       const explicit = p.scheme === 'explicit';
       return `<h3>Grid and time step</h3>

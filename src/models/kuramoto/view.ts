@@ -1,17 +1,16 @@
-import { type ParamValues, numberParam } from '../../core/model';
 import { formatNumber } from '../../ui/dom';
-import type { ViewFactory } from '../../ui/modelView';
+import type { ModelView, ViewFactory } from '../../ui/modelView';
 import type { Stage } from '../../ui/stage';
 import type { SweepHook } from '../../ui/sweepPanel';
 import { type Theme, canvasFont, translucent } from '../../ui/theme';
-import { criticalCouplingOf, kuramoto, oscillatorsOf } from './model';
+import { type KuramotoAnalysis, type KuramotoParams, criticalCouplingOf, kuramotoState, meanFieldTheoryHolds, oscillatorsOf, phaseVelocities } from './model';
 
 /**
  * What the view derives once per parameter set: the natural frequencies, the oscillators grouped
- * by colour (one canvas path a colour), each one's rank, and a system to evaluate θ̇ with.
+ * by colour (one canvas path a colour), each one's rank, and the model's θ̇ of a state.
  */
 interface Setup {
-  readonly params: ParamValues;
+  readonly params: KuramotoParams;
   readonly n: number;
   readonly omega: Float64Array;
   /** Oscillator indices sorted by colour; colour c owns members[starts[c]..starts[c + 1]). */
@@ -19,14 +18,15 @@ interface Setup {
   readonly starts: Int32Array;
   /** Rank of ωi among all, in [0, 1]. */
   readonly rank: Float64Array;
-  readonly rates: Float64Array;
-  readonly derivative: (t: number, y: Float64Array, dydt: Float64Array) => void;
+  readonly velocities: (state: Float64Array) => Float64Array;
+  /** Where the phases start in the state. */
+  readonly theta: number;
 }
 
 /** The setup of `params` with oscillators in `colours` groups: `previous` if it was made for them. */
-function setupFor(params: ParamValues, colours: number, previous: Setup | null): Setup {
+function setupFor(params: KuramotoParams, colours: number, previous: Setup | null): Setup {
   if (previous && previous.params === params) return previous;
-  const n = numberParam(params, 'N');
+  const n = params.N;
   const { omega } = oscillatorsOf(params);
   const order = Array.from({ length: n }, (_, i) => i).sort((a, b) => omega[a]! - omega[b]!);
   const rank = new Float64Array(n);
@@ -35,20 +35,8 @@ function setupFor(params: ParamValues, colours: number, previous: Setup | null):
   for (let c = 0; c <= colours; c++) starts[c] = Math.round((c * n) / colours);
   // Sorted by ω, the colour groups are consecutive runs of the order.
   const members = Int32Array.from(order);
-  const system = kuramoto.create(params);
-  // Rates are only evaluated without inertia (with it, θ̇ is half the state), when the state is θ alone.
-  return { params, n, omega, members, starts, rank, rates: new Float64Array(n), derivative: system.derivative };
+  return { params, n, omega, members, starts, rank, velocities: phaseVelocities(params, omega), theta: kuramotoState(params).offset.theta };
 }
-
-/** θ̇ of every oscillator now: the state's second half with inertia, f(θ) without. */
-function instantaneousFrequencies(s: Setup, state: Float64Array): Float64Array {
-  if (numberParam(s.params, 'M') > 0) return state.subarray(s.n, 2 * s.n);
-  s.derivative(0, state, s.rates);
-  return s.rates;
-}
-
-/** Kuramoto's r∞ = √(1 − Kc/K) is for the Lorentzian, all-to-all, first order. */
-const meanFieldTheoryHolds = (p: ParamValues) => p.dist === 'lorentzian' && p.coupling === 'all' && numberParam(p, 'M') === 0;
 
 // --- drawing -----------------------------------------------------------------------------------
 
@@ -110,14 +98,14 @@ const RADIUS = 1;
 const MAX_DOTS = 10000;
 
 /** r∞ against K, the sweep this page opens with: Kc marked, and Kuramoto's curve where it holds. */
-const rSweep: SweepHook = {
+const rSweep: SweepHook<KuramotoParams> = {
   parameter: 'K',
   from: 0,
   to: 3,
   count: 20,
   tEnd: 200,
   observable: 'r',
-  label: (p) => `N = ${p.N}, ${p.dist} γ = ${p.gamma}, ${p.coupling}${numberParam(p, 'M') > 0 ? `, M = ${p.M}` : ''}`,
+  label: (p) => `N = ${p.N}, ${p.dist} γ = ${p.gamma}, ${p.coupling}${p.M > 0 ? `, M = ${p.M}` : ''}`,
   traces({ parameter, observable, values, params }, theme) {
     if (parameter !== 'K' || observable !== 'r') return [];
     const Kc = criticalCouplingOf(params);
@@ -137,11 +125,11 @@ const rSweep: SweepHook = {
 };
 
 /** One view per lab: the derived setup and the strip's pixels are its own. */
-export const createView: ViewFactory = ({ theme }) => {
+export const createView: ViewFactory<KuramotoParams, KuramotoAnalysis> = ({ theme }): ModelView<KuramotoParams, KuramotoAnalysis> => {
   /** Colours from the slowest (violet) to the fastest (dark red) natural frequency, by rank. */
   const PALETTE = theme.ordered;
   let setup: Setup | null = null;
-  const setupOf = (params: ParamValues) => (setup = setupFor(params, PALETTE.length, setup));
+  const setupOf = (params: KuramotoParams) => (setup = setupFor(params, PALETTE.length, setup));
   let strip: Strip | null = null;
 
   return {
@@ -172,7 +160,7 @@ export const createView: ViewFactory = ({ theme }) => {
         for (let m = s.starts[c]!; m < s.starts[c + 1]!; m += stride) {
           const i = s.members[m]!;
           const rho = radius + band * (s.rank[i]! - 0.5);
-          const theta = state[i]!;
+          const theta = state[s.theta + i]!;
           context.rect(cx + rho * Math.cos(theta) - size / 2, cy - rho * Math.sin(theta) - size / 2, size, size);
         }
         context.fill();
@@ -216,7 +204,7 @@ export const createView: ViewFactory = ({ theme }) => {
       context.fillStyle = theme.ink;
       context.font = canvasFont(theme, 500, 14);
       context.fillText('slow   natural ω   fast', keyX + 2, 30);
-      strip = drawPhaseStrip(stage, theme, state, s.n, strip);
+      strip = drawPhaseStrip(stage, theme, state.subarray(s.theta, s.theta + s.n), s.n, strip);
     },
     plots: [
       {
@@ -228,7 +216,7 @@ export const createView: ViewFactory = ({ theme }) => {
         legend: true,
         // r lives in [0, 1]: a fixed axis does not jump as it grows; the legend sits above the plot.
         layout: (p) => {
-          const K = numberParam(p, 'K');
+          const { K } = p;
           const Kc = criticalCouplingOf(p);
           const verdict = K > Kc ? 'above Kc: locking' : K < Kc ? 'below Kc: incoherent' : 'at Kc';
           return {
@@ -240,12 +228,12 @@ export const createView: ViewFactory = ({ theme }) => {
           const t = history.column('t', history.length, 600);
           const r = history.column('r', history.length, 600);
           const Kc = criticalCouplingOf(params);
-          const K = numberParam(params, 'K');
+          const { K } = params;
           const span = t.length > 0 ? [t[0]!, t[t.length - 1]!] : [0, 1];
           const traces: object[] = [{ type: 'scatter', mode: 'lines', name: 'r', x: t, y: r, line: { color: theme.accent, width: 2.5 } }];
           const level = (value: number, name: string, colour: string) => ({ type: 'scatter', mode: 'lines', name, x: span, y: [value, value], line: { color: colour, width: 2, dash: 'dash' } });
           if (meanFieldTheoryHolds(params) && K > Kc) traces.push(level(Math.sqrt(1 - Kc / K), `√(1 − Kc/K), Kc = ${formatNumber(Kc, 3)}`, theme.contrast));
-          else if (K < Kc) traces.push(level(1 / Math.sqrt(numberParam(params, 'N')), `1/√N (K < Kc = ${formatNumber(Kc, 3)})`, theme.muted));
+          else if (K < Kc) traces.push(level(1 / Math.sqrt(params.N), `1/√N (K < Kc = ${formatNumber(Kc, 3)})`, theme.muted));
           return traces;
         },
       },
@@ -260,9 +248,8 @@ export const createView: ViewFactory = ({ theme }) => {
         traces({ state, params }) {
           const s = setupOf(params);
           if (!state) return [];
-          const rates = instantaneousFrequencies(s, state);
-          const gamma = numberParam(params, 'gamma');
-          const K = numberParam(params, 'K');
+          const rates = s.velocities(state);
+          const { gamma, K } = params;
           // The distribution's body: the Lorentzian's tails run far out and would flatten the spike.
           const half = Math.max(gamma * (params.dist === 'uniform' ? 1.25 : 4), 0.2 + 0.1 * K);
           const bins = 61;
@@ -291,12 +278,12 @@ export const createView: ViewFactory = ({ theme }) => {
       String.raw`K_c = \frac{2}{\pi g(0)}:\quad \text{uniform } \tfrac{4\gamma}{\pi},\quad \text{normal } \gamma\sqrt{8/\pi},\quad \text{Lorentzian } 2\gamma;\qquad r_\infty = \sqrt{1 - K_c/K}\ \text{(Lorentzian)}`,
     ],
     notes(p, analysis) {
-      const Kc = analysis.Kc as number;
-      const K = numberParam(p, 'K');
+      const { Kc } = analysis;
+      const { K } = p;
       const f = (v: number) => formatNumber(v, 4);
       return `<h3>What to look for</h3>
         <p data-testid="kc">For this distribution the critical coupling is <b>Kc = ${f(Kc)}</b> rad/s; here K = ${f(K)}
-        (${K > Kc ? 'above' : K < Kc ? 'below' : 'right at'} it). Below Kc the phases stay spread and r only fluctuates, at about 1/√N = ${f(1 / Math.sqrt(numberParam(p, 'N')))}.
+        (${K > Kc ? 'above' : K < Kc ? 'below' : 'right at'} it). Below Kc the phases stay spread and r only fluctuates, at about 1/√N = ${f(1 / Math.sqrt(p.N))}.
         Above it, the oscillators whose natural frequency is within K·r of the centre lock into one cluster (the spike in the
         frequency histogram) and r grows${meanFieldTheoryHolds(p) && K > Kc ? ` towards √(1 − Kc/K) = ${f(Math.sqrt(1 - Kc / K))} for the Lorentzian` : ''}.</p>
         <p>Dots are coloured by natural frequency; past 300 oscillators they are spread over a band, slowest inside.
