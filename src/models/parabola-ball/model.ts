@@ -62,6 +62,10 @@ export function reflect(a: number, e: number, x: number, velocity: Float64Array,
  */
 export const NAIVE_STEP = 0.005;
 
+const NAIVE_COLUMNS = ['naive_x', 'naive_y', 'naive_E', 'naive_K'] as const;
+/** Where the naive ball's values sit in the companion's row. */
+export const naiveColumns = stateLayout(NAIVE_COLUMNS);
+
 class NaiveBall implements CompanionRun {
   private steps = 0;
   private readonly state: Float64Array;
@@ -84,10 +88,10 @@ class NaiveBall implements CompanionRun {
     }
   }
   values(out: Float64Array): void {
-    out[0] = this.state[X]!;
-    out[1] = this.state[Y]!;
-    out[2] = energy(this.g, this.state);
-    out[3] = secondIntegral(this.a, this.g, this.state);
+    out[naiveColumns.naive_x] = this.state[X]!;
+    out[naiveColumns.naive_y] = this.state[Y]!;
+    out[naiveColumns.naive_E] = energy(this.g, this.state);
+    out[naiveColumns.naive_K] = secondIntegral(this.a, this.g, this.state);
   }
 }
 
@@ -185,7 +189,7 @@ export const parabolaBall: OdeModel<BallParams, BallAnalysis> = {
     {
       name: 'naive',
       title: 'Naive method: fixed step, detect penetration, reflect',
-      columns: ['naive_x', 'naive_y', 'naive_E', 'naive_K'],
+      columns: NAIVE_COLUMNS,
       create: (p) => new NaiveBall(p.a, p.g, p.e, initialState(p)),
     },
   ],

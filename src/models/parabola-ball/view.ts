@@ -1,6 +1,6 @@
 import type { ModelView } from '../../ui/modelView';
 import { fillCircle, strokeCurve } from '../../ui/stage';
-import { type BallAnalysis, type BallParams, ballState, ceilingHeight } from './model';
+import { type BallAnalysis, type BallParams, ballState, ceilingHeight, naiveColumns } from './model';
 
 const TRAIL = 90;
 
@@ -49,7 +49,7 @@ export const view: ModelView<BallParams, BallAnalysis> = {
 
     if (companion) {
       context.beginPath();
-      context.arc(stage.screenX(companion[0]!), stage.screenY(companion[1]!), 10, 0, 2 * Math.PI);
+      context.arc(stage.screenX(companion[naiveColumns.naive_x]!), stage.screenY(companion[naiveColumns.naive_y]!), 10, 0, 2 * Math.PI);
       context.strokeStyle = '#d9480f';
       context.lineWidth = 3;
       context.stroke();
