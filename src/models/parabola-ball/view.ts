@@ -1,7 +1,7 @@
 import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle, strokeCurve } from '../../ui/stage';
 import { canvasFont, translucent } from '../../ui/theme';
-import { type BallAnalysis, type BallParams, ballState, ceilingHeight } from './model';
+import { type BallAnalysis, type BallParams, ballState, ceilingHeight, naiveColumns } from './model';
 
 const TRAIL = 90;
 
@@ -50,7 +50,7 @@ export const createView: ViewFactory<BallParams, BallAnalysis> = ({ theme }) => 
 
     if (companion) {
       context.beginPath();
-      context.arc(stage.screenX(companion[0]!), stage.screenY(companion[1]!), 10, 0, 2 * Math.PI);
+      context.arc(stage.screenX(companion[naiveColumns.naive_x]!), stage.screenY(companion[naiveColumns.naive_y]!), 10, 0, 2 * Math.PI);
       context.strokeStyle = theme.contrast;
       context.lineWidth = 3;
       context.stroke();
