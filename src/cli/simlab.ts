@@ -2,11 +2,14 @@ import { availableParallelism } from 'node:os';
 import { runCommand, runSweepCommand } from './commands';
 import { threadSweepPort } from './threadSweepPort';
 
-/** `npm run --silent simlab -- <command> ...`: the headless runner. */
+/** `npm run --silent simlab -- <command> ...`: the headless runner, built to dist-cli/ by scripts/simlab.mjs. */
+
+// The sweep thread sits beside this file: both built (.mjs), or both sources run by tsx (.ts).
+const sweepThread = new URL(`./sweepThread${import.meta.url.slice(import.meta.url.lastIndexOf('.'))}`, import.meta.url);
 const [command, ...rest] = process.argv.slice(2);
 const result =
   command === 'sweep'
-    ? await runSweepCommand(rest, threadSweepPort(new URL('./sweepThread.ts', import.meta.url)), availableParallelism())
+    ? await runSweepCommand(rest, threadSweepPort(sweepThread), availableParallelism())
     : runCommand(process.argv.slice(2));
 if (result.stdout) process.stdout.write(result.stdout);
 if (result.stderr) process.stderr.write(result.stderr.endsWith('\n') ? result.stderr : `${result.stderr}\n`);
