@@ -1,9 +1,13 @@
 import { defineConfig } from '@playwright/test';
+import { findChromium, missingChromiumMessage } from './scripts/chromium.mjs';
 
 /** SIMLAB_PORT lets several checkouts run their browser tests side by side. */
 const port = Number(process.env.SIMLAB_PORT ?? 4173);
 
-// Debian's Chromium (browsers cannot be downloaded here); the flags keep it off the closed network.
+// Debian's Chromium (browsers cannot be downloaded here), or CHROMIUM_PATH; the flags keep it off the closed network.
+const chromium = findChromium();
+if (!chromium) throw new Error(missingChromiumMessage());
+
 export default defineConfig({
   testDir: 'tests/e2e',
   timeout: 60_000,
@@ -14,7 +18,7 @@ export default defineConfig({
     baseURL: `http://127.0.0.1:${port}/`,
     viewport: { width: 1400, height: 1000 },
     launchOptions: {
-      executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+      executablePath: chromium,
       args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
     },
   },

@@ -1,17 +1,43 @@
 // `npm test`: type-check, unit and numerics tests, build, browser tests; then one closing line
-// `N passed, N failed` counting every test (a failed type-check or build counts as one failure).
+// `N passed, N failed, N flaky` counting every test (a failed type-check or build counts as one
+// failure; a browser test that passed only on a retry is flaky, not passed).
+// Chromium is looked for first: where it is missing, root gets Debian's package installed
+// (SIMLAB_INSTALL_CHROMIUM=0 declines, as a user without root would), anyone else the command to run.
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
+import { INSTALL_COMMAND, findChromium, missingChromiumMessage } from './chromium.mjs';
+
+const mayInstall = process.getuid?.() === 0 && process.env.SIMLAB_INSTALL_CHROMIUM !== '0';
+let chromium;
+try {
+  chromium = findChromium();
+  if (!chromium && mayInstall) {
+    console.log(`Chromium was not found; installing Debian's package: ${INSTALL_COMMAND}`);
+    spawnSync('sh', ['-c', INSTALL_COMMAND], {
+      stdio: 'inherit',
+      env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' },
+    });
+    chromium = findChromium();
+  }
+  if (!chromium) throw new Error(missingChromiumMessage());
+} catch (error) {
+  console.error(error.message);
+  console.log('\n0 passed, 1 failed, 0 flaky');
+  process.exit(1);
+}
+console.log(`Chromium: ${chromium}`);
+const env = { ...process.env, CHROMIUM_PATH: chromium };
 
 rmSync('test-results', { recursive: true, force: true });
 mkdirSync('test-results', { recursive: true });
 
 let passed = 0;
 let failed = 0;
+let flaky = 0;
 
 function step(title, command, args) {
   console.log(`\n=== ${title}: ${command} ${args.join(' ')}`);
-  const result = spawnSync(command, args, { stdio: 'inherit', env: process.env });
+  const result = spawnSync(command, args, { stdio: 'inherit', env });
   return result.status === 0;
 }
 
@@ -20,27 +46,54 @@ function count(file, read) {
   const counts = read(JSON.parse(readFileSync(file, 'utf8')));
   passed += counts.passed;
   failed += counts.failed;
+  flaky += counts.flaky ?? 0;
   return true;
+}
+
+/** Titles of the Playwright tests whose outcome is 'flaky' (failed, then passed on a retry). */
+function flakyTitles(suites, path = []) {
+  return suites.flatMap((suite) => {
+    const here = suite.title ? [...path, suite.title] : path;
+    const specs = (suite.specs ?? [])
+      .filter((spec) => spec.tests.some((test) => test.status === 'flaky'))
+      .map((spec) => [...here, spec.title].join(' › '));
+    return [...specs, ...flakyTitles(suite.suites ?? [], here)];
+  });
 }
 
 if (step('type-check', 'npx', ['tsc', '--noEmit'])) passed++;
 else failed++;
 
-const unitOk = step('unit and numerics tests', 'npx', ['vitest', 'run', '--reporter=default', '--reporter=json', '--outputFile.json=test-results/unit.json']);
-if (!count('test-results/unit.json', (r) => ({ passed: r.numPassedTests, failed: r.numFailedTests + (unitOk || r.numFailedTests > 0 ? 0 : 1) }))) failed++;
+const unitOk = step('unit and numerics tests', 'npx', [
+  'vitest',
+  'run',
+  '--reporter=default',
+  '--reporter=json',
+  '--outputFile.json=test-results/unit.json',
+]);
+if (
+  !count('test-results/unit.json', (r) => ({
+    passed: r.numPassedTests,
+    failed: r.numFailedTests + (unitOk || r.numFailedTests > 0 ? 0 : 1),
+  }))
+)
+  failed++;
 
 if (step('build', 'npx', ['vite', 'build'])) {
   passed++;
   const e2eOk = step('browser tests (Chromium)', 'npx', ['playwright', 'test']);
-  // A frame-rate test may pass on a retry (flaky): it passed, and is named in the summary.
   const counted = count('test-results/e2e.json', (r) => {
-    if (r.stats.flaky > 0) console.log(`(${r.stats.flaky} browser test(s) passed on a retry)`);
-    return { passed: r.stats.expected + r.stats.flaky, failed: r.stats.unexpected + (e2eOk || r.stats.unexpected > 0 ? 0 : 1) };
+    for (const title of flakyTitles(r.suites)) console.log(`flaky (passed only on a retry): ${title}`);
+    return {
+      passed: r.stats.expected,
+      failed: r.stats.unexpected + (e2eOk || r.stats.unexpected > 0 ? 0 : 1),
+      flaky: r.stats.flaky,
+    };
   });
   if (!counted) failed++;
 } else {
   failed++;
 }
 
-console.log(`\n${passed} passed, ${failed} failed`);
+console.log(`\n${passed} passed, ${failed} failed, ${flaky} flaky`);
 process.exitCode = failed === 0 ? 0 : 1;

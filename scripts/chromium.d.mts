@@ -1,0 +1,3 @@
+export declare const INSTALL_COMMAND: string;
+export declare function findChromium(env?: NodeJS.ProcessEnv): string | null;
+export declare function missingChromiumMessage(): string;
