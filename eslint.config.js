@@ -1,0 +1,38 @@
+// `npm run lint` (with `prettier --check .`). Formatting is Prettier's alone: the configs below
+// carry no stylistic rules, so the two never disagree.
+import js from '@eslint/js';
+import { defineConfig, globalIgnores } from 'eslint/config';
+import noUnsanitized from 'eslint-plugin-no-unsanitized';
+import globals from 'globals';
+import tseslint from 'typescript-eslint';
+
+export default defineConfig([
+  globalIgnores(['dist/', 'dist-cli/', 'dist-bench/', 'test-results/', 'playwright-report/', 'coverage/']),
+  js.configs.recommended,
+  tseslint.configs.recommendedTypeChecked,
+  {
+    languageOptions: {
+      parserOptions: { projectService: true, tsconfigRootDir: import.meta.dirname },
+    },
+  },
+  { files: ['**/*.js', '**/*.mjs'], extends: [tseslint.configs.disableTypeChecked] },
+  // The page and its workers run in the browser; everything else runs in Node.
+  { files: ['src/**'], languageOptions: { globals: globals.browser } },
+  {
+    files: ['src/cli/**', 'scripts/**', 'bench/**', 'tests/**', '*.config.*'],
+    languageOptions: { globals: globals.node },
+  },
+  // Tableau coefficients are kept digit for digit as published, so they can be checked against the
+  // source; the parser rounds each to the nearest double, which is the value meant.
+  { files: ['src/solvers/**', 'tests/solvers/**'], rules: { 'no-loss-of-precision': 'off' } },
+  {
+    files: ['src/**'],
+    plugins: { 'no-unsanitized': noUnsanitized },
+    rules: {
+      // HTML is written only from KaTeX's renderer (its output escapes the TeX it is given) and from
+      // a view's notes, which the view builds from its own text and the run's numbers.
+      'no-unsanitized/method': ['error', { escape: { methods: ['katex.renderToString'] } }],
+      'no-unsanitized/property': ['error', { escape: { methods: ['view.notes'] } }],
+    },
+  },
+]);
