@@ -7,15 +7,13 @@ import { spawnSync } from 'node:child_process';
 import { applyPreset, defaultParams } from '../src/core/params';
 import type { MethodName } from '../src/core/model';
 import { runModel } from '../src/engine/run';
-import { Simulation } from '../src/engine/simulation';
 import { pulleyChaos } from '../src/models/pulley-chaos/model';
 import { ExplicitRungeKutta } from '../src/solvers/explicitRungeKutta';
 import { methods } from '../src/solvers/methods';
 import { ARENSTORF_PERIOD, arenstorf } from '../tests/solvers/problems';
-import { handwrittenPulleyDopri5 } from './handwrittenDopri5';
 import { heatPlateBench } from './heatPlate';
 import { kuramotoBench, kuramotoSweepBench } from './kuramoto';
-import { best } from './timing';
+import { throughputBench } from './throughput';
 
 const results: string[] = [];
 function report(line: string): void {
@@ -44,50 +42,9 @@ y0 = [0.994, 0, 0, -2.00158510637908252240537862224]`,
 
 const TOLERANCES = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12];
 const complex = applyPreset(pulleyChaos.params, pulleyChaos.presets.find((p) => p.name === 'complex')!);
-const y0 = [1.6, -0.4, 0, 0];
 
-// --- 1. Engine throughput against a hand-written loop -----------------------------------------------
-{
-  const tEnd = 300;
-  const rtol = 1e-10;
-  const atol = 1e-12;
-  const solver = { method: 'dopri5' as MethodName, rtol, atol, dt: 0.001 };
-  // Same first step for both, so both take the same steps.
-  const probe = new ExplicitRungeKutta(methods.dopri5, pulleyChaos.create(complex).derivative, 4, { rtol, atol, fixedStep: 0 });
-  probe.reset(0, Float64Array.from(y0));
-  const h0 = (probe as unknown as { hNext: number }).hNext;
-  let handSteps = 0;
-  let engineSteps = 0;
-  let simulationSteps = 0;
-  const hand = () => (handSteps = handwrittenPulleyDopri5(1, y0, tEnd, rtol, atol, h0).steps);
-  const stepper = () => {
-    const s = new ExplicitRungeKutta(methods.dopri5, pulleyChaos.create(complex).derivative, 4, { rtol, atol, fixedStep: 0 });
-    s.reset(0, Float64Array.from(y0));
-    while (s.t < tEnd) s.step(tEnd);
-    engineSteps = s.steps;
-  };
-  const simulation = () => {
-    const s = new Simulation(pulleyChaos, complex, { solver, every: 0, tEnd });
-    s.advanceTo(tEnd);
-    simulationSteps = s.stats.steps;
-  };
-  for (let warm = 0; warm < 3; warm++) {
-    hand();
-    stepper();
-    simulation();
-  }
-  const times = { hand: Number.POSITIVE_INFINITY, stepper: Number.POSITIVE_INFINITY, simulation: Number.POSITIVE_INFINITY };
-  for (let round = 0; round < 9; round++) {
-    times.hand = Math.min(times.hand, best(1, hand));
-    times.stepper = Math.min(times.stepper, best(1, stepper));
-    times.simulation = Math.min(times.simulation, best(1, simulation));
-  }
-  const rate = (steps: number, ms: number) => steps / ms;
-  report(`engine throughput, pulley, dopri5, rtol 1e-10, t = 0…${tEnd}:`);
-  report(`  hand-written loop   ${handSteps} steps in ${times.hand.toFixed(1)} ms (baseline 1.00×)`);
-  report(`  shared stepper      ${engineSteps} steps, ${(rate(engineSteps, times.stepper) / rate(handSteps, times.hand)).toFixed(2)}× the baseline's steps per second`);
-  report(`  simulation (events) ${simulationSteps} steps, ${(rate(simulationSteps, times.simulation) / rate(handSteps, times.hand)).toFixed(2)}× the baseline's steps per second (goal ≥ 0.5×)`);
-}
+// --- 1. Engine throughput against a hand-written loop, through the command line ---------------------
+throughputBench(report);
 
 // --- 2. Work–precision on the chaotic pulley ----------------------------------------------------------
 {
