@@ -4,6 +4,7 @@ import { runCommand, runSweepCommand } from '../../src/cli/commands';
 import { threadSweepPort } from '../../src/cli/threadSweepPort';
 import { type FromSweepWorker, answerSweepJob } from '../../src/engine/sweep';
 import type { SweepPort } from '../../src/engine/sweepPool';
+import { models } from '../../src/models/registry';
 
 function json(argv: string[]) {
   const result = runCommand(argv);
@@ -23,7 +24,7 @@ function rejects(argv: string[], pattern: RegExp) {
 describe('simlab list', () => {
   it('describes every model with its parameters, state names and presets', () => {
     const list = json(['list']);
-    expect(list.map((m: { id: string }) => m.id)).toEqual(['parabola-ball', 'pulley-chaos', 'kuramoto', 'power-grid', 'heat-plate']);
+    expect(list.map((m: { id: string }) => m.id)).toEqual(models.map((model) => model.id));
     const pulley = list[1];
     expect(pulley).toMatchObject({ id: 'pulley-chaos', chapter: 'A', state: ['x1', 'x2', 'v1', 'v2'] });
     expect(pulley.params[0]).toEqual({ name: 'omega', label: 'ω = √(k/m)', unit: 'rad/s', kind: 'number', min: 0.1, max: 5, default: 1 });
@@ -69,6 +70,19 @@ describe('simlab run', () => {
       const out = json(['run', 'pulley-chaos', '--method', method, '--dt', '0.01', '--t-end', '10']);
       expect(out.solver.method).toBe(method);
       expect(Math.abs(out.invariants.H.drift)).toBeLessThan(1e-5);
+    }
+  });
+
+  it('runs the Verner pairs at tight tolerances to the same orbit as DOP853', () => {
+    const tight = ['--rtol', '1e-12', '--atol', '1e-12', '--t-end', '10', '--every', '10'];
+    const reference = json(['run', 'pulley-chaos', '--method', 'dop853', ...tight]);
+    for (const method of ['vern7', 'vern9']) {
+      const out = json(['run', 'pulley-chaos', '--method', method, ...tight]);
+      expect(out.solver).toMatchObject({ method, rtol: 1e-12, atol: 1e-12 });
+      expect(out.rows.at(-1)[0]).toBe(10);
+      // The chaos amplifies each run's ~1e-12 error by about 1e2 over t = 0…10.
+      out.rows.at(-1).slice(1, 5).forEach((v: number, i: number) => expect(Math.abs(v - reference.rows.at(-1)[i + 1])).toBeLessThan(1e-9));
+      expect(Math.abs(out.invariants.H.drift)).toBeLessThan(1e-10);
     }
   });
 
