@@ -1,6 +1,6 @@
 import type { Analysis, Model, ParamValues } from '../core/model';
 import { checkParamNames } from '../store/urlState';
-import type { ModelView } from '../ui/modelView';
+import type { ViewFactory } from '../ui/modelView';
 import { heatPlate } from './heat-plate/model';
 import { kuramoto } from './kuramoto/model';
 import { powerGrid } from './power-grid/model';
@@ -9,22 +9,25 @@ import { pulleyChaos } from './pulley-chaos/model';
 
 export interface ModelEntry {
   readonly model: Model;
-  /** The view loads only on the page (the worker and the command line never call this). */
-  readonly loadView: () => Promise<ModelView>;
+  /** The view's factory loads only on the page (the worker and the command line never call this). */
+  readonly loadView: () => Promise<ViewFactory>;
 }
 
-/** A model with its view: the view must be typed for the model's parameter record and analysis. */
-function entry<P extends ParamValues, A extends Analysis>(model: Model<P, A>, loadView: () => Promise<ModelView<P, A>>): ModelEntry {
-  return { model, loadView };
+/**
+ * A model with its view factory, which must be typed for the model's parameter record and analysis.
+ * The page holds them erased: it calls the factory with a context whose params() are this model's.
+ */
+function entry<P extends ParamValues, A extends Analysis>(model: Model<P, A>, loadView: () => Promise<ViewFactory<P, A>>): ModelEntry {
+  return { model, loadView: loadView as unknown as () => Promise<ViewFactory> };
 }
 
 /** Every model of the lab, in catalogue order. Adding a model is a folder and one line here. */
 export const entries: readonly ModelEntry[] = [
-  entry(parabolaBall, () => import('./parabola-ball/view').then((m) => m.view)),
-  entry(pulleyChaos, () => import('./pulley-chaos/view').then((m) => m.view)),
-  entry(kuramoto, () => import('./kuramoto/view').then((m) => m.view)),
-  entry(powerGrid, () => import('./power-grid/view').then((m) => m.view)),
-  entry(heatPlate, () => import('./heat-plate/view').then((m) => m.view)),
+  entry(parabolaBall, () => import('./parabola-ball/view').then((m) => () => m.view)),
+  entry(pulleyChaos, () => import('./pulley-chaos/view').then((m) => () => m.view)),
+  entry(kuramoto, () => import('./kuramoto/view').then((m) => () => m.view)),
+  entry(powerGrid, () => import('./power-grid/view').then((m) => () => m.view)),
+  entry(heatPlate, () => import('./heat-plate/view').then((m) => () => m.view)),
 ];
 
 export const models: readonly Model[] = entries.map((entry) => entry.model);
