@@ -24,7 +24,10 @@ export default defineConfig([
   },
   // Tableau coefficients are kept digit for digit as published, so they can be checked against the
   // source; the parser rounds each to the nearest double, which is the value meant.
-  { files: ['src/solvers/**', 'tests/solvers/**'], rules: { 'no-loss-of-precision': 'off' } },
+  // The same for the bench's and the tests' reference values.
+  { files: ['src/solvers/**', 'tests/solvers/**', 'bench/**'], rules: { 'no-loss-of-precision': 'off' } },
+  // tsc's noUnusedLocals and noUnusedParameters already refuse unused names (`_` marks a deliberate one).
+  { rules: { '@typescript-eslint/no-unused-vars': 'off' } },
   {
     files: ['src/**'],
     plugins: { 'no-unsanitized': noUnsanitized },
