@@ -13,7 +13,13 @@ const { state, errors } = parseQuery(window.location.search, findModel);
 const entry = state?.modelId ? findEntry(state.modelId) : undefined;
 if (state && entry) {
   document.title = `${entry.model.title} · SimLab`;
-  void mountModelPage(root, { entry, state, errors, embed: new URLSearchParams(window.location.search).get('embed') === '1', theme });
+  void mountModelPage(root, {
+    entry,
+    state,
+    errors,
+    embed: new URLSearchParams(window.location.search).get('embed') === '1',
+    theme,
+  });
 } else {
   mountGallery(root, errors);
 }

@@ -17,7 +17,10 @@ export interface ModelEntry {
  * A model with its view factory, which must be typed for the model's parameter record and analysis.
  * The page holds them erased: it calls the factory with a context whose params() are this model's.
  */
-function entry<P extends ParamValues, A extends Analysis>(model: Model<P, A>, loadView: () => Promise<ViewFactory<P, A>>): ModelEntry {
+function entry<P extends ParamValues, A extends Analysis>(
+  model: Model<P, A>,
+  loadView: () => Promise<ViewFactory<P, A>>,
+): ModelEntry {
   return { model, loadView: loadView as unknown as () => Promise<ViewFactory> };
 }
 

@@ -21,10 +21,20 @@ export class ParamControl {
   private readonly slider: HTMLInputElement | null = null;
   private value: ParamValue;
 
-  constructor(private readonly spec: ParamSpec, initial: ParamValue, private readonly sink: ControlSink, testPrefix = 'param') {
+  constructor(
+    private readonly spec: ParamSpec,
+    initial: ParamValue,
+    private readonly sink: ControlSink,
+    testPrefix = 'param',
+  ) {
     this.value = initial;
     const id = `${testPrefix}-${spec.name}`;
-    const label = h('label', { for: id, class: 'param-label' }, spec.label, spec.unit ? h('span', { class: 'unit', text: ` (${spec.unit})` }) : null);
+    const label = h(
+      'label',
+      { for: id, class: 'param-label' },
+      spec.label,
+      spec.unit ? h('span', { class: 'unit', text: ` (${spec.unit})` }) : null,
+    );
     if (spec.kind === 'choice') {
       const select = h('select', { id, 'data-testid': id, name: spec.name });
       for (const choice of spec.choices ?? []) select.append(h('option', { value: choice, text: choice }));
@@ -127,7 +137,10 @@ export class ParamControl {
     const floor = this.logFloor();
     const value = this.spec.scale === 'log' ? floor * (max / floor) ** fraction : min + (max - min) * fraction;
     if (this.spec.kind === 'integer') return Math.round(value);
-    const step = this.spec.scale === 'log' ? 10 ** (Math.floor(Math.log10(value)) - 2) : 10 ** (Math.floor(Math.log10(max - min)) - 3);
+    const step =
+      this.spec.scale === 'log'
+        ? 10 ** (Math.floor(Math.log10(value)) - 2)
+        : 10 ** (Math.floor(Math.log10(max - min)) - 3);
     const rounded = Number((Math.round(value / step) * step).toPrecision(12));
     return Math.min(max, Math.max(min, rounded));
   }

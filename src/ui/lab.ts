@@ -53,7 +53,16 @@ export class Lab {
   /** The simulated time the page asks the worker to reach. */
   private clock = 0;
   private readonly client: SimClient;
-  private readonly listeners: Listeners = { restart: new Set(), reset: new Set(), loaded: new Set(), frame: new Set(), messages: new Set(), tick: new Set(), invalidate: new Set(), pace: new Set() };
+  private readonly listeners: Listeners = {
+    restart: new Set(),
+    reset: new Set(),
+    loaded: new Set(),
+    frame: new Set(),
+    messages: new Set(),
+    tick: new Set(),
+    invalidate: new Set(),
+    pace: new Set(),
+  };
   private readonly teardowns: (() => void)[] = [];
   private companionStart = 0;
   private companionValues: Float64Array | null = null;
@@ -111,7 +120,8 @@ export class Lab {
   companion(): Float64Array | null {
     const values = this.companionValues;
     if (!values || this.history.length === 0) return values;
-    for (let i = 0; i < values.length; i++) values[i] = this.history.at(this.history.length - 1, this.companionStart + i);
+    for (let i = 0; i < values.length; i++)
+      values[i] = this.history.at(this.history.length - 1, this.companionStart + i);
     return values;
   }
 
@@ -133,7 +143,12 @@ export class Lab {
   }
 
   /** Adds a DOM listener that `dispose()` removes. */
-  listen<T extends EventTarget>(target: T, type: string, handler: (event: Event) => void, options?: AddEventListenerOptions): void {
+  listen<T extends EventTarget>(
+    target: T,
+    type: string,
+    handler: (event: Event) => void,
+    options?: AddEventListenerOptions,
+  ): void {
     target.addEventListener(type, handler, options);
     this.own(() => target.removeEventListener(type, handler, options));
   }
@@ -159,7 +174,12 @@ export class Lab {
     this.latest = null;
     this.clock = 0;
     this.emit('restart', state);
-    this.client.load(this.model.id, state.params, state.solver, this.model.displayEvery?.(state.params) ?? this.model.defaults.every);
+    this.client.load(
+      this.model.id,
+      state.params,
+      state.solver,
+      this.model.displayEvery?.(state.params) ?? this.model.defaults.every,
+    );
     this.client.requestFrame(0, FRAME_BUDGET_MS);
   }
 
@@ -245,7 +265,8 @@ export class Lab {
   }
 
   private receive(frame: Frame): void {
-    if (this.initial.size === 0 && frame.samples.length > 0) this.history.columns.forEach((name, i) => this.initial.set(name, frame.samples[i]!));
+    if (this.initial.size === 0 && frame.samples.length > 0)
+      this.history.columns.forEach((name, i) => this.initial.set(name, frame.samples[i]!));
     if (this.latest) this.pacedSim += Math.max(0, frame.t - this.latest.t);
     this.latest = frame;
     this.history.push(frame.samples, frame.sampleWidth);
@@ -269,7 +290,8 @@ export class Lab {
       this.client.requestFrame(this.clock, FRAME_BUDGET_MS);
     }
     if (now - this.paceWindowStart > PACE_WINDOW_MS) {
-      const pace = running && Number.isFinite(speed) ? this.pacedSim / (speed * ((now - this.paceWindowStart) / 1000)) : 1;
+      const pace =
+        running && Number.isFinite(speed) ? this.pacedSim / (speed * ((now - this.paceWindowStart) / 1000)) : 1;
       this.paceWindowStart = now;
       this.pacedSim = 0;
       this.emit('pace', pace);

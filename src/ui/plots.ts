@@ -9,28 +9,61 @@ interface PlotExtras<P> {
 
 /** A plot of a model whose parameter record is P (see ModelView). */
 export type PlotSpec<P = ParamValues> = PlotExtras<P> &
-  (
   /** Columns against t over the last `window` seconds. */
-  | { readonly kind: 'series'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[]; readonly yLabel: string; readonly window?: number; readonly logY?: boolean }
-  /** One column against another (a path or phase plot), the newest `points` samples. */
-  | { readonly kind: 'path'; readonly id: string; readonly title: string; readonly x: string; readonly y: string; readonly xLabel: string; readonly yLabel: string; readonly points?: number }
-  /** Values recorded at an event, every one since the start (a Poincaré map). */
-  | { readonly kind: 'events'; readonly id: string; readonly title: string; readonly event: string; readonly x: string; readonly y: string; readonly xLabel: string; readonly yLabel: string }
-  /** Relative drift (I − I0)/|I0| of observables against t. */
-  | { readonly kind: 'drift'; readonly id: string; readonly title: string; readonly columns: readonly string[]; readonly labels?: readonly string[] }
-  /** Traces the view builds itself from the latest state (a profile along a probe line). */
-  | {
-      readonly kind: 'custom';
-      readonly id: string;
-      readonly title: string;
-      readonly xLabel: string;
-      readonly yLabel: string;
-      traces(data: PlotData<P>): object[];
-      /** Show the traces' names (those with showlegend: false stay out). */
-      readonly legend?: boolean;
-      /** Changes only when the traces would (a sweep's progress): an unchanged plot is not redrawn. */
-      revision?(data: PlotData<P>): unknown;
-    }
+  (
+    | {
+        readonly kind: 'series';
+        readonly id: string;
+        readonly title: string;
+        readonly columns: readonly string[];
+        readonly labels?: readonly string[];
+        readonly yLabel: string;
+        readonly window?: number;
+        readonly logY?: boolean;
+      }
+    /** One column against another (a path or phase plot), the newest `points` samples. */
+    | {
+        readonly kind: 'path';
+        readonly id: string;
+        readonly title: string;
+        readonly x: string;
+        readonly y: string;
+        readonly xLabel: string;
+        readonly yLabel: string;
+        readonly points?: number;
+      }
+    /** Values recorded at an event, every one since the start (a Poincaré map). */
+    | {
+        readonly kind: 'events';
+        readonly id: string;
+        readonly title: string;
+        readonly event: string;
+        readonly x: string;
+        readonly y: string;
+        readonly xLabel: string;
+        readonly yLabel: string;
+      }
+    /** Relative drift (I − I0)/|I0| of observables against t. */
+    | {
+        readonly kind: 'drift';
+        readonly id: string;
+        readonly title: string;
+        readonly columns: readonly string[];
+        readonly labels?: readonly string[];
+      }
+    /** Traces the view builds itself from the latest state (a profile along a probe line). */
+    | {
+        readonly kind: 'custom';
+        readonly id: string;
+        readonly title: string;
+        readonly xLabel: string;
+        readonly yLabel: string;
+        traces(data: PlotData<P>): object[];
+        /** Show the traces' names (those with showlegend: false stay out). */
+        readonly legend?: boolean;
+        /** Changes only when the traces would (a sweep's progress): an unchanged plot is not redrawn. */
+        revision?(data: PlotData<P>): unknown;
+      }
   );
 
 type PlotlyModule = typeof import('plotly.js-basic-dist-min').default;
@@ -104,7 +137,8 @@ export class PlotPanel {
   async drawNext(data: PlotData): Promise<void> {
     if (!this.plotly || this.drawing || this.stale.size === 0) return;
     let spec = this.specs[this.next % this.specs.length]!;
-    for (let i = 0; i < this.specs.length && !this.stale.has(spec.id); i++) spec = this.specs[++this.next % this.specs.length]!;
+    for (let i = 0; i < this.specs.length && !this.stale.has(spec.id); i++)
+      spec = this.specs[++this.next % this.specs.length]!;
     this.next++;
     this.stale.delete(spec.id);
     this.drawing = true;
@@ -141,7 +175,12 @@ export class PlotPanel {
       this.drawnRevisions.set(spec.id, revision);
     }
     if (!this.plotly) return;
-    await this.plotly.react(this.elements.get(spec.id)!, traces(spec, data, this.theme), layout(spec, data.params, this.theme), { displayModeBar: false, responsive: true });
+    await this.plotly.react(
+      this.elements.get(spec.id)!,
+      traces(spec, data, this.theme),
+      layout(spec, data.params, this.theme),
+      { displayModeBar: false, responsive: true },
+    );
   }
 }
 
@@ -227,7 +266,10 @@ function layout(spec: PlotSpec, params: ParamValues, theme: Theme): object {
       nticks: 7,
       ...(spec.kind === 'series' && spec.logY ? { type: 'log', dtick: 1 } : {}),
     },
-    showlegend: spec.kind === 'custom' ? spec.legend === true : (spec.kind === 'series' || spec.kind === 'drift') && spec.columns.length > 1,
+    showlegend:
+      spec.kind === 'custom'
+        ? spec.legend === true
+        : (spec.kind === 'series' || spec.kind === 'drift') && spec.columns.length > 1,
     legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom', font: { size: 13 } },
     paper_bgcolor: theme.background,
     plot_bgcolor: theme.plotBackground,
@@ -238,6 +280,9 @@ function layout(spec: PlotSpec, params: ParamValues, theme: Theme): object {
   const merged: Record<string, unknown> = { ...shared };
   // One level deep: an axis or the legend keeps its shared settings and takes the given ones.
   for (const [key, value] of Object.entries(overrides))
-    merged[key] = typeof value === 'object' && value !== null && typeof merged[key] === 'object' ? { ...(merged[key] as object), ...value } : value;
+    merged[key] =
+      typeof value === 'object' && value !== null && typeof merged[key] === 'object'
+        ? { ...(merged[key] as object), ...value }
+        : value;
   return merged;
 }

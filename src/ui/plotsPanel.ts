@@ -22,7 +22,13 @@ export function plotsPanel(lab: Lab, specs: readonly PlotSpec[]): PlotsPanel {
   const element = h('section', { class: 'plots', 'aria-label': 'Plots' });
   const plots = new PlotPanel(element, specs, lab.theme);
   lab.own(() => plots.dispose());
-  const data = (): PlotData => ({ history: lab.history, events: lab.events, initial: lab.initial, state: lab.latest?.state ?? null, params: lab.params });
+  const data = (): PlotData => ({
+    history: lab.history,
+    events: lab.events,
+    initial: lab.initial,
+    state: lab.latest?.state ?? null,
+    params: lab.params,
+  });
 
   let dirty = true;
   let lastPlot = 0;

@@ -7,7 +7,10 @@ export class SampleHistory {
   private start = 0;
   length = 0;
 
-  constructor(readonly columns: readonly string[], readonly capacity: number) {
+  constructor(
+    readonly columns: readonly string[],
+    readonly capacity: number,
+  ) {
     this.data = new Float64Array(columns.length * capacity);
   }
 

@@ -18,7 +18,10 @@ export class Stage {
   private offsetY = 0;
   private readonly observer: ResizeObserver;
 
-  constructor(readonly canvas: HTMLCanvasElement, private world: WorldRect) {
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    private world: WorldRect,
+  ) {
     const context = canvas.getContext('2d');
     if (!context) throw new Error('this browser cannot draw on a canvas');
     this.context = context;

@@ -67,7 +67,18 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
     if (!latest || (latest === drawnFrame && stage.version === drawnVersion)) return;
     drawnFrame = latest;
     drawnVersion = stage.version;
-    view.draw({ stage, t: latest.t, state: latest.state, observables: latest.observables, companion: lab.companion(), params: lab.params, history: lab.history });
+    view.draw({
+      stage,
+      t: latest.t,
+      state: latest.state,
+      observables: latest.observables,
+      companion: lab.companion(),
+      params: lab.params,
+      history: lab.history,
+    });
   });
-  return { stage: frame, notices: [tools, warning, status].filter((element): element is HTMLElement => element !== null) };
+  return {
+    stage: frame,
+    notices: [tools, warning, status].filter((element): element is HTMLElement => element !== null),
+  };
 }

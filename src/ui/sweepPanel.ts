@@ -78,15 +78,47 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     const isDefault = spec.name === hook.parameter;
     const range = { unit: spec.unit, kind: spec.kind, min: spec.min, max: spec.max, scale: spec.scale } as const;
     return [
-      { name: `${spec.name}_min`, label: `${spec.name} from`, default: (isDefault ? hook.from : undefined) ?? spec.min ?? 0, ...range },
-      { name: `${spec.name}_max`, label: `${spec.name} up to`, default: (isDefault ? hook.to : undefined) ?? spec.max ?? 1, ...range },
+      {
+        name: `${spec.name}_min`,
+        label: `${spec.name} from`,
+        default: (isDefault ? hook.from : undefined) ?? spec.min ?? 0,
+        ...range,
+      },
+      {
+        name: `${spec.name}_max`,
+        label: `${spec.name} up to`,
+        default: (isDefault ? hook.to : undefined) ?? spec.max ?? 1,
+        ...range,
+      },
     ];
   };
   const fixedSpecs: ParamSpec[] = [
-    { name: 'parameter', label: 'vary', unit: '', kind: 'choice', choices: varied.map((spec) => spec.name), default: hook.parameter },
-    { name: 'observable', label: 'average of', unit: '', kind: 'choice', choices: model.observableNames, default: hook.observable },
+    {
+      name: 'parameter',
+      label: 'vary',
+      unit: '',
+      kind: 'choice',
+      choices: varied.map((spec) => spec.name),
+      default: hook.parameter,
+    },
+    {
+      name: 'observable',
+      label: 'average of',
+      unit: '',
+      kind: 'choice',
+      choices: model.observableNames,
+      default: hook.observable,
+    },
     { name: 'count', label: 'values', unit: '', kind: 'integer', min: 2, max: 200, default: hook.count ?? 20 },
-    { name: 't_end', label: 'run length', unit: 's', kind: 'number', min: 1, max: 10000, default: hook.tEnd ?? model.defaults.tEnd },
+    {
+      name: 't_end',
+      label: 'run length',
+      unit: 's',
+      kind: 'number',
+      min: 1,
+      max: 10000,
+      default: hook.tEnd ?? model.defaults.tEnd,
+    },
     { name: 'workers', label: 'workers', unit: '', kind: 'integer', min: 1, max: cores, default: cores },
   ];
   const settings: ParamValues = {};
@@ -97,7 +129,9 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
   function layOut(): void {
     const specs = [fixedSpecs[0]!, ...rangeSpecs(parameterSpec()), ...fixedSpecs.slice(1)];
     rangeOf(parameterSpec());
-    controlsBox.replaceChildren(...specs.map((spec) => new ParamControl(spec, settings[spec.name]!, sink, 'sweep').element));
+    controlsBox.replaceChildren(
+      ...specs.map((spec) => new ParamControl(spec, settings[spec.name]!, sink, 'sweep').element),
+    );
     summary.textContent = `Sweep: ${settings.observable}∞ against ${parameterSpec().name}, in parallel`;
   }
   layOut();
@@ -158,13 +192,17 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
       .then((outcomes) => {
         if (pool !== running) return;
         const seconds = (performance.now() - started) / 1000;
-        finish(`${count} runs of t = ${tEnd} s on ${workers} worker${workers > 1 ? 's' : ''}: ${seconds.toFixed(2)} s.`);
+        finish(
+          `${count} runs of t = ${tEnd} s on ${workers} worker${workers > 1 ? 's' : ''}: ${seconds.toFixed(2)} s.`,
+        );
         status.dataset.seconds = String(seconds);
         // A run that broke down has no average to plot: say which and why instead of leaving a gap.
         const failed = outcomes.findIndex((outcome) => outcome.message !== null);
         if (failed >= 0) {
           const failures = outcomes.filter((outcome) => outcome.message !== null).length;
-          showError(`${failures} of ${count} runs failed; the first, ${spec.name} = ${formatNumber(values[failed]!, 4)}: ${outcomes[failed]!.message}`);
+          showError(
+            `${failures} of ${count} runs failed; the first, ${spec.name} = ${formatNumber(values[failed]!, 4)}: ${outcomes[failed]!.message}`,
+          );
         }
       })
       .catch((failure: unknown) => {
@@ -178,7 +216,10 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     'details',
     { class: 'tools sweep', 'data-testid': 'sweep' },
     summary,
-    h('p', { class: 'hint', text: 'Runs the current settings at evenly spaced values of the parameter, spread over the workers, and averages the observable over the second half of each run.' }),
+    h('p', {
+      class: 'hint',
+      text: 'Runs the current settings at evenly spaced values of the parameter, spread over the workers, and averages the observable over the second half of each run.',
+    }),
     controlsBox,
     h('div', { class: 'sweep-actions' }, start, progress, status),
     error,
@@ -201,7 +242,10 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     },
     id: 'sweep',
     legend: true,
-    revision: () => (result ? `${revision}:${result.outcomes.filter((outcome) => outcome !== undefined).length}` : `none:${summary.textContent}`),
+    revision: () =>
+      result
+        ? `${revision}:${result.outcomes.filter((outcome) => outcome !== undefined).length}`
+        : `none:${summary.textContent}`,
     layout: () => {
       const [from, to] = result ? [result.values[0]!, result.values.at(-1)!] : rangeOf(parameterSpec()).map(Number);
       return { xaxis: { range: [from, to! + (to! - from!) * 0.03] }, ...hook.layout?.(result, lab.theme) };
@@ -209,10 +253,23 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     traces: () => {
       if (!result) {
         const [from, to] = rangeOf(parameterSpec()).map(Number) as [number, number];
-        return [{ type: 'scatter', mode: 'text', x: [(from + to) / 2], y: [0.5], text: ['Open “Sweep” above the plots<br>and run it'], textfont: { size: 16, color: lab.theme.muted }, hoverinfo: 'skip', showlegend: false }];
+        return [
+          {
+            type: 'scatter',
+            mode: 'text',
+            x: [(from + to) / 2],
+            y: [0.5],
+            text: ['Open “Sweep” above the plots<br>and run it'],
+            textfont: { size: 16, color: lab.theme.muted },
+            hoverinfo: 'skip',
+            showlegend: false,
+          },
+        ];
       }
       const { values, outcomes } = result;
-      const shown = values.map((value, i) => [value, outcomes[i]] as const).filter((pair): pair is readonly [number, SweepOutcome] => pair[1] !== undefined);
+      const shown = values
+        .map((value, i) => [value, outcomes[i]] as const)
+        .filter((pair): pair is readonly [number, SweepOutcome] => pair[1] !== undefined);
       const accent = lab.theme.accent;
       return [
         {

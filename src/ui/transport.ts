@@ -11,7 +11,12 @@ const speedValue = (speed: number) => (speed === Number.POSITIVE_INFINITY ? 'max
 
 /** Play, step, reset, speed, the simulated time and whether the clock keeps up. */
 export function transportPanel(lab: Lab): HTMLElement {
-  const playButton = h('button', { 'data-testid': 'play', class: 'primary', 'aria-pressed': 'false', title: 'Play or pause (space)' });
+  const playButton = h('button', {
+    'data-testid': 'play',
+    class: 'primary',
+    'aria-pressed': 'false',
+    title: 'Play or pause (space)',
+  });
   const stepButton = h('button', { 'data-testid': 'step', text: 'Step ▸', title: 'Advance one frame (→)' });
   const resetButton = h('button', { 'data-testid': 'reset', text: 'Reset', title: 'Start again from t = 0 (r)' });
   const speedSelect = h('select', { 'data-testid': 'speed', 'aria-label': 'Speed (simulated seconds per second)' });
@@ -19,9 +24,13 @@ export function transportPanel(lab: Lab): HTMLElement {
   const clockStatus = h('span', { 'data-testid': 'clock-status', class: 'clock' });
 
   for (const value of [...new Set([...SPEEDS, lab.store.get().speed])].sort((a, b) => a - b))
-    speedSelect.append(h('option', { value: speedValue(value), text: value === Number.POSITIVE_INFINITY ? 'max' : `${value}×` }));
+    speedSelect.append(
+      h('option', { value: speedValue(value), text: value === Number.POSITIVE_INFINITY ? 'max' : `${value}×` }),
+    );
   speedSelect.value = speedValue(lab.store.get().speed);
-  lab.listen(speedSelect, 'change', () => lab.setSpeed(speedSelect.value === 'max' ? Number.POSITIVE_INFINITY : Number(speedSelect.value)));
+  lab.listen(speedSelect, 'change', () =>
+    lab.setSpeed(speedSelect.value === 'max' ? Number.POSITIVE_INFINITY : Number(speedSelect.value)),
+  );
   lab.listen(playButton, 'click', () => lab.togglePlaying());
   lab.listen(stepButton, 'click', () => lab.step());
   lab.listen(resetButton, 'click', () => lab.reset());
@@ -32,7 +41,12 @@ export function transportPanel(lab: Lab): HTMLElement {
   });
   lab.on('restart', () => setText(simTime, (0).toFixed(3)));
   onReadoutTick(lab, (frame) => setText(simTime, frame.t.toFixed(3)));
-  lab.on('pace', (pace) => setText(clockStatus, pace < SLOWED_PACE ? `slowed: the physics keeps up with ${Math.round(100 * pace)}% of the chosen speed` : ''));
+  lab.on('pace', (pace) =>
+    setText(
+      clockStatus,
+      pace < SLOWED_PACE ? `slowed: the physics keeps up with ${Math.round(100 * pace)}% of the chosen speed` : '',
+    ),
+  );
 
   return h(
     'div',

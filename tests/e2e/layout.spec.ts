@@ -12,17 +12,27 @@ for (const { model } of entries) {
       await expect(page.locator('.katex').first()).toBeVisible();
       await expect(page.locator('.plot .main-svg').first()).toBeVisible({ timeout: 20_000 });
       await waitForTime(page, 0);
-      const { scrollWidth, innerWidth } = await page.evaluate(() => ({ scrollWidth: document.scrollingElement!.scrollWidth, innerWidth: window.innerWidth }));
+      const { scrollWidth, innerWidth } = await page.evaluate(() => ({
+        scrollWidth: document.scrollingElement!.scrollWidth,
+        innerWidth: window.innerWidth,
+      }));
       expect(scrollWidth, `page width at a ${width} px window`).toBeLessThanOrEqual(innerWidth);
     }
   });
 
-  test(`${model.id}: on a phone the stage comes first, then the transport, the controls and the plots`, async ({ page }) => {
+  test(`${model.id}: on a phone the stage comes first, then the transport, the controls and the plots`, async ({
+    page,
+  }) => {
     await page.setViewportSize({ width: 390, height: 844 });
     await page.goto(`./?model=${model.id}`);
     await expect(page.locator('.plot .main-svg').first()).toBeVisible({ timeout: 20_000 });
     const top = async (selector: string) => (await page.locator(selector).first().boundingBox())!.y;
-    const order = [await top('[data-testid="stage"]'), await top('.transport'), await top('.controls'), await top('.plots')];
+    const order = [
+      await top('[data-testid="stage"]'),
+      await top('.transport'),
+      await top('.controls'),
+      await top('.plots'),
+    ];
     expect(order).toEqual([...order].sort((a, b) => a - b));
     expect(new Set(order).size).toBe(order.length);
   });

@@ -40,12 +40,19 @@ function temperatureRange(p: PlateParams, field: Float64Array): [number, number]
 /** Grids finer than this many nodes a side are drawn from every k-th node: the screen shows no more. */
 const MAX_IMAGE_SIDE = 320;
 
-type FieldImage = { canvas: OffscreenCanvas | HTMLCanvasElement; context: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D; data: ImageData };
+type FieldImage = {
+  canvas: OffscreenCanvas | HTMLCanvasElement;
+  context: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
+  data: ImageData;
+};
 
 /** The image the field is painted into: `image` if it has the size, a new one otherwise. */
 function imageFor(image: FieldImage | null, nx: number, ny: number): FieldImage {
   if (image && image.data.width === nx && image.data.height === ny) return image;
-  const canvas = typeof OffscreenCanvas !== 'undefined' ? new OffscreenCanvas(nx, ny) : Object.assign(document.createElement('canvas'), { width: nx, height: ny });
+  const canvas =
+    typeof OffscreenCanvas !== 'undefined'
+      ? new OffscreenCanvas(nx, ny)
+      : Object.assign(document.createElement('canvas'), { width: nx, height: ny });
   const context = canvas.getContext('2d') as CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
   return { canvas, context, data: context.createImageData(nx, ny) };
 }
@@ -54,7 +61,16 @@ function imageFor(image: FieldImage | null, nx: number, ny: number): FieldImage 
  * Isotherms by marching squares, on every `stride`-th node so the cost stays bounded on big grids.
  * Runs every frame: no allocation per cell.
  */
-function drawIsotherms(stage: Stage, stroke: string, field: Float64Array, nx: number, ny: number, dx: number, dy: number, levels: readonly number[]): void {
+function drawIsotherms(
+  stage: Stage,
+  stroke: string,
+  field: Float64Array,
+  nx: number,
+  ny: number,
+  dx: number,
+  dy: number,
+  levels: readonly number[],
+): void {
   const context = stage.context;
   const stride = Math.max(1, Math.ceil(Math.max(nx, ny) / 128));
   context.strokeStyle = stroke;
@@ -133,7 +149,8 @@ export const createView: ViewFactory<PlateParams, PlateAnalysis> = (host) => {
       for (let J = 0; J < height; J++) {
         const j = Math.min(ny - 1, J * stride);
         const row = (height - 1 - J) * width;
-        for (let I = 0; I < width; I++) colour(RAMP, (state[j * nx + Math.min(nx - 1, I * stride)]! - lo) / (hi - lo), pixels, 4 * (row + I));
+        for (let I = 0; I < width; I++)
+          colour(RAMP, (state[j * nx + Math.min(nx - 1, I * stride)]! - lo) / (hi - lo), pixels, 4 * (row + I));
       }
       imageContext.putImageData(data, 0, 0);
       const x0 = stage.screenX(0);
@@ -141,7 +158,7 @@ export const createView: ViewFactory<PlateParams, PlateAnalysis> = (host) => {
       const plateWidth = stage.screenX(Lx) - x0;
       const plateHeight = stage.screenY(0) - y0;
       context.imageSmoothingEnabled = true;
-      context.drawImage(canvas as CanvasImageSource, x0, y0, plateWidth, plateHeight);
+      context.drawImage(canvas, x0, y0, plateWidth, plateHeight);
       for (let k = 0; k < LEVELS.length; k++) LEVELS[k] = lo + ((k + 1) * (hi - lo)) / (LEVELS.length + 1);
       drawIsotherms(stage, isotherm, state, nx, ny, Lx / (nx - 1), Ly / (ny - 1), LEVELS);
       context.strokeStyle = theme.strong;
@@ -164,9 +181,15 @@ export const createView: ViewFactory<PlateParams, PlateAnalysis> = (host) => {
 
       // Colour bar with five labels, moved towards the plate where a narrow canvas leaves the labels no room.
       context.font = canvasFont(theme, 600, 15);
-      const labelWidth = Math.max(context.measureText(`${Number(lo.toPrecision(4))} °C`).width, context.measureText(`${Number(hi.toPrecision(4))} °C`).width);
+      const labelWidth = Math.max(
+        context.measureText(`${Number(lo.toPrecision(4))} °C`).width,
+        context.measureText(`${Number(hi.toPrecision(4))} °C`).width,
+      );
       const barWidth = Math.max(14, 0.05 * plateWidth);
-      const barX = Math.max(x0 + plateWidth + 4, Math.min(stage.screenX(Lx * 1.07), stage.width - labelWidth - barWidth - 10));
+      const barX = Math.max(
+        x0 + plateWidth + 4,
+        Math.min(stage.screenX(Lx * 1.07), stage.width - labelWidth - barWidth - 10),
+      );
       const gradient = context.createLinearGradient(0, y0 + plateHeight, 0, y0);
       for (const [f, r, g, b] of RAMP) gradient.addColorStop(f, `rgb(${r}, ${g}, ${b})`);
       context.fillStyle = gradient;
@@ -176,17 +199,40 @@ export const createView: ViewFactory<PlateParams, PlateAnalysis> = (host) => {
       context.textBaseline = 'middle';
       for (let k = 0; k <= 4; k++) {
         const value = lo + (k * (hi - lo)) / 4;
-        context.fillText(`${Number(value.toPrecision(4))} °C`, barX + barWidth + 6, y0 + plateHeight - (k * plateHeight) / 4);
+        context.fillText(
+          `${Number(value.toPrecision(4))} °C`,
+          barX + barWidth + 6,
+          y0 + plateHeight - (k * plateHeight) / 4,
+        );
       }
     },
     tools() {
-      const mode = h('select', { 'data-testid': 'paint-mode', 'aria-label': 'Paint with the pointer' }, ...[
-        ['off', 'Pointer: move the probe'],
-        ['paint-temperature', 'Paint temperature (°C)'],
-        ['paint-source', 'Paint heat source (W/m³)'],
-      ].map(([value, text]) => h('option', { value, text })));
-      const value = h('input', { type: 'number', 'data-testid': 'paint-value', value: brush.value, step: 'any', 'aria-label': 'Brush value', class: 'param-field' });
-      const radius = h('input', { type: 'number', 'data-testid': 'paint-radius', value: brush.radius, step: 'any', min: 0, 'aria-label': 'Brush radius (m)', class: 'param-field' });
+      const mode = h(
+        'select',
+        { 'data-testid': 'paint-mode', 'aria-label': 'Paint with the pointer' },
+        ...[
+          ['off', 'Pointer: move the probe'],
+          ['paint-temperature', 'Paint temperature (°C)'],
+          ['paint-source', 'Paint heat source (W/m³)'],
+        ].map(([value, text]) => h('option', { value, text })),
+      );
+      const value = h('input', {
+        type: 'number',
+        'data-testid': 'paint-value',
+        value: brush.value,
+        step: 'any',
+        'aria-label': 'Brush value',
+        class: 'param-field',
+      });
+      const radius = h('input', {
+        type: 'number',
+        'data-testid': 'paint-radius',
+        value: brush.radius,
+        step: 'any',
+        min: 0,
+        'aria-label': 'Brush radius (m)',
+        class: 'param-field',
+      });
       mode.addEventListener('change', () => {
         brush.mode = mode.value as typeof brush.mode;
         value.value = String((brush.value = brush.mode === 'paint-source' ? 1e4 : 500));
@@ -238,12 +284,43 @@ export const createView: ViewFactory<PlateParams, PlateAnalysis> = (host) => {
           const j = Math.round(probeFraction * (ny - 1));
           const x = Array.from({ length: nx }, (_, i) => (i * Lx) / (nx - 1));
           const y = Array.from({ length: nx }, (_, i) => state[j * nx + i]!);
-          return [{ type: 'scatter', mode: 'lines', name: `y = ${((j * Ly) / (ny - 1)).toPrecision(3)} m`, x, y, line: { color: theme.contrast, width: 2.5 } }];
+          return [
+            {
+              type: 'scatter',
+              mode: 'lines',
+              name: `y = ${((j * Ly) / (ny - 1)).toPrecision(3)} m`,
+              x,
+              y,
+              line: { color: theme.contrast, width: 2.5 },
+            },
+          ];
         },
       },
-      { kind: 'series', id: 'temperatures', title: 'Temperatures', columns: ['T_center', 'T_mean', 'T_max'], labels: ['centre', 'mean', 'max'], yLabel: 'T (°C)' },
-      { kind: 'series', id: 'iterations', title: 'Solver iterations per step', columns: ['iterations'], labels: ['iterations (multigrid: V-cycles; SOR sweeps at Fo ≤ ¼)'], yLabel: 'iterations' },
-      { kind: 'series', id: 'residual', title: 'Final relative residual per step', columns: ['residual'], labels: ['residual'], yLabel: '‖r‖/‖b‖', logY: true },
+      {
+        kind: 'series',
+        id: 'temperatures',
+        title: 'Temperatures',
+        columns: ['T_center', 'T_mean', 'T_max'],
+        labels: ['centre', 'mean', 'max'],
+        yLabel: 'T (°C)',
+      },
+      {
+        kind: 'series',
+        id: 'iterations',
+        title: 'Solver iterations per step',
+        columns: ['iterations'],
+        labels: ['iterations (multigrid: V-cycles; SOR sweeps at Fo ≤ ¼)'],
+        yLabel: 'iterations',
+      },
+      {
+        kind: 'series',
+        id: 'residual',
+        title: 'Final relative residual per step',
+        columns: ['residual'],
+        labels: ['residual'],
+        yLabel: '‖r‖/‖b‖',
+        logY: true,
+      },
     ],
     equations: [
       String.raw`\frac{\partial T}{\partial t} = \alpha\,\nabla^2 T + \frac{q}{\rho c_p},\qquad \rho c_p = k/\alpha`,

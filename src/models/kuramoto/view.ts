@@ -3,7 +3,15 @@ import type { ModelView, ViewFactory } from '../../ui/modelView';
 import type { Stage } from '../../ui/stage';
 import type { SweepHook } from '../../ui/sweepPanel';
 import { type Theme, canvasFont, translucent } from '../../ui/theme';
-import { type KuramotoAnalysis, type KuramotoParams, criticalCouplingOf, kuramotoState, meanFieldTheoryHolds, oscillatorsOf, phaseVelocities } from './model';
+import {
+  type KuramotoAnalysis,
+  type KuramotoParams,
+  criticalCouplingOf,
+  kuramotoState,
+  meanFieldTheoryHolds,
+  oscillatorsOf,
+  phaseVelocities,
+} from './model';
 
 /**
  * What the view derives once per parameter set: the natural frequencies, the oscillators grouped
@@ -35,7 +43,16 @@ function setupFor(params: KuramotoParams, colours: number, previous: Setup | nul
   for (let c = 0; c <= colours; c++) starts[c] = Math.round((c * n) / colours);
   // Sorted by ω, the colour groups are consecutive runs of the order.
   const members = Int32Array.from(order);
-  return { params, n, omega, members, starts, rank, velocities: phaseVelocities(params, omega), theta: kuramotoState(params).offset.theta };
+  return {
+    params,
+    n,
+    omega,
+    members,
+    starts,
+    rank,
+    velocities: phaseVelocities(params, omega),
+    theta: kuramotoState(params).offset.theta,
+  };
 }
 
 // --- drawing -----------------------------------------------------------------------------------
@@ -109,23 +126,48 @@ const rSweep: SweepHook<KuramotoParams> = {
   traces({ parameter, observable, values, params }, theme) {
     if (parameter !== 'K' || observable !== 'r') return [];
     const Kc = criticalCouplingOf(params);
-    const traces: object[] = [{ type: 'scatter', mode: 'lines', name: `Kc = ${formatNumber(Kc, 3)}`, x: [Kc, Kc], y: [0, 1], line: { color: theme.muted, width: 2, dash: 'dot' } }];
+    const traces: object[] = [
+      {
+        type: 'scatter',
+        mode: 'lines',
+        name: `Kc = ${formatNumber(Kc, 3)}`,
+        x: [Kc, Kc],
+        y: [0, 1],
+        line: { color: theme.muted, width: 2, dash: 'dot' },
+      },
+    ];
     if (meanFieldTheoryHolds(params)) {
       const kMax = values[values.length - 1]!;
       const x = Array.from({ length: 200 }, (_, i) => (kMax * i) / 199);
-      traces.push({ type: 'scatter', mode: 'lines', name: 'theory √(1 − Kc/K)', x, y: x.map((k) => (k > Kc ? Math.sqrt(1 - Kc / k) : 0)), line: { color: theme.contrast, width: 2 } });
+      traces.push({
+        type: 'scatter',
+        mode: 'lines',
+        name: 'theory √(1 − Kc/K)',
+        x,
+        y: x.map((k) => (k > Kc ? Math.sqrt(1 - Kc / k) : 0)),
+        line: { color: theme.contrast, width: 2 },
+      });
     }
     return traces;
   },
   // r lives in [0, 1]; the legend goes top left, which stays empty since r∞ is small below Kc.
   layout: (sweep, theme) => ({
     ...(sweep === null || sweep.observable === 'r' ? { yaxis: { range: [0, 1.05] } } : {}),
-    legend: { orientation: 'v', x: 0.02, xanchor: 'left', y: 0.98, yanchor: 'top', bgcolor: translucent(theme.background, 0.85) },
+    legend: {
+      orientation: 'v',
+      x: 0.02,
+      xanchor: 'left',
+      y: 0.98,
+      yanchor: 'top',
+      bgcolor: translucent(theme.background, 0.85),
+    },
   }),
 };
 
 /** One view per lab: the derived setup and the strip's pixels are its own. */
-export const createView: ViewFactory<KuramotoParams, KuramotoAnalysis> = ({ theme }): ModelView<KuramotoParams, KuramotoAnalysis> => {
+export const createView: ViewFactory<KuramotoParams, KuramotoAnalysis> = ({
+  theme,
+}): ModelView<KuramotoParams, KuramotoAnalysis> => {
   /** Colours from the slowest (violet) to the fastest (dark red) natural frequency, by rank. */
   const PALETTE = theme.ordered;
   let setup: Setup | null = null;
@@ -221,7 +263,20 @@ export const createView: ViewFactory<KuramotoParams, KuramotoAnalysis> = ({ them
           const verdict = K > Kc ? 'above Kc: locking' : K < Kc ? 'below Kc: incoherent' : 'at Kc';
           return {
             yaxis: { range: [0, 1.05] },
-            annotations: [{ xref: 'paper', yref: 'paper', x: 0.02, y: 0.97, xanchor: 'left', yanchor: 'top', showarrow: false, text: `K = ${formatNumber(K, 3)}, Kc = ${formatNumber(Kc, 3)}: ${verdict}`, font: { size: 14, color: theme.ink }, bgcolor: translucent(theme.background, 0.8) }],
+            annotations: [
+              {
+                xref: 'paper',
+                yref: 'paper',
+                x: 0.02,
+                y: 0.97,
+                xanchor: 'left',
+                yanchor: 'top',
+                showarrow: false,
+                text: `K = ${formatNumber(K, 3)}, Kc = ${formatNumber(Kc, 3)}: ${verdict}`,
+                font: { size: 14, color: theme.ink },
+                bgcolor: translucent(theme.background, 0.8),
+              },
+            ],
           };
         },
         traces({ history, params }) {
@@ -230,10 +285,21 @@ export const createView: ViewFactory<KuramotoParams, KuramotoAnalysis> = ({ them
           const Kc = criticalCouplingOf(params);
           const { K } = params;
           const span = t.length > 0 ? [t[0]!, t[t.length - 1]!] : [0, 1];
-          const traces: object[] = [{ type: 'scatter', mode: 'lines', name: 'r', x: t, y: r, line: { color: theme.accent, width: 2.5 } }];
-          const level = (value: number, name: string, colour: string) => ({ type: 'scatter', mode: 'lines', name, x: span, y: [value, value], line: { color: colour, width: 2, dash: 'dash' } });
-          if (meanFieldTheoryHolds(params) && K > Kc) traces.push(level(Math.sqrt(1 - Kc / K), `√(1 − Kc/K), Kc = ${formatNumber(Kc, 3)}`, theme.contrast));
-          else if (K < Kc) traces.push(level(1 / Math.sqrt(params.N), `1/√N (K < Kc = ${formatNumber(Kc, 3)})`, theme.muted));
+          const traces: object[] = [
+            { type: 'scatter', mode: 'lines', name: 'r', x: t, y: r, line: { color: theme.accent, width: 2.5 } },
+          ];
+          const level = (value: number, name: string, colour: string) => ({
+            type: 'scatter',
+            mode: 'lines',
+            name,
+            x: span,
+            y: [value, value],
+            line: { color: colour, width: 2, dash: 'dash' },
+          });
+          if (meanFieldTheoryHolds(params) && K > Kc)
+            traces.push(level(Math.sqrt(1 - Kc / K), `√(1 − Kc/K), Kc = ${formatNumber(Kc, 3)}`, theme.contrast));
+          else if (K < Kc)
+            traces.push(level(1 / Math.sqrt(params.N), `1/√N (K < Kc = ${formatNumber(Kc, 3)})`, theme.muted));
           return traces;
         },
       },
@@ -244,7 +310,16 @@ export const createView: ViewFactory<KuramotoParams, KuramotoAnalysis> = ({ them
         xLabel: 'frequency (rad/s)',
         yLabel: 'oscillators',
         legend: true,
-        layout: () => ({ legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.98, yanchor: 'top', bgcolor: translucent(theme.background, 0.85) } }),
+        layout: () => ({
+          legend: {
+            orientation: 'v',
+            x: 0.99,
+            xanchor: 'right',
+            y: 0.98,
+            yanchor: 'top',
+            bgcolor: translucent(theme.background, 0.85),
+          },
+        }),
         traces({ state, params }) {
           const s = setupOf(params);
           if (!state) return [];
@@ -266,8 +341,26 @@ export const createView: ViewFactory<KuramotoParams, KuramotoAnalysis> = ({ them
           const edges = Array.from({ length: bins + 1 }, (_, b) => -half + b * width);
           const steps = (counts: number[]) => [...counts, counts[bins - 1]!];
           return [
-            { type: 'scatter', mode: 'lines', name: 'natural ω', x: edges, y: steps(count(s.omega)), line: { shape: 'hv', color: theme.faint, width: 1.5 }, fill: 'tozeroy', fillcolor: translucent(theme.faint, 0.45) },
-            { type: 'scatter', mode: 'lines', name: 'θ̇ now', x: edges, y: steps(count(rates)), line: { shape: 'hv', color: theme.accent, width: 2 }, fill: 'tozeroy', fillcolor: translucent(theme.accent, 0.35) },
+            {
+              type: 'scatter',
+              mode: 'lines',
+              name: 'natural ω',
+              x: edges,
+              y: steps(count(s.omega)),
+              line: { shape: 'hv', color: theme.faint, width: 1.5 },
+              fill: 'tozeroy',
+              fillcolor: translucent(theme.faint, 0.45),
+            },
+            {
+              type: 'scatter',
+              mode: 'lines',
+              name: 'θ̇ now',
+              x: edges,
+              y: steps(count(rates)),
+              line: { shape: 'hv', color: theme.accent, width: 2 },
+              fill: 'tozeroy',
+              fillcolor: translucent(theme.accent, 0.35),
+            },
           ];
         },
       },

@@ -50,7 +50,13 @@ export const createView: ViewFactory<BallParams, BallAnalysis> = ({ theme }) => 
 
     if (companion) {
       context.beginPath();
-      context.arc(stage.screenX(companion[naiveColumns.naive_x]!), stage.screenY(companion[naiveColumns.naive_y]!), 10, 0, 2 * Math.PI);
+      context.arc(
+        stage.screenX(companion[naiveColumns.naive_x]!),
+        stage.screenY(companion[naiveColumns.naive_y]!),
+        10,
+        0,
+        2 * Math.PI,
+      );
       context.strokeStyle = theme.contrast;
       context.lineWidth = 3;
       context.stroke();
@@ -73,8 +79,24 @@ export const createView: ViewFactory<BallParams, BallAnalysis> = ({ theme }) => 
     context.fillText('naive: step, detect penetration, reflect', 38, 50);
   },
   plots: [
-    { kind: 'series', id: 'energy', title: 'Energy per unit mass', columns: ['E', 'naive_E'], labels: ['E, located impacts', 'E, naive method'], yLabel: 'E (J/kg)', window: 30 },
-    { kind: 'series', id: 'second-integral', title: 'Second integral K', columns: ['K', 'naive_K'], labels: ['K, located impacts', 'K, naive method'], yLabel: 'K (m³/s²)', window: 30 },
+    {
+      kind: 'series',
+      id: 'energy',
+      title: 'Energy per unit mass',
+      columns: ['E', 'naive_E'],
+      labels: ['E, located impacts', 'E, naive method'],
+      yLabel: 'E (J/kg)',
+      window: 30,
+    },
+    {
+      kind: 'series',
+      id: 'second-integral',
+      title: 'Second integral K',
+      columns: ['K', 'naive_K'],
+      labels: ['K, located impacts', 'K, naive method'],
+      yLabel: 'K (m³/s²)',
+      window: 30,
+    },
     { kind: 'drift', id: 'drift', title: 'Invariant drift (located)', columns: ['E', 'K'] },
     { kind: 'series', id: 'position', title: 'Height and position', columns: ['y', 'x'], yLabel: 'm', window: 15 },
   ],

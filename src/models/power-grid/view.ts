@@ -22,7 +22,22 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
   function faultBand(params: GridParams): Record<string, unknown> {
     const { t_fault: from, t_clear: to } = params;
     if (!(to > from)) return {};
-    return { shapes: [{ type: 'rect', xref: 'x', yref: 'paper', x0: from, x1: to, y0: 0, y1: 1, fillcolor: translucent(theme.danger, 0.14), line: { width: 0 }, layer: 'below' }] };
+    return {
+      shapes: [
+        {
+          type: 'rect',
+          xref: 'x',
+          yref: 'paper',
+          x0: from,
+          x1: to,
+          y0: 0,
+          y1: 1,
+          fillcolor: translucent(theme.danger, 0.14),
+          line: { width: 0 },
+          layer: 'below',
+        },
+      ],
+    };
   }
 
   return {
@@ -74,7 +89,11 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
         context.fill();
         if (n <= 10) {
           context.font = canvasFont(theme, 600, 16);
-          context.fillText(String(i + 1), cx + (length + 16) * Math.cos(angle) - 5, cy - (length + 16) * Math.sin(angle) + 5);
+          context.fillText(
+            String(i + 1),
+            cx + (length + 16) * Math.cos(angle) - 5,
+            cy - (length + 16) * Math.sin(angle) + 5,
+          );
         }
       }
 
@@ -84,10 +103,25 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
       context.textBaseline = 'top';
       context.font = canvasFont(theme, 600, 18);
       context.fillStyle = faulted ? theme.danger : theme.ink;
-      context.fillText(faulted ? `FAULT: lines × ${params.fault_factor}` : cleared ? 'fault cleared' : tClear > tFault ? `fault at t = ${tFault} s` : 'no fault', 12, 10);
+      context.fillText(
+        faulted
+          ? `FAULT: lines × ${params.fault_factor}`
+          : cleared
+            ? 'fault cleared'
+            : tClear > tFault
+              ? `fault at t = ${tFault} s`
+              : 'no fault',
+        12,
+        10,
+      );
       context.fillStyle = theme.ink;
       context.font = canvasFont(theme, 500, 16);
-      if (n === 2) context.fillText(`δ₁₂ = ${formatNumber(state[DELTA]! - state[DELTA + 1]!, 4)} rad = ${degrees(state[DELTA]! - state[DELTA + 1]!).toFixed(1)}°`, 12, 34);
+      if (n === 2)
+        context.fillText(
+          `δ₁₂ = ${formatNumber(state[DELTA]! - state[DELTA + 1]!, 4)} rad = ${degrees(state[DELTA]! - state[DELTA + 1]!).toFixed(1)}°`,
+          12,
+          34,
+        );
       context.fillStyle = GENERATOR;
       context.fillText('● generators (odd)', stage.width - 170, 10);
       context.fillStyle = LOAD;
@@ -96,7 +130,15 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
       context.fillText('phasors rotate with δᵢ: the frame turns at the nominal frequency', 12, stage.height - 26);
     },
     plots: [
-      { kind: 'series', id: 'delta12', title: 'Angle difference δ₁₂ = δ₁ − δ₂', columns: ['delta12'], labels: ['δ₁₂'], yLabel: 'δ₁₂ (rad)', layout: faultBand },
+      {
+        kind: 'series',
+        id: 'delta12',
+        title: 'Angle difference δ₁₂ = δ₁ − δ₂',
+        columns: ['delta12'],
+        labels: ['δ₁₂'],
+        yLabel: 'δ₁₂ (rad)',
+        layout: faultBand,
+      },
       {
         kind: 'custom',
         id: 'frequencies',
@@ -131,25 +173,65 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
         layout: (p) => {
           const a = Math.max(p.a12, 0.1);
           const f = p.fault_factor;
-          const label = (x: number, y: number, text: string, color: string) => ({ x, y, text, showarrow: false, font: { size: 13, color }, xanchor: 'left', yanchor: 'bottom' });
+          const label = (x: number, y: number, text: string, color: string) => ({
+            x,
+            y,
+            text,
+            showarrow: false,
+            font: { size: 13, color },
+            xanchor: 'left',
+            yanchor: 'bottom',
+          });
           return {
             yaxis: { range: [-0.05 * a, 1.9 * a] },
             xaxis: { range: [0, Math.PI] },
-            legend: { orientation: 'v', x: 0.99, xanchor: 'right', y: 0.99, yanchor: 'top', bgcolor: translucent(theme.background, 0.85), font: { size: 12 } },
-            annotations: [label(0.15, 0.62 * a, 'a₁₂ sin δ', theme.ink), label(2.75, Math.abs(criterion(p)?.peq ?? 0), 'P', theme.accent), label(Math.PI / 2 - 0.3, f * a, `fault: ${f}·a₁₂ sin δ`, theme.danger)],
+            legend: {
+              orientation: 'v',
+              x: 0.99,
+              xanchor: 'right',
+              y: 0.99,
+              yanchor: 'top',
+              bgcolor: translucent(theme.background, 0.85),
+              font: { size: 12 },
+            },
+            annotations: [
+              label(0.15, 0.62 * a, 'a₁₂ sin δ', theme.ink),
+              label(2.75, Math.abs(criterion(p)?.peq ?? 0), 'P', theme.accent),
+              label(Math.PI / 2 - 0.3, f * a, `fault: ${f}·a₁₂ sin δ`, theme.danger),
+            ],
           };
         },
         traces({ history, events, params }) {
           if (params.n !== 2)
-            return [{ type: 'scatter', mode: 'text', x: [1.5], y: [0.5], text: ['The equal-area criterion is for two machines'], textfont: { size: 15, color: theme.muted } }];
+            return [
+              {
+                type: 'scatter',
+                mode: 'text',
+                x: [1.5],
+                y: [0.5],
+                text: ['The equal-area criterion is for two machines'],
+                textfont: { size: 15, color: theme.muted },
+              },
+            ];
           const { a12: a, fault_factor: f } = params;
           const c = criterion(params);
-          if (!c) return [{ type: 'scatter', mode: 'text', x: [1.5], y: [0.5], text: ['No equilibrium: P exceeds what the line carries'], textfont: { size: 15, color: theme.muted } }];
+          if (!c)
+            return [
+              {
+                type: 'scatter',
+                mode: 'text',
+                x: [1.5],
+                y: [0.5],
+                text: ['No equilibrium: P exceeds what the line carries'],
+                textfont: { size: 15, color: theme.muted },
+              },
+            ];
           const sign = c.peq < 0 ? -1 : 1;
           const p = Math.abs(c.peq);
           const d0 = Math.abs(c.delta0);
           const dMax = Math.abs(c.deltaMax);
-          const grid = (from: number, to: number, count = 80) => Array.from({ length: count + 1 }, (_, i) => from + ((to - from) * i) / count);
+          const grid = (from: number, to: number, count = 80) =>
+            Array.from({ length: count + 1 }, (_, i) => from + ((to - from) * i) / count);
           const x = grid(0, Math.PI, 180);
           const traces: object[] = [];
           // The clearing angle: recorded at the clear event, or where the machine is now while faulted.
@@ -160,25 +242,98 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
           if (clearing !== null && clearing > d0) {
             const gained = grid(d0, Math.min(clearing, Math.PI));
             traces.push(
-              { type: 'scatter', mode: 'lines', x: gained, y: gained.map(() => p), line: { width: 0 }, showlegend: false, hoverinfo: 'skip' },
-              { type: 'scatter', mode: 'lines', name: 'gained (accelerating area)', x: gained, y: gained.map((d) => f * a * Math.sin(d)), fill: 'tonexty', fillcolor: translucent(theme.danger, 0.35), line: { width: 0 } },
+              {
+                type: 'scatter',
+                mode: 'lines',
+                x: gained,
+                y: gained.map(() => p),
+                line: { width: 0 },
+                showlegend: false,
+                hoverinfo: 'skip',
+              },
+              {
+                type: 'scatter',
+                mode: 'lines',
+                name: 'gained (accelerating area)',
+                x: gained,
+                y: gained.map((d) => f * a * Math.sin(d)),
+                fill: 'tonexty',
+                fillcolor: translucent(theme.danger, 0.35),
+                line: { width: 0 },
+              },
             );
           }
           const from = clearing !== null && clearing > d0 ? Math.min(clearing, dMax) : d0;
           const available = grid(from, dMax);
           traces.push(
-            { type: 'scatter', mode: 'lines', x: available, y: available.map(() => p), line: { width: 0 }, showlegend: false, hoverinfo: 'skip' },
-            { type: 'scatter', mode: 'lines', name: 'available (decelerating area)', x: available, y: available.map((d) => a * Math.sin(d)), fill: 'tonexty', fillcolor: translucent(theme.good, 0.3), line: { width: 0 } },
-            { type: 'scatter', mode: 'lines', name: 'a₁₂ sin δ', x, y: x.map((d) => a * Math.sin(d)), line: { color: theme.ink, width: 2.5 }, showlegend: false },
-            { type: 'scatter', mode: 'lines', name: `fault: ${f} a₁₂ sin δ`, x, y: x.map((d) => f * a * Math.sin(d)), line: { color: theme.danger, width: 2, dash: 'dash' }, showlegend: false },
-            { type: 'scatter', mode: 'lines', name: `P = ${formatNumber(p, 3)}`, x: [0, Math.PI], y: [p, p], line: { color: theme.accent, width: 2 }, showlegend: false },
+            {
+              type: 'scatter',
+              mode: 'lines',
+              x: available,
+              y: available.map(() => p),
+              line: { width: 0 },
+              showlegend: false,
+              hoverinfo: 'skip',
+            },
+            {
+              type: 'scatter',
+              mode: 'lines',
+              name: 'available (decelerating area)',
+              x: available,
+              y: available.map((d) => a * Math.sin(d)),
+              fill: 'tonexty',
+              fillcolor: translucent(theme.good, 0.3),
+              line: { width: 0 },
+            },
+            {
+              type: 'scatter',
+              mode: 'lines',
+              name: 'a₁₂ sin δ',
+              x,
+              y: x.map((d) => a * Math.sin(d)),
+              line: { color: theme.ink, width: 2.5 },
+              showlegend: false,
+            },
+            {
+              type: 'scatter',
+              mode: 'lines',
+              name: `fault: ${f} a₁₂ sin δ`,
+              x,
+              y: x.map((d) => f * a * Math.sin(d)),
+              line: { color: theme.danger, width: 2, dash: 'dash' },
+              showlegend: false,
+            },
+            {
+              type: 'scatter',
+              mode: 'lines',
+              name: `P = ${formatNumber(p, 3)}`,
+              x: [0, Math.PI],
+              y: [p, p],
+              line: { color: theme.accent, width: 2 },
+              showlegend: false,
+            },
           );
           if (c.criticalAngle !== null) {
             const critical = Math.abs(c.criticalAngle);
-            traces.push({ type: 'scatter', mode: 'lines', name: `δc ${degrees(critical).toFixed(1)}°`, x: [critical, critical], y: [0, a * 1.05], line: { color: theme.mark, width: 2, dash: 'dot' } });
+            traces.push({
+              type: 'scatter',
+              mode: 'lines',
+              name: `δc ${degrees(critical).toFixed(1)}°`,
+              x: [critical, critical],
+              y: [0, a * 1.05],
+              line: { color: theme.mark, width: 2, dash: 'dot' },
+            });
           }
           const wrapped = now - 2 * Math.PI * Math.floor(now / (2 * Math.PI));
-          traces.push({ type: 'scatter', mode: 'markers', name: 'now', showlegend: false, x: [wrapped], y: [a * Math.sin(wrapped) * (fault && !clear ? f : 1)], marker: { color: theme.ink, size: 11 } });
+          traces.push({
+            type: 'scatter',
+            mode: 'markers',
+            name: 'now',
+            showlegend: false,
+            x: [wrapped],
+            y: [a * Math.sin(wrapped) * (fault && !clear ? f : 1)],
+            marker: { color: theme.ink, size: 11 },
+          });
           return traces;
         },
       },
@@ -195,12 +350,22 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
       const c = analysis.equalArea;
       const duration = p.t_clear - p.t_fault;
       const { synchronous } = analysis;
-      let criterionText = '';
-      if (p.n !== 2) criterionText = '<p>With more than two machines there is no single power–angle curve: watch the frequency deviations.</p>';
-      else if (!c) criterionText = '<p data-testid="cct">No equilibrium: |P<sub>eq</sub>| ≥ a₁₂, so there is no operating point to lose.</p>';
-      else if (c.criticalTime === null) criterionText = `<p data-testid="cct">δ₀ = ${f(c.delta0)} rad. The faulted lines still hold the machine before π − δ₀: it stays synchronous however long the fault lasts (for D = 0).</p>`;
+      let criterionText: string;
+      if (p.n !== 2)
+        criterionText =
+          '<p>With more than two machines there is no single power–angle curve: watch the frequency deviations.</p>';
+      else if (!c)
+        criterionText =
+          '<p data-testid="cct">No equilibrium: |P<sub>eq</sub>| ≥ a₁₂, so there is no operating point to lose.</p>';
+      else if (c.criticalTime === null)
+        criterionText = `<p data-testid="cct">δ₀ = ${f(c.delta0)} rad. The faulted lines still hold the machine before π − δ₀: it stays synchronous however long the fault lasts (for D = 0).</p>`;
       else {
-        const verdict = duration <= 0 ? 'There is no fault in this run.' : duration < c.criticalTime ? `This fault lasts ${f(duration)} s, less than t<sub>c</sub>: the machines should stay in step.` : `This fault lasts ${f(duration)} s, longer than t<sub>c</sub>: without damping they slip.`;
+        const verdict =
+          duration <= 0
+            ? 'There is no fault in this run.'
+            : duration < c.criticalTime
+              ? `This fault lasts ${f(duration)} s, less than t<sub>c</sub>: the machines should stay in step.`
+              : `This fault lasts ${f(duration)} s, longer than t<sub>c</sub>: without damping they slip.`;
         criterionText = `<p data-testid="cct">Equal-area criterion (D = 0): δ₀ = ${f(c.delta0)} rad, <b>critical clearing angle δc = ${f(c.criticalAngle!)} rad (${degrees(c.criticalAngle!).toFixed(1)}°)</b>,
           <b>critical clearing time t<sub>c</sub> = ${f(c.criticalTime)} s</b> after the fault starts. ${verdict}</p>`;
       }

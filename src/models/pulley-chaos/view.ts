@@ -39,9 +39,26 @@ export const createView: ViewFactory<PulleyParams, PulleyAnalysis> = ({ theme })
     context.fillText('handle  y = −x² − 1', 12, stage.height - 10);
   },
   plots: [
-    { kind: 'events', id: 'poincare', title: 'Poincaré map (v₂ = 0, upward)', event: 'poincare', x: 'x1', y: 'v1', xLabel: 'x₁', yLabel: 'v₁' },
+    {
+      kind: 'events',
+      id: 'poincare',
+      title: 'Poincaré map (v₂ = 0, upward)',
+      event: 'poincare',
+      x: 'x1',
+      y: 'v1',
+      xLabel: 'x₁',
+      yLabel: 'v₁',
+    },
     { kind: 'path', id: 'path', title: 'Path (x₁, x₂)', x: 'x1', y: 'x2', xLabel: 'x₁', yLabel: 'x₂', points: 2000 },
-    { kind: 'series', id: 'positions', title: 'Positions', columns: ['x1', 'x2'], labels: ['x₁', 'x₂'], yLabel: 'x (units of c)', window: 40 },
+    {
+      kind: 'series',
+      id: 'positions',
+      title: 'Positions',
+      columns: ['x1', 'x2'],
+      labels: ['x₁', 'x₂'],
+      yLabel: 'x (units of c)',
+      window: 40,
+    },
     { kind: 'drift', id: 'drift', title: 'Energy drift', columns: ['H'] },
   ],
   equations: [
