@@ -25,8 +25,11 @@ export interface ParamSpec {
   readonly scale?: 'linear' | 'log';
   /** The page groups controls: physical parameters, initial conditions, numerics, boundaries. */
   readonly group?: ParamGroup;
-  /** Whether the control matters for these values (a Robin coefficient on a Dirichlet edge does not). */
-  relevantWhen?(params: ParamValues): boolean;
+  /**
+   * Whether the control matters for these values (a Robin coefficient on a Dirichlet edge does not).
+   * A function-typed property: a spec is plain data, copied and taken apart, so it must not use `this`.
+   */
+  readonly relevantWhen?: (params: ParamValues) => boolean;
 }
 
 export type ParamGroup = 'physical' | 'initial' | 'numerics' | 'boundary';
@@ -101,17 +104,22 @@ export interface TimeEvent extends ReportedEvent {
   apply(t: number, y: Float64Array, modes: Modes): string | null;
 }
 
+/**
+ * `derivative`, `jacobian` and `observe` are function-typed properties, not methods: the engine
+ * hands them to the stepper detached from the system, so they must not rely on `this` (the
+ * models' systems are closures over their parameters).
+ */
 export interface OdeSystem {
   initialState(): Float64Array;
   /** Must not allocate: it runs in the innermost loop. */
-  derivative(t: number, y: Float64Array, dydt: Float64Array, modes?: Modes): void;
+  readonly derivative: (t: number, y: Float64Array, dydt: Float64Array, modes?: Modes) => void;
   /**
    * ∂f_i/∂y_j into jacobian[i·n + j] (row-major n×n), for implicit methods; without it the engine
    * uses finite differences. Must not allocate.
    */
-  jacobian?(t: number, y: Float64Array, jacobian: Float64Array, modes?: Modes): void;
+  readonly jacobian?: (t: number, y: Float64Array, jacobian: Float64Array, modes?: Modes) => void;
   /** Writes the observables, in `observableNames` order, for the modes at time t. */
-  observe(t: number, y: Float64Array, out: Float64Array, modes?: Modes): void;
+  readonly observe: (t: number, y: Float64Array, out: Float64Array, modes?: Modes) => void;
   readonly events: readonly CrossingEvent[];
   readonly timeEvents?: readonly TimeEvent[];
   readonly modes?: readonly ModeSpec[];

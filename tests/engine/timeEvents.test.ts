@@ -4,7 +4,7 @@ import { runModel } from '../../src/engine/run';
 import { Simulation } from '../../src/engine/simulation';
 
 /** A one-state model y' = −y + u around a system the test writes; the observables are y and u. */
-function relaxation(system: () => Omit<OdeSystem, 'initialState' | 'observe'> & { input(t: number, modes: Int32Array): number }): OdeModel {
+function relaxation(system: () => Omit<OdeSystem, 'initialState' | 'observe'> & { readonly input: (t: number, modes: Int32Array) => number }): OdeModel {
   return {
     kind: 'ode',
     id: 'test-relaxation',

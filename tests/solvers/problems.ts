@@ -4,7 +4,8 @@ export interface Problem {
   readonly n: number;
   readonly t0: number;
   readonly y0: Float64Array;
-  derivative(t: number, y: Float64Array, dydt: Float64Array): void;
+  /** A property, not a method: the tests hand it to steppers detached, as the engine does. */
+  readonly derivative: (t: number, y: Float64Array, dydt: Float64Array) => void;
   exact(t: number): Float64Array;
 }
 
