@@ -28,7 +28,7 @@ export class SweepPool {
   ) {}
 
   run(jobs: readonly SweepJob[], progress: (state: SweepProgress) => void = () => {}): Promise<SweepOutcome[]> {
-    const outcomes: (SweepOutcome | undefined)[] = new Array(jobs.length).fill(undefined);
+    const outcomes = Array.from<SweepOutcome | undefined>({ length: jobs.length });
     let next = 0;
     let done = 0;
     return new Promise((resolve, reject) => {

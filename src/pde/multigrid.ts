@@ -89,7 +89,7 @@ export class Multigrid {
     // the first look at the residual, instead of paying for a residual up front.
     let batch = Math.max(0, this.lastSweeps - 1);
     let sweeps = 0;
-    let residual = Number.POSITIVE_INFINITY;
+    let residual: number;
     for (;;) {
       for (let k = 0; k < batch && sweeps < maxSweeps; k++, sweeps++) fine.sweepRedBlack(x, b, omega);
       residual = fine.residual(x, b, this.fineResidual) / scale;

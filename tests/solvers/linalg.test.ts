@@ -47,7 +47,7 @@ describe('dense LU with partial pivoting', () => {
     let seed = 7;
     const random = () => ((seed = (seed * 16807) % 2147483647) / 2147483647) * 2 - 1;
     const rows = Array.from({ length: n }, () => Array.from({ length: n }, random));
-    expect(Math.abs(det(matrix(rows)) as number)).toBeGreaterThan(1e-6);
+    expect(Math.abs(det(matrix(rows)))).toBeGreaterThan(1e-6);
     const a = rowMajor(rows);
     const lu = new LuFactorization(n);
     expect(lu.factor(a)).toBe(true);

@@ -79,9 +79,9 @@ class NaiveBall implements CompanionRun {
       s[X] = s[X]! + s[VX]! * dt;
       s[Y] = s[Y]! + s[VY]! * dt - 0.5 * this.g * dt * dt;
       s[VY] = s[VY]! - this.g * dt;
-      const floor = this.a * s[X]! * s[X]!;
-      if (s[Y]! < floor) {
-        if (s[VX]! * (-2 * this.a * s[X]!) + s[VY]! < 0) reflect(this.a, this.e, s[X]!, s, VX);
+      const floor = this.a * s[X] * s[X];
+      if (s[Y] < floor) {
+        if (s[VX]! * (-2 * this.a * s[X]) + s[VY] < 0) reflect(this.a, this.e, s[X], s, VX);
         s[Y] = floor;
       }
       this.steps++;
