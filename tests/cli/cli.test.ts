@@ -4,14 +4,26 @@ import { runCommand, runSweepCommand } from '../../src/cli/commands';
 import { threadSweepPort } from '../../src/cli/threadSweepPort';
 import { type FromSweepWorker, answerSweepJob } from '../../src/engine/sweep';
 import type { SweepPort } from '../../src/engine/sweepPool';
+import type { PlateAnalysis } from '../../src/models/heat-plate/model';
+import type { KuramotoAnalysis } from '../../src/models/kuramoto/model';
+import type { GridAnalysis } from '../../src/models/power-grid/model';
+import type { PulleyAnalysis } from '../../src/models/pulley-chaos/model';
 import { models } from '../../src/models/registry';
 import { methodNames } from '../../src/solvers/methods';
+import { parseList, parseRun, parseSweep } from './output';
 
-function json(argv: string[]) {
+/** Matches any number. vitest types its matchers `any`: held as `unknown`, nothing can read it as a number. */
+const aNumber: unknown = expect.any(Number);
+
+/** The command's stdout, after checking it exited 0. */
+function stdoutOf(argv: string[]): string {
   const result = runCommand(argv);
   expect(result.code, result.stderr).toBe(0);
-  return JSON.parse(result.stdout);
+  return result.stdout;
 }
+
+const list = () => parseList(stdoutOf(['list']));
+const json = <A = Record<string, unknown>>(argv: string[]) => parseRun<A>(stdoutOf(argv));
 
 function rejects(argv: string[], pattern: RegExp) {
   const result = runCommand(argv);
@@ -24,48 +36,48 @@ function rejects(argv: string[], pattern: RegExp) {
 
 describe('simlab list', () => {
   it('describes every model with its parameters, state names and presets', () => {
-    const list = json(['list']);
-    expect(list.map((m: { id: string }) => m.id)).toEqual(models.map((model) => model.id));
-    const pulley = list[1];
+    const listed = list();
+    expect(listed.map((m) => m.id)).toEqual(models.map((model) => model.id));
+    const pulley = listed[1]!;
     expect(pulley).toMatchObject({ id: 'pulley-chaos', chapter: 'A', state: ['x1', 'x2', 'v1', 'v2'] });
     expect(pulley.params[0]).toEqual({ name: 'omega', label: 'ω = √(k/m)', unit: 'rad/s', kind: 'number', min: 0.1, max: 5, default: 1 });
-    expect(pulley.presets.map((p: { name: string }) => p.name)).toContain('complex');
+    expect(pulley.presets.map((p) => p.name)).toContain('complex');
   });
 
   it('lists the integration methods of the method table for ODE models, and none for a field model', () => {
-    const list = json(['list']);
-    const pulley = list[1];
-    expect(pulley.methods.map((m: { name: string }) => m.name)).toEqual(methodNames);
-    expect(pulley.methods[0]).toEqual({ name: 'rk4', label: 'Classic RK4 (fixed step)', steps: 'fixed', formulation: 'explicit', settings: ['dt'] });
-    expect(pulley.methods[1]).toMatchObject({ name: 'dopri5', steps: 'adaptive', settings: ['rtol', 'atol'] });
-    expect(list.find((m: { id: string }) => m.id === 'heat-plate').methods).toBeUndefined();
+    const listed = list();
+    const pulley = listed[1]!;
+    expect(pulley.methods!.map((m) => m.name)).toEqual(methodNames);
+    expect(pulley.methods![0]).toEqual({ name: 'rk4', label: 'Classic RK4 (fixed step)', steps: 'fixed', formulation: 'explicit', settings: ['dt'] });
+    expect(pulley.methods![1]).toMatchObject({ name: 'dopri5', steps: 'adaptive', settings: ['rtol', 'atol'] });
+    expect(listed.find((m) => m.id === 'heat-plate')!.methods).toBeUndefined();
     expect(runCommand(['--help']).stdout).toContain(`[--method ${methodNames.join('|')}] [--rtol RTOL] [--atol ATOL] [--dt DT]`);
   });
 });
 
 describe('simlab run', () => {
   it('prints the contract JSON with columns, rows, events, stats and analysis', () => {
-    const out = json(['run', 'pulley-chaos', '--t-end', '20', '--every', '0.5', '--set', 'omega=1.5']);
+    const out = json<PulleyAnalysis>(['run', 'pulley-chaos', '--t-end', '20', '--every', '0.5', '--set', 'omega=1.5']);
     expect(Object.keys(out)).toEqual(expect.arrayContaining(['model', 'params', 'columns', 'rows', 'events', 'stats', 'analysis']));
     expect(out.columns).toEqual(['t', 'x1', 'x2', 'v1', 'v2', 'H']);
     expect(out.rows).toHaveLength(41);
-    expect(out.rows[40][0]).toBe(20);
+    expect(out.rows[40]![0]).toBe(20);
     expect(out.params.omega).toBe(1.5);
     expect(out.events.length).toBeGreaterThan(0);
-    expect(out.events[0]).toMatchObject({ name: 'poincare', values: { x1: expect.any(Number), v1: expect.any(Number), x2: expect.any(Number) } });
-    expect(out.stats).toMatchObject({ steps: expect.any(Number), rejected: expect.any(Number), evaluations: expect.any(Number) });
+    expect(out.events[0]).toMatchObject({ name: 'poincare', values: { x1: aNumber, v1: aNumber, x2: aNumber } });
+    expect(out.stats).toMatchObject({ steps: aNumber, rejected: aNumber, evaluations: aNumber });
     expect(out.analysis.linearFrequencies.symmetric).toBe(3);
   });
 
   it('applies a preset, then --set on top of it', () => {
     const out = json(['run', 'pulley-chaos', '--preset', 'linear', '--set', 'v1=0.5', '--t-end', '0']);
-    expect(out.rows[0].slice(0, 5)).toEqual([0, 0.4, -0.2, 0.5, 0]);
+    expect(out.rows[0]!.slice(0, 5)).toEqual([0, 0.4, -0.2, 0.5, 0]);
   });
 
   it('reports bounce events with their values', () => {
     const out = json(['run', 'parabola-ball', '--t-end', '3', '--method', 'dop853']);
-    expect(out.events[0].name).toBe('bounce');
-    expect(Object.keys(out.events[0].values)).toEqual(['x', 'y', 'vx', 'vy']);
+    expect(out.events[0]!.name).toBe('bounce');
+    expect(Object.keys(out.events[0]!.values)).toEqual(['x', 'y', 'vx', 'vy']);
   });
 
   it('prints CSV with the same columns', () => {
@@ -79,8 +91,8 @@ describe('simlab run', () => {
   it('runs each method', () => {
     for (const method of ['rk4', 'dopri5', 'dop853']) {
       const out = json(['run', 'pulley-chaos', '--method', method, '--dt', '0.01', '--t-end', '10']);
-      expect(out.solver.method).toBe(method);
-      expect(Math.abs(out.invariants.H.drift)).toBeLessThan(1e-5);
+      expect(out.solver!.method).toBe(method);
+      expect(Math.abs(out.invariants.H!.drift)).toBeLessThan(1e-5);
     }
   });
 
@@ -90,10 +102,10 @@ describe('simlab run', () => {
     for (const method of ['vern7', 'vern9']) {
       const out = json(['run', 'pulley-chaos', '--method', method, ...tight]);
       expect(out.solver).toMatchObject({ method, rtol: 1e-12, atol: 1e-12 });
-      expect(out.rows.at(-1)[0]).toBe(10);
+      expect(out.rows.at(-1)![0]).toBe(10);
       // The chaos amplifies each run's ~1e-12 error by about 1e2 over t = 0…10.
-      out.rows.at(-1).slice(1, 5).forEach((v: number, i: number) => expect(Math.abs(v - reference.rows.at(-1)[i + 1])).toBeLessThan(1e-9));
-      expect(Math.abs(out.invariants.H.drift)).toBeLessThan(1e-10);
+      out.rows.at(-1)!.slice(1, 5).forEach((v, i) => expect(Math.abs(v - reference.rows.at(-1)![i + 1]!)).toBeLessThan(1e-9));
+      expect(Math.abs(out.invariants.H!.drift)).toBeLessThan(1e-10);
     }
   });
 
@@ -121,7 +133,7 @@ describe('simlab run', () => {
 
   it('works as a real command, as a user runs it', () => {
     const stdout = execFileSync('npm', ['run', '--silent', 'simlab', '--', 'run', 'pulley-chaos', '--t-end', '1', '--every', '1'], { encoding: 'utf8' });
-    expect(JSON.parse(stdout).rows).toHaveLength(2);
+    expect(parseRun(stdout).rows).toHaveLength(2);
     const bad = spawnSync('npm', ['run', '--silent', 'simlab', '--', 'run', 'pulley-chaos', '--set', 'omega=99'], { encoding: 'utf8' });
     expect(bad.status).toBe(2);
     expect(bad.stdout).toBe('');
@@ -131,14 +143,14 @@ describe('simlab run', () => {
 
 describe('simlab run heat-plate', () => {
   it('gives the catalogue columns and, with --field, the final field', () => {
-    const out = json(['run', 'heat-plate', '--set', 'nx=9', '--set', 'ny=9', '--t-end', '100', '--every', '50', '--field']);
+    const out = json<PlateAnalysis>(['run', 'heat-plate', '--set', 'nx=9', '--set', 'ny=9', '--t-end', '100', '--every', '50', '--field']);
     expect(out.columns).toEqual(['t', 'T_center', 'T_mean', 'T_max', 'iterations', 'residual']);
-    expect(out.rows.map((row: number[]) => row[0])).toEqual([0, 50, 100]);
-    expect(out.field.nx).toBe(9);
-    expect(out.field.values).toHaveLength(81);
-    expect(out.field.values.slice(0, 9)).toEqual([50, 100, 100, 100, 100, 100, 100, 100, 50]);
+    expect(out.rows.map((row) => row[0])).toEqual([0, 50, 100]);
+    expect(out.field!.nx).toBe(9);
+    expect(out.field!.values).toHaveLength(81);
+    expect(out.field!.values.slice(0, 9)).toEqual([50, 100, 100, 100, 100, 100, 100, 100, 50]);
     expect(out.analysis.fourier).toBeCloseTo(0.25, 12);
-    expect(out.stats).toMatchObject({ steps: expect.any(Number), iterations: expect.any(Number) });
+    expect(out.stats).toMatchObject({ steps: aNumber, iterations: aNumber });
     expect(out).not.toHaveProperty('solver');
   });
 
@@ -147,7 +159,7 @@ describe('simlab run heat-plate', () => {
     expect(result.code).toBe(1);
     expect(result.stderr.trim().split('\n')).toHaveLength(1);
     expect(result.stderr).toMatch(/unstable at Fourier number Fo = 0\.3277 > 0\.25/);
-    const out = JSON.parse(result.stdout);
+    const out = parseRun(result.stdout);
     expect(out.status).toBe('failed');
     for (const row of out.rows) for (const value of row) expect(Number.isFinite(value)).toBe(true);
   });
@@ -165,7 +177,7 @@ describe('simlab run heat-plate', () => {
 
 describe('simlab run: models whose state depends on the parameters', () => {
   it('kuramoto prints t, r, psi by default and every phase with --state', () => {
-    const compact = json(['run', 'kuramoto', '--set', 'N=1000', '--t-end', '2', '--every', '1']);
+    const compact = json<KuramotoAnalysis>(['run', 'kuramoto', '--set', 'N=1000', '--t-end', '2', '--every', '1']);
     expect(compact.columns).toEqual(['t', 'r', 'psi']);
     expect(compact.analysis.Kc).toBe(1);
     const full = json(['run', 'kuramoto', '--set', 'N=5', '--set', 'M=1', '--t-end', '1', '--every', '1', '--state']);
@@ -182,7 +194,7 @@ describe('simlab run: models whose state depends on the parameters', () => {
     expect(result.code).toBe(1);
     expect(result.stderr.trim().split('\n')).toHaveLength(1);
     expect(result.stderr).toMatch(/simlab: error: the solution became non-finite at t = .*\(M = 0.01 s with an RK4 step of 0.05 s/);
-    expect(JSON.parse(result.stdout).warnings).toHaveLength(1);
+    expect(parseRun(result.stdout).warnings).toHaveLength(1);
   });
 
   it('kuramoto refuses a ring too small for its neighbours, naming both, on one line', () => {
@@ -192,9 +204,9 @@ describe('simlab run: models whose state depends on the parameters', () => {
   it('power-grid prints each machine and the fault events, and reports the critical clearing time', () => {
     const result = json(['run', 'power-grid', '--set', 'n=3', '--set', 'topology=ring', '--t-end', '6']);
     expect(result.columns).toEqual(['t', 'delta_1', 'delta_2', 'delta_3', 'domega_1', 'domega_2', 'domega_3', 'delta12', 'E']);
-    expect(result.events.map((event: { name: string; t: number }) => [event.name, event.t])).toEqual([['fault', 5], ['clear', 5.2]]);
-    const pair = json(['run', 'power-grid', '--set', 'D1=0', '--set', 'D2=0', '--t-end', '1']);
-    expect(pair.analysis.equalArea.criticalTime).toBeCloseTo(1.3153, 4);
+    expect(result.events.map((event) => [event.name, event.t])).toEqual([['fault', 5], ['clear', 5.2]]);
+    const pair = json<GridAnalysis>(['run', 'power-grid', '--set', 'D1=0', '--set', 'D2=0', '--t-end', '1']);
+    expect(pair.analysis.equalArea!.criticalTime).toBeCloseTo(1.3153, 4);
   });
 });
 
@@ -216,7 +228,7 @@ describe('simlab sweep', () => {
   it('averages the observable over the second half of one run per value, Kc and theory alongside', async () => {
     const result = await sweep(['kuramoto', '--vary', 'K=1.5:3:4', '--set', 'N=20000', '--set', 'sampling=quantile', '--t-end', '100', '--every', '0.5']);
     expect(result.code).toBe(0);
-    const output = JSON.parse(result.stdout);
+    const output = parseSweep(result.stdout);
     expect(output.columns).toEqual(['K', 'r_mean', 'r_spread']);
     expect(output.average).toEqual({ from: 50, to: 100 });
     for (const [K, r] of output.rows) expect(Math.abs(r - Math.sqrt(1 - 1 / K))).toBeLessThan(5e-3);
@@ -239,7 +251,7 @@ describe('simlab sweep', () => {
     [['kuramoto', '--vary', 'N=10:30:3', '--set', 'coupling=ring', '--set', 'k_neighbors=6'], /--vary N=10: k_neighbors = 6 is not allowed with N = 10/],
     [['kuramoto', '--vary', 'K=0:3:3', '--field'], /unknown option '--field' for sweep/],
   ])('refuses %j on one line, exit 2', async (args, pattern) => {
-    const result = await sweep(args as string[]);
+    const result = await sweep(args);
     expect(result.code).toBe(2);
     expect(result.stdout).toBe('');
     expect(result.stderr.trim().split('\n')).toHaveLength(1);
@@ -250,8 +262,8 @@ describe('simlab sweep', () => {
     const threads = threadSweepPort(new URL('../../src/cli/sweepThread.ts', import.meta.url));
     const result = await runSweepCommand(['kuramoto', '--vary', 'K=0:3:4', '--t-end', '20', '--workers', '2'], threads, 2);
     expect(result.code).toBe(0);
-    const output = JSON.parse(result.stdout);
+    const output = parseSweep(result.stdout);
     expect(output.workers).toBe(2);
-    expect(output.rows.map((row: number[]) => row[0])).toEqual([0, 1, 2, 3]);
+    expect(output.rows.map((row) => row[0])).toEqual([0, 1, 2, 3]);
   });
 });

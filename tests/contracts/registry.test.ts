@@ -7,6 +7,7 @@ import { createRun } from '../../src/engine/createRun';
 import { entries } from '../../src/models/registry';
 import { pulleyChaos } from '../../src/models/pulley-chaos/model';
 import { RESERVED_KEYS, SOLVER_PREFIX, checkParamNames } from '../../src/store/urlState';
+import { parseRun } from '../cli/output';
 import { plotSpecsOf } from './plotSpecs';
 
 /**
@@ -104,7 +105,7 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
     const tEnd = String(shortEnd(model));
     for (const [label, args] of [['defaults', []], ...model.presets.map((preset) => [`preset ${preset.name}`, ['--preset', preset.name]] as const)] as const) {
       const result = runCommand(['run', model.id, ...args, '--t-end', tEnd]);
-      const output = JSON.parse(result.stdout);
+      const output = parseRun(result.stdout);
       // A preset may show a breakdown (an explicit step above its limit), but only one the model warned of before the run.
       if (output.status === 'failed' && label !== 'defaults') {
         expect(output.warnings?.length ?? 0, `${label} failed unwarned: ${result.stderr}`).toBeGreaterThan(0);
@@ -114,7 +115,7 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
         expect(result.code, `${label}: ${result.stderr}`).toBe(0);
       }
       expect(output.rows.length, label).toBeGreaterThan(1);
-      expect(output.rows.every((row: unknown[]) => row.length === output.columns.length), label).toBe(true);
+      expect(output.rows.every((row) => row.length === output.columns.length), label).toBe(true);
       const { message: _message, ...numbers } = output;
       expect(nonFinite(numbers, 'output'), label).toEqual([]);
     }
@@ -123,7 +124,7 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
   it('runs through npm run simlab: exit code 0 and JSON on stdout', () => {
     const child = spawnSync('npm', ['run', '--silent', 'simlab', '--', 'run', model.id, '--t-end', String(shortEnd(model))], { encoding: 'utf8' });
     expect(child.status, child.stderr).toBe(0);
-    const output = JSON.parse(child.stdout);
+    const output = parseRun(child.stdout);
     expect(output.model).toBe(model.id);
     expect(nonFinite(output.rows, 'rows')).toEqual([]);
   });

@@ -64,7 +64,7 @@ describe('parameter builders', () => {
   it('make a misspelt name a compile error (checked by tsc, these functions never run)', () => {
     const reads = (p: PulleyParams) => {
       // @ts-expect-error no parameter omgea
-      return p.omgea;
+      void p.omgea;
     };
     const presets: OdeModel<PulleyParams>['presets'] = [
       // @ts-expect-error a preset sets only declared parameters
