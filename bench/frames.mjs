@@ -1,0 +1,135 @@
+// `npm run bench`, the page's part: frame rates and main-thread long tasks of the built site in
+// headless Chromium, as ratios against the frame rate of an idle page measured in the same run, and
+// the sweep's time on two workers against one. These are measurements, not pass/fail tests: a busy
+// machine changes them, so they live here and `npm test` stays green on a loaded laptop.
+import { spawn, spawnSync } from 'node:child_process';
+import { chromium } from '@playwright/test';
+import { findChromium } from '../scripts/chromium.mjs';
+
+const PORT = Number(process.env.SIMLAB_BENCH_PORT ?? 4177);
+const BASE = `http://127.0.0.1:${PORT}/`;
+const ARGS = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
+
+/** Each page: the query, a plot whose presence means the page is ready, and how long to measure. */
+const PAGES = [
+  { title: 'pulley-chaos, speed 1', query: '?model=pulley-chaos', ready: 'drift', ms: 4000 },
+  { title: 'heat-plate 65², speed max', query: '?model=heat-plate&speed=max', ready: 'residual', ms: 3000 },
+  { title: 'heat-plate 257²', query: '?model=heat-plate&nx=257&ny=257', ready: 'residual', ms: 3000 },
+  { title: 'kuramoto N = 10,000', query: '?model=kuramoto&N=10000&K=2', ready: 'sweep', ms: 3000 },
+];
+
+/** Counts animation frames and records long tasks from the page's first script on. */
+function watchFrames() {
+  window.benchLongTasks = [];
+  window.benchFrames = 0;
+  new PerformanceObserver((list) => list.getEntries().forEach((entry) => window.benchLongTasks.push(entry.duration))).observe({
+    entryTypes: ['longtask'],
+  });
+  const count = () => {
+    window.benchFrames++;
+    requestAnimationFrame(count);
+  };
+  requestAnimationFrame(count);
+}
+
+/** Frames per second, long tasks and simulated seconds over the next `ms` milliseconds. */
+async function measure(page, ms) {
+  const read = () =>
+    page.evaluate(() => ({
+      frames: window.benchFrames,
+      time: performance.now(),
+      longTasks: window.benchLongTasks.splice(0),
+      simTime: Number(document.querySelector('[data-testid="sim-time"]')?.textContent ?? 0),
+    }));
+  const start = await read();
+  await page.waitForTimeout(ms);
+  const end = await read();
+  const seconds = (end.time - start.time) / 1000;
+  return { fps: (end.frames - start.frames) / seconds, longTasks: end.longTasks, simRate: (end.simTime - start.simTime) / seconds };
+}
+
+async function openWarm(browser, query, ready) {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  await page.addInitScript(watchFrames);
+  await page.goto(BASE + query);
+  if (ready) await page.getByTestId(`plot-${ready}`).locator('.main-svg').first().waitFor({ timeout: 30_000 });
+  await page.waitForTimeout(2000);
+  return page;
+}
+
+async function sweepSeconds(page, workers) {
+  await page.getByTestId('sweep-workers').fill(String(workers));
+  await page.getByTestId('sweep-workers').press('Enter');
+  await page.getByTestId('sweep-run').click();
+  const status = page.getByTestId('sweep-status');
+  await page.waitForFunction(
+    (text) => document.querySelector('[data-testid="sweep-status"]')?.textContent?.includes(text),
+    `on ${workers} worker`,
+    { timeout: 180_000 },
+  );
+  return Number(await status.getAttribute('data-seconds'));
+}
+
+async function waitForServer(server) {
+  for (let attempt = 0; attempt < 100; attempt++) {
+    if (server.exitCode !== null) throw new Error(`vite preview exited (${server.exitCode}): is port ${PORT} taken?`);
+    try {
+      if ((await fetch(BASE)).ok) return;
+    } catch {
+      // not listening yet
+    }
+    await new Promise((resolve) => setTimeout(resolve, 200));
+  }
+  throw new Error(`vite preview did not answer on ${BASE}`);
+}
+
+const executablePath = findChromium();
+if (!executablePath) {
+  console.log('\npage frame rates: skipped (no Chromium found; see the README)');
+  process.exit(0);
+}
+console.log('\npage frame rates (built site, headless Chromium; ratio = fps against an idle page in the same run):');
+if (spawnSync('npx', ['vite', 'build', '--logLevel', 'error'], { stdio: 'inherit' }).status !== 0) process.exit(1);
+const server = spawn('npx', ['vite', 'preview', '--host', '127.0.0.1', '--port', String(PORT), '--strictPort'], {
+  stdio: 'ignore',
+  detached: true,
+});
+let browser;
+try {
+  await waitForServer(server);
+  browser = await chromium.launch({ executablePath, args: ARGS });
+  const idle = await openWarm(browser, '', null);
+  const baseline = (await measure(idle, 3000)).fps;
+  await idle.close();
+  console.log(`  idle gallery page: ${baseline.toFixed(1)} fps (the baseline)`);
+  for (const { title, query, ready, ms } of PAGES) {
+    const page = await openWarm(browser, query, ready);
+    const { fps, longTasks, simRate } = await measure(page, ms);
+    const longest = longTasks.length > 0 ? `, longest ${Math.max(...longTasks).toFixed(0)} ms` : '';
+    console.log(
+      `  ${title}: ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle; ${longTasks.length} long tasks${longest}; ${simRate.toFixed(1)} simulated s per s`,
+    );
+    await page.close();
+  }
+  const cores = await (await browser.newPage()).evaluate(() => navigator.hardwareConcurrency);
+  if (cores >= 2) {
+    const page = await openWarm(browser, '?model=kuramoto&N=2000&play=0', 'sweep');
+    await page.getByTestId('sweep').locator('summary').click();
+    await page.getByTestId('sweep-t_end').fill('100');
+    await page.getByTestId('sweep-t_end').press('Enter');
+    const one = await sweepSeconds(page, 1);
+    const two = await sweepSeconds(page, 2);
+    console.log(`  kuramoto sweep of 20 K values (N = 2000, t = 100): ${one.toFixed(2)} s on one worker, ${two.toFixed(2)} s on two = ${(one / two).toFixed(2)}× faster`);
+  }
+} finally {
+  await browser?.close();
+  process.kill(-server.pid);
+}
