@@ -19,7 +19,7 @@ export default defineConfig([
   // The page and its workers run in the browser; everything else runs in Node.
   { files: ['src/**'], languageOptions: { globals: globals.browser } },
   {
-    files: ['src/cli/**', 'scripts/**', 'bench/**', 'tests/**', '*.config.*'],
+    files: ['src/cli/**', 'src/**/*.test.ts', 'scripts/**', 'bench/**', 'tests/**', '*.config.*'],
     languageOptions: { globals: globals.node },
   },
   // Tableau coefficients are kept digit for digit as published, so they can be checked against the

@@ -1,11 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import type { ParamValues } from '../../src/core/model';
-import { parseParam, findSpec } from '../../src/core/params';
-import { runModel } from '../../src/engine/run';
-import { runSweepJob } from '../../src/engine/sweep';
-import { Coupling, pairwiseCoupling } from '../../src/models/kuramoto/coupling';
-import { criticalCoupling, oscillators, quantile, standardNormalQuantile } from '../../src/models/kuramoto/frequencies';
-import { kuramoto, kuramotoParams } from '../../src/models/kuramoto/model';
+import type { ParamValues } from '../../core/model';
+import { parseParam, findSpec } from '../../core/params';
+import { runModel } from '../../engine/run';
+import { runSweepJob } from '../../engine/sweep';
+import { Coupling, pairwiseCoupling } from './coupling';
+import { criticalCoupling, oscillators, quantile, standardNormalQuantile } from './frequencies';
+import { kuramoto, kuramotoParams } from './model';
 
 const base = kuramotoParams.defaults;
 const rk4 = (dt: number) => ({ method: 'rk4' as const, rtol: 1e-6, atol: 1e-8, dt });

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { type RunResult, runModel } from '../../src/engine/run';
-import { equalArea } from '../../src/models/power-grid/equalArea';
-import { gridParams, powerGrid } from '../../src/models/power-grid/model';
+import { type RunResult, runModel } from '../../engine/run';
+import { equalArea } from './equalArea';
+import { gridParams, powerGrid } from './model';
 
 const base = gridParams.defaults;
 const undamped = { ...base, D1: 0, D2: 0 };

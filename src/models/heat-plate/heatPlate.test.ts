@@ -1,10 +1,10 @@
 import { lusolve, matrix } from 'mathjs';
 import { describe, expect, it } from 'vitest';
-import { runModel } from '../../src/engine/run';
-import { heatPlate, plateParams } from '../../src/models/heat-plate/model';
-import { type Boundaries, GridOperator } from '../../src/pde/gridOperator';
-import { SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../../src/pde/linearSolvers';
-import { Multigrid } from '../../src/pde/multigrid';
+import { runModel } from '../../engine/run';
+import { heatPlate, plateParams } from './model';
+import { type Boundaries, GridOperator } from '../../pde/gridOperator';
+import { SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../../pde/linearSolvers';
+import { Multigrid } from '../../pde/multigrid';
 
 const defaults = plateParams.defaults;
 const allEdges = (values: Record<string, number | string>) =>

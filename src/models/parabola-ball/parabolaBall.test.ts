@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { runModel } from '../../src/engine/run';
-import { NAIVE_STEP, ballParams, parabolaBall, reflect } from '../../src/models/parabola-ball/model';
+import { runModel } from '../../engine/run';
+import { NAIVE_STEP, ballParams, parabolaBall, reflect } from './model';
 
 const defaults = ballParams.defaults;
 const run = (overrides: Record<string, number>, tEnd: number, every = 0.5) =>

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { applyPreset } from '../../src/core/params';
-import { runModel } from '../../src/engine/run';
-import { pulleyChaos, pulleyParams } from '../../src/models/pulley-chaos/model';
+import { applyPreset } from '../../core/params';
+import { runModel } from '../../engine/run';
+import { pulleyChaos, pulleyParams } from './model';
 
 const defaults = pulleyParams.defaults;
 const solver = pulleyChaos.solverDefaults;
