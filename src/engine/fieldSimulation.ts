@@ -9,6 +9,7 @@ import type {
   SampleSink,
   SimulationRun,
 } from '../core/model';
+import { InvariantTracker } from './invariantTracker';
 
 export interface FieldSimulationOptions {
   /** Output sampling interval; samples fall on exact multiples of it. 0 = no samples. */
@@ -25,7 +26,6 @@ const TIME_SLACK = 1e-12;
 /** A remainder before tEnd shorter than this fraction of a step is not worth a step. */
 const NEGLIGIBLE_STEP = 1e-9;
 
-type Drift = { -readonly [K in keyof InvariantDrift]: InvariantDrift[K] };
 
 /**
  * The fixed-step driver of field models. The model steps its state; the driver decides the
@@ -46,8 +46,7 @@ export class FieldSimulation implements SimulationRun {
   message: string | null = null;
   readonly dt: number;
 
-  private readonly drifts: Drift[];
-  private readonly driftIndex: Int32Array;
+  private readonly invariants: InvariantTracker;
   /** 1 where a sample interpolates the observable, 0 where it takes the step's value. */
   private readonly interpolated: Uint8Array;
   /** The observables at the start of a step that crosses a sample time. */
@@ -72,21 +71,14 @@ export class FieldSimulation implements SimulationRun {
     const stepwise = system.stepObservables ?? [];
     for (const name of stepwise) if (!names.includes(name)) throw new Error(`${model.id}: step observable ${name} is not an observable`);
     this.interpolated = Uint8Array.from(names.map((name) => (stepwise.includes(name) ? 0 : 1)));
-    this.driftIndex = Int32Array.from(model.invariants.map((inv) => names.indexOf(inv.observable)));
-    this.drifts = model.invariants.map((inv) => ({
-      name: inv.observable,
-      initial: 0,
-      current: 0,
-      largest: 0,
-      conserved: inv.conservedWhen ? inv.conservedWhen(params) : true,
-    }));
-    this.drift = this.drifts;
+    this.invariants = new InvariantTracker(model, params);
+    this.drift = this.invariants.entries;
     if (!allFinite(system.state)) {
       this.fail('the initial state is not finite');
       return;
     }
     this.observe();
-    this.rebaseDrift();
+    this.invariants.rebase(this.observables);
   }
 
   get state(): Float64Array {
@@ -158,7 +150,7 @@ export class FieldSimulation implements SimulationRun {
     this.observed = false;
     this.observe();
     // The change was made on purpose (painting heat): measure drift from here on.
-    this.rebaseDrift();
+    this.invariants.rebase(this.observables);
   }
 
   extras(options: ReadonlySet<string>): Record<string, unknown> {
@@ -198,22 +190,7 @@ export class FieldSimulation implements SimulationRun {
       if (this.status === 'running') this.fail(`${this.model.observableNames[k]} became non-finite at t = ${format(this.t)} s: the run stopped there`);
       return;
     }
-    for (let i = 0; i < this.drifts.length; i++) {
-      const entry = this.drifts[i]!;
-      const value = this.observables[this.driftIndex[i]!]!;
-      const drift = entry.initial === 0 ? value : (value - entry.initial) / Math.abs(entry.initial);
-      entry.current = drift;
-      if (Math.abs(drift) > entry.largest) entry.largest = Math.abs(drift);
-    }
-  }
-
-  private rebaseDrift(): void {
-    for (let i = 0; i < this.drifts.length; i++) {
-      const entry = this.drifts[i]!;
-      entry.initial = this.observables[this.driftIndex[i]!]!;
-      entry.current = 0;
-      entry.largest = 0;
-    }
+    this.invariants.update(this.observables);
   }
 
   private fail(message: string): void {

@@ -13,6 +13,7 @@ import type {
   ReportedEvent,
   TimeEvent,
 } from '../core/model';
+import { InvariantTracker } from './invariantTracker';
 import { crosses, cubicAt, cubicCriticalPoints, locateRoot } from '../solvers/events';
 import { findMethod } from '../solvers/methods';
 import { type Stepper, type StepperProblem, type StepperStats, stepperStats } from '../solvers/stepper';
@@ -51,7 +52,7 @@ export class Simulation implements SimulationRun {
   /** The modes at the reported time `t`. */
   readonly modes: Modes;
   readonly observables: Float64Array;
-  readonly drift: InvariantDrift[];
+  readonly drift: readonly InvariantDrift[];
   t: number;
   status: RunStatus = 'running';
   message: string | null = null;
@@ -72,7 +73,7 @@ export class Simulation implements SimulationRun {
   /** What a sample reports as its state: the probe, or nothing when the columns are compact. */
   private readonly sampleState: Float64Array;
   private readonly pending: EventRecord[] = [];
-  private readonly driftIndex: Int32Array;
+  private readonly invariants: InvariantTracker;
   private readonly every: number;
   private readonly t0: number;
   private readonly tEnd: number;
@@ -132,14 +133,9 @@ export class Simulation implements SimulationRun {
     this.segmentEnd = this.t0;
     this.state.set(y0);
     system.observe(this.t0, y0, this.observables, this.modes);
-    this.driftIndex = Int32Array.from(model.invariants.map((inv) => model.observableNames.indexOf(inv.observable)));
-    this.drift = model.invariants.map((inv, i) => ({
-      name: inv.observable,
-      initial: this.observables[this.driftIndex[i]!]!,
-      current: 0,
-      largest: 0,
-      conserved: inv.conservedWhen ? inv.conservedWhen(params) : true,
-    }));
+    this.invariants = new InvariantTracker(model, params);
+    this.invariants.rebase(this.observables);
+    this.drift = this.invariants.entries;
     this.evaluateEvents(this.t0, y0, this.eventBefore);
     if (!allFinite(y0)) this.fail('the initial state is not finite');
   }
@@ -234,7 +230,7 @@ export class Simulation implements SimulationRun {
     else this.stepper.denseAt(time, this.state);
     this.modes.set(this.modesAt(time));
     this.system.observe(time, this.state, this.observables, this.modes);
-    this.updateDrift();
+    this.invariants.update(this.observables);
     if (!allFinite(this.state)) this.fail(`the solution became non-finite at t = ${Number(time.toPrecision(10))} s`);
   }
 
@@ -244,19 +240,9 @@ export class Simulation implements SimulationRun {
       if (time > limit) return;
       this.stepper.denseAt(time, this.probe);
       this.system.observe(time, this.probe, this.observables, this.modesAt(time));
-      this.updateDrift();
+      this.invariants.update(this.observables);
       sink?.(time, this.sampleState, this.observables);
       this.sampleIndex++;
-    }
-  }
-
-  private updateDrift(): void {
-    for (let i = 0; i < this.drift.length; i++) {
-      const entry = this.drift[i]!;
-      const value = this.observables[this.driftIndex[i]!]!;
-      const drift = entry.initial === 0 ? value : (value - entry.initial) / Math.abs(entry.initial);
-      entry.current = drift;
-      if (Math.abs(drift) > entry.largest) entry.largest = Math.abs(drift);
     }
   }
 
