@@ -5,6 +5,7 @@ import { heatPlate } from './heat-plate/model';
 import { kuramoto } from './kuramoto/model';
 import { powerGrid } from './power-grid/model';
 import { parabolaBall } from './parabola-ball/model';
+import { pendulum } from './pendulum/model';
 import { pulleyChaos } from './pulley-chaos/model';
 
 export interface ModelEntry {
@@ -22,6 +23,7 @@ function entry<P extends ParamValues, A extends Analysis>(model: Model<P, A>, lo
 export const entries: readonly ModelEntry[] = [
   entry(parabolaBall, () => import('./parabola-ball/view').then((m) => m.view)),
   entry(pulleyChaos, () => import('./pulley-chaos/view').then((m) => m.view)),
+  entry(pendulum, () => import('./pendulum/view').then((m) => m.view)),
   entry(kuramoto, () => import('./kuramoto/view').then((m) => m.view)),
   entry(powerGrid, () => import('./power-grid/view').then((m) => m.view)),
   entry(heatPlate, () => import('./heat-plate/view').then((m) => m.view)),

@@ -1,0 +1,148 @@
+import { formatNumber } from '../../ui/dom';
+import type { ModelView } from '../../ui/modelView';
+import { fillCircle } from '../../ui/stage';
+import { type PendulumAnalysis, type PendulumParams, pendulumState, wrapAngle } from './model';
+
+/** Bob positions drawn as a fading trail, newest samples. */
+const TRAIL = 45;
+const ROD = '#343a40';
+const BOB = '#1f5fbf';
+const ARC = '#d9480f';
+const TRAIL_COLOUR = 'rgba(31, 95, 191, 0.3)';
+const degrees = (radians: number) => (radians * 180) / Math.PI;
+
+export const view: ModelView<PendulumParams, PendulumAnalysis> = {
+  // The pivot at the origin, room for the bob all the way round.
+  world: (p) => ({ xMin: -1.3 * p.L, xMax: 1.3 * p.L, yMin: -1.3 * p.L, yMax: 1.3 * p.L }),
+  draw({ stage, t, state, params, history }) {
+    const { L, A, Omega } = params;
+    const context = stage.begin('#ffffff');
+    const theta = state[pendulumState.theta]!;
+    const px = stage.screenX(0);
+    const py = stage.screenY(0);
+    const bobX = L * Math.sin(theta);
+    const bobY = -L * Math.cos(theta);
+    const rodPixels = L * stage.pixelsPerUnit;
+
+    // The circle the bob keeps to, and the vertical the angle is measured from.
+    context.strokeStyle = '#dee2e6';
+    context.lineWidth = 1.5;
+    context.setLineDash([6, 6]);
+    context.beginPath();
+    context.arc(px, py, rodPixels, 0, 2 * Math.PI);
+    context.moveTo(px, py);
+    context.lineTo(px, py + rodPixels * 1.15);
+    context.stroke();
+    context.setLineDash([]);
+
+    const ti = history.index('t');
+    const thetaColumn = history.index('theta');
+    const from = Math.max(0, history.length - TRAIL);
+    context.strokeStyle = TRAIL_COLOUR;
+    context.lineWidth = 3;
+    context.beginPath();
+    for (let i = from; i < history.length; i++) {
+      if (history.at(i, ti) > t) break;
+      const angle = history.at(i, thetaColumn);
+      const sx = stage.screenX(L * Math.sin(angle));
+      const sy = stage.screenY(-L * Math.cos(angle));
+      if (i === from) context.moveTo(sx, sy);
+      else context.lineTo(sx, sy);
+    }
+    context.stroke();
+
+    // The angle from the downward vertical, wrapped so that a rotating pendulum shows where it is.
+    const shown = wrapAngle(theta);
+    const arcRadius = Math.min(rodPixels * 0.35, 70);
+    context.strokeStyle = ARC;
+    context.lineWidth = 3;
+    context.beginPath();
+    // Canvas angles run clockwise from +x; straight down is π/2, and θ > 0 swings the bob to +x.
+    context.arc(px, py, arcRadius, Math.PI / 2, Math.PI / 2 - shown, shown > 0);
+    context.stroke();
+    context.fillStyle = ARC;
+    context.font = '600 17px system-ui, sans-serif';
+    context.textAlign = 'center';
+    context.textBaseline = 'middle';
+    const labelAngle = Math.PI / 2 - shown / 2;
+    context.fillText(`θ = ${degrees(shown).toFixed(0)}°`, px + (arcRadius + 34) * Math.cos(labelAngle), py + (arcRadius + 22) * Math.sin(labelAngle));
+
+    context.strokeStyle = ROD;
+    context.lineCap = 'round';
+    context.lineWidth = 4;
+    context.beginPath();
+    context.moveTo(px, py);
+    context.lineTo(stage.screenX(bobX), stage.screenY(bobY));
+    context.stroke();
+    fillCircle(stage, 0, 0, 6, ROD);
+    fillCircle(stage, bobX, bobY, Math.max(10, Math.min(22, rodPixels * 0.09)), BOB, '#0b2e66');
+
+    context.textAlign = 'left';
+    context.textBaseline = 'top';
+    context.fillStyle = '#1a1a1a';
+    context.fillText(`t = ${t.toFixed(2)} s`, 12, 10);
+    if (A > 0) context.fillText(`drive A cos(Ωt) = ${(A * Math.cos(Omega * t)).toFixed(2)} rad/s²`, 12, 34);
+  },
+  plots: [
+    { kind: 'series', id: 'angle', title: 'Angle θ(t)', columns: ['theta'], labels: ['θ'], yLabel: 'θ (rad)', window: 30 },
+    { kind: 'series', id: 'rate', title: 'Angular velocity ω(t)', columns: ['omega'], labels: ['ω'], yLabel: 'ω (rad/s)', window: 30 },
+    { kind: 'path', id: 'phase', title: 'Phase path (θ, ω)', x: 'theta', y: 'omega', xLabel: 'θ (rad)', yLabel: 'ω (rad/s)', points: 3000 },
+    {
+      kind: 'events',
+      id: 'strobe',
+      title: 'Stroboscope: (θ, ω) at t = 2πn/Ω',
+      event: 'strobe',
+      x: 'theta_wrapped',
+      y: 'omega',
+      xLabel: 'θ wrapped to (−π, π] (rad)',
+      yLabel: 'ω (rad/s)',
+      layout: () => ({ xaxis: { range: [-Math.PI, Math.PI] } }),
+    },
+    { kind: 'drift', id: 'drift', title: 'Energy drift', columns: ['E'] },
+  ],
+  equations: [
+    String.raw`\ddot\theta + \alpha\,\dot\theta + \frac{g}{L}\sin\theta = A\cos(\Omega t),\qquad A = \frac{M_\text{ext}}{mL^2}`,
+    String.raw`E = \tfrac12 L^2\omega^2 + gL\,(1 - \cos\theta)\quad\text{(per unit mass; constant when } \alpha = A = 0\text{)}`,
+    String.raw`T = 4\sqrt{L/g}\;K(m),\quad m = \sin^2\tfrac{\theta_0}{2},\qquad K(m) = \frac{\pi}{2\,\mathrm{AGM}\left(1, \sqrt{1 - m}\right)},\qquad T_0 = 2\pi\sqrt{L/g}`,
+  ],
+  notes(p, analysis) {
+    const f = (value: number) => formatNumber(value, 5);
+    const period = (() => {
+      switch (analysis.motion) {
+        case 'libration':
+          return `<li><b>Period.</b> From these initial values the free swing reaches θ<sub>max</sub> = ${f(analysis.theta_max)} rad
+            (${degrees(analysis.theta_max).toFixed(1)}°) and its exact period is T = ${f(analysis.T_exact)} s,
+            against the small-angle 2π√(L/g) = ${f(analysis.T_small)} s: ${((100 * analysis.T_exact) / analysis.T_small - 100).toFixed(2)} % longer.
+            The elliptic integral grows without bound as θ<sub>max</sub> → π.</li>`;
+        case 'rotation':
+          return `<li><b>Over the top.</b> The initial energy E₀ = ${f(analysis.E0)} J/kg exceeds 2gL = ${f(2 * p.g * p.L)} J/kg:
+            the free pendulum rotates, one revolution every ${f(analysis.T_exact)} s.</li>`;
+        case 'separatrix':
+          return `<li><b>On the separatrix.</b> E₀ = 2gL: the free pendulum takes infinitely long to reach the top. Nudge θ₀ or ω₀.</li>`;
+        case 'rest':
+          return `<li><b>At rest.</b> ${analysis.T_small !== undefined ? `At the bottom and still: small swings would have the period ${f(analysis.T_small)} s.` : 'Without gravity and without initial motion there is nothing to swing.'}</li>`;
+      }
+    })();
+    const damping =
+      analysis.damping === 'none'
+        ? ''
+        : `<li><b>Damping.</b> α = ${f(p.alpha)} 1/s${analysis.zeta !== undefined ? ` against 2ω<sub>n</sub> = ${f(2 * analysis.omega_n)} 1/s (ζ = ${f(analysis.zeta)})` : ''}:
+          small swings are <b>${analysis.damping}</b>${analysis.damping === 'underdamped' ? ' and decay as e<sup>−αt/2</sup>' : ''}.
+          (The course reader calls α &lt; 2ω<sub>n</sub> overdamped too; it is underdamped.)</li>`;
+    const drive =
+      analysis.steady_amplitude !== undefined
+        ? `<li><b>Drive.</b> Linearised, the steady swing has amplitude A/√((ω<sub>n</sub>² − Ω²)² + (αΩ)²) = ${f(analysis.steady_amplitude)} rad;
+          ${analysis.steady_amplitude > 0.3 ? 'that is no longer a small angle, so expect the nonlinear pendulum to differ.' : 'small enough for the linear answer to hold.'}
+          The stroboscope samples (θ, ω) once per drive period: one dot for a periodic response, a fractal cloud for chaos
+          (try the “chaotic drive” preset).</li>`
+        : '';
+    return `<h3>Think before you compute</h3>
+      <ul>
+        <li><b>One time scale.</b> g and L enter only as ω<sub>n</sub> = √(g/L) = ${f(analysis.omega_n)} rad/s.</li>
+        ${period}
+        ${damping}
+        ${drive}
+        <li><b>Conservation.</b> ${p.alpha === 0 && p.A === 0 ? 'Neither damping nor drive: E is constant, and its drift above measures the solver.' : 'Damping or drive changes E, so its drift is physics here, not error.'}</li>
+      </ul>`;
+  },
+};
