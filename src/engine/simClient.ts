@@ -45,6 +45,12 @@ export class SimClient {
     return true;
   }
 
+  /** Stops the worker; nothing is received after this. */
+  dispose(): void {
+    this.worker.terminate();
+    this.run++;
+  }
+
   private send(message: ToWorker, transfer: Transferable[] = []): void {
     this.worker.postMessage(message, transfer);
   }

@@ -2,6 +2,8 @@ import type { Analysis, Interaction, ParamValues, SolverSettings } from '../core
 import type { PlotSpec } from './plots';
 import type { SampleHistory } from './sampleHistory';
 import type { Stage, WorldRect } from './stage';
+import type { SweepHook } from './sweepPanel';
+import type { Theme } from './theme';
 
 export interface DrawInput<P = ParamValues> {
   readonly stage: Stage;
@@ -18,6 +20,7 @@ export interface DrawInput<P = ParamValues> {
  * How a model looks: its canvas drawing, its plots and its explanations. Knows nothing of the solver.
  * P and A are the model's parameter record and analysis (`ModelView<PulleyParams, PulleyAnalysis>`),
  * so a view reads `params.omega` and `analysis.linearFrequencies` typed; the page holds views erased.
+ * One is created per lab (`ViewFactory`), so whatever it keeps between frames is its own.
  */
 export interface ModelView<P = ParamValues, A = Analysis> {
   world(params: P): WorldRect;
@@ -27,21 +30,30 @@ export interface ModelView<P = ParamValues, A = Analysis> {
   readonly equations: readonly string[];
   /** Extra explanation (HTML) built from the parameters and the model's analysis. */
   notes?(params: P, analysis: A): string;
-  /** Extra controls under the transport bar (painting tools); built once per page. */
-  tools?(context: ToolContext<P>): HTMLElement;
+  /** Extra controls under the transport bar (painting tools); built once per view. */
+  tools?(context: ViewContext<P>): HTMLElement;
   /** A pointer on the canvas, in world coordinates. Returns whether the view used it. */
-  pointer?(event: PointerInput, context: ToolContext<P>): boolean;
+  pointer?(event: PointerInput, context: ViewContext<P>): boolean;
+  /** The model's settings for the page's sweep panel; without it the page has none. */
+  readonly sweep?: SweepHook<P>;
 }
 
-export interface ToolContext<P = ParamValues> {
+/** What a view may use of its lab. */
+export interface ViewContext<P = ParamValues> {
+  readonly theme: Theme;
+  params(): P;
+  /** The solver settings of the run on screen (null for models with their own stepper). */
+  solver(): SolverSettings | null;
   /** Sends an action to the running simulation. */
   interact(action: Interaction): void;
   /** Asks for the plots to be redrawn (a probe moved). */
   invalidatePlots(): void;
-  params(): P;
-  /** The solver settings of the run on screen (null for models with their own stepper). */
-  solver(): SolverSettings | null;
+  /** Work for when the lab is disposed (a pool to cancel, a listener to remove). */
+  onDispose(teardown: () => void): void;
 }
+
+/** A model's view module exports one of these; the registry loads it and the page calls it once per lab. */
+export type ViewFactory<P = ParamValues, A = Analysis> = (context: ViewContext<P>) => ModelView<P, A>;
 
 export interface PointerInput {
   readonly phase: 'down' | 'move' | 'up';

@@ -14,7 +14,9 @@ function run(values: Overrides, tEnd: number, every = 0.05): RunResult {
 
 /** The turning points (ω = 0) the engine located: their times and angles. */
 function turns(result: RunResult): { t: number; theta: number }[] {
-  return result.events.filter((event) => event.name === 'turn').map((event) => ({ t: event.t, theta: event.values.theta! }));
+  return result.events
+    .filter((event) => event.name === 'turn')
+    .map((event) => ({ t: event.t, theta: event.values.theta! }));
 }
 
 /** The exact period of the free motion these values start, which must have one. */
@@ -53,7 +55,13 @@ function firstTimeAt(result: RunResult, level: number): number {
     const hermite = (s: number) => {
       const s2 = s * s;
       const s3 = s2 * s;
-      return (2 * s3 - 3 * s2 + 1) * a[TH]! + (s3 - 2 * s2 + s) * h * a[OM]! + (-2 * s3 + 3 * s2) * b[TH]! + (s3 - s2) * h * b[OM]! - level;
+      return (
+        (2 * s3 - 3 * s2 + 1) * a[TH]! +
+        (s3 - 2 * s2 + s) * h * a[OM]! +
+        (-2 * s3 + 3 * s2) * b[TH]! +
+        (s3 - s2) * h * b[OM]! -
+        level
+      );
     };
     let lo = 0;
     let hi = 1;
@@ -172,7 +180,8 @@ describe('pendulum: energy', () => {
     for (let i = 1; i < E.length; i++) expect(E[i]!).toBeLessThanOrEqual(E[i - 1]! + 1e-12);
     // dE/dt = −αL²ω², integrated over the samples by the trapezoid rule.
     let lost = 0;
-    for (let i = 1; i < result.rows.length; i++) lost += 0.5 * 0.01 * 0.3 * (result.rows[i - 1]![2]! ** 2 + result.rows[i]![2]! ** 2);
+    for (let i = 1; i < result.rows.length; i++)
+      lost += 0.5 * 0.01 * 0.3 * (result.rows[i - 1]![2]! ** 2 + result.rows[i]![2]! ** 2);
     expect((E[0]! - E[E.length - 1]!) / lost).toBeCloseTo(1, 4);
   });
 });
@@ -204,7 +213,10 @@ describe('pendulum: damping and drive', () => {
 
   it('classifies damping as the linear equation behaves: α < 2ω_n oscillates (underdamped, not overdamped as the reader says)', () => {
     // g = L = 1: ω_n = 1, critical damping at α = 2.
-    const crossingsOf = (alpha: number) => run({ g: 1, L: 1, alpha, theta0: 0.01 }, 30, 0.01).rows.filter((row, i, rows) => i > 0 && row[1]! * rows[i - 1]![1]! < 0).length;
+    const crossingsOf = (alpha: number) =>
+      run({ g: 1, L: 1, alpha, theta0: 0.01 }, 30, 0.01).rows.filter(
+        (row, i, rows) => i > 0 && row[1]! * rows[i - 1]![1]! < 0,
+      ).length;
     const classify = (alpha: number) => pendulumAnalysis({ ...defaults, g: 1, L: 1, alpha }).damping;
     expect(classify(0)).toBe('none');
     expect(classify(1)).toBe('underdamped');
@@ -271,12 +283,20 @@ describe('pendulum: the system', () => {
   });
 
   it('has the presets a course needs', () => {
-    expect(pendulum.presets.map((preset) => preset.name)).toEqual(['small-swing', 'large-swing', 'over-the-top', 'damped', 'resonance', 'chaotic-drive']);
+    expect(pendulum.presets.map((preset) => preset.name)).toEqual([
+      'small-swing',
+      'large-swing',
+      'over-the-top',
+      'damped',
+      'resonance',
+      'chaotic-drive',
+    ]);
     for (const preset of pendulum.presets) {
       const values = { ...defaults, ...preset.values };
       if (preset.name === 'over-the-top') expect(pendulumAnalysis(values).motion).toBe('rotation');
       if (preset.name === 'damped') expect(pendulumAnalysis(values).damping).toBe('underdamped');
-      if (preset.name === 'small-swing') expect(exactPeriod(values) / (2 * Math.PI * Math.sqrt(1 / 9.81)) - 1).toBeLessThan(1e-3);
+      if (preset.name === 'small-swing')
+        expect(exactPeriod(values) / (2 * Math.PI * Math.sqrt(1 / 9.81)) - 1).toBeLessThan(1e-3);
     }
   });
 });

@@ -69,7 +69,12 @@ export function freeMotion(g: number, L: number, theta0: number, omega0: number)
   if (E0 < separatrix) {
     // m = E0/(2gL) = sin²(θmax/2); from rest m = sin²(θ0/2). The swing takes 4√(L/g)·K(m).
     const m = E0 / separatrix;
-    return { motion: 'libration', T_exact: 4 * Math.sqrt(L / g) * ellipticK(m), theta_max: 2 * Math.asin(Math.sqrt(m)), T_small: 2 * Math.PI * Math.sqrt(L / g) };
+    return {
+      motion: 'libration',
+      T_exact: 4 * Math.sqrt(L / g) * ellipticK(m),
+      theta_max: 2 * Math.asin(Math.sqrt(m)),
+      T_small: 2 * Math.PI * Math.sqrt(L / g),
+    };
   }
   // One revolution, ∫₀^{2π} dθ/|θ̇| = 2L√(2/E0)·K(2gL/E0): 2π/|ω0| without gravity.
   return { motion: 'rotation', T_exact: 2 * L * Math.sqrt(2 / E0) * ellipticK(separatrix / E0), ...small };
@@ -82,7 +87,13 @@ export function pendulumAnalysis(p: PendulumParams) {
   const { g, L, alpha, A, Omega } = p;
   const omega_n = Math.sqrt(g / L);
   const damping: Damping =
-    alpha === 0 ? 'none' : Math.abs(alpha - 2 * omega_n) <= 1e-12 * alpha ? 'critical' : alpha < 2 * omega_n ? 'underdamped' : 'overdamped';
+    alpha === 0
+      ? 'none'
+      : Math.abs(alpha - 2 * omega_n) <= 1e-12 * alpha
+        ? 'critical'
+        : alpha < 2 * omega_n
+          ? 'underdamped'
+          : 'overdamped';
   const response = Math.hypot(omega_n * omega_n - Omega * Omega, alpha * Omega);
   return {
     /** Natural angular frequency √(g/L) of small swings (rad/s). */
@@ -111,15 +122,24 @@ export const pendulum: OdeModel<PendulumParams, PendulumAnalysis> = {
   title: 'Simple, damped and driven pendulum',
   chapter: '2',
   chapterTitle: 'Structural systems',
-  summary: 'A rigid pendulum at any amplitude: the exact period from the elliptic integral, damping, resonance and a chaotic drive with its stroboscopic map.',
+  summary:
+    'A rigid pendulum at any amplitude: the exact period from the elliptic integral, damping, resonance and a chaotic drive with its stroboscopic map.',
   params: pendulumParams.specs,
   presets: [
     { name: 'small-swing', label: 'Small swing (θ₀ = 0.1): the small-angle period holds', values: { theta0: 0.1 } },
     { name: 'large-swing', label: 'Large swing near the separatrix (θ₀ = 3)', values: { theta0: 3 } },
     { name: 'over-the-top', label: 'Over the top: a full rotation (ω₀ = 7)', values: { theta0: 0, omega0: 7 } },
     { name: 'damped', label: 'Damped, underdamped (α = 0.5)', values: { alpha: 0.5 } },
-    { name: 'resonance', label: 'Driven near resonance (Ω ≈ ω_n)', values: { alpha: 0.2, A: 0.2, Omega: 3.1, theta0: 0 } },
-    { name: 'chaotic-drive', label: 'Chaotic drive (g = L = 1, α = 0.5, A = 1.5, Ω = 2/3)', values: { g: 1, L: 1, alpha: 0.5, A: 1.5, Omega: 2 / 3 } },
+    {
+      name: 'resonance',
+      label: 'Driven near resonance (Ω ≈ ω_n)',
+      values: { alpha: 0.2, A: 0.2, Omega: 3.1, theta0: 0 },
+    },
+    {
+      name: 'chaotic-drive',
+      label: 'Chaotic drive (g = L = 1, α = 0.5, A = 1.5, Ω = 2/3)',
+      values: { g: 1, L: 1, alpha: 0.5, A: 1.5, Omega: 2 / 3 },
+    },
   ],
   stateNames: STATE,
   observableNames: ['E'],
