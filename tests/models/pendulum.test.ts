@@ -1,6 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import { type RunResult, runModel } from '../../src/engine/run';
-import { ellipticK, pendulum, pendulumAnalysis, pendulumParams, wrapAngle } from '../../src/models/pendulum/model';
+import {
+  ellipticK,
+  pendulum,
+  pendulumAnalysis,
+  pendulumEnergy,
+  pendulumParams,
+  separatrixRate,
+  wrapAngle,
+} from '../../src/models/pendulum/model';
 
 const defaults = pendulumParams.defaults;
 const solver = pendulum.solverDefaults;
@@ -133,6 +141,11 @@ describe('pendulum: the period', () => {
     expect(rotor.motion).toBe('rotation');
     expect(exactPeriod({ g: 0, theta0: 0, omega0: 2 })).toBeCloseTo(Math.PI, 14);
     expect(rotor).not.toHaveProperty('T_small');
+  });
+
+  it('draws the separatrix at the energy 2gL, where the period diverges', () => {
+    for (const theta of [-3, -1, 0, 0.4, 2.5])
+      expect(pendulumEnergy(9.81, 2, theta, separatrixRate(9.81, 2, theta))).toBeCloseTo(2 * 9.81 * 2, 12);
   });
 
   it('has no period on the separatrix or at rest, and says so', () => {

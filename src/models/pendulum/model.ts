@@ -50,6 +50,14 @@ export function pendulumEnergy(g: number, L: number, theta: number, omega: numbe
 }
 
 /**
+ * The separatrix, E = 2gL: the angular velocity 2√(g/L)·|cos(θ/2)| (and its negative) with which
+ * the free pendulum creeps up to the top. Inside it the pendulum swings, outside it rotates.
+ */
+export function separatrixRate(g: number, L: number, theta: number): number {
+  return 2 * Math.sqrt(g / L) * Math.abs(Math.cos(0.5 * theta));
+}
+
+/**
  * The free, undamped motion from the initial values, set by the initial energy E0 against the
  * separatrix's 2gL: at rest, a swing (libration) with its exact period and amplitude, the separatrix
  * (it takes for ever to reach the top), or a rotation with the time of one revolution. A figure

@@ -2,17 +2,58 @@ import { formatNumber } from '../../ui/dom';
 import type { ModelView, ViewContext } from '../../ui/modelView';
 import { fillCircle } from '../../ui/stage';
 import { canvasFont, translucent } from '../../ui/theme';
-import { type PendulumAnalysis, type PendulumParams, pendulumState, wrapAngle } from './model';
+import {
+  type PendulumAnalysis,
+  type PendulumParams,
+  pendulumEnergy,
+  pendulumState,
+  separatrixRate,
+  wrapAngle,
+} from './model';
 
 /** Bob positions drawn as a trail: this many newest samples. */
 const TRAIL = 45;
 const degrees = (radians: number) => (radians * 180) / Math.PI;
+/** Whole degrees with a true minus sign, and no "−0". */
+function signedDegrees(radians: number): string {
+  const whole = Math.round(degrees(radians));
+  return `${whole < 0 ? '−' : ''}${Math.abs(whole)}°`;
+}
+/** Points along each branch of the separatrix. */
+const SEPARATRIX_POINTS = 120;
+
+/** The separatrix over θ in [−π, π], both branches, as an SVG path in data coordinates (Plotly's path shape). */
+function separatrixPath(p: PendulumParams): string {
+  const branch = (sign: number) =>
+    Array.from({ length: SEPARATRIX_POINTS + 1 }, (_, i) => {
+      const theta = -Math.PI + (2 * Math.PI * i) / SEPARATRIX_POINTS;
+      return `${i === 0 ? 'M' : 'L'}${theta},${sign * separatrixRate(p.g, p.L, theta)}`;
+    }).join(' ');
+  return `${branch(1)} ${branch(-1)}`;
+}
+
+/**
+ * Whether the phase path is drawn with the separatrix: when the motion may come near it (a swing
+ * above a fifth of its energy, or a drive). A small swing would shrink to a dot beside it.
+ */
+function nearSeparatrix(p: PendulumParams): boolean {
+  return p.A > 0 || pendulumEnergy(p.g, p.L, p.theta0, p.omega0) >= 0.2 * 2 * p.g * p.L;
+}
 
 export function createView({ theme }: ViewContext<PendulumParams>): ModelView<PendulumParams, PendulumAnalysis> {
   const trail = translucent(theme.accent, 0.3);
+  // Plots ask for their layout on every redraw; the separatrix changes only with the parameters.
+  let separatrix: { params: PendulumParams; shape: Record<string, unknown> } | null = null;
+  const separatrixShape = (p: PendulumParams) => {
+    if (separatrix?.params !== p) {
+      const line = { color: theme.muted, width: 1.5, dash: 'dash' };
+      separatrix = { params: p, shape: { type: 'path', path: separatrixPath(p), line, layer: 'below' } };
+    }
+    return separatrix.shape;
+  };
   return {
-    // The pivot at the origin, room for the bob all the way round.
-    world: (p) => ({ xMin: -1.3 * p.L, xMax: 1.3 * p.L, yMin: -1.3 * p.L, yMax: 1.3 * p.L }),
+    // The pivot at the origin, room for the bob all the way round and, above it, for the drive's readout.
+    world: (p) => ({ xMin: -1.3 * p.L, xMax: 1.3 * p.L, yMin: -1.3 * p.L, yMax: 1.55 * p.L }),
     draw({ stage, t, state, params, history }) {
       const { L, A, Omega } = params;
       const context = stage.begin(theme.background);
@@ -65,7 +106,7 @@ export function createView({ theme }: ViewContext<PendulumParams>): ModelView<Pe
       context.textBaseline = 'middle';
       const labelAngle = Math.PI / 2 - shown / 2;
       context.fillText(
-        `θ = ${degrees(shown).toFixed(0)}°`,
+        `θ = ${signedDegrees(shown)}`,
         px + (arcRadius + 34) * Math.cos(labelAngle),
         py + (arcRadius + 22) * Math.sin(labelAngle),
       );
@@ -80,11 +121,12 @@ export function createView({ theme }: ViewContext<PendulumParams>): ModelView<Pe
       fillCircle(stage, 0, 0, 6, theme.dark);
       fillCircle(stage, bobX, bobY, Math.max(10, Math.min(22, rodPixels * 0.09)), theme.accent, theme.accentDeep);
 
-      context.textAlign = 'left';
-      context.textBaseline = 'top';
-      context.fillStyle = theme.ink;
-      context.fillText(`t = ${t.toFixed(2)} s`, 12, 10);
-      if (A > 0) context.fillText(`drive A cos(Ωt) = ${(A * Math.cos(Omega * t)).toFixed(2)} rad/s²`, 12, 34);
+      if (A > 0) {
+        context.textAlign = 'left';
+        context.textBaseline = 'top';
+        context.fillStyle = theme.ink;
+        context.fillText(`drive A cos(Ωt) = ${(A * Math.cos(Omega * t)).toFixed(2)} rad/s²`, 12, 10);
+      }
     },
     plots: [
       {
@@ -114,6 +156,7 @@ export function createView({ theme }: ViewContext<PendulumParams>): ModelView<Pe
         xLabel: 'θ (rad)',
         yLabel: 'ω (rad/s)',
         points: 3000,
+        layout: (p) => (nearSeparatrix(p) ? { shapes: [separatrixShape(p)] } : {}),
       },
       {
         kind: 'events',
@@ -124,14 +167,16 @@ export function createView({ theme }: ViewContext<PendulumParams>): ModelView<Pe
         y: 'omega',
         xLabel: 'θ wrapped to (−π, π] (rad)',
         yLabel: 'ω (rad/s)',
-        layout: () => ({ xaxis: { range: [-Math.PI, Math.PI] } }),
+        layout: (p) => ({ xaxis: { range: [-Math.PI, Math.PI] }, shapes: [separatrixShape(p)] }),
       },
       { kind: 'drift', id: 'drift', title: 'Energy drift', columns: ['E'] },
     ],
     equations: [
-      String.raw`\ddot\theta + \alpha\,\dot\theta + \frac{g}{L}\sin\theta = A\cos(\Omega t),\qquad A = \frac{M_\text{ext}}{mL^2}`,
-      String.raw`E = \tfrac12 L^2\omega^2 + gL\,(1 - \cos\theta)\quad\text{(per unit mass; constant when } \alpha = A = 0\text{)}`,
-      String.raw`T = 4\sqrt{L/g}\;K(m),\quad m = \sin^2\tfrac{\theta_0}{2},\qquad K(m) = \frac{\pi}{2\,\mathrm{AGM}\left(1, \sqrt{1 - m}\right)},\qquad T_0 = 2\pi\sqrt{L/g}`,
+      String.raw`\ddot\theta + \alpha\,\dot\theta + \frac{g}{L}\sin\theta = A\cos(\Omega t)`,
+      String.raw`E = \tfrac12 L^2\omega^2 + gL\,(1 - \cos\theta)`,
+      String.raw`T = 4\sqrt{L/g}\;K\!\left(\sin^2\tfrac{\theta_0}{2}\right)`,
+      String.raw`K(m) = \frac{\pi}{2\,\mathrm{AGM}\left(1, \sqrt{1 - m}\right)}`,
+      String.raw`T_0 = 2\pi\sqrt{L/g}\quad\text{(small angles)}`,
     ],
     notes(p, analysis) {
       const f = (value: number) => formatNumber(value, 5);
@@ -164,7 +209,10 @@ export function createView({ theme }: ViewContext<PendulumParams>): ModelView<Pe
           The stroboscope samples (θ, ω) once per drive period: one dot for a periodic response, a fractal cloud for chaos
           (try the “chaotic drive” preset).</li>`
           : '';
-      return `<h3>Think before you compute</h3>
+      return `<p>θ is measured from the downward vertical; A = M<sub>ext</sub>/(mL²) is the driving torque per
+      moment of inertia, and E is the energy per unit mass. The dashed curve on the phase plots is the
+      separatrix E = 2gL, the border between swinging and going over the top.</p>
+      <h3>Think before you compute</h3>
       <ul>
         <li><b>One time scale.</b> g and L enter only as ω<sub>n</sub> = √(g/L) = ${f(analysis.omega_n)} rad/s.</li>
         ${period}
