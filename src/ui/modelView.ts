@@ -31,9 +31,9 @@ export interface ModelView<P = ParamValues, A = Analysis> {
   /** Extra explanation (HTML) built from the parameters and the model's analysis. */
   notes?(params: P, analysis: A): string;
   /** Extra controls under the transport bar (painting tools); built once per view. */
-  tools?(context: ViewContext<P>): HTMLElement;
+  tools?(): HTMLElement;
   /** A pointer on the canvas, in world coordinates. Returns whether the view used it. */
-  pointer?(event: PointerInput, context: ViewContext<P>): boolean;
+  pointer?(event: PointerInput): boolean;
   /** The model's settings for the page's sweep panel; without it the page has none. */
   readonly sweep?: SweepHook<P>;
 }

@@ -1,10 +1,11 @@
-import type { ModelView } from '../../ui/modelView';
+import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle, strokeCurve } from '../../ui/stage';
+import { canvasFont, translucent } from '../../ui/theme';
 import { type BallAnalysis, type BallParams, ballState, ceilingHeight, naiveColumns } from './model';
 
 const TRAIL = 90;
 
-export const view: ModelView<BallParams, BallAnalysis> = {
+export const createView: ViewFactory<BallParams, BallAnalysis> = ({ theme }) => ({
   world(p) {
     const { a } = p;
     // The ball never rises above E/g; show that height and the floor up to it.
@@ -14,7 +15,7 @@ export const view: ModelView<BallParams, BallAnalysis> = {
   },
   draw({ stage, state, companion, params, history }) {
     const { a } = params;
-    const context = stage.begin('#ffffff');
+    const context = stage.begin(theme.background);
     const left = -20;
     const right = 20;
     // Floor: shade below y = a x².
@@ -26,9 +27,9 @@ export const view: ModelView<BallParams, BallAnalysis> = {
     }
     context.lineTo(stage.screenX(right), stage.height);
     context.closePath();
-    context.fillStyle = '#e9ecef';
+    context.fillStyle = theme.fill;
     context.fill();
-    context.strokeStyle = '#343a40';
+    context.strokeStyle = theme.dark;
     context.lineWidth = 3;
     strokeCurve(stage, (x) => a * x * x, left, right, 400);
 
@@ -36,7 +37,7 @@ export const view: ModelView<BallParams, BallAnalysis> = {
     const xi = history.index('x');
     const yi = history.index('y');
     const from = Math.max(0, history.length - TRAIL);
-    context.strokeStyle = 'rgba(31, 95, 191, 0.35)';
+    context.strokeStyle = translucent(theme.accent, 0.35);
     context.lineWidth = 2;
     context.beginPath();
     for (let i = from; i < history.length; i++) {
@@ -49,31 +50,53 @@ export const view: ModelView<BallParams, BallAnalysis> = {
 
     if (companion) {
       context.beginPath();
-      context.arc(stage.screenX(companion[naiveColumns.naive_x]!), stage.screenY(companion[naiveColumns.naive_y]!), 10, 0, 2 * Math.PI);
-      context.strokeStyle = '#d9480f';
+      context.arc(
+        stage.screenX(companion[naiveColumns.naive_x]!),
+        stage.screenY(companion[naiveColumns.naive_y]!),
+        10,
+        0,
+        2 * Math.PI,
+      );
+      context.strokeStyle = theme.contrast;
       context.lineWidth = 3;
       context.stroke();
     }
-    fillCircle(stage, state[ballState.x]!, state[ballState.y]!, 10, '#1f5fbf', '#0b2e66');
+    fillCircle(stage, state[ballState.x]!, state[ballState.y]!, 10, theme.accent, theme.accentDeep);
 
-    context.font = '600 17px system-ui, sans-serif';
+    context.font = canvasFont(theme, 600, 17);
     context.textBaseline = 'middle';
-    context.fillStyle = '#1f5fbf';
+    context.fillStyle = theme.accent;
     context.beginPath();
     context.arc(22, 22, 8, 0, 2 * Math.PI);
     context.fill();
-    context.fillStyle = '#1a1a1a';
+    context.fillStyle = theme.ink;
     context.fillText('impacts located on the dense output', 38, 22);
     context.beginPath();
     context.arc(22, 50, 8, 0, 2 * Math.PI);
-    context.strokeStyle = '#d9480f';
+    context.strokeStyle = theme.contrast;
     context.lineWidth = 3;
     context.stroke();
     context.fillText('naive: step, detect penetration, reflect', 38, 50);
   },
   plots: [
-    { kind: 'series', id: 'energy', title: 'Energy per unit mass', columns: ['E', 'naive_E'], labels: ['E, located impacts', 'E, naive method'], yLabel: 'E (J/kg)', window: 30 },
-    { kind: 'series', id: 'second-integral', title: 'Second integral K', columns: ['K', 'naive_K'], labels: ['K, located impacts', 'K, naive method'], yLabel: 'K (m³/s²)', window: 30 },
+    {
+      kind: 'series',
+      id: 'energy',
+      title: 'Energy per unit mass',
+      columns: ['E', 'naive_E'],
+      labels: ['E, located impacts', 'E, naive method'],
+      yLabel: 'E (J/kg)',
+      window: 30,
+    },
+    {
+      kind: 'series',
+      id: 'second-integral',
+      title: 'Second integral K',
+      columns: ['K', 'naive_K'],
+      labels: ['K, located impacts', 'K, naive method'],
+      yLabel: 'K (m³/s²)',
+      window: 30,
+    },
     { kind: 'drift', id: 'drift', title: 'Invariant drift (located)', columns: ['E', 'K'] },
     { kind: 'series', id: 'position', title: 'Height and position', columns: ['y', 'x'], yLabel: 'm', window: 15 },
   ],
@@ -96,4 +119,4 @@ export const view: ModelView<BallParams, BallAnalysis> = {
       it only stays constant if every reflection happens at the true impact point.
       ${p.e < 1 ? '<br><b>Here e &lt; 1, so neither E nor K is conserved.</b>' : ''}</p>`;
   },
-};
+});

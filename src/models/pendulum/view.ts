@@ -1,5 +1,5 @@
 import { formatNumber } from '../../ui/dom';
-import type { ModelView, ViewContext } from '../../ui/modelView';
+import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle } from '../../ui/stage';
 import { canvasFont, translucent } from '../../ui/theme';
 import {
@@ -40,7 +40,7 @@ function nearSeparatrix(p: PendulumParams): boolean {
   return p.A > 0 || pendulumEnergy(p.g, p.L, p.theta0, p.omega0) >= 0.2 * 2 * p.g * p.L;
 }
 
-export function createView({ theme }: ViewContext<PendulumParams>): ModelView<PendulumParams, PendulumAnalysis> {
+export const createView: ViewFactory<PendulumParams, PendulumAnalysis> = ({ theme }) => {
   const trail = translucent(theme.accent, 0.3);
   // Plots ask for their layout on every redraw; the separatrix changes only with the parameters.
   let separatrix: { params: PendulumParams; shape: Record<string, unknown> } | null = null;
@@ -222,4 +222,4 @@ export function createView({ theme }: ViewContext<PendulumParams>): ModelView<Pe
       </ul>`;
     },
   };
-}
+};
