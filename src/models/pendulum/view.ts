@@ -102,14 +102,10 @@ export const createView: ViewFactory<PendulumParams, PendulumAnalysis> = ({ them
       context.stroke();
       context.fillStyle = theme.contrast;
       context.font = canvasFont(theme, 600, 17);
-      context.textAlign = 'center';
+      // The label sits across the vertical from the rod, where neither the arc nor the rod can cover it.
+      context.textAlign = shown >= 0 ? 'right' : 'left';
       context.textBaseline = 'middle';
-      const labelAngle = Math.PI / 2 - shown / 2;
-      context.fillText(
-        `θ = ${signedDegrees(shown)}`,
-        px + (arcRadius + 34) * Math.cos(labelAngle),
-        py + (arcRadius + 22) * Math.sin(labelAngle),
-      );
+      context.fillText(`θ = ${signedDegrees(shown)}`, px + (shown >= 0 ? -10 : 10), py + 0.8 * arcRadius);
 
       context.strokeStyle = theme.dark;
       context.lineCap = 'round';
