@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { type RunResult, runModel } from '../../src/engine/run';
+import { type RunResult, runModel } from '../../engine/run';
 import {
   ellipticK,
   pendulum,
@@ -8,7 +8,7 @@ import {
   pendulumParams,
   separatrixRate,
   wrapAngle,
-} from '../../src/models/pendulum/model';
+} from './model';
 
 const defaults = pendulumParams.defaults;
 const solver = pendulum.solverDefaults;
