@@ -61,7 +61,7 @@ export class ParamControl {
       if (event.key === 'Enter') this.commit(field.value);
     });
     this.field = field;
-    const range = h('span', { id: `${id}-range`, class: 'range', text: `${spec.min} … ${spec.max}` });
+    const range = h('span', { id: `${id}-range`, class: 'range', text: `${shownBound(spec.min)} … ${shownBound(spec.max)}` });
     if (spec.kind === 'text') {
       this.element = h('div', { class: 'param' }, label, field);
       return;
@@ -144,4 +144,9 @@ export class ParamControl {
     const rounded = Number((Math.round(value / step) * step).toPrecision(12));
     return Math.min(max, Math.max(min, rounded));
   }
+}
+
+/** A range's end as a reader wants it: six significant digits (π as 3.14159, not 3.141592653589793). */
+function shownBound(value: number | undefined): string {
+  return value === undefined ? '?' : String(Number(value.toPrecision(6)));
 }
