@@ -5,6 +5,7 @@ import { heatPlate } from './heat-plate/model';
 import { kuramoto } from './kuramoto/model';
 import { powerGrid } from './power-grid/model';
 import { parabolaBall } from './parabola-ball/model';
+import { pendulum } from './pendulum/model';
 import { pulleyChaos } from './pulley-chaos/model';
 
 export interface ModelEntry {
@@ -28,6 +29,7 @@ function entry<P extends ParamValues, A extends Analysis>(
 export const entries: readonly ModelEntry[] = [
   entry(parabolaBall, () => import('./parabola-ball/view').then((m) => m.createView)),
   entry(pulleyChaos, () => import('./pulley-chaos/view').then((m) => m.createView)),
+  entry(pendulum, () => import('./pendulum/view').then((m) => m.createView)),
   entry(kuramoto, () => import('./kuramoto/view').then((m) => m.createView)),
   entry(powerGrid, () => import('./power-grid/view').then((m) => m.createView)),
   entry(heatPlate, () => import('./heat-plate/view').then((m) => m.createView)),
