@@ -21,7 +21,6 @@ function report(line: string): void {
   results.push(line);
 }
 
-
 /** The same problems in Python, for scipy's solvers in the same run. */
 const PYTHON_PROBLEMS = {
   pulley: `
@@ -41,8 +40,13 @@ y0 = [0.994, 0, 0, -2.00158510637908252240537862224]`,
 };
 
 /** y(20) of the pulley's 'complex' run from mpmath.odefun (Taylor series) at 24 significant digits. */
-const PULLEY_TRUTH_T20 = [-1.233087818201913902, -0.69124199891070071228, -0.39780635996650786228, -1.7462433033813853534];
-const complex = applyPreset(pulleyChaos.params, pulleyChaos.presets.find((p) => p.name === 'complex')!);
+const PULLEY_TRUTH_T20 = [
+  -1.233087818201913902, -0.69124199891070071228, -0.39780635996650786228, -1.7462433033813853534,
+];
+const complex = applyPreset(
+  pulleyChaos.params,
+  pulleyChaos.presets.find((p) => p.name === 'complex')!,
+);
 
 // --- 1. Engine throughput against a hand-written loop, through the command line ---------------------
 throughputBench(report);
@@ -55,7 +59,9 @@ throughputBench(report);
   // errors measured here. No double-precision run gets closer than about 1e-12 at t = 20, where
   // the chaos has amplified round-off by ~1e4: the lines below print that floor.
   const truth = PULLEY_TRUTH_T20;
-  report(`\nwork–precision, pulley 'complex' preset, t = 0…${tEnd} (error: max |Δy| at t = ${tEnd} against a 24-digit Taylor-series reference):`);
+  report(
+    `\nwork–precision, pulley 'complex' preset, t = 0…${tEnd} (error: max |Δy| at t = ${tEnd} against a 24-digit Taylor-series reference):`,
+  );
   const tolerances = Array.from({ length: 19 }, (_, i) => 10 ** -(5 + i / 2));
   const curves = new Map<string, [number, number][]>();
   const endError = (solver: SolverSettings): [number, number] => {
@@ -64,15 +70,23 @@ throughputBench(report);
     return [Math.max(...end.map((v, i) => Math.abs(v - truth[i]!))), run.stats.evaluations!];
   };
   for (const method of ['dopri5', 'dop853', 'vern7', 'vern9'] as MethodName[]) {
-    curves.set(method, tolerances.map((tol) => endError({ method, rtol: tol, atol: tol, dt: 0 })));
+    curves.set(
+      method,
+      tolerances.map((tol) => endError({ method, rtol: tol, atol: tol, dt: 0 })),
+    );
   }
-  curves.set('rk4', [0.02, 0.01, 0.005, 0.0025, 0.00125].map((dt) => endError({ method: 'rk4', rtol: 1, atol: 1, dt })));
+  curves.set(
+    'rk4',
+    [0.02, 0.01, 0.005, 0.0025, 0.00125].map((dt) => endError({ method: 'rk4', rtol: 1, atol: 1, dt })),
+  );
   const scipy = scipyWorkPrecision('pulley', 'DOP853', tEnd, truth, tolerances);
   if (scipy) curves.set('scipy DOP853', scipy);
   const targets = [1e-4, 1e-6, 1e-8, 1e-9, 1e-10, 1e-11];
   report(`  evaluations for error  ${targets.map((target) => target.toExponential(0).padStart(7)).join('')}`);
   for (const [method, points] of curves) {
-    report(`    ${method.padEnd(20)}${targets.map((target) => count(evaluationsAt(points, target)).padStart(7)).join('')}`);
+    report(
+      `    ${method.padEnd(20)}${targets.map((target) => count(evaluationsAt(points, target)).padStart(7)).join('')}`,
+    );
   }
   const floor = (points: [number, number][]) => Math.min(...points.map(([error]) => error)).toExponential(1);
   report(`  smallest error reached: ${[...curves].map(([method, points]) => `${method} ${floor(points)}`).join(', ')}`);
@@ -80,14 +94,20 @@ throughputBench(report);
     for (const target of [1e-6, 1e-8]) {
       const ours = evaluationsAt(curves.get('dop853')!, target);
       const theirs = evaluationsAt(scipy, target);
-      report(`  DOP853 against scipy's DOP853 at error ${target.toExponential(0)}: ${ours} / ${theirs} evaluations = ${(ours / theirs).toFixed(2)}× (goal ≤ 1)`);
+      report(
+        `  DOP853 against scipy's DOP853 at error ${target.toExponential(0)}: ${ours} / ${theirs} evaluations = ${(ours / theirs).toFixed(2)}× (goal ≤ 1)`,
+      );
     }
     for (const method of ['vern7', 'vern9']) {
       for (const target of [1e-10, 1e-11]) {
         const ours = evaluationsAt(curves.get(method)!, target);
         const theirs = evaluationsAt(scipy, target);
-        const ratio = Number.isNaN(theirs) ? `scipy's DOP853 does not reach it (smallest error ${floor(scipy)})` : `${(ours / theirs).toFixed(2)}×`;
-        report(`  ${method} against scipy's DOP853 at error ${target.toExponential(0)}: ${count(ours)} / ${count(theirs)} evaluations = ${ratio} (goal ≤ 0.9)`);
+        const ratio = Number.isNaN(theirs)
+          ? `scipy's DOP853 does not reach it (smallest error ${floor(scipy)})`
+          : `${(ours / theirs).toFixed(2)}×`;
+        report(
+          `  ${method} against scipy's DOP853 at error ${target.toExponential(0)}: ${count(ours)} / ${count(theirs)} evaluations = ${ratio} (goal ≤ 0.9)`,
+        );
       }
     }
   } else {
@@ -100,7 +120,9 @@ throughputBench(report);
   const { y0: start, derivative } = arenstorf;
   const period = ARENSTORF_PERIOD;
   const tolerances = Array.from({ length: 17 }, (_, i) => 10 ** -(6 + i / 2));
-  report('\nArenstorf orbit, one period, error max |Δy| at the period (issue: scipy DOP853 ≈ 4,300 evaluations at 1.5e-9, RK45 ≈ 19,000 at 3.6e-9):');
+  report(
+    '\nArenstorf orbit, one period, error max |Δy| at the period (issue: scipy DOP853 ≈ 4,300 evaluations at 1.5e-9, RK45 ≈ 19,000 at 3.6e-9):',
+  );
   for (const [method, scipyMethod, target] of [
     ['dop853', 'DOP853', 1.5e-9],
     ['dopri5', 'RK45', 3.6e-9],
@@ -114,7 +136,10 @@ throughputBench(report);
     const ours = evaluationsAt(points, target);
     const scipy = scipyWorkPrecision('arenstorf', scipyMethod, period, Array.from(start), tolerances);
     const theirs = scipy ? evaluationsAt(scipy, target) : Number.NaN;
-    report(`  ${method}: ${ours} evaluations at ${target.toExponential(1)}` + (scipy ? `; scipy ${scipyMethod} ${theirs}: ${(ours / theirs).toFixed(2)}×` : ' (scipy not installed)'));
+    report(
+      `  ${method}: ${ours} evaluations at ${target.toExponential(1)}` +
+        (scipy ? `; scipy ${scipyMethod} ${theirs}: ${(ours / theirs).toFixed(2)}×` : ' (scipy not installed)'),
+    );
   }
 }
 
@@ -124,7 +149,9 @@ throughputBench(report);
   const start = performance.now();
   const run = runModel(pulleyChaos, params, { tEnd: 1000, every: 1, solver: pulleyChaos.solverDefaults });
   const ms = performance.now() - start;
-  report(`\npulley defaults (${pulleyChaos.solverDefaults.method}, rtol ${pulleyChaos.solverDefaults.rtol}), t = 0…1000: max |ΔH/H| = ${run.invariants.H!.largest.toExponential(2)} (goal < 1e-8), ${run.stats.evaluations} evaluations, ${(1000 / (ms / 1000)).toFixed(0)}× real time`);
+  report(
+    `\npulley defaults (${pulleyChaos.solverDefaults.method}, rtol ${pulleyChaos.solverDefaults.rtol}), t = 0…1000: max |ΔH/H| = ${run.invariants.H!.largest.toExponential(2)} (goal < 1e-8), ${run.stats.evaluations} evaluations, ${(1000 / (ms / 1000)).toFixed(0)}× real time`,
+  );
 }
 
 heatPlateBench(report);
@@ -160,7 +187,13 @@ function evaluationsAt(points: [number, number][], target: number): number {
 }
 
 /** scipy's solver on the same problem (error max |Δy| at tEnd against `truth`), when python3 with scipy is here. */
-function scipyWorkPrecision(problem: keyof typeof PYTHON_PROBLEMS, method: string, tEnd: number, truth: number[], tolerances: number[]): [number, number][] | null {
+function scipyWorkPrecision(
+  problem: keyof typeof PYTHON_PROBLEMS,
+  method: string,
+  tEnd: number,
+  truth: number[],
+  tolerances: number[],
+): [number, number][] | null {
   const script = `
 import json, sys
 from scipy.integrate import solve_ivp
@@ -170,7 +203,9 @@ for tol in json.loads(sys.argv[2]):
     r = solve_ivp(f, (0, ${tEnd}), y0, method='${method}', rtol=tol, atol=tol)
     out.append([max(abs(r.y[i, -1] - truth[i]) for i in range(4)), int(r.nfev)])
 print(json.dumps(out))`;
-  const result = spawnSync('python3', ['-c', script, JSON.stringify(truth), JSON.stringify(tolerances)], { encoding: 'utf8' });
+  const result = spawnSync('python3', ['-c', script, JSON.stringify(truth), JSON.stringify(tolerances)], {
+    encoding: 'utf8',
+  });
   if (result.status !== 0) return null;
   return JSON.parse(result.stdout) as [number, number][];
 }

@@ -30,7 +30,9 @@ const PAGES = [
 function watchFrames() {
   window.benchLongTasks = [];
   window.benchFrames = 0;
-  new PerformanceObserver((list) => list.getEntries().forEach((entry) => window.benchLongTasks.push(entry.duration))).observe({
+  new PerformanceObserver((list) =>
+    list.getEntries().forEach((entry) => window.benchLongTasks.push(entry.duration)),
+  ).observe({
     entryTypes: ['longtask'],
   });
   const count = () => {
@@ -53,7 +55,11 @@ async function measure(page, ms) {
   await page.waitForTimeout(ms);
   const end = await read();
   const seconds = (end.time - start.time) / 1000;
-  return { fps: (end.frames - start.frames) / seconds, longTasks: end.longTasks, simRate: (end.simTime - start.simTime) / seconds };
+  return {
+    fps: (end.frames - start.frames) / seconds,
+    longTasks: end.longTasks,
+    simRate: (end.simTime - start.simTime) / seconds,
+  };
 }
 
 async function openWarm(browser, query, ready) {
@@ -127,7 +133,9 @@ try {
     await page.getByTestId('sweep-t_end').press('Enter');
     const one = await sweepSeconds(page, 1);
     const two = await sweepSeconds(page, 2);
-    console.log(`  kuramoto sweep of 20 K values (N = 2000, t = 100): ${one.toFixed(2)} s on one worker, ${two.toFixed(2)} s on two = ${(one / two).toFixed(2)}× faster`);
+    console.log(
+      `  kuramoto sweep of 20 K values (N = 2000, t = 100): ${one.toFixed(2)} s on one worker, ${two.toFixed(2)} s on two = ${(one / two).toFixed(2)}× faster`,
+    );
   }
 } finally {
   await browser?.close();

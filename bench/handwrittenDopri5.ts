@@ -3,7 +3,14 @@
  * hand, with every stage unrolled, the same error norm and the same PI controller as the engine.
  * It exists only to be measured against; nothing in the lab uses it.
  */
-export function handwrittenPulleyDopri5(omega: number, y0: readonly number[], tEnd: number, rtol: number, atol: number, h0: number) {
+export function handwrittenPulleyDopri5(
+  omega: number,
+  y0: readonly number[],
+  tEnd: number,
+  rtol: number,
+  atol: number,
+  h0: number,
+) {
   const w2 = omega * omega;
   const n = 4;
   const y = Float64Array.from(y0);
@@ -42,19 +49,40 @@ export function handwrittenPulleyDopri5(omega: number, y0: readonly number[], tE
     for (let i = 0; i < n; i++) z[i] = y[i]! + h * ((44 / 45) * k1[i]! - (56 / 15) * k2[i]! + (32 / 9) * k3[i]!);
     f(z, k4);
     for (let i = 0; i < n; i++)
-      z[i] = y[i]! + h * ((19372 / 6561) * k1[i]! - (25360 / 2187) * k2[i]! + (64448 / 6561) * k3[i]! - (212 / 729) * k4[i]!);
+      z[i] =
+        y[i]! +
+        h * ((19372 / 6561) * k1[i]! - (25360 / 2187) * k2[i]! + (64448 / 6561) * k3[i]! - (212 / 729) * k4[i]!);
     f(z, k5);
     for (let i = 0; i < n; i++)
-      z[i] = y[i]! + h * ((9017 / 3168) * k1[i]! - (355 / 33) * k2[i]! + (46732 / 5247) * k3[i]! + (49 / 176) * k4[i]! - (5103 / 18656) * k5[i]!);
+      z[i] =
+        y[i]! +
+        h *
+          ((9017 / 3168) * k1[i]! -
+            (355 / 33) * k2[i]! +
+            (46732 / 5247) * k3[i]! +
+            (49 / 176) * k4[i]! -
+            (5103 / 18656) * k5[i]!);
     f(z, k6);
     for (let i = 0; i < n; i++)
-      yNew[i] = y[i]! + h * ((35 / 384) * k1[i]! + (500 / 1113) * k3[i]! + (125 / 192) * k4[i]! - (2187 / 6784) * k5[i]! + (11 / 84) * k6[i]!);
+      yNew[i] =
+        y[i]! +
+        h *
+          ((35 / 384) * k1[i]! +
+            (500 / 1113) * k3[i]! +
+            (125 / 192) * k4[i]! -
+            (2187 / 6784) * k5[i]! +
+            (11 / 84) * k6[i]!);
     f(yNew, k7);
     let sum = 0;
     for (let i = 0; i < n; i++) {
       const e =
         h *
-        ((-71 / 57600) * k1[i]! + (71 / 16695) * k3[i]! - (71 / 1920) * k4[i]! + (17253 / 339200) * k5[i]! - (22 / 525) * k6[i]! + (1 / 40) * k7[i]!);
+        ((-71 / 57600) * k1[i]! +
+          (71 / 16695) * k3[i]! -
+          (71 / 1920) * k4[i]! +
+          (17253 / 339200) * k5[i]! -
+          (22 / 525) * k6[i]! +
+          (1 / 40) * k7[i]!);
       const scale = atol + rtol * Math.max(Math.abs(y[i]!), Math.abs(yNew[i]!));
       sum += (e / scale) ** 2;
     }

@@ -8,7 +8,6 @@ import { best } from './timing';
 
 type Report = (line: string) => void;
 
-
 const dirichlet = (temperature: number) => ({ kind: 'dirichlet' as const, temperature, flux: 0, beta: 0, ambient: 0 });
 const hotBase: Boundaries = { left: dirichlet(0), right: dirichlet(0), bottom: dirichlet(100), top: dirichlet(0) };
 
@@ -50,7 +49,9 @@ export function heatPlateBench(report: Report): void {
     }
     report(`\nheat plate, explicit step on 513² (5-point stencil, all boundary rows):`);
     report(`  triad a = b + s·c over the same length: ${triadTime.toFixed(2)} ms (baseline 1.00×)`);
-    report(`  explicit kernel: ${kernelTime.toFixed(2)} ms, ${(triadTime / kernelTime).toFixed(2)}× the triad's speed (goal ≥ 0.3×)`);
+    report(
+      `  explicit kernel: ${kernelTime.toFixed(2)} ms, ${(triadTime / kernelTime).toFixed(2)}× the triad's speed (goal ≥ 0.3×)`,
+    );
   }
 
   // --- multigrid V-cycles per step at Fo = 100 -------------------------------------------------------------
@@ -58,17 +59,31 @@ export function heatPlateBench(report: Report): void {
   for (const n of [129, 257, 513]) {
     const { op, b, x } = system(n, 100);
     const cold = new Multigrid(op).solve(x, b, 1e-8, 50);
-    const params = { ...plateParams.defaults, nx: n, ny: n, dt: (100 * (1 / (n - 1)) ** 2) / 1e-4, scheme: 'crank-nicolson' as const };
+    const params = {
+      ...plateParams.defaults,
+      nx: n,
+      ny: n,
+      dt: (100 * (1 / (n - 1)) ** 2) / 1e-4,
+      scheme: 'crank-nicolson' as const,
+    };
     const plate = new FieldSimulation(heatPlate, params, heatPlate.create(params), { every: 0 });
     plate.advanceTo(2 * plate.dt);
-    report(`  ${n}²: cold ${cold.iterations} cycles (residual ${cold.residual.toExponential(1)}), warm ${plate.observables[3]} cycles (goal ≤ 8–10)`);
+    report(
+      `  ${n}²: cold ${cold.iterations} cycles (residual ${cold.residual.toExponential(1)}), warm ${plate.observables[3]} cycles (goal ≤ 8–10)`,
+    );
   }
 
   // --- cold solves to 1e-8 on 511² unknowns at Fo = 100 ----------------------------------------------------
   {
     const n = 513;
     const work = new SolverWorkspace(n * n);
-    const timed = (solve: (x: Float64Array, b: Float64Array, op: GridOperator) => { iterations: number; residual: number; converged: boolean }) => {
+    const timed = (
+      solve: (
+        x: Float64Array,
+        b: Float64Array,
+        op: GridOperator,
+      ) => { iterations: number; residual: number; converged: boolean },
+    ) => {
       const { op, b, x } = system(n, 100);
       const start = performance.now();
       const result = solve(x, b, op);
@@ -87,11 +102,19 @@ export function heatPlateBench(report: Report): void {
     const rate = jacobiRun.residual ** (1 / jacobiRun.iterations);
     const jacobiIterations = Math.log(1e-8) / Math.log(rate);
     const jacobiMs = (jacobiRun.ms / jacobiRun.iterations) * jacobiIterations;
-    report(`\ncold solve to 1e-8 on 511² unknowns at Fo = 100 (issue's scale: Jacobi seconds, optimal SOR ≈ 200 ms, CG ≈ 0.6 s, multigrid ≈ 50 ms):`);
+    report(
+      `\ncold solve to 1e-8 on 511² unknowns at Fo = 100 (issue's scale: Jacobi seconds, optimal SOR ≈ 200 ms, CG ≈ 0.6 s, multigrid ≈ 50 ms):`,
+    );
     report(`  multigrid  ${multigrid.ms.toFixed(0)} ms, ${multigrid.iterations} V-cycles (baseline 1.00×)`);
-    report(`  CG         ${cg.ms.toFixed(0)} ms, ${cg.iterations} iterations, ${(cg.ms / multigrid.ms).toFixed(1)}× multigrid's time`);
-    report(`  SOR ω=${omega.toFixed(4)} ${sor.ms.toFixed(0)} ms, ${sor.iterations} sweeps, ${(sor.ms / multigrid.ms).toFixed(1)}× multigrid's time`);
-    report(`  Jacobi     ≈ ${(jacobiMs / 1000).toFixed(1)} s (≈ ${Math.round(jacobiIterations)} sweeps, extrapolated from ${jacobiRun.iterations}), ${(jacobiMs / multigrid.ms).toFixed(0)}× multigrid's time`);
+    report(
+      `  CG         ${cg.ms.toFixed(0)} ms, ${cg.iterations} iterations, ${(cg.ms / multigrid.ms).toFixed(1)}× multigrid's time`,
+    );
+    report(
+      `  SOR ω=${omega.toFixed(4)} ${sor.ms.toFixed(0)} ms, ${sor.iterations} sweeps, ${(sor.ms / multigrid.ms).toFixed(1)}× multigrid's time`,
+    );
+    report(
+      `  Jacobi     ≈ ${(jacobiMs / 1000).toFixed(1)} s (≈ ${Math.round(jacobiIterations)} sweeps, extrapolated from ${jacobiRun.iterations}), ${(jacobiMs / multigrid.ms).toFixed(0)}× multigrid's time`,
+    );
   }
 
   // --- a warm Crank–Nicolson step with multigrid against explicit steps -----------------------------------
@@ -112,10 +135,15 @@ export function heatPlateBench(report: Report): void {
       let cnStep = Number.POSITIVE_INFINITY;
       for (let round = 0; round < 12; round++) {
         explicitStep = Math.min(explicitStep, best(1, () => explicit.advanceTo(explicit.t + 10 * limit)) / 10);
-        cnStep = Math.min(cnStep, best(1, () => cn.advanceTo(cn.t + dt)));
+        cnStep = Math.min(
+          cnStep,
+          best(1, () => cn.advanceTo(cn.t + dt)),
+        );
       }
       const work = fourier <= 0.25 ? 'SOR sweeps' : 'V-cycles';
-      report(`${n === 257 && fourier === 0.25 ? '\n' : ''}warm Crank–Nicolson + multigrid step on ${n}² at Fo = ${fourier}: ${(cnStep / explicitStep).toFixed(1)} explicit steps' time, ${cn.observables[3]} ${work} (goal ≤ about 10)`);
+      report(
+        `${n === 257 && fourier === 0.25 ? '\n' : ''}warm Crank–Nicolson + multigrid step on ${n}² at Fo = ${fourier}: ${(cnStep / explicitStep).toFixed(1)} explicit steps' time, ${cn.observables[3]} ${work} (goal ≤ about 10)`,
+      );
     }
   }
 }

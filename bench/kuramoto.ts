@@ -62,15 +62,21 @@ export async function kuramotoSweepBench(report: Report): Promise<void> {
     every: kuramoto.defaults.every,
     observable: 'r',
   }));
-  const counts = [...new Set([1, 2, Math.min(4, availableParallelism())])].filter((count) => count <= Math.max(2, availableParallelism()));
-  report(`Kuramoto sweep, 20 values of K (N = 2000, t = 100), ${availableParallelism()} cores (goal: the time scales down with the workers):`);
+  const counts = [...new Set([1, 2, Math.min(4, availableParallelism())])].filter(
+    (count) => count <= Math.max(2, availableParallelism()),
+  );
+  report(
+    `Kuramoto sweep, 20 values of K (N = 2000, t = 100), ${availableParallelism()} cores (goal: the time scales down with the workers):`,
+  );
   let single = 0;
   for (const count of counts) {
     const start = performance.now();
     await new SweepPool(count, threads).run(jobs);
     const seconds = (performance.now() - start) / 1000;
     if (count === 1) single = seconds;
-    report(`  ${count} worker${count > 1 ? 's' : ' '}: ${seconds.toFixed(2)} s${count > 1 ? `, ${(single / seconds).toFixed(2)}× faster than one` : ''}`);
+    report(
+      `  ${count} worker${count > 1 ? 's' : ' '}: ${seconds.toFixed(2)} s${count > 1 ? `, ${(single / seconds).toFixed(2)}× faster than one` : ''}`,
+    );
   }
 }
 
@@ -80,7 +86,11 @@ export function kuramotoBench(report: Report): void {
     const system = kuramoto.create(params);
     const y0 = system.initialState();
     const dt = 0.05;
-    const stepper = new ExplicitRungeKutta(methods.rk4, system.derivative, y0.length, { rtol: 1e-6, atol: 1e-8, fixedStep: dt });
+    const stepper = new ExplicitRungeKutta(methods.rk4, system.derivative, y0.length, {
+      rtol: 1e-6,
+      atol: 1e-8,
+      fixedStep: dt,
+    });
     stepper.reset(0, y0);
     const { omega } = oscillatorsOf(params);
     const hand = handwrittenStepper(omega, 2);
@@ -89,11 +99,23 @@ export function kuramotoBench(report: Report): void {
     let engineMs = Number.POSITIVE_INFINITY;
     let handMs = Number.POSITIVE_INFINITY;
     for (let round = 0; round < 5; round++) {
-      engineMs = Math.min(engineMs, best(1, () => { for (let s = 0; s < steps; s++) stepper.step(Number.POSITIVE_INFINITY); }) / steps);
-      handMs = Math.min(handMs, best(1, () => { for (let s = 0; s < steps; s++) hand(theta, dt); }) / steps);
+      engineMs = Math.min(
+        engineMs,
+        best(1, () => {
+          for (let s = 0; s < steps; s++) stepper.step(Number.POSITIVE_INFINITY);
+        }) / steps,
+      );
+      handMs = Math.min(
+        handMs,
+        best(1, () => {
+          for (let s = 0; s < steps; s++) hand(theta, dt);
+        }) / steps,
+      );
     }
     report('\nKuramoto mean field, N = 100,000, one RK4 step (goal: engine ≥ 0.5× the hand-written loop):');
-    report(`  engine ${engineMs.toFixed(1)} ms, hand-written ${handMs.toFixed(1)} ms: ${(handMs / engineMs).toFixed(2)}×`);
+    report(
+      `  engine ${engineMs.toFixed(1)} ms, hand-written ${handMs.toFixed(1)} ms: ${(handMs / engineMs).toFixed(2)}×`,
+    );
   }
   {
     const n = 1000;
@@ -105,10 +127,23 @@ export function kuramotoBench(report: Report): void {
     let fastMs = Number.POSITIVE_INFINITY;
     let pairMs = Number.POSITIVE_INFINITY;
     for (let round = 0; round < 3; round++) {
-      fastMs = Math.min(fastMs, best(5, () => { for (let e = 0; e < evaluations * 10; e++) system.derivative(0, theta, out); }) / (evaluations * 10));
-      pairMs = Math.min(pairMs, best(1, () => { for (let e = 0; e < evaluations; e++) pairwiseCoupling(theta, n, 'all', 2, 1, out); }) / evaluations);
+      fastMs = Math.min(
+        fastMs,
+        best(5, () => {
+          for (let e = 0; e < evaluations * 10; e++) system.derivative(0, theta, out);
+        }) /
+          (evaluations * 10),
+      );
+      pairMs = Math.min(
+        pairMs,
+        best(1, () => {
+          for (let e = 0; e < evaluations; e++) pairwiseCoupling(theta, n, 'all', 2, 1, out);
+        }) / evaluations,
+      );
     }
     report('Kuramoto N = 1000, one evaluation of the coupling (goal: mean field ≥ 100× faster than pairwise):');
-    report(`  mean field ${(fastMs * 1000).toFixed(1)} µs, pairwise O(N²) ${(pairMs * 1000).toFixed(0)} µs: ${(pairMs / fastMs).toFixed(0)}×`);
+    report(
+      `  mean field ${(fastMs * 1000).toFixed(1)} µs, pairwise O(N²) ${(pairMs * 1000).toFixed(0)} µs: ${(pairMs / fastMs).toFixed(0)}×`,
+    );
   }
 }

@@ -10,14 +10,26 @@ const [width, height] = size.split('x').map(Number);
 const url = `http://127.0.0.1:${process.env.SIMLAB_PORT ?? 4173}/${query}`;
 const browser = await chromium.launch({
   executablePath: findChromium() ?? '/usr/bin/chromium',
-  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  args: [
+    '--no-sandbox',
+    '--disable-gpu',
+    '--disable-quic',
+    '--no-first-run',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+  ],
 });
 const inFrame = mode === 'iframe';
-const page = await browser.newPage({ viewport: inFrame ? { width: width + 40, height: height + 40 } : { width, height } });
+const page = await browser.newPage({
+  viewport: inFrame ? { width: width + 40, height: height + 40 } : { width, height },
+});
 page.on('console', (message) => console.log(`console.${message.type()}: ${message.text()}`));
 page.on('pageerror', (error) => console.log(`pageerror: ${error.message}`));
 if (inFrame) {
-  await page.setContent(`<body style="margin:20px;background:#888"><iframe src="${url}" width="${width}" height="${height}" style="border:0;background:#fff"></iframe></body>`);
+  await page.setContent(
+    `<body style="margin:20px;background:#888"><iframe src="${url}" width="${width}" height="${height}" style="border:0;background:#fff"></iframe></body>`,
+  );
 } else {
   await page.goto(url);
 }

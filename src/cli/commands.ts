@@ -17,7 +17,9 @@ export interface CommandResult {
 class UsageError extends Error {}
 
 /** The solver flags, one per solver setting: `--method a|b|c`, then `--name NAME` for the numeric ones. */
-const SOLVER_USAGE = solverSpecs.map((spec) => `[--${spec.name} ${spec.choices ? spec.choices.join('|') : spec.name.toUpperCase()}]`).join(' ');
+const SOLVER_USAGE = solverSpecs
+  .map((spec) => `[--${spec.name} ${spec.choices ? spec.choices.join('|') : spec.name.toUpperCase()}]`)
+  .join(' ');
 
 const USAGE = `usage: simlab list
        simlab run <model> [--set name=value]... [--preset NAME] [--t-end T] [--every DT]
@@ -35,7 +37,8 @@ export function runCommand(argv: readonly string[]): CommandResult {
     const [command, ...rest] = argv;
     if (command === 'list') return ok(`${JSON.stringify(models.map(describeModel), null, 2)}\n`);
     if (command === 'run') return run(rest);
-    if (command === undefined || command === '--help' || command === '-h' || command === 'help') return ok(`${USAGE}\n`);
+    if (command === undefined || command === '--help' || command === '-h' || command === 'help')
+      return ok(`${USAGE}\n`);
     throw new UsageError(`unknown command '${command}': use list, run or sweep`);
   } catch (error) {
     return failure(error);
@@ -47,7 +50,11 @@ export function runCommand(argv: readonly string[]): CommandResult {
  * observable, spread over a pool of workers (`spawn` makes one: a worker thread, or in tests an
  * in-process stand-in).
  */
-export async function runSweepCommand(args: readonly string[], spawn: () => SweepPort, defaultWorkers: number): Promise<CommandResult> {
+export async function runSweepCommand(
+  args: readonly string[],
+  spawn: () => SweepPort,
+  defaultWorkers: number,
+): Promise<CommandResult> {
   try {
     return await sweep(args, spawn, defaultWorkers);
   } catch (error) {
@@ -56,7 +63,8 @@ export async function runSweepCommand(args: readonly string[], spawn: () => Swee
 }
 
 function failure(error: unknown): CommandResult {
-  if (error instanceof UsageError || error instanceof ParamError) return { stdout: '', stderr: `simlab: ${error.message}`, code: 2 };
+  if (error instanceof UsageError || error instanceof ParamError)
+    return { stdout: '', stderr: `simlab: ${error.message}`, code: 2 };
   const message = error instanceof Error ? error.message : String(error);
   return { stdout: '', stderr: `simlab: internal error: ${message}`, code: 1 };
 }
@@ -92,7 +100,13 @@ function describeModel(model: Model) {
 }
 
 function describeMethod(method: MethodEntry) {
-  return { name: method.name, label: method.label, steps: method.stepControl, formulation: method.formulation, settings: method.settings };
+  return {
+    name: method.name,
+    label: method.label,
+    steps: method.stepControl,
+    formulation: method.formulation,
+    settings: method.settings,
+  };
 }
 
 interface RunArguments {
@@ -107,19 +121,29 @@ const VALUE_OPTIONS = ['--preset', '--t-end', '--every', ...SOLVER_OPTIONS, '--f
 /** Options that switch on an extra output: the heat plate's final field, every phase of the Kuramoto ring. */
 const FLAG_OPTIONS = ['--field', '--state'];
 
-function parseArguments(command: string, args: readonly string[], valueOptions: readonly string[], flagOptions: readonly string[]): RunArguments {
+function parseArguments(
+  command: string,
+  args: readonly string[],
+  valueOptions: readonly string[],
+  flagOptions: readonly string[],
+): RunArguments {
   const [modelId, ...rest] = args;
-  if (modelId === undefined || modelId.startsWith('--')) throw new UsageError(`${command} needs a model id: see simlab list`);
+  if (modelId === undefined || modelId.startsWith('--'))
+    throw new UsageError(`${command} needs a model id: see simlab list`);
   const sets: [string, string][] = [];
   const options = new Map<string, string>();
   for (let i = 0; i < rest.length; i++) {
     const arg = rest[i]!;
-    const [flag, inline] = arg.includes('=') && arg.startsWith('--') ? [arg.slice(0, arg.indexOf('=')), arg.slice(arg.indexOf('=') + 1)] : [arg, undefined];
+    const [flag, inline] =
+      arg.includes('=') && arg.startsWith('--')
+        ? [arg.slice(0, arg.indexOf('=')), arg.slice(arg.indexOf('=') + 1)]
+        : [arg, undefined];
     if (flagOptions.includes(flag) && inline === undefined) {
       options.set(flag, 'true');
       continue;
     }
-    if (flag !== '--set' && !valueOptions.includes(flag)) throw new UsageError(`unknown option '${arg}' for ${command}`);
+    if (flag !== '--set' && !valueOptions.includes(flag))
+      throw new UsageError(`unknown option '${arg}' for ${command}`);
     const value = inline ?? rest[++i];
     if (value === undefined) throw new UsageError(`${flag} needs a value`);
     if (flag === '--set') {
@@ -154,16 +178,23 @@ function solverOption(options: Map<string, string>, name: string, fallback: Para
 /** The model named on the command line and its parameters: defaults, then the preset, then each --set. */
 function modelAndParams(parsed: RunArguments): { model: Model; params: ParamValues } {
   const model = findModel(parsed.modelId);
-  if (!model) throw new UsageError(`unknown model '${parsed.modelId}': known models are ${models.map((m) => m.id).join(', ')}`);
+  if (!model)
+    throw new UsageError(`unknown model '${parsed.modelId}': known models are ${models.map((m) => m.id).join(', ')}`);
   let params: ParamValues = defaultParams(model.params);
   if (parsed.preset !== undefined) {
     const preset = model.presets.find((p) => p.name === parsed.preset);
-    if (!preset) throw new UsageError(`unknown preset '${parsed.preset}' for ${model.id}: use one of ${model.presets.map((p) => p.name).join(', ')}`);
+    if (!preset)
+      throw new UsageError(
+        `unknown preset '${parsed.preset}' for ${model.id}: use one of ${model.presets.map((p) => p.name).join(', ')}`,
+      );
     params = applyPreset(model.params, preset);
   }
   for (const [name, raw] of parsed.sets) {
     const spec = findSpec(model.params, name);
-    if (!spec) throw new UsageError(`unknown parameter '${name}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`);
+    if (!spec)
+      throw new UsageError(
+        `unknown parameter '${name}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`,
+      );
     params[name] = parseParam(spec, raw);
   }
   const conflict = model.checkParams?.(params);
@@ -175,21 +206,33 @@ function modelAndParams(parsed: RunArguments): { model: Model; params: ParamValu
 function solverFor(model: Model, options: Map<string, string>): SolverSettings | null {
   if (model.kind === 'ode') {
     const fallback = model.solverDefaults;
-    const settings = solverSpecs.map((spec) => [spec.name, solverOption(options, spec.name, fallback[spec.name as keyof SolverSettings])]);
+    const settings = solverSpecs.map((spec) => [
+      spec.name,
+      solverOption(options, spec.name, fallback[spec.name as keyof SolverSettings]),
+    ]);
     return Object.fromEntries(settings) as SolverSettings;
   }
   const given = SOLVER_OPTIONS.find((flag) => options.has(flag));
-  if (given) throw new UsageError(`${given} does not apply to ${model.id}: it has its own stepper, set its numerics with --set (parameters: ${model.params.map((p) => p.name).join(', ')})`);
+  if (given)
+    throw new UsageError(
+      `${given} does not apply to ${model.id}: it has its own stepper, set its numerics with --set (parameters: ${model.params.map((p) => p.name).join(', ')})`,
+    );
   return null;
 }
 
 function formatOf(options: Map<string, string>): 'json' | 'csv' {
   const format = options.get('--format') ?? 'json';
-  if (format !== 'json' && format !== 'csv') throw new UsageError(`--format=${format} is not allowed: --format must be json or csv`);
+  if (format !== 'json' && format !== 'csv')
+    throw new UsageError(`--format=${format} is not allowed: --format must be json or csv`);
   return format;
 }
 
-function output(format: 'json' | 'csv', result: { columns: readonly string[]; rows: readonly (readonly number[])[] }, stderr: string, code: number): CommandResult {
+function output(
+  format: 'json' | 'csv',
+  result: { columns: readonly string[]; rows: readonly (readonly number[])[] },
+  stderr: string,
+  code: number,
+): CommandResult {
   if (format === 'csv') {
     const lines = [result.columns.join(','), ...result.rows.map((row) => row.join(','))];
     return { stdout: `${lines.join('\n')}\n`, stderr, code };
@@ -206,22 +249,44 @@ function run(args: readonly string[]): CommandResult {
   const solver = solverFor(model, parsed.options);
   const format = formatOf(parsed.options);
   if (tEnd / every > MAX_ROWS)
-    throw new UsageError(`--t-end=${tEnd} with --every=${every} gives more than ${MAX_ROWS} rows: raise --every or lower --t-end`);
+    throw new UsageError(
+      `--t-end=${tEnd} with --every=${every} gives more than ${MAX_ROWS} rows: raise --every or lower --t-end`,
+    );
 
   const extras = new Set(FLAG_OPTIONS.filter((flag) => parsed.options.has(flag)).map((flag) => flag.slice(2)));
   const fullState = extras.delete('state');
-  const width = 1 + (fullState || !model.compactColumns ? (model.stateNamesFor?.(params) ?? model.stateNames).length : 0) + model.observableNames.length;
+  const width =
+    1 +
+    (fullState || !model.compactColumns ? (model.stateNamesFor?.(params) ?? model.stateNames).length : 0) +
+    model.observableNames.length;
   if ((tEnd / every) * width > MAX_CELLS)
-    throw new UsageError(`--t-end=${tEnd} with --every=${every} and ${width} columns gives more than ${MAX_CELLS} values: raise --every, lower --t-end or drop --state`);
+    throw new UsageError(
+      `--t-end=${tEnd} with --every=${every} and ${width} columns gives more than ${MAX_CELLS} values: raise --every, lower --t-end or drop --state`,
+    );
   const warnings = model.warnings?.(params, solver) ?? [];
-  const result = { ...runModel(model, params, { tEnd, every, solver, extras, fullState }), ...(warnings.length > 0 ? { warnings } : {}) };
+  const result = {
+    ...runModel(model, params, { tEnd, every, solver, extras, fullState }),
+    ...(warnings.length > 0 ? { warnings } : {}),
+  };
   // A failure the parameters were warned about says why, on the same one line.
   const reason = result.status === 'failed' && warnings.length > 0 ? ` (${warnings[0]})` : '';
-  const note = result.message ? `simlab: ${result.status === 'failed' ? 'error' : 'note'}: ${result.message}${reason}` : '';
+  const note = result.message
+    ? `simlab: ${result.status === 'failed' ? 'error' : 'note'}: ${result.message}${reason}`
+    : '';
   return output(format, result, note, result.status === 'failed' ? 1 : 0);
 }
 
-const SWEEP_OPTIONS = ['--preset', '--t-end', '--every', ...SOLVER_OPTIONS, '--format', '--vary', '--observable', '--from', '--workers'];
+const SWEEP_OPTIONS = [
+  '--preset',
+  '--t-end',
+  '--every',
+  ...SOLVER_OPTIONS,
+  '--format',
+  '--vary',
+  '--observable',
+  '--from',
+  '--workers',
+];
 /** More runs than this in one sweep is a typo more often than a wish. */
 const MAX_SWEEP_VALUES = 1000;
 
@@ -234,11 +299,18 @@ async function sweep(args: readonly string[], spawn: () => SweepPort, defaultWor
   if (!match) throw new UsageError(`--vary=${vary} is not allowed: --vary takes name=from:to:count`);
   const [, name, rawFrom, rawTo, rawCount] = match as unknown as [string, string, string, string, string];
   const spec = findSpec(model.params, name);
-  if (!spec) throw new UsageError(`unknown parameter '${name}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`);
-  if (spec.kind !== 'number' && spec.kind !== 'integer') throw new UsageError(`--vary ${name}: only numeric parameters can be swept, and ${name} is a ${spec.kind}`);
+  if (!spec)
+    throw new UsageError(
+      `unknown parameter '${name}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`,
+    );
+  if (spec.kind !== 'number' && spec.kind !== 'integer')
+    throw new UsageError(`--vary ${name}: only numeric parameters can be swept, and ${name} is a ${spec.kind}`);
   const from = parseParam(spec, rawFrom) as number;
   const to = parseParam(spec, rawTo) as number;
-  const count = parseParam({ name: '--vary count', label: 'count', unit: '', kind: 'integer', min: 2, max: MAX_SWEEP_VALUES, default: 20 }, rawCount) as number;
+  const count = parseParam(
+    { name: '--vary count', label: 'count', unit: '', kind: 'integer', min: 2, max: MAX_SWEEP_VALUES, default: 20 },
+    rawCount,
+  ) as number;
   const values = Array.from({ length: count }, (_, i) => {
     const value = from + ((to - from) * i) / (count - 1);
     return spec.kind === 'integer' ? Math.round(value) : value;
@@ -249,20 +321,36 @@ async function sweep(args: readonly string[], spawn: () => SweepPort, defaultWor
   }
   const observable = parsed.options.get('--observable') ?? model.observableNames[0]!;
   if (!model.observableNames.includes(observable))
-    throw new UsageError(`--observable=${observable} is not allowed: ${model.id}'s observables are ${model.observableNames.join(', ')}`);
+    throw new UsageError(
+      `--observable=${observable} is not allowed: ${model.id}'s observables are ${model.observableNames.join(', ')}`,
+    );
   const tEnd = positiveNumber(parsed.options, '--t-end', model.defaults.tEnd);
   const averageFrom = positiveNumber(parsed.options, '--from', tEnd / 2, true);
-  if (averageFrom >= tEnd) throw new UsageError(`--from=${averageFrom} is not allowed: the average needs --from below --t-end (${tEnd})`);
+  if (averageFrom >= tEnd)
+    throw new UsageError(`--from=${averageFrom} is not allowed: the average needs --from below --t-end (${tEnd})`);
   const every = positiveNumber(parsed.options, '--every', model.defaults.every);
   const workers = parsed.options.has('--workers')
-    ? (parseParam({ name: '--workers', label: 'workers', unit: '', kind: 'integer', min: 1, max: 256, default: 1 }, parsed.options.get('--workers')!) as number)
+    ? (parseParam(
+        { name: '--workers', label: 'workers', unit: '', kind: 'integer', min: 1, max: 256, default: 1 },
+        parsed.options.get('--workers')!,
+      ) as number)
     : defaultWorkers;
   const solver = solverFor(model, parsed.options);
   const format = formatOf(parsed.options);
 
-  const jobs: SweepJob[] = values.map((value) => ({ modelId: model.id, params: { ...params, [name]: value }, solver, tEnd, from: averageFrom, every, observable }));
+  const jobs: SweepJob[] = values.map((value) => ({
+    modelId: model.id,
+    params: { ...params, [name]: value },
+    solver,
+    tEnd,
+    from: averageFrom,
+    every,
+    observable,
+  }));
   const outcomes = await new SweepPool(Math.min(workers, jobs.length), spawn).run(jobs);
-  const failed = outcomes.map((outcome, i) => (outcome.message ? `${name}=${values[i]}: ${outcome.message}` : null)).filter((text) => text !== null);
+  const failed = outcomes
+    .map((outcome, i) => (outcome.message ? `${name}=${values[i]}: ${outcome.message}` : null))
+    .filter((text) => text !== null);
   const result = {
     model: model.id,
     params,
@@ -275,5 +363,12 @@ async function sweep(args: readonly string[], spawn: () => SweepPort, defaultWor
     rows: outcomes.map((outcome, i) => [values[i]!, outcome.mean, outcome.spread]),
     analysis: model.analysis?.(params) ?? {},
   };
-  return output(format, result, failed.length > 0 ? `simlab: error: ${failed.length} run${failed.length > 1 ? 's' : ''} failed, first ${failed[0]}` : '', failed.length > 0 ? 1 : 0);
+  return output(
+    format,
+    result,
+    failed.length > 0
+      ? `simlab: error: ${failed.length} run${failed.length > 1 ? 's' : ''} failed, first ${failed[0]}`
+      : '',
+    failed.length > 0 ? 1 : 0,
+  );
 }

@@ -32,7 +32,10 @@ export function int(spec: Ranged): ParamBuilder<number> {
 }
 
 /** One of a fixed list of options; `choices` as const gives the record the union of them. */
-export function choice<const C extends readonly string[]>(choices: C, spec: Described & { readonly default: NoInfer<C[number]> }): ParamBuilder<C[number]> {
+export function choice<const C extends readonly string[]>(
+  choices: C,
+  spec: Described & { readonly default: NoInfer<C[number]> },
+): ParamBuilder<C[number]> {
   return { kind: 'choice', unit: '', choices, ...spec };
 }
 
@@ -60,7 +63,10 @@ export interface ParamSet<P> {
 
 export type ParamsOf<T> = T extends ParamSet<infer P> ? P : never;
 
-export function defineParams<S extends ParamShape>(shape: S, relevance: Relevance<ValuesOf<S>> = {}): ParamSet<ValuesOf<S>> {
+export function defineParams<S extends ParamShape>(
+  shape: S,
+  relevance: Relevance<ValuesOf<S>> = {},
+): ParamSet<ValuesOf<S>> {
   const specs = Object.entries(shape).map(([name, builder]): ParamSpec => {
     // Values reach relevantWhen validated against these very specs, so they have the record's types.
     const relevantWhen = relevance[name] as ((params: ParamValues) => boolean) | undefined;

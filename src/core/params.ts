@@ -2,7 +2,11 @@ import type { ParamSpec, ParamValue, ParamValues, Preset } from './model';
 
 /** A rejected input value. The message names the parameter, the value and what is allowed. */
 export class ParamError extends Error {
-  constructor(readonly param: string, readonly rawValue: string, readonly allowed: string) {
+  constructor(
+    readonly param: string,
+    readonly rawValue: string,
+    readonly allowed: string,
+  ) {
     super(`${param}=${rawValue} is not allowed: ${param} must be ${allowed}`);
     this.name = 'ParamError';
   }
@@ -38,8 +42,10 @@ export function parseParam(spec: ParamSpec, raw: string | number): ParamValue {
       const value = typeof raw === 'number' ? raw : text === '' ? Number.NaN : Number(text);
       const min = spec.min ?? -Infinity;
       const max = spec.max ?? Infinity;
-      if (!Number.isFinite(value) || value < min || value > max) throw new ParamError(spec.name, shown, describeAllowed(spec));
-      if (spec.kind === 'integer' && !Number.isInteger(value)) throw new ParamError(spec.name, shown, describeAllowed(spec));
+      if (!Number.isFinite(value) || value < min || value > max)
+        throw new ParamError(spec.name, shown, describeAllowed(spec));
+      if (spec.kind === 'integer' && !Number.isInteger(value))
+        throw new ParamError(spec.name, shown, describeAllowed(spec));
       return value;
     }
     case 'choice': {
@@ -65,7 +71,8 @@ export function findSpec(specs: readonly ParamSpec[], name: string): ParamSpec |
 /** The defaults with the preset's values over them: the model's record, when specs and preset are one model's. */
 export function applyPreset<P = ParamValues>(specs: readonly ParamSpec[], preset: Preset<P>): P {
   const values = defaultParams(specs);
-  for (const [name, value] of Object.entries(preset.values)) if (value !== undefined) values[name] = value as ParamValue;
+  for (const [name, value] of Object.entries(preset.values))
+    if (value !== undefined) values[name] = value as ParamValue;
   return values as P;
 }
 

@@ -22,7 +22,9 @@ export interface StateBlocks<B extends string> {
 }
 
 export function stateBlocks<const B extends readonly string[]>(blocks: B, length: number): StateBlocks<B[number]> {
-  const offset = Object.freeze(Object.fromEntries(blocks.map((name, index) => [name, index * length]))) as StateLayout<B[number]>;
+  const offset = Object.freeze(Object.fromEntries(blocks.map((name, index) => [name, index * length]))) as StateLayout<
+    B[number]
+  >;
   let names: readonly string[] | null = null;
   return {
     offset,

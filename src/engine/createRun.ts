@@ -13,7 +13,10 @@ export interface CreateRunOptions {
 /** The running simulation of any model: the shared ODE engine, or the model's own stepper. */
 export function createRun(model: Model, params: ParamValues, options: CreateRunOptions): SimulationRun {
   if (model.kind === 'field')
-    return new FieldSimulation(model, params, model.create(params), { every: options.every, ...(options.tEnd !== undefined ? { tEnd: options.tEnd } : {}) });
+    return new FieldSimulation(model, params, model.create(params), {
+      every: options.every,
+      ...(options.tEnd !== undefined ? { tEnd: options.tEnd } : {}),
+    });
   return new Simulation(model, params, {
     solver: options.solver ?? model.solverDefaults,
     every: options.every,

@@ -26,7 +26,6 @@ const TIME_SLACK = 1e-12;
 /** A remainder before tEnd shorter than this fraction of a step is not worth a step. */
 const NEGLIGIBLE_STEP = 1e-9;
 
-
 /**
  * The fixed-step driver of field models. The model steps its state; the driver decides the
  * steps, samples the observables at exact multiples of `every` (interpolated linearly between
@@ -58,18 +57,25 @@ export class FieldSimulation implements SimulationRun {
   private sampleIndex = 0;
   private observed = false;
 
-  constructor(readonly model: FieldModel, params: ParamValues, readonly system: FieldSystem, options: FieldSimulationOptions) {
+  constructor(
+    readonly model: FieldModel,
+    params: ParamValues,
+    readonly system: FieldSystem,
+    options: FieldSimulationOptions,
+  ) {
     const names = model.observableNames;
     this.columns = ['t', ...names];
     this.dt = system.dt;
-    if (!(this.dt > 0 && Number.isFinite(this.dt))) throw new Error(`${model.id}: the time step ${this.dt} is not a positive number`);
+    if (!(this.dt > 0 && Number.isFinite(this.dt)))
+      throw new Error(`${model.id}: the time step ${this.dt} is not a positive number`);
     this.every = options.every;
     this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
     this.observables = new Float64Array(names.length);
     this.before = new Float64Array(names.length);
     this.sampleRow = new Float64Array(names.length);
     const stepwise = system.stepObservables ?? [];
-    for (const name of stepwise) if (!names.includes(name)) throw new Error(`${model.id}: step observable ${name} is not an observable`);
+    for (const name of stepwise)
+      if (!names.includes(name)) throw new Error(`${model.id}: step observable ${name} is not an observable`);
     this.interpolated = Uint8Array.from(names.map((name) => (stepwise.includes(name) ? 0 : 1)));
     this.invariants = new InvariantTracker(model, params);
     this.drift = this.invariants.entries;
@@ -130,7 +136,9 @@ export class FieldSimulation implements SimulationRun {
         break;
       }
       if (!allFinite(this.system.state)) {
-        this.fail(`the state became non-finite at t = ${format(end)} s (step ${this.steps}, Δt = ${format(dt)} s): the run stopped there`);
+        this.fail(
+          `the state became non-finite at t = ${format(end)} s (step ${this.steps}, Δt = ${format(dt)} s): the run stopped there`,
+        );
         this.observe();
         break;
       }
@@ -174,7 +182,8 @@ export class FieldSimulation implements SimulationRun {
       const time = this.sampleIndex * this.every;
       if (time > this.t * (1 + TIME_SLACK)) return;
       const fraction = (time - start) / (this.t - start);
-      for (let k = 0; k < row.length; k++) row[k] = interpolated[k] ? before[k]! + fraction * (observables[k]! - before[k]!) : observables[k]!;
+      for (let k = 0; k < row.length; k++)
+        row[k] = interpolated[k] ? before[k]! + fraction * (observables[k]! - before[k]!) : observables[k]!;
       sink?.(time, NO_STATE, row);
       this.sampleIndex++;
     }
@@ -187,7 +196,10 @@ export class FieldSimulation implements SimulationRun {
     this.system.observe(this.t, this.observables);
     for (let k = 0; k < this.observables.length; k++) {
       if (Number.isFinite(this.observables[k]!)) continue;
-      if (this.status === 'running') this.fail(`${this.model.observableNames[k]} became non-finite at t = ${format(this.t)} s: the run stopped there`);
+      if (this.status === 'running')
+        this.fail(
+          `${this.model.observableNames[k]} became non-finite at t = ${format(this.t)} s: the run stopped there`,
+        );
       return;
     }
     this.invariants.update(this.observables);

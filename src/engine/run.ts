@@ -30,7 +30,12 @@ export interface RunResult {
 
 /** Runs a model headless from t = 0 to tEnd, sampling every `every` seconds (and at the end). */
 export function runModel(model: Model, params: ParamValues, options: RunOptions): RunResult {
-  const run = createRun(model, params, { solver: options.solver, every: options.every, tEnd: options.tEnd, fullState: options.fullState === true });
+  const run = createRun(model, params, {
+    solver: options.solver,
+    every: options.every,
+    tEnd: options.tEnd,
+    fullState: options.fullState === true,
+  });
   const rows: number[][] = [];
   let lastSample = Number.NEGATIVE_INFINITY;
   run.advanceTo(options.tEnd, (t, state, observables) => {
@@ -42,7 +47,8 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
   const stateInRows = run.columns.length > 1 + run.observables.length;
   if (run.t > lastSample) rows.push([run.t, ...(stateInRows ? run.state : []), ...run.observables]);
   const invariants: RunResult['invariants'] = {};
-  for (const entry of run.drift) invariants[entry.name] = { drift: entry.current, largest: entry.largest, conserved: entry.conserved };
+  for (const entry of run.drift)
+    invariants[entry.name] = { drift: entry.current, largest: entry.largest, conserved: entry.conserved };
   return {
     model: model.id,
     params,

@@ -68,10 +68,18 @@ function load(message: LoadMessage): void {
       if (taken.has(column)) throw new Error(`${model.id}: companion ${spec.name} repeats the column ${column}`);
       taken.add(column);
     }
-  companions = specs.map((spec) => ({ run: spec.create(message.params), values: new Float64Array(spec.columns.length) }));
+  companions = specs.map((spec) => ({
+    run: spec.create(message.params),
+    values: new Float64Array(spec.columns.length),
+  }));
   sampleWidth = taken.size;
   filled = 0;
-  post({ kind: 'loaded', run, columns: simulation.columns, companions: specs.map(({ name, title, columns }) => ({ name, title, columns })) });
+  post({
+    kind: 'loaded',
+    run,
+    columns: simulation.columns,
+    companions: specs.map(({ name, title, columns }) => ({ name, title, columns })),
+  });
 }
 
 function advance(message: AdvanceMessage): void {

@@ -64,7 +64,8 @@ export class SimClient {
       case 'frame':
         this.inFlight = false;
         // The page draws the newest frame; the one before it is free to go back to the worker.
-        if (this.current && this.current.state.buffer.byteLength > 0) this.spent.push(this.current.state.buffer as ArrayBuffer);
+        if (this.current && this.current.state.buffer.byteLength > 0)
+          this.spent.push(this.current.state.buffer as ArrayBuffer);
         this.current = message;
         this.handlers.frame(message);
         return;

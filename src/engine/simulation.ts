@@ -86,7 +86,11 @@ export class Simulation implements SimulationRun {
   private lastJumpTime = Number.NEGATIVE_INFINITY;
   private jumpStreak = 0;
 
-  constructor(readonly model: OdeModel, readonly params: ParamValues, options: SimulationOptions) {
+  constructor(
+    readonly model: OdeModel,
+    readonly params: ParamValues,
+    options: SimulationOptions,
+  ) {
     const system = model.create(params);
     this.system = system;
     const y0 = system.initialState();
@@ -116,7 +120,8 @@ export class Simulation implements SimulationRun {
     this.probe = new Float64Array(n);
     const stateInColumns = !model.compactColumns || options.fullState === true;
     const stateNames = stateInColumns ? (model.stateNamesFor?.(params) ?? model.stateNames) : [];
-    if (stateInColumns && stateNames.length !== n) throw new Error(`${model.id}: ${stateNames.length} state names for a state of ${n} values`);
+    if (stateInColumns && stateNames.length !== n)
+      throw new Error(`${model.id}: ${stateNames.length} state names for a state of ${n} values`);
     this.columns = ['t', ...stateNames, ...model.observableNames];
     this.sampleState = stateInColumns ? this.probe : NO_STATE;
     this.state = new Float64Array(n);
@@ -174,7 +179,10 @@ export class Simulation implements SimulationRun {
       }
       // A crossing may have restarted the integration right on the next switching time.
       if (!this.timeEventDue()) {
-        const bound = this.nextTimeEvent < this.timeEvents.length ? Math.min(this.tEnd, this.timeEvents[this.nextTimeEvent]!.time) : this.tEnd;
+        const bound =
+          this.nextTimeEvent < this.timeEvents.length
+            ? Math.min(this.tEnd, this.timeEvents[this.nextTimeEvent]!.time)
+            : this.tEnd;
         if (!this.stepper.step(bound)) {
           this.report(this.stepper.t);
           this.fail(this.stepper.failure ?? 'the solver stopped');
@@ -200,7 +208,11 @@ export class Simulation implements SimulationRun {
     if (time === this.stepper.t) this.jumpState.set(this.stepper.y);
     else this.stepper.denseAt(time, this.jumpState);
     this.jumpModes.set(this.stepperModes);
-    for (; this.nextTimeEvent < this.timeEvents.length && this.timeEvents[this.nextTimeEvent]!.time === time; this.nextTimeEvent++) {
+    for (
+      ;
+      this.nextTimeEvent < this.timeEvents.length && this.timeEvents[this.nextTimeEvent]!.time === time;
+      this.nextTimeEvent++
+    ) {
       const event = this.timeEvents[this.nextTimeEvent]!;
       const reason = event.apply(time, this.jumpState, this.jumpModes);
       this.pending.push(this.record(event, time, this.jumpState, this.jumpModes));
@@ -283,7 +295,14 @@ export class Simulation implements SimulationRun {
           if (crosses(ga, gb, event.direction)) {
             // Offsets carry ~16 digits of the step: locate to a few ulps of h, far below 1e-12 s.
             const tolerance = 4 * Number.EPSILON * h;
-            this.candidateOffsets[count] = locateRoot((tau) => this.accurateValue(event, tau), xa * h, ga, xb * h, gb, tolerance);
+            this.candidateOffsets[count] = locateRoot(
+              (tau) => this.accurateValue(event, tau),
+              xa * h,
+              ga,
+              xb * h,
+              gb,
+              tolerance,
+            );
             this.candidateEvents[count] = e;
             count++;
           }

@@ -163,7 +163,11 @@ export class GridOperator {
     out.fill(0);
     const { nx, ny, dx, dy, boundaries: b } = this;
     const term = (edge: EdgeCondition, spacing: number) =>
-      edge.kind === 'neumann' ? (2 * edge.flux) / (conductivity * spacing) : edge.kind === 'robin' ? (2 * edge.beta * edge.ambient) / spacing : 0;
+      edge.kind === 'neumann'
+        ? (2 * edge.flux) / (conductivity * spacing)
+        : edge.kind === 'robin'
+          ? (2 * edge.beta * edge.ambient) / spacing
+          : 0;
     for (let j = 0; j < ny; j++) {
       for (let i = 0; i < nx; i++) {
         const p = j * nx + i;
@@ -257,7 +261,8 @@ export class GridOperator {
     }
     for (; j < ny - 1; j++) {
       const row = j * nx;
-      for (let p = row + 1; p < row + nx - 1; p++) out[p] = diagonal * x[p]! - cx * (x[p - 1]! + x[p + 1]!) - cy * (x[p - nx]! + x[p + nx]!);
+      for (let p = row + 1; p < row + nx - 1; p++)
+        out[p] = diagonal * x[p]! - cx * (x[p - 1]! + x[p + 1]!) - cy * (x[p - nx]! + x[p + nx]!);
     }
     const fixedNodes = this.fixedIndex;
     for (let m = 0; m < fixedNodes.length; m++) out[fixedNodes[m]!] = x[fixedNodes[m]!]!;
@@ -265,7 +270,12 @@ export class GridOperator {
     for (let m = 0; m < edgeIndex.length; m++) {
       const p = edgeIndex[m]!;
       const q = 4 * m;
-      out[p] = edgeDiagonal[m]! * x[p]! + co[q]! * x[nb[q]!]! + co[q + 1]! * x[nb[q + 1]!]! + co[q + 2]! * x[nb[q + 2]!]! + co[q + 3]! * x[nb[q + 3]!]!;
+      out[p] =
+        edgeDiagonal[m]! * x[p]! +
+        co[q]! * x[nb[q]!]! +
+        co[q + 1]! * x[nb[q + 1]!]! +
+        co[q + 2]! * x[nb[q + 2]!]! +
+        co[q + 3]! * x[nb[q + 3]!]!;
     }
   }
 
@@ -311,7 +321,13 @@ export class GridOperator {
     for (let m = 0; m < edgeIndex.length; m++) {
       const p = edgeIndex[m]!;
       const q = 4 * m;
-      const value = b[p]! - (edgeDiagonal[m]! * x[p]! + co[q]! * x[nb[q]!]! + co[q + 1]! * x[nb[q + 1]!]! + co[q + 2]! * x[nb[q + 2]!]! + co[q + 3]! * x[nb[q + 3]!]!);
+      const value =
+        b[p]! -
+        (edgeDiagonal[m]! * x[p]! +
+          co[q]! * x[nb[q]!]! +
+          co[q + 1]! * x[nb[q + 1]!]! +
+          co[q + 2]! * x[nb[q + 2]!]! +
+          co[q + 3]! * x[nb[q + 3]!]!);
       r[p] = value;
       sum += value * value;
     }
@@ -435,7 +451,8 @@ export class GridOperator {
     const { edgeIndex, edgeDiagonal, edgeNeighbour: nb, edgeCoefficient: co } = this;
     const p = edgeIndex[m]!;
     const q = 4 * m;
-    const offDiagonal = co[q]! * x[nb[q]!]! + co[q + 1]! * x[nb[q + 1]!]! + co[q + 2]! * x[nb[q + 2]!]! + co[q + 3]! * x[nb[q + 3]!]!;
+    const offDiagonal =
+      co[q]! * x[nb[q]!]! + co[q + 1]! * x[nb[q + 1]!]! + co[q + 2]! * x[nb[q + 2]!]! + co[q + 3]! * x[nb[q + 3]!]!;
     const update = (b[p]! - offDiagonal) / edgeDiagonal[m]!;
     x[p] = x[p]! + omega * (update - x[p]!);
   }

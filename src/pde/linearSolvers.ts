@@ -28,7 +28,14 @@ function scaleOf(op: GridOperator, x: Float64Array, b: Float64Array): number {
 }
 
 /** Jacobi: x ← x + D⁻¹(b − M x). Converges slowly; here for teaching and comparison. */
-export function jacobi(op: GridOperator, x: Float64Array, b: Float64Array, tol: number, maxIterations: number, work: SolverWorkspace): SolveResult {
+export function jacobi(
+  op: GridOperator,
+  x: Float64Array,
+  b: Float64Array,
+  tol: number,
+  maxIterations: number,
+  work: SolverWorkspace,
+): SolveResult {
   const { r, diagonal } = work;
   op.diagonalEntries(diagonal);
   const scale = scaleOf(op, x, b);
@@ -71,7 +78,14 @@ export function successiveOverRelaxation(
  * Conjugate gradients in the trapezoid-weighted inner product ⟨u, v⟩ = Σ W u v, in which M is
  * self-adjoint and positive definite. Unpreconditioned; directions vanish at fixed nodes.
  */
-export function conjugateGradient(op: GridOperator, x: Float64Array, b: Float64Array, tol: number, maxIterations: number, work: SolverWorkspace): SolveResult {
+export function conjugateGradient(
+  op: GridOperator,
+  x: Float64Array,
+  b: Float64Array,
+  tol: number,
+  maxIterations: number,
+  work: SolverWorkspace,
+): SolveResult {
   const { r, p, q } = work;
   const w = op.weight;
   const n = op.size;

@@ -47,7 +47,14 @@ export class Multigrid {
     let coarsenedX = false;
     let coarsenedY = false;
     for (;;) {
-      this.levels.push({ op, x: new Float64Array(op.size), b: new Float64Array(op.size), r: new Float64Array(op.size), coarsenedX, coarsenedY });
+      this.levels.push({
+        op,
+        x: new Float64Array(op.size),
+        b: new Float64Array(op.size),
+        r: new Float64Array(op.size),
+        coarsenedX,
+        coarsenedY,
+      });
       coarsenedX = halves(op.nx);
       coarsenedY = halves(op.ny);
       if ((!coarsenedX && !coarsenedY) || op.size <= 25) break;
@@ -81,7 +88,14 @@ export class Multigrid {
    * Young's optimal ω (red–black ordering is consistently ordered), whose contraction ω − 1 says
    * how many sweeps to take before looking at the residual again. `iterations` counts sweeps.
    */
-  private relax(x: Float64Array, b: Float64Array, tol: number, maxSweeps: number, scale: number, radius: number): SolveResult {
+  private relax(
+    x: Float64Array,
+    b: Float64Array,
+    tol: number,
+    maxSweeps: number,
+    scale: number,
+    radius: number,
+  ): SolveResult {
     const fine = this.levels[0]!.op;
     const omega = 2 / (1 + Math.sqrt(1 - radius * radius));
     const contraction = Math.max(omega - 1, 1e-3);
@@ -121,11 +135,23 @@ export class Multigrid {
 /** The same boundary kinds with zero data: coarse grids solve for corrections. */
 function homogeneous(boundaries: Boundaries): Boundaries {
   const zero = (edge: Boundaries['left']) => ({ ...edge, temperature: 0, flux: 0, ambient: 0 });
-  return { left: zero(boundaries.left), right: zero(boundaries.right), bottom: zero(boundaries.bottom), top: zero(boundaries.top) };
+  return {
+    left: zero(boundaries.left),
+    right: zero(boundaries.right),
+    bottom: zero(boundaries.bottom),
+    top: zero(boundaries.top),
+  };
 }
 
 /** Full weighting (¼, ½, ¼ in each halved dimension), mirrored across the edges. */
-function restrict(fine: Float64Array, fineOp: GridOperator, coarse: Float64Array, coarseOp: GridOperator, halvedX: boolean, halvedY: boolean): void {
+function restrict(
+  fine: Float64Array,
+  fineOp: GridOperator,
+  coarse: Float64Array,
+  coarseOp: GridOperator,
+  halvedX: boolean,
+  halvedY: boolean,
+): void {
   const fnx = fineOp.nx;
   const fny = fineOp.ny;
   const cnx = coarseOp.nx;
@@ -170,7 +196,14 @@ function restrict(fine: Float64Array, fineOp: GridOperator, coarse: Float64Array
 }
 
 /** Bilinear interpolation of the coarse correction, added to the fine x at free nodes. */
-function prolongAdd(coarse: Float64Array, coarseOp: GridOperator, fine: Float64Array, fineOp: GridOperator, halvedX: boolean, halvedY: boolean): void {
+function prolongAdd(
+  coarse: Float64Array,
+  coarseOp: GridOperator,
+  fine: Float64Array,
+  fineOp: GridOperator,
+  halvedX: boolean,
+  halvedY: boolean,
+): void {
   const cnx = coarseOp.nx;
   const fnx = fineOp.nx;
   const fny = fineOp.ny;
@@ -207,7 +240,9 @@ function prolongAdd(coarse: Float64Array, coarseOp: GridOperator, fine: Float64A
       if (!oddX && !oddY) value = a;
       else if (oddX && !oddY) value = 0.5 * (a + coarse[J0 * cnx + I0 + 1]!);
       else if (!oddX && oddY) value = 0.5 * (a + coarse[(J0 + 1) * cnx + I0]!);
-      else value = 0.25 * (a + coarse[J0 * cnx + I0 + 1]! + coarse[(J0 + 1) * cnx + I0]! + coarse[(J0 + 1) * cnx + I0 + 1]!);
+      else
+        value =
+          0.25 * (a + coarse[J0 * cnx + I0 + 1]! + coarse[(J0 + 1) * cnx + I0]! + coarse[(J0 + 1) * cnx + I0 + 1]!);
       fine[p] = fine[p]! + value;
     }
   }

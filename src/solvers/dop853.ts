@@ -7,7 +7,11 @@ import type { Tableau } from './tableau';
  */
 
 /** Dense rows of size `size` from (row, column, value) triples; absent entries are 0. */
-function rows(count: number, size: (row: number) => number, entries: readonly (readonly [number, number, number])[]): number[][] {
+function rows(
+  count: number,
+  size: (row: number) => number,
+  entries: readonly (readonly [number, number, number])[],
+): number[][] {
   const out = Array.from({ length: count }, (_, row) => new Array<number>(size(row)).fill(0));
   for (const [row, column, value] of entries) out[row]![column] = value;
   return out;

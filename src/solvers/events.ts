@@ -4,7 +4,14 @@
  * the bracket. Stops when the bracket is narrower than `tolerance`, and returns the end of the
  * bracket where |fn| is smaller.
  */
-export function locateRoot(fn: (t: number) => number, a: number, fa: number, b: number, fb: number, tolerance: number): number {
+export function locateRoot(
+  fn: (t: number) => number,
+  a: number,
+  fa: number,
+  b: number,
+  fb: number,
+  tolerance: number,
+): number {
   if (fb === 0) return b;
   if (fa === 0) return a;
   // Illinois scales the weight of a stale end; the true values decide which end is returned.

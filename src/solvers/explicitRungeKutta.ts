@@ -102,7 +102,8 @@ export class ExplicitRungeKutta implements Stepper {
     this.hermite = [new Float64Array(n), new Float64Array(n), new Float64Array(n)];
     this.y = new Float64Array(n);
     this.yOld = new Float64Array(n);
-    const denseTerms = tableau.dense.kind === 'polynomial' ? tableau.dense.p[0]!.length : tableau.dense.kind === 'dop853' ? 7 : 0;
+    const denseTerms =
+      tableau.dense.kind === 'polynomial' ? tableau.dense.p[0]!.length : tableau.dense.kind === 'dop853' ? 7 : 0;
     this.denseRows = Array.from({ length: denseTerms }, () => new Float64Array(n));
     this.adaptive = options.adaptive ?? tableau.error !== undefined;
     const controller = tableau.controller ?? { safety: 0.9, minFactor: 0.2, maxFactor: 10, beta: 0 };
@@ -175,7 +176,8 @@ export class ExplicitRungeKutta implements Stepper {
       const error = this.errorNorm(h);
       if (error <= 1) {
         this.lastError = error;
-        let factor = error === 0 ? this.maxFactor : this.safety * error ** -this.alpha * this.errorPrevious ** this.beta;
+        let factor =
+          error === 0 ? this.maxFactor : this.safety * error ** -this.alpha * this.errorPrevious ** this.beta;
         factor = Math.min(rejectedBefore ? 1 : this.maxFactor, Math.max(this.minFactor, factor));
         this.errorPrevious = Math.max(error, 1e-4);
         this.accept(h);
@@ -184,7 +186,9 @@ export class ExplicitRungeKutta implements Stepper {
       }
       this.rejected++;
       rejectedBefore = true;
-      const factor = Number.isFinite(error) ? Math.max(this.minFactor, this.safety * error ** -this.alpha) : this.minFactor;
+      const factor = Number.isFinite(error)
+        ? Math.max(this.minFactor, this.safety * error ** -this.alpha)
+        : this.minFactor;
       this.hNext = h * factor;
     }
   }
@@ -433,7 +437,14 @@ export class ExplicitRungeKutta implements Stepper {
  * out = base + h Σ_j a_j k_j over the row's non-zero coefficients, reading the stages from one
  * flat buffer. The first term initialises `out`, so there is no separate copy.
  */
-function combine(out: Float64Array, base: Float64Array, h: number, row: SparseRow, stages: Float64Array, n: number): void {
+function combine(
+  out: Float64Array,
+  base: Float64Array,
+  h: number,
+  row: SparseRow,
+  stages: Float64Array,
+  n: number,
+): void {
   const { index, value } = row;
   let offset = index[0]! * n;
   const weight0 = h * value[0]!;

@@ -61,5 +61,7 @@ class AnalyticJacobian implements JacobianSource {
 
 /** What an implicit stepper uses: the problem's analytic Jacobian, or finite differences without one. */
 export function jacobianOf(problem: StepperProblem): JacobianSource {
-  return problem.jacobian ? new AnalyticJacobian(problem.jacobian) : new FiniteDifferenceJacobian(problem.derivative, problem.n);
+  return problem.jacobian
+    ? new AnalyticJacobian(problem.jacobian)
+    : new FiniteDifferenceJacobian(problem.derivative, problem.n);
 }

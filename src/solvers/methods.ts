@@ -29,7 +29,10 @@ const adaptiveSettings: readonly SolverSettingName[] = ['rtol', 'atol'];
 const fixedSettings: readonly SolverSettingName[] = ['dt'];
 
 /** An explicit Runge–Kutta method from its tableau: adaptive exactly when the tableau has an error estimate. */
-function explicitRungeKutta<const Name extends string>(name: Name, tableau: Tableau): MethodEntry<Name> & { readonly tableau: Tableau } {
+function explicitRungeKutta<const Name extends string>(
+  name: Name,
+  tableau: Tableau,
+): MethodEntry<Name> & { readonly tableau: Tableau } {
   const adaptive = tableau.error !== undefined;
   return {
     name,
@@ -68,4 +71,7 @@ export function findMethod(name: MethodName): MethodEntry<MethodName> {
 }
 
 /** The Butcher tableaux of the table's Runge–Kutta methods, by method name (their tests loop over these). */
-export const methods = Object.fromEntries(methodTable.map((method) => [method.name, method.tableau])) as Record<MethodName, Tableau>;
+export const methods = Object.fromEntries(methodTable.map((method) => [method.name, method.tableau])) as Record<
+  MethodName,
+  Tableau
+>;

@@ -17,14 +17,22 @@ export const SOLVER_PREFIX = 'ode.';
  * The keys the link itself writes: the page's own and every solver setting. A parameter by one of
  * these names would be overwritten in the link, so no model may have one (checked at registration).
  */
-export const RESERVED_KEYS: readonly string[] = ['model', 'speed', 'play', 'embed', ...solverSpecs.map((spec) => SOLVER_PREFIX + spec.name)];
+export const RESERVED_KEYS: readonly string[] = [
+  'model',
+  'speed',
+  'play',
+  'embed',
+  ...solverSpecs.map((spec) => SOLVER_PREFIX + spec.name),
+];
 
 /** Refuses a model whose parameter names the link cannot hold apart: a reserved key, the solver prefix, or a name used twice. */
 export function checkParamNames(model: ModelInfo): void {
   const seen = new Set<string>();
   for (const { name } of model.params) {
     if (RESERVED_KEYS.includes(name) || name.startsWith(SOLVER_PREFIX))
-      throw new Error(`${model.id}: a parameter may not be named '${name}': the link keeps ${RESERVED_KEYS.join(', ')} and every ${SOLVER_PREFIX}* key for itself`);
+      throw new Error(
+        `${model.id}: a parameter may not be named '${name}': the link keeps ${RESERVED_KEYS.join(', ')} and every ${SOLVER_PREFIX}* key for itself`,
+      );
     if (seen.has(name)) throw new Error(`${model.id}: two parameters are named '${name}'`);
     seen.add(name);
   }
@@ -44,7 +52,10 @@ export function initialLabState(model: Model): LabState {
  * Reads the state from a query string. Every bad value is reported (naming the parameter, the
  * value and the allowed range) and replaced by its default; nothing here throws.
  */
-export function parseQuery(search: string, findModel: (id: string) => Model | undefined): { state: LabState | null; errors: string[] } {
+export function parseQuery(
+  search: string,
+  findModel: (id: string) => Model | undefined,
+): { state: LabState | null; errors: string[] } {
   const query = new URLSearchParams(search);
   const errors: string[] = [];
   const modelId = query.get('model');
@@ -70,14 +81,19 @@ export function parseQuery(search: string, findModel: (id: string) => Model | un
       const name = key.slice(SOLVER_PREFIX.length);
       const spec = findSpec(solverSpecs, name);
       if (!solver) errors.push(`${key} does not apply to ${model.id} (ignored): it has its own stepper`);
-      else if (!spec) errors.push(`unknown solver setting '${key}' (ignored): settings are ${solverSpecs.map((s) => SOLVER_PREFIX + s.name).join(', ')}`);
+      else if (!spec)
+        errors.push(
+          `unknown solver setting '${key}' (ignored): settings are ${solverSpecs.map((s) => SOLVER_PREFIX + s.name).join(', ')}`,
+        );
       else attempt(() => setSolver(solver, spec.name, parseParam({ ...spec, name: key }, raw)));
       continue;
     }
     if (RESERVED_KEYS.includes(key)) continue;
     const spec = findSpec(model.params, key);
     if (!spec) {
-      errors.push(`unknown parameter '${key}' for ${model.id} (ignored): parameters are ${model.params.map((p) => p.name).join(', ')}`);
+      errors.push(
+        `unknown parameter '${key}' for ${model.id} (ignored): parameters are ${model.params.map((p) => p.name).join(', ')}`,
+      );
       continue;
     }
     attempt(() => (params[key] = parseParam(spec, raw)));
@@ -108,7 +124,9 @@ export function toQuery(state: LabState, model: Model, extra: Record<string, str
   query.set('model', model.id);
   for (const spec of model.params) query.set(spec.name, String(state.params[spec.name] ?? spec.default));
   const solver = state.solver;
-  if (solver) for (const spec of solverSpecs) query.set(`${SOLVER_PREFIX}${spec.name}`, String(solver[spec.name as keyof SolverSettings]));
+  if (solver)
+    for (const spec of solverSpecs)
+      query.set(`${SOLVER_PREFIX}${spec.name}`, String(solver[spec.name as keyof SolverSettings]));
   query.set('speed', state.speed === Number.POSITIVE_INFINITY ? 'max' : String(state.speed));
   query.set('play', state.playing ? '1' : '0');
   for (const [key, value] of Object.entries(extra)) query.set(key, value);

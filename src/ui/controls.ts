@@ -61,7 +61,11 @@ export class ParamControl {
       if (event.key === 'Enter') this.commit(field.value);
     });
     this.field = field;
-    const range = h('span', { id: `${id}-range`, class: 'range', text: `${shownBound(spec.min)} … ${shownBound(spec.max)}` });
+    const range = h('span', {
+      id: `${id}-range`,
+      class: 'range',
+      text: `${shownBound(spec.min)} … ${shownBound(spec.max)}`,
+    });
     if (spec.kind === 'text') {
       this.element = h('div', { class: 'param' }, label, field);
       return;

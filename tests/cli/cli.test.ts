@@ -40,7 +40,15 @@ describe('simlab list', () => {
     expect(listed.map((m) => m.id)).toEqual(models.map((model) => model.id));
     const pulley = listed[1]!;
     expect(pulley).toMatchObject({ id: 'pulley-chaos', chapter: 'A', state: ['x1', 'x2', 'v1', 'v2'] });
-    expect(pulley.params[0]).toEqual({ name: 'omega', label: 'ω = √(k/m)', unit: 'rad/s', kind: 'number', min: 0.1, max: 5, default: 1 });
+    expect(pulley.params[0]).toEqual({
+      name: 'omega',
+      label: 'ω = √(k/m)',
+      unit: 'rad/s',
+      kind: 'number',
+      min: 0.1,
+      max: 5,
+      default: 1,
+    });
     expect(pulley.presets.map((p) => p.name)).toContain('complex');
   });
 
@@ -48,17 +56,27 @@ describe('simlab list', () => {
     const listed = list();
     const pulley = listed[1]!;
     expect(pulley.methods!.map((m) => m.name)).toEqual(methodNames);
-    expect(pulley.methods![0]).toEqual({ name: 'rk4', label: 'Classic RK4 (fixed step)', steps: 'fixed', formulation: 'explicit', settings: ['dt'] });
+    expect(pulley.methods![0]).toEqual({
+      name: 'rk4',
+      label: 'Classic RK4 (fixed step)',
+      steps: 'fixed',
+      formulation: 'explicit',
+      settings: ['dt'],
+    });
     expect(pulley.methods![1]).toMatchObject({ name: 'dopri5', steps: 'adaptive', settings: ['rtol', 'atol'] });
     expect(listed.find((m) => m.id === 'heat-plate')!.methods).toBeUndefined();
-    expect(runCommand(['--help']).stdout).toContain(`[--method ${methodNames.join('|')}] [--rtol RTOL] [--atol ATOL] [--dt DT]`);
+    expect(runCommand(['--help']).stdout).toContain(
+      `[--method ${methodNames.join('|')}] [--rtol RTOL] [--atol ATOL] [--dt DT]`,
+    );
   });
 });
 
 describe('simlab run', () => {
   it('prints the contract JSON with columns, rows, events, stats and analysis', () => {
     const out = json<PulleyAnalysis>(['run', 'pulley-chaos', '--t-end', '20', '--every', '0.5', '--set', 'omega=1.5']);
-    expect(Object.keys(out)).toEqual(expect.arrayContaining(['model', 'params', 'columns', 'rows', 'events', 'stats', 'analysis']));
+    expect(Object.keys(out)).toEqual(
+      expect.arrayContaining(['model', 'params', 'columns', 'rows', 'events', 'stats', 'analysis']),
+    );
     expect(out.columns).toEqual(['t', 'x1', 'x2', 'v1', 'v2', 'H']);
     expect(out.rows).toHaveLength(41);
     expect(out.rows[40]![0]).toBe(20);
@@ -104,7 +122,10 @@ describe('simlab run', () => {
       expect(out.solver).toMatchObject({ method, rtol: 1e-12, atol: 1e-12 });
       expect(out.rows.at(-1)![0]).toBe(10);
       // The chaos amplifies each run's ~1e-12 error by about 1e2 over t = 0…10.
-      out.rows.at(-1)!.slice(1, 5).forEach((v, i) => expect(Math.abs(v - reference.rows.at(-1)![i + 1]!)).toBeLessThan(1e-9));
+      out.rows
+        .at(-1)!
+        .slice(1, 5)
+        .forEach((v, i) => expect(Math.abs(v - reference.rows.at(-1)![i + 1]!)).toBeLessThan(1e-9));
       expect(Math.abs(out.invariants.H!.drift)).toBeLessThan(1e-10);
     }
   });
@@ -132,18 +153,38 @@ describe('simlab run', () => {
   ])('rejects %j with exit code 2 and one line on stderr', (argv, pattern) => rejects(argv, pattern));
 
   it('works as a real command, as a user runs it', () => {
-    const stdout = execFileSync('npm', ['run', '--silent', 'simlab', '--', 'run', 'pulley-chaos', '--t-end', '1', '--every', '1'], { encoding: 'utf8' });
+    const stdout = execFileSync(
+      'npm',
+      ['run', '--silent', 'simlab', '--', 'run', 'pulley-chaos', '--t-end', '1', '--every', '1'],
+      { encoding: 'utf8' },
+    );
     expect(parseRun(stdout).rows).toHaveLength(2);
-    const bad = spawnSync('npm', ['run', '--silent', 'simlab', '--', 'run', 'pulley-chaos', '--set', 'omega=99'], { encoding: 'utf8' });
+    const bad = spawnSync('npm', ['run', '--silent', 'simlab', '--', 'run', 'pulley-chaos', '--set', 'omega=99'], {
+      encoding: 'utf8',
+    });
     expect(bad.status).toBe(2);
     expect(bad.stdout).toBe('');
-    expect(bad.stderr.trim().split('\n')).toEqual(['simlab: omega=99 is not allowed: omega must be a number from 0.1 to 5 rad/s']);
+    expect(bad.stderr.trim().split('\n')).toEqual([
+      'simlab: omega=99 is not allowed: omega must be a number from 0.1 to 5 rad/s',
+    ]);
   });
 });
 
 describe('simlab run heat-plate', () => {
   it('gives the catalogue columns and, with --field, the final field', () => {
-    const out = json<PlateAnalysis>(['run', 'heat-plate', '--set', 'nx=9', '--set', 'ny=9', '--t-end', '100', '--every', '50', '--field']);
+    const out = json<PlateAnalysis>([
+      'run',
+      'heat-plate',
+      '--set',
+      'nx=9',
+      '--set',
+      'ny=9',
+      '--t-end',
+      '100',
+      '--every',
+      '50',
+      '--field',
+    ]);
     expect(out.columns).toEqual(['t', 'T_center', 'T_mean', 'T_max', 'iterations', 'residual']);
     expect(out.rows.map((row) => row[0])).toEqual([0, 50, 100]);
     expect(out.field!.nx).toBe(9);
@@ -155,7 +196,18 @@ describe('simlab run heat-plate', () => {
   });
 
   it('stops an unstable explicit run with a message naming the Fourier number, with finite rows', () => {
-    const result = runCommand(['run', 'heat-plate', '--set', 'scheme=explicit', '--set', 'dt=0.8', '--t-end', '100000', '--every', '1']);
+    const result = runCommand([
+      'run',
+      'heat-plate',
+      '--set',
+      'scheme=explicit',
+      '--set',
+      'dt=0.8',
+      '--t-end',
+      '100000',
+      '--every',
+      '1',
+    ]);
     expect(result.code).toBe(1);
     expect(result.stderr.trim().split('\n')).toHaveLength(1);
     expect(result.stderr).toMatch(/unstable at Fourier number Fo = 0\.3277 > 0\.25/);
@@ -165,7 +217,10 @@ describe('simlab run heat-plate', () => {
   });
 
   it.each([
-    [['run', 'heat-plate', '--set', 'bc_left=wall'], /bc_left=wall is not allowed: bc_left must be one of dirichlet, neumann, robin/],
+    [
+      ['run', 'heat-plate', '--set', 'bc_left=wall'],
+      /bc_left=wall is not allowed: bc_left must be one of dirichlet, neumann, robin/,
+    ],
     [['run', 'heat-plate', '--set', 'bc_middle=neumann'], /unknown parameter 'bc_middle'/],
     [['run', 'heat-plate', '--set', 'scheme=leapfrog'], /scheme=leapfrog .*explicit, implicit, crank-nicolson/],
     [['run', 'heat-plate', '--set', 'solver=lu'], /solver=lu .*jacobi, gauss-seidel, sor, cg, multigrid/],
@@ -181,30 +236,57 @@ describe('simlab run: models whose state depends on the parameters', () => {
     expect(compact.columns).toEqual(['t', 'r', 'psi']);
     expect(compact.analysis.Kc).toBe(1);
     const full = json(['run', 'kuramoto', '--set', 'N=5', '--set', 'M=1', '--t-end', '1', '--every', '1', '--state']);
-    expect(full.columns).toEqual(['t', ...[1, 2, 3, 4, 5].map((i) => `theta_${i}`), ...[1, 2, 3, 4, 5].map((i) => `dtheta_${i}`), 'r', 'psi']);
+    expect(full.columns).toEqual([
+      't',
+      ...[1, 2, 3, 4, 5].map((i) => `theta_${i}`),
+      ...[1, 2, 3, 4, 5].map((i) => `dtheta_${i}`),
+      'r',
+      'psi',
+    ]);
     expect(full.rows[0]).toHaveLength(13);
   });
 
   it('kuramoto refuses to print every phase of a huge run, saying what to change', () => {
-    rejects(['run', 'kuramoto', '--set', 'N=100000', '--t-end', '1000', '--every', '0.1', '--state'], /100003 columns gives more than 50000000 values: raise --every/);
+    rejects(
+      ['run', 'kuramoto', '--set', 'N=100000', '--t-end', '1000', '--every', '0.1', '--state'],
+      /100003 columns gives more than 50000000 values: raise --every/,
+    );
   });
 
   it('kuramoto: a run the warning foresaw fails with exit 1 and says why on one line', () => {
     const result = runCommand(['run', 'kuramoto', '--set', 'M=0.01', '--set', 'N=50', '--t-end', '50']);
     expect(result.code).toBe(1);
     expect(result.stderr.trim().split('\n')).toHaveLength(1);
-    expect(result.stderr).toMatch(/simlab: error: the solution became non-finite at t = .*\(M = 0.01 s with an RK4 step of 0.05 s/);
+    expect(result.stderr).toMatch(
+      /simlab: error: the solution became non-finite at t = .*\(M = 0.01 s with an RK4 step of 0.05 s/,
+    );
     expect(parseRun(result.stdout).warnings).toHaveLength(1);
   });
 
   it('kuramoto refuses a ring too small for its neighbours, naming both, on one line', () => {
-    rejects(['run', 'kuramoto', '--set', 'coupling=ring', '--set', 'N=10', '--set', 'k_neighbors=5'], /k_neighbors = 5 is not allowed with N = 10/);
+    rejects(
+      ['run', 'kuramoto', '--set', 'coupling=ring', '--set', 'N=10', '--set', 'k_neighbors=5'],
+      /k_neighbors = 5 is not allowed with N = 10/,
+    );
   });
 
   it('power-grid prints each machine and the fault events, and reports the critical clearing time', () => {
     const result = json(['run', 'power-grid', '--set', 'n=3', '--set', 'topology=ring', '--t-end', '6']);
-    expect(result.columns).toEqual(['t', 'delta_1', 'delta_2', 'delta_3', 'domega_1', 'domega_2', 'domega_3', 'delta12', 'E']);
-    expect(result.events.map((event) => [event.name, event.t])).toEqual([['fault', 5], ['clear', 5.2]]);
+    expect(result.columns).toEqual([
+      't',
+      'delta_1',
+      'delta_2',
+      'delta_3',
+      'domega_1',
+      'domega_2',
+      'domega_3',
+      'delta12',
+      'E',
+    ]);
+    expect(result.events.map((event) => [event.name, event.t])).toEqual([
+      ['fault', 5],
+      ['clear', 5.2],
+    ]);
     const pair = json<GridAnalysis>(['run', 'power-grid', '--set', 'D1=0', '--set', 'D2=0', '--t-end', '1']);
     expect(pair.analysis.equalArea!.criticalTime).toBeCloseTo(1.3153, 4);
   });
@@ -226,7 +308,19 @@ describe('simlab sweep', () => {
   };
 
   it('averages the observable over the second half of one run per value, Kc and theory alongside', async () => {
-    const result = await sweep(['kuramoto', '--vary', 'K=1.5:3:4', '--set', 'N=20000', '--set', 'sampling=quantile', '--t-end', '100', '--every', '0.5']);
+    const result = await sweep([
+      'kuramoto',
+      '--vary',
+      'K=1.5:3:4',
+      '--set',
+      'N=20000',
+      '--set',
+      'sampling=quantile',
+      '--t-end',
+      '100',
+      '--every',
+      '0.5',
+    ]);
     expect(result.code).toBe(0);
     const output = parseSweep(result.stdout);
     expect(output.columns).toEqual(['K', 'r_mean', 'r_spread']);
@@ -235,10 +329,28 @@ describe('simlab sweep', () => {
   });
 
   it('prints CSV and rounds integer parameters', async () => {
-    const result = await sweep(['power-grid', '--vary', 'n=2:4:3', '--set', 'topology=complete', '--observable', 'delta12', '--t-end', '4', '--format', 'csv']);
+    const result = await sweep([
+      'power-grid',
+      '--vary',
+      'n=2:4:3',
+      '--set',
+      'topology=complete',
+      '--observable',
+      'delta12',
+      '--t-end',
+      '4',
+      '--format',
+      'csv',
+    ]);
     expect(result.code).toBe(0);
     expect(result.stdout.split('\n')[0]).toBe('n,delta12_mean,delta12_spread');
-    expect(result.stdout.trim().split('\n').slice(1).map((line) => Number(line.split(',')[0]))).toEqual([2, 3, 4]);
+    expect(
+      result.stdout
+        .trim()
+        .split('\n')
+        .slice(1)
+        .map((line) => Number(line.split(',')[0])),
+    ).toEqual([2, 3, 4]);
   });
 
   it.each([
@@ -246,9 +358,15 @@ describe('simlab sweep', () => {
     [['kuramoto', '--vary', 'K=0:30:5'], /K=30 is not allowed: K must be a number from 0 to 10/],
     [['kuramoto', '--vary', 'K=0:3:1'], /--vary count=1 is not allowed/],
     [['kuramoto', '--vary', 'dist=0:1:3'], /only numeric parameters can be swept/],
-    [['kuramoto', '--vary', 'K=0:3:3', '--observable', 'E'], /--observable=E is not allowed: kuramoto's observables are r, psi/],
+    [
+      ['kuramoto', '--vary', 'K=0:3:3', '--observable', 'E'],
+      /--observable=E is not allowed: kuramoto's observables are r, psi/,
+    ],
     [['kuramoto', '--vary', 'K=0:3:3', '--t-end', '10', '--from', '10'], /--from=10 is not allowed/],
-    [['kuramoto', '--vary', 'N=10:30:3', '--set', 'coupling=ring', '--set', 'k_neighbors=6'], /--vary N=10: k_neighbors = 6 is not allowed with N = 10/],
+    [
+      ['kuramoto', '--vary', 'N=10:30:3', '--set', 'coupling=ring', '--set', 'k_neighbors=6'],
+      /--vary N=10: k_neighbors = 6 is not allowed with N = 10/,
+    ],
     [['kuramoto', '--vary', 'K=0:3:3', '--field'], /unknown option '--field' for sweep/],
   ])('refuses %j on one line, exit 2', async (args, pattern) => {
     const result = await sweep(args);
@@ -260,7 +378,11 @@ describe('simlab sweep', () => {
 
   it('runs on real worker threads, as the command line does', async () => {
     const threads = threadSweepPort(new URL('../../src/cli/sweepThread.ts', import.meta.url));
-    const result = await runSweepCommand(['kuramoto', '--vary', 'K=0:3:4', '--t-end', '20', '--workers', '2'], threads, 2);
+    const result = await runSweepCommand(
+      ['kuramoto', '--vary', 'K=0:3:4', '--t-end', '20', '--workers', '2'],
+      threads,
+      2,
+    );
     expect(result.code).toBe(0);
     const output = parseSweep(result.stdout);
     expect(output.workers).toBe(2);

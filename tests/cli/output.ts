@@ -23,9 +23,15 @@ export interface RunOutput<A = Record<string, unknown>> {
   readonly solver?: { readonly method: string; readonly rtol: number; readonly atol: number; readonly dt: number };
   readonly columns: readonly string[];
   readonly rows: readonly (readonly number[])[];
-  readonly events: readonly { readonly name: string; readonly t: number; readonly values: Readonly<Record<string, number>> }[];
+  readonly events: readonly {
+    readonly name: string;
+    readonly t: number;
+    readonly values: Readonly<Record<string, number>>;
+  }[];
   readonly stats: Readonly<Record<string, number>>;
-  readonly invariants: Readonly<Record<string, { readonly drift: number; readonly largest: number; readonly conserved: boolean }>>;
+  readonly invariants: Readonly<
+    Record<string, { readonly drift: number; readonly largest: number; readonly conserved: boolean }>
+  >;
   readonly status: 'completed' | 'halted' | 'failed';
   readonly message: string | null;
   /** Present when the model warned before the run. */

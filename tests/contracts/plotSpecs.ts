@@ -7,6 +7,13 @@ import { lightTheme } from '../../src/ui/theme';
 export async function plotSpecsOf(entry: ModelEntry): Promise<readonly PlotSpec[]> {
   const createView = await entry.loadView();
   const params = defaultParams(entry.model.params);
-  const view = createView({ theme: lightTheme, params: () => params, solver: () => null, interact: () => {}, invalidatePlots: () => {}, onDispose: () => {} });
+  const view = createView({
+    theme: lightTheme,
+    params: () => params,
+    solver: () => null,
+    interact: () => {},
+    invalidatePlots: () => {},
+    onDispose: () => {},
+  });
   return view.plots;
 }

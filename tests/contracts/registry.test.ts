@@ -17,7 +17,13 @@ import { plotSpecsOf } from './plotSpecs';
 
 /** The defaults, then each preset over them, by name. */
 function parameterSets(model: Model): [string, ParamValues][] {
-  return [['defaults', defaultParams(model.params)], ...model.presets.map((preset): [string, ParamValues] => [`preset ${preset.name}`, applyPreset(model.params, preset)])];
+  return [
+    ['defaults', defaultParams(model.params)],
+    ...model.presets.map((preset): [string, ParamValues] => [
+      `preset ${preset.name}`,
+      applyPreset(model.params, preset),
+    ]),
+  ];
 }
 
 /** The columns the page's sample history holds for these parameters: the run's, then its companions'. */
@@ -36,7 +42,8 @@ function eventValueNames(model: Model, params: ParamValues): ReadonlyMap<string,
 function nonFinite(value: unknown, path: string, out: string[] = []): string[] {
   if (value === null || (typeof value === 'number' && !Number.isFinite(value))) out.push(`${path} = ${value}`);
   else if (Array.isArray(value)) value.forEach((item, i) => nonFinite(item, `${path}[${i}]`, out));
-  else if (typeof value === 'object') for (const [key, item] of Object.entries(value)) nonFinite(item, `${path}.${key}`, out);
+  else if (typeof value === 'object')
+    for (const [key, item] of Object.entries(value)) nonFinite(item, `${path}.${key}`, out);
   return out;
 }
 
@@ -49,13 +56,19 @@ describe('parameter names stay out of the link’s own keys', () => {
   it('refuses a model with a parameter named like a reserved key', () => {
     const speed = { name: 'speed', label: 'speed', unit: 'm/s', kind: 'number', min: 0, max: 1, default: 0.5 } as const;
     expect(() => checkParamNames({ ...pulleyChaos, params: [...pulleyChaos.params, speed] })).toThrow(/'speed'/);
-    expect(() => checkParamNames({ ...pulleyChaos, params: [...pulleyChaos.params, { ...speed, name: `${SOLVER_PREFIX}rtol` }] })).toThrow(/'ode\.rtol'/);
-    expect(() => checkParamNames({ ...pulleyChaos, params: [...pulleyChaos.params, { ...speed, name: 'omega' }] })).toThrow(/two parameters are named 'omega'/);
+    expect(() =>
+      checkParamNames({ ...pulleyChaos, params: [...pulleyChaos.params, { ...speed, name: `${SOLVER_PREFIX}rtol` }] }),
+    ).toThrow(/'ode\.rtol'/);
+    expect(() =>
+      checkParamNames({ ...pulleyChaos, params: [...pulleyChaos.params, { ...speed, name: 'omega' }] }),
+    ).toThrow(/two parameters are named 'omega'/);
     expect(() => checkParamNames(pulleyChaos)).not.toThrow();
   });
 
   it('reserves the page keys and every solver key', () => {
-    expect(RESERVED_KEYS).toEqual(expect.arrayContaining(['model', 'speed', 'play', 'embed', 'ode.method', 'ode.rtol', 'ode.atol', 'ode.dt']));
+    expect(RESERVED_KEYS).toEqual(
+      expect.arrayContaining(['model', 'speed', 'play', 'embed', 'ode.method', 'ode.rtol', 'ode.atol', 'ode.dt']),
+    );
   });
 });
 
@@ -72,9 +85,14 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
 
   it('has defaults and presets that pass validation and checkParams', () => {
     for (const preset of model.presets)
-      for (const name of Object.keys(preset.values)) expect(model.params.map((spec) => spec.name), `preset ${preset.name} sets ${name}`).toContain(name);
+      for (const name of Object.keys(preset.values))
+        expect(
+          model.params.map((spec) => spec.name),
+          `preset ${preset.name} sets ${name}`,
+        ).toContain(name);
     for (const [label, params] of parameterSets(model)) {
-      for (const spec of model.params) expect(() => parseParam(spec, params[spec.name]!), `${label}: ${spec.name}`).not.toThrow();
+      for (const spec of model.params)
+        expect(() => parseParam(spec, params[spec.name]!), `${label}: ${spec.name}`).not.toThrow();
       expect(model.checkParams?.(params) ?? null, label).toBeNull();
     }
   });
@@ -87,23 +105,30 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
       const events = eventValueNames(model, params);
       for (const plot of plots) {
         const where = `${label}, plot ${plot.id}`;
-        if (plot.kind === 'series' || plot.kind === 'drift') for (const column of plot.columns) expect(columns, where).toContain(column);
+        if (plot.kind === 'series' || plot.kind === 'drift')
+          for (const column of plot.columns) expect(columns, where).toContain(column);
         if (plot.kind === 'path') expect(columns, where).toEqual(expect.arrayContaining([plot.x, plot.y]));
         if (plot.kind === 'events') {
           expect(model.eventNames, where).toContain(plot.event);
-          expect(events.get(plot.event), `${where}: the system's ${plot.event} event`).toEqual(expect.arrayContaining([plot.x, plot.y]));
+          expect(events.get(plot.event), `${where}: the system's ${plot.event} event`).toEqual(
+            expect.arrayContaining([plot.x, plot.y]),
+          );
         }
       }
     }
   });
 
   it('declares the events its system has', () => {
-    for (const [label, params] of parameterSets(model)) for (const name of eventValueNames(model, params).keys()) expect(model.eventNames, label).toContain(name);
+    for (const [label, params] of parameterSets(model))
+      for (const name of eventValueNames(model, params).keys()) expect(model.eventNames, label).toContain(name);
   });
 
   it('runs on the command line from its defaults and each preset: every number finite, or warned of and stopped with the reason', () => {
     const tEnd = String(shortEnd(model));
-    for (const [label, args] of [['defaults', []], ...model.presets.map((preset) => [`preset ${preset.name}`, ['--preset', preset.name]] as const)] as const) {
+    for (const [label, args] of [
+      ['defaults', []],
+      ...model.presets.map((preset) => [`preset ${preset.name}`, ['--preset', preset.name]] as const),
+    ] as const) {
       const result = runCommand(['run', model.id, ...args, '--t-end', tEnd]);
       const output = parseRun(result.stdout);
       // A preset may show a breakdown (an explicit step above its limit), but only one the model warned of before the run.
@@ -115,14 +140,21 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
         expect(result.code, `${label}: ${result.stderr}`).toBe(0);
       }
       expect(output.rows.length, label).toBeGreaterThan(1);
-      expect(output.rows.every((row) => row.length === output.columns.length), label).toBe(true);
+      expect(
+        output.rows.every((row) => row.length === output.columns.length),
+        label,
+      ).toBe(true);
       const { message: _message, ...numbers } = output;
       expect(nonFinite(numbers, 'output'), label).toEqual([]);
     }
   });
 
   it('runs through npm run simlab: exit code 0 and JSON on stdout', () => {
-    const child = spawnSync('npm', ['run', '--silent', 'simlab', '--', 'run', model.id, '--t-end', String(shortEnd(model))], { encoding: 'utf8' });
+    const child = spawnSync(
+      'npm',
+      ['run', '--silent', 'simlab', '--', 'run', model.id, '--t-end', String(shortEnd(model))],
+      { encoding: 'utf8' },
+    );
     expect(child.status, child.stderr).toBe(0);
     const output = parseRun(child.stdout);
     expect(output.model).toBe(model.id);

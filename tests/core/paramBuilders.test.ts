@@ -8,15 +8,68 @@ import { type PulleyParams, pulleyChaos } from '../../src/models/pulley-chaos/mo
 
 /** The Kuramoto model's parameters as they were written out by hand before the builders. */
 const KURAMOTO_SPECS = [
-  { name: 'N', label: 'oscillators N', unit: '', kind: 'integer', min: 2, max: 100000, default: 200, scale: 'log', group: 'physical' },
+  {
+    name: 'N',
+    label: 'oscillators N',
+    unit: '',
+    kind: 'integer',
+    min: 2,
+    max: 100000,
+    default: 200,
+    scale: 'log',
+    group: 'physical',
+  },
   { name: 'K', label: 'coupling K', unit: 'rad/s', kind: 'number', min: 0, max: 10, default: 1, group: 'physical' },
-  { name: 'dist', label: 'frequency distribution', unit: '', kind: 'choice', choices: ['uniform', 'normal', 'lorentzian'], default: 'lorentzian', group: 'physical' },
+  {
+    name: 'dist',
+    label: 'frequency distribution',
+    unit: '',
+    kind: 'choice',
+    choices: ['uniform', 'normal', 'lorentzian'],
+    default: 'lorentzian',
+    group: 'physical',
+  },
   { name: 'gamma', label: 'spread γ', unit: 'rad/s', kind: 'number', min: 0, max: 5, default: 0.5, group: 'physical' },
-  { name: 'coupling', label: 'coupling', unit: '', kind: 'choice', choices: ['all', 'ring'], default: 'all', group: 'physical' },
-  { name: 'k_neighbors', label: 'neighbours each side k', unit: '', kind: 'integer', min: 1, max: 1000, default: 10, scale: 'log', group: 'physical' },
+  {
+    name: 'coupling',
+    label: 'coupling',
+    unit: '',
+    kind: 'choice',
+    choices: ['all', 'ring'],
+    default: 'all',
+    group: 'physical',
+  },
+  {
+    name: 'k_neighbors',
+    label: 'neighbours each side k',
+    unit: '',
+    kind: 'integer',
+    min: 1,
+    max: 1000,
+    default: 10,
+    scale: 'log',
+    group: 'physical',
+  },
   { name: 'M', label: 'inertia M', unit: 's', kind: 'number', min: 0, max: 10, default: 0, group: 'physical' },
-  { name: 'sampling', label: 'frequency sampling', unit: '', kind: 'choice', choices: ['random', 'quantile'], default: 'random', group: 'initial' },
-  { name: 'seed', label: 'random seed', unit: '', kind: 'integer', min: 1, max: 2147483647, default: 1, group: 'initial' },
+  {
+    name: 'sampling',
+    label: 'frequency sampling',
+    unit: '',
+    kind: 'choice',
+    choices: ['random', 'quantile'],
+    default: 'random',
+    group: 'initial',
+  },
+  {
+    name: 'seed',
+    label: 'random seed',
+    unit: '',
+    kind: 'integer',
+    min: 1,
+    max: 2147483647,
+    default: 1,
+    group: 'initial',
+  },
 ];
 
 const withoutRelevance = (specs: readonly ParamSpec[]) => specs.map(({ relevantWhen: _, ...data }) => data);
@@ -57,7 +110,10 @@ describe('parameter builders', () => {
   });
 
   it('apply a preset to the typed record', () => {
-    const complex = applyPreset(pulleyChaos.params, pulleyChaos.presets.find((preset) => preset.name === 'complex')!);
+    const complex = applyPreset(
+      pulleyChaos.params,
+      pulleyChaos.presets.find((preset) => preset.name === 'complex')!,
+    );
     expect(complex).toStrictEqual({ omega: 1, x1: 1.6, x2: -0.4, v1: 0, v2: 0 });
   });
 
@@ -77,7 +133,10 @@ describe('parameter builders', () => {
       defineParams({ method: choice(['a', 'b'] as const, { label: 'method', default: 'c' }) });
     const badRelevance = () =>
       defineParams(
-        { method: choice(['a', 'b'] as const, { label: 'method', default: 'a' }), step: num({ label: 'step', min: 0, max: 1, default: 0.1 }) },
+        {
+          method: choice(['a', 'b'] as const, { label: 'method', default: 'a' }),
+          step: num({ label: 'step', min: 0, max: 1, default: 0.1 }),
+        },
         // @ts-expect-error relevance names declared parameters and compares with their choices
         { step: (p) => p.methd === 'a' },
       );

@@ -10,7 +10,12 @@ describe('physics the views read from their models', () => {
     const params = { ...pulleyParams.defaults, x1: 1.6, x2: -0.4 };
     const result = runModel(pulleyChaos, params, { tEnd: 200, every: 0.05, solver: pulleyChaos.solverDefaults });
     const reach = pulleyReach(params);
-    const largest = Math.max(...result.rows.flatMap((row) => [Math.abs(row[result.columns.indexOf('x1')]!), Math.abs(row[result.columns.indexOf('x2')]!)]));
+    const largest = Math.max(
+      ...result.rows.flatMap((row) => [
+        Math.abs(row[result.columns.indexOf('x1')]!),
+        Math.abs(row[result.columns.indexOf('x2')]!),
+      ]),
+    );
     expect(largest).toBeLessThanOrEqual(reach);
     expect(largest).toBeGreaterThan(0.5 * reach);
   });

@@ -17,7 +17,16 @@ for (const entry of entries) {
     const first = page.getByTestId(`plot-${plots[0]!.id}`);
     // Plotly keeps the traces on its element: some trace of the first plot has points.
     await expect
-      .poll(() => first.evaluate((element) => ((element as HTMLElement & { data?: { x?: ArrayLike<unknown> }[] }).data ?? []).reduce((points, trace) => points + (trace.x?.length ?? 0), 0)), { timeout: 40_000 })
+      .poll(
+        () =>
+          first.evaluate((element) =>
+            ((element as HTMLElement & { data?: { x?: ArrayLike<unknown> }[] }).data ?? []).reduce(
+              (points, trace) => points + (trace.x?.length ?? 0),
+              0,
+            ),
+          ),
+        { timeout: 40_000 },
+      )
       .toBeGreaterThan(1);
   });
 }

@@ -117,7 +117,10 @@ test('the Poincaré map fills in live', async ({ page }) => {
 test('the parabola page runs the naive method beside the located one', async ({ page }) => {
   await page.goto('./?model=parabola-ball&speed=2');
   await waitForTime(page, 3);
-  await expect(page.getByTestId('plot-energy').locator('.legendtext')).toHaveText(['E, located impacts', 'E, naive method']);
+  await expect(page.getByTestId('plot-energy').locator('.legendtext')).toHaveText([
+    'E, located impacts',
+    'E, naive method',
+  ]);
   const drift = Number(await page.getByTestId('drift-E').evaluate((element) => element.firstChild?.textContent));
   expect(Math.abs(drift)).toBeLessThan(1e-12);
 });
@@ -136,20 +139,33 @@ test('embedded, the page shows the simulation without the chrome', async ({ page
   await expect(page).toHaveURL(/embed=1/);
 });
 
-
 test('the built site works from a sub-path and inside an iframe', async ({ page }) => {
   // Serve dist/ under /courses/dynamics/lab/ through the browser's own router, as a static host would.
   const { readFile } = await import('node:fs/promises');
-  const types: Record<string, string> = { html: 'text/html', js: 'text/javascript', css: 'text/css', svg: 'image/svg+xml', woff2: 'font/woff2', woff: 'font/woff', ttf: 'font/ttf' };
+  const types: Record<string, string> = {
+    html: 'text/html',
+    js: 'text/javascript',
+    css: 'text/css',
+    svg: 'image/svg+xml',
+    woff2: 'font/woff2',
+    woff: 'font/woff',
+    ttf: 'font/ttf',
+  };
   await page.route('http://lab.test/**', async (route) => {
     const path = new URL(route.request().url()).pathname;
     if (path === '/slides.html') {
-      await route.fulfill({ contentType: 'text/html', body: '<h1>Lecture 3</h1><iframe src="/courses/dynamics/lab/?model=pulley-chaos&embed=1&speed=2" width="1000" height="700"></iframe>' });
+      await route.fulfill({
+        contentType: 'text/html',
+        body: '<h1>Lecture 3</h1><iframe src="/courses/dynamics/lab/?model=pulley-chaos&embed=1&speed=2" width="1000" height="700"></iframe>',
+      });
       return;
     }
     const file = path.replace(/^\/courses\/dynamics\/lab\//, '') || 'index.html';
     try {
-      await route.fulfill({ body: await readFile(`dist/${file}`), contentType: types[file.split('.').pop()!] ?? 'application/octet-stream' });
+      await route.fulfill({
+        body: await readFile(`dist/${file}`),
+        contentType: types[file.split('.').pop()!] ?? 'application/octet-stream',
+      });
     } catch {
       await route.fulfill({ status: 404, body: 'not found' });
     }
@@ -157,7 +173,9 @@ test('the built site works from a sub-path and inside an iframe', async ({ page 
   await page.goto('http://lab.test/slides.html');
   const frame = page.frameLocator('iframe');
   await expect(frame.getByTestId('stage')).toBeVisible();
-  await expect.poll(async () => Number(await frame.getByTestId('sim-time').textContent()), { timeout: 20_000 }).toBeGreaterThan(1);
+  await expect
+    .poll(async () => Number(await frame.getByTestId('sim-time').textContent()), { timeout: 20_000 })
+    .toBeGreaterThan(1);
   await expect(frame.locator('.topbar')).toBeHidden();
 });
 
@@ -177,7 +195,8 @@ test('the canvas is sharp on HiDPI screens and follows the window size', async (
   const page = await context.newPage();
   await page.goto('./?model=parabola-ball');
   const canvas = page.getByTestId('stage');
-  const size = () => canvas.evaluate((c: HTMLCanvasElement) => ({ width: c.width, css: c.getBoundingClientRect().width }));
+  const size = () =>
+    canvas.evaluate((c: HTMLCanvasElement) => ({ width: c.width, css: c.getBoundingClientRect().width }));
   await expect.poll(async () => (await size()).width).toBeGreaterThan(0);
   const wide = await size();
   expect(wide.width).toBe(Math.round(wide.css * 2));
@@ -243,14 +262,19 @@ test.describe('heat plate', () => {
     await page.mouse.move(box.x + box.width * 0.38, box.y + box.height * 0.52, { steps: 4 });
     await page.mouse.up();
     // Paused: the paint shows at once, without a step.
-    await expect.poll(async () => Number(await page.getByTestId('observable-T_max').textContent())).toBeGreaterThan(100);
+    await expect
+      .poll(async () => Number(await page.getByTestId('observable-T_max').textContent()))
+      .toBeGreaterThan(100);
   });
 });
 
-const observable = async (page: import('@playwright/test').Page, name: string) => Number(await page.getByTestId(`observable-${name}`).textContent());
+const observable = async (page: import('@playwright/test').Page, name: string) =>
+  Number(await page.getByTestId(`observable-${name}`).textContent());
 
 test.describe('kuramoto', () => {
-  test('above Kc the oscillators lock: r grows to about √(1 − Kc/K), the histogram shows the spike', async ({ page }) => {
+  test('above Kc the oscillators lock: r grows to about √(1 − Kc/K), the histogram shows the spike', async ({
+    page,
+  }) => {
     await page.goto('./?model=kuramoto&N=2000&K=2&speed=20');
     await expect(page.getByTestId('kc')).toContainText('Kc = 1');
     await waitForTime(page, 30);
@@ -267,7 +291,9 @@ test.describe('kuramoto', () => {
       .toBeGreaterThan(1000);
   });
 
-  test('on a ring of identical oscillators the phase strip shows the twisted wave as repeated colour bands', async ({ page }) => {
+  test('on a ring of identical oscillators the phase strip shows the twisted wave as repeated colour bands', async ({
+    page,
+  }) => {
     await page.goto('./?model=kuramoto&coupling=ring&gamma=0&K=2&N=400&k_neighbors=5&speed=20');
     await waitForTime(page, 60);
     // Hues along the strip, under the ring: a twisted state winds through the colour wheel at least once.
@@ -297,10 +323,14 @@ test.describe('kuramoto', () => {
     // 1000 simulated seconds a second is 20,000 RK4 steps of 100,000 phases a second: more than a worker can do, so the clock must slow.
     await page.goto('./?model=kuramoto&N=100000&K=2&speed=1000');
     await expect.poll(() => observable(page, 'r'), { timeout: 30_000 }).toBeGreaterThan(0.6);
-    await expect(page.getByTestId('clock-status')).toHaveText(/^slowed: the physics keeps up with \d+% of the chosen speed$/);
+    await expect(page.getByTestId('clock-status')).toHaveText(
+      /^slowed: the physics keeps up with \d+% of the chosen speed$/,
+    );
   });
 
-  test('too little inertia for the RK4 step: warned first, then the blow-up pauses with the reason', async ({ page }) => {
+  test('too little inertia for the RK4 step: warned first, then the blow-up pauses with the reason', async ({
+    page,
+  }) => {
     await page.goto('./?model=kuramoto&M=0.01');
     await expect(page.getByTestId('warning')).toContainText('M = 0.01 s with an RK4 step of 0.05 s');
     await expect(page.getByTestId('status')).toContainText('non-finite', { timeout: 20_000 });
@@ -313,7 +343,9 @@ test.describe('kuramoto', () => {
     expect(await observable(page, 'r')).toBeLessThan(0.06);
   });
 
-  test('a bad N from the URL or a ring too small for its neighbours is named, and the last good state runs', async ({ page }) => {
+  test('a bad N from the URL or a ring too small for its neighbours is named, and the last good state runs', async ({
+    page,
+  }) => {
     await page.goto('./?model=kuramoto&N=200000');
     await expect(page.getByTestId('error')).toContainText('N=200000 is not allowed');
     await expect(page.getByTestId('param-N')).toHaveValue('200');
@@ -326,10 +358,16 @@ test.describe('kuramoto', () => {
     await waitForTime(page, 1);
   });
 
-  test('the sweep runs r∞ against K across the worker pool with a progress bar and the theory curve', async ({ page }) => {
+  test('the sweep runs r∞ against K across the worker pool with a progress bar and the theory curve', async ({
+    page,
+  }) => {
     await page.goto('./?model=kuramoto&N=1000&sampling=quantile');
     await page.getByTestId('sweep').locator('summary').click();
-    for (const [name, value] of [['count', '8'], ['t_end', '60'], ['K_max', '3']] as const) {
+    for (const [name, value] of [
+      ['count', '8'],
+      ['t_end', '60'],
+      ['K_max', '3'],
+    ] as const) {
       await page.getByTestId(`sweep-${name}`).fill(value);
       await page.getByTestId(`sweep-${name}`).press('Enter');
     }
@@ -349,14 +387,19 @@ test.describe('kuramoto', () => {
 test('a sweep whose runs break down says which and why', async ({ page }) => {
   await page.goto('./?model=kuramoto&M=0.01&play=0');
   await page.getByTestId('sweep').locator('summary').click();
-  for (const [name, value] of [['count', '3'], ['t_end', '50']] as const) {
+  for (const [name, value] of [
+    ['count', '3'],
+    ['t_end', '50'],
+  ] as const) {
     await page.getByTestId(`sweep-${name}`).fill(value);
     await page.getByTestId(`sweep-${name}`).press('Enter');
   }
   await page.getByTestId('sweep-run').click();
   await expect(page.getByTestId('sweep-status')).toContainText('3 runs of t = 50 s', { timeout: 30_000 });
   // At K = 0 every oscillator starts at its fixed point θ̇ = ω and stays there; with coupling, RK4 blows up.
-  await expect(page.getByTestId('sweep-error')).toContainText(/2 of 3 runs failed; the first, K = 1.5: the solution became non-finite at t = [\d.]+ s/);
+  await expect(page.getByTestId('sweep-error')).toContainText(
+    /2 of 3 runs failed; the first, K = 1.5: the solution became non-finite at t = [\d.]+ s/,
+  );
 });
 
 test('a running sweep can be cancelled, and the page goes on', async ({ page }) => {
@@ -376,7 +419,9 @@ test('a running sweep can be cancelled, and the page goes on', async ({ page }) 
 });
 
 test.describe('power grid', () => {
-  test('cleared before the critical time, the machines stay in step; the notes give the CCA and CCT', async ({ page }) => {
+  test('cleared before the critical time, the machines stay in step; the notes give the CCA and CCT', async ({
+    page,
+  }) => {
     await page.goto('./?model=power-grid&speed=5');
     await page.getByTestId('preset').selectOption('stable-clearing');
     await expect(page.getByTestId('cct')).toContainText('critical clearing time tc = 1.315 s');

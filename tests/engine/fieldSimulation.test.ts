@@ -79,7 +79,8 @@ function simulate(decay: Decay, options: { every: number; tEnd?: number }) {
 
 function collect(run: FieldSimulation, targets: readonly number[]) {
   const rows: number[][] = [];
-  for (const target of targets) run.advanceTo(target, (t, state, observables) => rows.push([t, ...state, ...observables]));
+  for (const target of targets)
+    run.advanceTo(target, (t, state, observables) => rows.push([t, ...state, ...observables]));
   return rows;
 }
 
@@ -113,7 +114,9 @@ describe('field driver', () => {
       expect(run.t).toBe(2);
       expect(run.status).toBe('running');
       expect(run.stats).toEqual({ steps: 7, evaluations: 14 });
-      run.state.forEach((y, i) => expect(Math.abs(y - spec.y0[i]! * Math.exp(-spec.rates[i]! * 2))).toBeLessThan(1e-15));
+      run.state.forEach((y, i) =>
+        expect(Math.abs(y - spec.y0[i]! * Math.exp(-spec.rates[i]! * 2))).toBeLessThan(1e-15),
+      );
       expect(run.observables[2]).toBeCloseTo(0.2, 14);
     }
   });
@@ -187,7 +190,11 @@ describe('field driver', () => {
   });
 
   it('rejects a step observable that is not an observable, and a step that is not positive', () => {
-    expect(() => new FieldSimulation(decayModel(['total', 'scaled']), {}, new DecaySystem(spec), { every: 1 })).toThrow(/lastStep is not an observable/);
-    expect(() => new FieldSimulation(decayModel(), {}, new DecaySystem({ ...spec, dt: 0 }), { every: 1 })).toThrow(/time step 0/);
+    expect(() => new FieldSimulation(decayModel(['total', 'scaled']), {}, new DecaySystem(spec), { every: 1 })).toThrow(
+      /lastStep is not an observable/,
+    );
+    expect(() => new FieldSimulation(decayModel(), {}, new DecaySystem({ ...spec, dt: 0 }), { every: 1 })).toThrow(
+      /time step 0/,
+    );
   });
 });

@@ -32,6 +32,11 @@ export function oscillatorModel(events: (p: ParamValues) => CrossingEvent[], ext
   };
 }
 
-export function crossing(name: string, direction: -1 | 0 | 1, value: (t: number, y: Float64Array) => number, action: CrossingEvent['action'] = 'record'): CrossingEvent {
+export function crossing(
+  name: string,
+  direction: -1 | 0 | 1,
+  value: (t: number, y: Float64Array) => number,
+  action: CrossingEvent['action'] = 'record',
+): CrossingEvent {
   return { name, direction, action, valueNames: ['x', 'v'], value, values: (_t, y, out) => out.set(y) };
 }

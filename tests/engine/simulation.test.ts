@@ -10,7 +10,11 @@ describe('event location', () => {
   for (const method of ['rk4', 'dopri5', 'dop853'] as const) {
     it(`${method}: finds the zeros of cos t at (k + 1/2)π, as accurately as the trajectory`, () => {
       const model = oscillatorModel(() => [crossing('zero', 0, (_t, y) => y[0]!)]);
-      const result = runModel(model, { x0: 1 }, { tEnd: 20, every: 1, solver: { ...solver(method), rtol: 1e-12, atol: 1e-14 } });
+      const result = runModel(
+        model,
+        { x0: 1 },
+        { tEnd: 20, every: 1, solver: { ...solver(method), rtol: 1e-12, atol: 1e-14 } },
+      );
       const times = result.events.map((event) => event.t);
       expect(times).toHaveLength(6);
       times.forEach((t, k) => expect(Math.abs(t - (k + 0.5) * Math.PI)).toBeLessThan(method === 'rk4' ? 1e-8 : 1e-10));
@@ -27,7 +31,11 @@ describe('event location', () => {
   it('does not miss a sign change that starts and ends inside one step', () => {
     // (t − 0.5)² − 0.01 dips below zero on (0.4, 0.6) only; one RK4 step spans [0, 1].
     const model = oscillatorModel(() => [crossing('dip', 0, (t) => (t - 0.5) ** 2 - 0.01)]);
-    const result = runModel(model, { x0: 1 }, { tEnd: 1, every: 1, solver: { method: 'rk4', rtol: 1e-6, atol: 1e-9, dt: 1 } });
+    const result = runModel(
+      model,
+      { x0: 1 },
+      { tEnd: 1, every: 1, solver: { method: 'rk4', rtol: 1e-6, atol: 1e-9, dt: 1 } },
+    );
     expect(result.events.map((event) => event.t)).toHaveLength(2);
     expect(result.events[0]!.t).toBeCloseTo(0.4, 12);
     expect(result.events[1]!.t).toBeCloseTo(0.6, 12);
@@ -35,7 +43,11 @@ describe('event location', () => {
 
   it('finds a dip a fiftieth of a step wide', () => {
     const model = oscillatorModel(() => [crossing('dip', 0, (t) => (t - 0.37) ** 2 - 1e-4)]);
-    const result = runModel(model, { x0: 1 }, { tEnd: 1, every: 1, solver: { method: 'rk4', rtol: 1e-6, atol: 1e-9, dt: 1 } });
+    const result = runModel(
+      model,
+      { x0: 1 },
+      { tEnd: 1, every: 1, solver: { method: 'rk4', rtol: 1e-6, atol: 1e-9, dt: 1 } },
+    );
     expect(result.events.map((event) => event.t)).toHaveLength(2);
     expect(result.events[0]!.t).toBeCloseTo(0.36, 12);
     expect(result.events[1]!.t).toBeCloseTo(0.38, 12);
@@ -57,7 +69,11 @@ describe('event location', () => {
       }),
     });
     for (const method of ['rk4', 'dopri5', 'dop853'] as const) {
-      const result = runModel(fall, { x0: 1 }, { tEnd: 5, every: 1, solver: { method, rtol: 1e-6, atol: 1e-9, dt: 0.3 } });
+      const result = runModel(
+        fall,
+        { x0: 1 },
+        { tEnd: 5, every: 1, solver: { method, rtol: 1e-6, atol: 1e-9, dt: 0.3 } },
+      );
       expect(Math.abs(result.events[0]!.t - Math.SQRT2)).toBeLessThan(1e-12);
     }
   });
@@ -88,7 +104,9 @@ describe('event location', () => {
 
   it('halts instead of hanging when jumps accumulate (Zeno)', () => {
     // A "jump" that changes nothing: the crossing is found again and again at the same time.
-    const model = oscillatorModel(() => [{ ...crossing('stuck', -1, (_t, y) => y[0]!, 'jump'), apply: (_t, y) => ((y[0] = 1e-300), (y[1] = -1), null) }]);
+    const model = oscillatorModel(() => [
+      { ...crossing('stuck', -1, (_t, y) => y[0]!, 'jump'), apply: (_t, y) => ((y[0] = 1e-300), (y[1] = -1), null) },
+    ]);
     const result = runModel(model, { x0: 1 }, { tEnd: 10, every: 0.5, solver: solver('dopri5') });
     expect(result.status).toBe('halted');
     expect(result.message).toMatch(/accumulate/);
@@ -120,14 +138,22 @@ describe('sampling and slicing', () => {
   });
 
   it('counts steps, rejections and evaluations', () => {
-    const result = runModel(oscillatorModel(() => []), { x0: 1 }, { tEnd: 10, every: 1, solver: solver('rk4') });
+    const result = runModel(
+      oscillatorModel(() => []),
+      { x0: 1 },
+      { tEnd: 10, every: 1, solver: solver('rk4') },
+    );
     expect(result.stats.steps).toBe(1000);
     expect(result.stats.rejected).toBe(0);
     expect(result.stats.evaluations).toBe(4 * 1000 + 1);
   });
 
   it('tracks invariant drift', () => {
-    const result = runModel(oscillatorModel(() => []), { x0: 1 }, { tEnd: 100, every: 1, solver: solver('dop853') });
+    const result = runModel(
+      oscillatorModel(() => []),
+      { x0: 1 },
+      { tEnd: 100, every: 1, solver: solver('dop853') },
+    );
     expect(Math.abs(result.invariants.E!.drift)).toBeLessThan(1e-8);
     expect(result.invariants.E!.largest).toBeGreaterThan(0);
   });

@@ -4,7 +4,11 @@ import { runModel } from '../../src/engine/run';
 import { Simulation } from '../../src/engine/simulation';
 
 /** A one-state model y' = −y + u around a system the test writes; the observables are y and u. */
-function relaxation(system: () => Omit<OdeSystem, 'initialState' | 'observe'> & { readonly input: (t: number, modes: Int32Array) => number }): OdeModel {
+function relaxation(
+  system: () => Omit<OdeSystem, 'initialState' | 'observe'> & {
+    readonly input: (t: number, modes: Int32Array) => number;
+  },
+): OdeModel {
   return {
     kind: 'ode',
     id: 'test-relaxation',
@@ -147,14 +151,23 @@ describe('time events', () => {
     const model = relaxation(() => ({
       modes: drive,
       // Declared out of order: the engine sorts by time and keeps the declaration order within a time.
-      timeEvents: [kick('second', 1), kick('third', 2, 'the test ends here'), kick('first', 1), switched('start', 0, 1)],
+      timeEvents: [
+        kick('second', 1),
+        kick('third', 2, 'the test ends here'),
+        kick('first', 1),
+        switched('start', 0, 1),
+      ],
       derivative(_t, y, dydt, modes) {
         dydt[0] = -y[0]! + modes![0]!;
       },
       input: (_t, modes) => modes[0]!,
       events: [],
     }));
-    const result = runModel(model, {}, { tEnd: 5, every: 0.5, solver: { method: 'dopri5', rtol: 1e-11, atol: 1e-13, dt: 0.1 } });
+    const result = runModel(
+      model,
+      {},
+      { tEnd: 5, every: 0.5, solver: { method: 'dopri5', rtol: 1e-11, atol: 1e-13, dt: 0.1 } },
+    );
     // From t = 0 the drive is on (the start event is applied, not recorded): y = 1 − e^(−t), then +2 at t = 1.
     const atOne = 1 - Math.exp(-1) + 2;
     expect(result.events.map((event) => [event.name, event.t])).toEqual([
@@ -202,7 +215,8 @@ describe('modes switched by crossing events', () => {
   it('switch the equations at the located crossing: the switching times follow the closed form', () => {
     const result = runModel(thermostat, {}, { tEnd: 6, every: 0.01, solver: null });
     const expected: number[] = [Math.log(4)];
-    while (expected.length < result.events.length) expected.push(expected.at(-1)! + (expected.length % 2 === 1 ? Math.log(1.5) : Math.log(2)));
+    while (expected.length < result.events.length)
+      expected.push(expected.at(-1)! + (expected.length % 2 === 1 ? Math.log(1.5) : Math.log(2)));
     expect(result.events.length).toBeGreaterThanOrEqual(7);
     result.events.forEach((event, i) => {
       expect(event.name).toBe(i % 2 === 0 ? 'off' : 'on');
@@ -210,6 +224,7 @@ describe('modes switched by crossing events', () => {
     });
     // Every sample reports the heater as it was at that time.
     const heaterAt = (t: number) => expected.filter((time) => time <= t).length % 2 === 0;
-    for (const [t, , , u] of result.rows) if (expected.every((time) => Math.abs(time - t!) > 1e-6)) expect(u === 1).toBe(heaterAt(t!));
+    for (const [t, , , u] of result.rows)
+      if (expected.every((time) => Math.abs(time - t!) > 1e-6)) expect(u === 1).toBe(heaterAt(t!));
   });
 });

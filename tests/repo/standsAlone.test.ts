@@ -16,7 +16,10 @@ const outsideMentions: readonly { what: string; pattern: RegExp }[] = [
   { what: 'the sibling shared folder', pattern: new RegExp(String.raw`\.\./` + 'shared') },
   { what: 'the model catalogue outside the repo', pattern: new RegExp('MODELS' + String.raw`\.md`) },
   { what: 'the design notes outside the repo', pattern: new RegExp('DESIGN' + String.raw`\.md`) },
-  { what: 'an absolute path of the build machine', pattern: new RegExp(String.raw`(?<![\w.~-])/` + 'work' + String.raw`(/|\b)`) },
+  {
+    what: 'an absolute path of the build machine',
+    pattern: new RegExp(String.raw`(?<![\w.~-])/` + 'work' + String.raw`(/|\b)`),
+  },
 ];
 
 /** Each mention of a path outside the repository, as "line: what". */
@@ -76,7 +79,14 @@ describe('the project stands alone', () => {
 
   it('every relative link in the Markdown reaches a tracked file or folder', () => {
     const tracked = new Set(files);
-    const folders = new Set(files.flatMap((file) => file.split('/').slice(0, -1).map((_, i, parts) => parts.slice(0, i + 1).join('/'))));
+    const folders = new Set(
+      files.flatMap((file) =>
+        file
+          .split('/')
+          .slice(0, -1)
+          .map((_, i, parts) => parts.slice(0, i + 1).join('/')),
+      ),
+    );
     const broken = files
       .filter((file) => file.endsWith('.md'))
       .flatMap((file) =>
@@ -105,11 +115,19 @@ describe('the project stands alone', () => {
       '[ref]: docs/architecture.md',
       '[site](https://example.org) [here](#tests)',
     ].join('\n');
-    expect(markdownLinkTargets(markdown)).toEqual(['src/models/kuramoto/README.md#facts', '../docs/a.png', 'https://example.org', '#tests', 'docs/architecture.md']);
+    expect(markdownLinkTargets(markdown)).toEqual([
+      'src/models/kuramoto/README.md#facts',
+      '../docs/a.png',
+      'https://example.org',
+      '#tests',
+      'docs/architecture.md',
+    ]);
     expect(linkedPath('README.md', 'src/models/kuramoto/README.md#facts')).toBe('src/models/kuramoto/README.md');
     expect(linkedPath('src/models/kuramoto/README.md', '../../../docs/architecture.md')).toBe('docs/architecture.md');
     // A link that climbs out of the repository can never name a tracked file.
-    expect(linkedPath('src/models/kuramoto/README.md', ['..', '..', '..', '..', 'shared', 'x.md'].join('/'))).toBe(['..', 'shared', 'x.md'].join('/'));
+    expect(linkedPath('src/models/kuramoto/README.md', ['..', '..', '..', '..', 'shared', 'x.md'].join('/'))).toBe(
+      ['..', 'shared', 'x.md'].join('/'),
+    );
     expect(linkedPath('README.md', 'https://example.org')).toBeNull();
     expect(linkedPath('README.md', '#tests')).toBeNull();
   });

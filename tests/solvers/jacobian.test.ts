@@ -19,7 +19,12 @@ const forcedPendulum: Derivative = (t, y, dydt) => {
   dydt[0] = y[1]!;
   dydt[1] = -Math.sin(y[0]!) - 0.1 * y[1]! + Math.cos(2 * t) * y[0]! * y[0]!;
 };
-const forcedPendulumJacobian = (t: number, y: Float64Array) => [0, 1, -Math.cos(y[0]!) + 2 * Math.cos(2 * t) * y[0]!, -0.1];
+const forcedPendulumJacobian = (t: number, y: Float64Array) => [
+  0,
+  1,
+  -Math.cos(y[0]!) + 2 * Math.cos(2 * t) * y[0]!,
+  -0.1,
+];
 
 function relativeError(approx: Float64Array, exact: number[]): number {
   const scale = Math.max(...exact.map(Math.abs));
@@ -36,7 +41,8 @@ describe('finite-difference Jacobian', () => {
     const exact = robertsonJacobian(y);
     // The linear entries come out to round-off (ε·|f|/h); the quadratic −3e7 b² term is off by its forward
     // difference's truncation, −3e7 h_b with RADAU5's increment h_b = √(ε · max(1e-5, b²)).
-    for (const i of [0, 1, 2, 3, 5, 6, 8]) expect(Math.abs(out[i]! - exact[i]!)).toBeLessThan(1e-7 * Math.max(1, Math.abs(exact[i]!)));
+    for (const i of [0, 1, 2, 3, 5, 6, 8])
+      expect(Math.abs(out[i]! - exact[i]!)).toBeLessThan(1e-7 * Math.max(1, Math.abs(exact[i]!)));
     const hb = Math.sqrt(Number.EPSILON * 1e-5);
     expect((out[4]! - exact[4]!) / (-3e7 * hb)).toBeCloseTo(1, 2);
     expect((out[7]! - exact[7]!) / (3e7 * hb)).toBeCloseTo(1, 2);
@@ -58,7 +64,11 @@ describe('finite-difference Jacobian', () => {
   });
 
   it('is replaced by the analytic Jacobian when the problem offers one', () => {
-    const analytic = jacobianOf({ n: 3, derivative: robertson, jacobian: (_t, y, out) => out.set(robertsonJacobian(y)) });
+    const analytic = jacobianOf({
+      n: 3,
+      derivative: robertson,
+      jacobian: (_t, y, out) => out.set(robertsonJacobian(y)),
+    });
     const y = Float64Array.of(0.5, 1e-4, 0.5);
     const out = new Float64Array(9);
     analytic.evaluate(0, y, out);

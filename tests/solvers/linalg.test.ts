@@ -27,18 +27,56 @@ describe('dense LU with partial pivoting', () => {
   });
 
   it('needs the row swap: a zero leading entry, and a tiny one that would lose every digit without it', () => {
-    expect(Array.from(solve([[0, 1], [1, 0]], [3, 4])!)).toEqual([4, 3]);
+    expect(
+      Array.from(
+        solve(
+          [
+            [0, 1],
+            [1, 0],
+          ],
+          [3, 4],
+        )!,
+      ),
+    ).toEqual([4, 3]);
     // [[ε, 1], [1, 1]] x = [1, 2]: x ≈ (1, 1). Without pivoting x1 comes out as 0.
-    const x = solve([[1e-20, 1], [1, 1]], [1, 2])!;
+    const x = solve(
+      [
+        [1e-20, 1],
+        [1, 1],
+      ],
+      [1, 2],
+    )!;
     expect(x[0]).toBeCloseTo(1, 14);
     expect(x[1]).toBeCloseTo(1, 14);
   });
 
   it('detects a singular matrix, exactly or to working precision', () => {
     const lu = new LuFactorization(3);
-    expect(lu.factor(rowMajor([[1, 2, 3], [4, 5, 6], [7, 8, 9]]))).toBe(false);
-    expect(new LuFactorization(2).factor(rowMajor([[1, 2], [2, 4]]))).toBe(false);
-    expect(new LuFactorization(2).factor(rowMajor([[0, 0], [0, 0]]))).toBe(false);
+    expect(
+      lu.factor(
+        rowMajor([
+          [1, 2, 3],
+          [4, 5, 6],
+          [7, 8, 9],
+        ]),
+      ),
+    ).toBe(false);
+    expect(
+      new LuFactorization(2).factor(
+        rowMajor([
+          [1, 2],
+          [2, 4],
+        ]),
+      ),
+    ).toBe(false);
+    expect(
+      new LuFactorization(2).factor(
+        rowMajor([
+          [0, 0],
+          [0, 0],
+        ]),
+      ),
+    ).toBe(false);
     expect(() => lu.solve(new Float64Array(3))).toThrow(/no successful factorisation/);
   });
 

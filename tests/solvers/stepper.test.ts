@@ -7,14 +7,23 @@ import type { Tableau } from '../../src/solvers/tableau';
 import { ARENSTORF_PERIOD, type Problem, arenstorf, expSin, kepler, maxError, oscillator } from './problems';
 
 function integrateFixed(tableau: Tableau, problem: Problem, h: number, tEnd: number): Float64Array {
-  const stepper = new ExplicitRungeKutta(tableau, problem.derivative, problem.n, { rtol: 1, atol: 1, fixedStep: h, adaptive: false });
+  const stepper = new ExplicitRungeKutta(tableau, problem.derivative, problem.n, {
+    rtol: 1,
+    atol: 1,
+    fixedStep: h,
+    adaptive: false,
+  });
   stepper.reset(problem.t0, problem.y0);
   while (stepper.t < tEnd - 1e-12) stepper.step(tEnd);
   return stepper.y.slice();
 }
 
 function integrateAdaptive(tableau: Tableau, problem: Problem, tol: number, tEnd: number): ExplicitRungeKutta {
-  const stepper = new ExplicitRungeKutta(tableau, problem.derivative, problem.n, { rtol: tol, atol: tol, fixedStep: 0 });
+  const stepper = new ExplicitRungeKutta(tableau, problem.derivative, problem.n, {
+    rtol: tol,
+    atol: tol,
+    fixedStep: 0,
+  });
   stepper.reset(problem.t0, problem.y0);
   while (stepper.t < tEnd) if (!stepper.step(tEnd)) throw new Error(stepper.failure ?? 'failed');
   return stepper;
@@ -55,7 +64,12 @@ describe('error estimate', () => {
         for (const t0 of [0.7, 2.1, 4]) {
           for (const h of steps) {
             const y0 = problem.exact(t0);
-            const stepper = new ExplicitRungeKutta(tableau, problem.derivative, problem.n, { rtol: 0, atol: 1, fixedStep: h, adaptive: false });
+            const stepper = new ExplicitRungeKutta(tableau, problem.derivative, problem.n, {
+              rtol: 0,
+              atol: 1,
+              fixedStep: h,
+              adaptive: false,
+            });
             stepper.reset(t0, y0);
             stepper.step(t0 + h);
             const exact = problem.exact(t0 + h);
@@ -98,7 +112,11 @@ describe('dense output', () => {
       // Round-off of a monomial interpolant grows with its coefficients (Vern9's reach 1e4).
       const largest = tableau.dense.kind === 'polynomial' ? Math.max(...tableau.dense.p.flat().map(Math.abs)) : 0;
       const roundOff = Math.max(1, largest / 100);
-      const stepper = new ExplicitRungeKutta(tableau, kepler.derivative, kepler.n, { rtol: 1e-8, atol: 1e-10, fixedStep: 0.05 });
+      const stepper = new ExplicitRungeKutta(tableau, kepler.derivative, kepler.n, {
+        rtol: 1e-8,
+        atol: 1e-10,
+        fixedStep: 0.05,
+      });
       stepper.reset(0, kepler.y0);
       const out = new Float64Array(4);
       let previousEnd: Float64Array | null = null;
@@ -116,7 +134,12 @@ describe('dense output', () => {
       const order = tableau.dense.kind === 'hermite' ? 3 : tableau.dense.order;
       // Steps where the finer one's error is still far above round-off.
       const errors = (order >= 9 ? [1.6, 0.8] : [0.4, 0.2]).map((h) => {
-        const stepper = new ExplicitRungeKutta(tableau, expSin.derivative, 1, { rtol: 1, atol: 1, fixedStep: h, adaptive: false });
+        const stepper = new ExplicitRungeKutta(tableau, expSin.derivative, 1, {
+          rtol: 1,
+          atol: 1,
+          fixedStep: h,
+          adaptive: false,
+        });
         stepper.reset(1, expSin.exact(1));
         stepper.step(1 + h);
         const out = new Float64Array(1);
@@ -163,7 +186,11 @@ describe('the method table', () => {
       }
       expect(stepper.t).toBeCloseTo(2, 14);
       expect(maxError(stepper.y, oscillator.exact(2))).toBeLessThan(method.stepControl === 'fixed' ? 1e-9 : 1e-8);
-      expect(stepperStats(stepper)).toEqual({ steps: stepper.steps, rejected: stepper.rejected, evaluations: stepper.evaluations });
+      expect(stepperStats(stepper)).toEqual({
+        steps: stepper.steps,
+        rejected: stepper.rejected,
+        evaluations: stepper.evaluations,
+      });
     }
   });
 });

@@ -10,7 +10,8 @@ function conditions(t: Tableau) {
   const Ac = (i: number) => Array.from({ length: s }, (_, j) => A(i, j) * c[j]!).reduce((x, y) => x + y, 0);
   const Ac2 = (i: number) => Array.from({ length: s }, (_, j) => A(i, j) * c[j]! ** 2).reduce((x, y) => x + y, 0);
   const AAc = (i: number) => Array.from({ length: s }, (_, j) => A(i, j) * Ac(j)).reduce((x, y) => x + y, 0);
-  const sum = (f: (i: number) => number) => Array.from({ length: s }, (_, i) => b[i]! * f(i)).reduce((x, y) => x + y, 0);
+  const sum = (f: (i: number) => number) =>
+    Array.from({ length: s }, (_, i) => b[i]! * f(i)).reduce((x, y) => x + y, 0);
   return [
     [sum(() => 1), 1],
     [sum((i) => c[i]!), 1 / 2],

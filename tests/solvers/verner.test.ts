@@ -17,14 +17,21 @@ interface Tree {
 
 function tree(children: readonly Tree[]): Tree {
   const sorted = [...children].sort((x, y) => (x.key < y.key ? -1 : x.key > y.key ? 1 : 0));
-  return { order: 1 + sorted.reduce((sum, child) => sum + child.order, 0), children: sorted, key: `[${sorted.map((c) => c.key).join('')}]` };
+  return {
+    order: 1 + sorted.reduce((sum, child) => sum + child.order, 0),
+    children: sorted,
+    key: `[${sorted.map((c) => c.key).join('')}]`,
+  };
 }
 
 /** All rooted trees with 1..maxOrder nodes, by order: each tree of order n + 1 is one of order n with a leaf added somewhere. */
 function rootedTrees(maxOrder: number): Tree[][] {
   const leaf = tree([]);
   const byOrder: Tree[][] = [[], [leaf]];
-  const grow = (t: Tree): Tree[] => [tree([...t.children, leaf]), ...t.children.flatMap((child, i) => grow(child).map((g) => tree(t.children.map((c, j) => (j === i ? g : c)))))];
+  const grow = (t: Tree): Tree[] => [
+    tree([...t.children, leaf]),
+    ...t.children.flatMap((child, i) => grow(child).map((g) => tree(t.children.map((c, j) => (j === i ? g : c))))),
+  ];
   for (let n = 2; n <= maxOrder; n++) {
     const unique = new Map<string, Tree>();
     for (const t of byOrder[n - 1]!) for (const g of grow(t)) unique.set(g.key, g);
@@ -129,7 +136,11 @@ describe.each(verner)('Verner tableau $name', (tableau) => {
   });
 
   it(`has weights of order exactly ${p}: every tree up to ${p} nodes holds, some of ${p + 1} fail`, () => {
-    const residuals = residualsByOrder(tableau.a.map((row) => [...row]), tableau.b, p + 1);
+    const residuals = residualsByOrder(
+      tableau.a.map((row) => [...row]),
+      tableau.b,
+      p + 1,
+    );
     expect(Math.abs(tableau.b.reduce((x, y) => x + y, 0) - 1)).toBeLessThan(1e-15);
     for (let order = 1; order <= p; order++) expect(residuals[order]!).toBeLessThan(SATISFIED);
     expect(residuals[p + 1]!).toBeGreaterThan(VIOLATED);
@@ -139,7 +150,11 @@ describe.each(verner)('Verner tableau $name', (tableau) => {
     // b̂ = b − e over stages 0..stages; the last weight (f(t + h, y_new)) is 0 for these pairs.
     expect(e[tableau.stages]).toBe(0);
     const bHat = tableau.b.map((bi, i) => bi - e[i]!);
-    const residuals = residualsByOrder(tableau.a.map((row) => [...row]), bHat, q + 1);
+    const residuals = residualsByOrder(
+      tableau.a.map((row) => [...row]),
+      bHat,
+      q + 1,
+    );
     for (let order = 1; order <= q; order++) expect(residuals[order]!).toBeLessThan(SATISFIED);
     expect(residuals[q + 1]!).toBeGreaterThan(VIOLATED);
   });
@@ -160,7 +175,12 @@ describe.each(verner)('Verner tableau $name', (tableau) => {
 });
 
 function fixedStepper(tableau: Tableau, problem: Problem, h: number): ExplicitRungeKutta {
-  return new ExplicitRungeKutta(tableau, problem.derivative, problem.n, { rtol: 1, atol: 1, fixedStep: h, adaptive: false });
+  return new ExplicitRungeKutta(tableau, problem.derivative, problem.n, {
+    rtol: 1,
+    atol: 1,
+    fixedStep: h,
+    adaptive: false,
+  });
 }
 
 describe('Verner pairs in the shared stepper', () => {
@@ -182,7 +202,9 @@ describe('Verner pairs in the shared stepper', () => {
         return maxError(stepper.y, problem.exact(tEnd));
       });
       const observed = Math.log2(errors[1]! / errors[2]!);
-      console.log(`${tableau.name} on ${problem.name}: errors ${errors.map((x) => x.toExponential(2)).join(', ')}, observed order ${observed.toFixed(2)}`);
+      console.log(
+        `${tableau.name} on ${problem.name}: errors ${errors.map((x) => x.toExponential(2)).join(', ')}, observed order ${observed.toFixed(2)}`,
+      );
       expect(errors[2]!).toBeGreaterThan(1e-14);
       expect(observed).toBeGreaterThan(tableau.order - 0.5);
       expect(observed).toBeLessThan(tableau.order + 1.5);
@@ -211,7 +233,9 @@ describe('Verner pairs in the shared stepper', () => {
         );
       });
       const observed = Math.log2(errors[1]! / errors[2]!);
-      console.log(`${tableau.name} interpolant: errors ${errors.map((x) => x.toExponential(2)).join(', ')}, observed local order ${observed.toFixed(2)}`);
+      console.log(
+        `${tableau.name} interpolant: errors ${errors.map((x) => x.toExponential(2)).join(', ')}, observed local order ${observed.toFixed(2)}`,
+      );
       expect(errors[2]!).toBeGreaterThan(1e-15);
       expect(observed).toBeGreaterThan(tableau.order + 1 - 0.6);
       expect(observed).toBeLessThan(tableau.order + 1 + 1.5);
@@ -219,7 +243,11 @@ describe('Verner pairs in the shared stepper', () => {
 
     it(`${tableau.name} evaluates the interpolant's extra stages only when the dense output is asked for`, () => {
       const extra = tableau.dense.kind === 'polynomial' ? tableau.dense.extra!.extraC.length : 0;
-      const stepper = new ExplicitRungeKutta(tableau, kepler.derivative, kepler.n, { rtol: 1e-10, atol: 1e-10, fixedStep: 0 });
+      const stepper = new ExplicitRungeKutta(tableau, kepler.derivative, kepler.n, {
+        rtol: 1e-10,
+        atol: 1e-10,
+        fixedStep: 0,
+      });
       stepper.reset(0, kepler.y0);
       stepper.step(10);
       const afterStep = stepper.evaluations;
@@ -242,7 +270,11 @@ describe('Verner pairs in the shared stepper', () => {
       [methods.vern7, 1e-10, 1e-8],
       [methods.vern9, 1e-13, 1e-11],
     ] as const) {
-      const stepper = new ExplicitRungeKutta(tableau, kepler.derivative, kepler.n, { rtol: tol, atol: tol, fixedStep: 0 });
+      const stepper = new ExplicitRungeKutta(tableau, kepler.derivative, kepler.n, {
+        rtol: tol,
+        atol: tol,
+        fixedStep: 0,
+      });
       stepper.reset(0, kepler.y0);
       const tEnd = 2 * Math.PI;
       while (stepper.t < tEnd) expect(stepper.step(tEnd)).toBe(true);

@@ -12,7 +12,12 @@ describe('URL state', () => {
   });
 
   it('round-trips every setting through the query string', () => {
-    const state = { ...initialLabState(pulleyChaos), params: { omega: 2.5, x1: 0.1, x2: -3.25, v1: 1e-3, v2: -9.5 }, speed: 5, playing: false };
+    const state = {
+      ...initialLabState(pulleyChaos),
+      params: { omega: 2.5, x1: 0.1, x2: -3.25, v1: 1e-3, v2: -9.5 },
+      speed: 5,
+      playing: false,
+    };
     const query = toQuery({ ...state, solver: { method: 'rk4', rtol: 1e-7, atol: 1e-9, dt: 0.002 } }, pulleyChaos);
     const parsed = parseQuery(query, findModel);
     expect(parsed.errors).toEqual([]);
@@ -20,7 +25,10 @@ describe('URL state', () => {
   });
 
   it('writes the solver keys as links have always had them: ode.method, ode.rtol, ode.atol, ode.dt', () => {
-    const state = { ...initialLabState(pulleyChaos), solver: { method: 'dop853' as const, rtol: 1e-11, atol: 1e-12, dt: 0.001 } };
+    const state = {
+      ...initialLabState(pulleyChaos),
+      solver: { method: 'dop853' as const, rtol: 1e-11, atol: 1e-12, dt: 0.001 },
+    };
     const query = new URLSearchParams(toQuery(state, pulleyChaos));
     expect([...query].filter(([key]) => key.startsWith('ode.'))).toEqual([
       ['ode.method', 'dop853'],
@@ -53,7 +61,10 @@ describe('URL state', () => {
   });
 
   it('reports unknown models and parameters', () => {
-    expect(parseQuery('?model=warp-drive', findModel)).toEqual({ state: null, errors: ["unknown model 'warp-drive': pick one from the gallery"] });
+    expect(parseQuery('?model=warp-drive', findModel)).toEqual({
+      state: null,
+      errors: ["unknown model 'warp-drive': pick one from the gallery"],
+    });
     expect(parseQuery('?model=pulley-chaos&mass=3', findModel).errors[0]).toMatch(/unknown parameter 'mass'/);
   });
 

@@ -8,10 +8,18 @@ import { Multigrid } from '../../pde/multigrid';
 
 const defaults = plateParams.defaults;
 const allEdges = (values: Record<string, number | string>) =>
-  Object.fromEntries(['left', 'right', 'bottom', 'top'].flatMap((edge) => Object.entries(values).map(([key, value]) => [`${key}_${edge}`, value])));
+  Object.fromEntries(
+    ['left', 'right', 'bottom', 'top'].flatMap((edge) =>
+      Object.entries(values).map(([key, value]) => [`${key}_${edge}`, value]),
+    ),
+  );
 
 function run(overrides: Record<string, number | string>, tEnd: number, every: number, extras?: Set<string>) {
-  return runModel(heatPlate, { ...defaults, ...overrides }, { tEnd, every, solver: null, ...(extras ? { extras } : {}) });
+  return runModel(
+    heatPlate,
+    { ...defaults, ...overrides },
+    { tEnd, every, solver: null, ...(extras ? { extras } : {}) },
+  );
 }
 
 const last = (result: ReturnType<typeof run>) => result.rows[result.rows.length - 1]!;
@@ -37,11 +45,16 @@ describe('heat-plate facts', () => {
       const n = 17;
       const alpha = 1e-4;
       const h = 1 / (n - 1);
-      const dt = (scheme === 'explicit' ? 0.2 : 2) * (h * h) / alpha;
+      const dt = ((scheme === 'explicit' ? 0.2 : 2) * (h * h)) / alpha;
       const steps = 40;
       const result = run({ nx: n, ny: n, scheme, dt, ic: 'sine', T0: 1, T_bottom: 0, tol: 1e-13 }, steps * dt, dt);
       const lambda = discreteRate(n, 1, alpha);
-      const factor = scheme === 'explicit' ? 1 - lambda * dt : scheme === 'implicit' ? 1 / (1 + lambda * dt) : (1 - (lambda * dt) / 2) / (1 + (lambda * dt) / 2);
+      const factor =
+        scheme === 'explicit'
+          ? 1 - lambda * dt
+          : scheme === 'implicit'
+            ? 1 / (1 + lambda * dt)
+            : (1 - (lambda * dt) / 2) / (1 + (lambda * dt) / 2);
       const centre = last(result)[column(result, 'T_center')]!;
       expect(Math.abs(centre - factor ** steps) / factor ** steps).toBeLessThan(1e-9);
     });
@@ -51,11 +64,16 @@ describe('heat-plate facts', () => {
     const errors = [9, 17, 33].map((n) => {
       const alpha = 1e-4;
       const tEnd = 1000;
-      const result = run({ nx: n, ny: n, Lx: 1, Ly: 0.5, scheme: 'crank-nicolson', dt: 1, ic: 'sine', T0: 1, T_bottom: 0, tol: 1e-13 }, tEnd, tEnd);
+      const result = run(
+        { nx: n, ny: n, Lx: 1, Ly: 0.5, scheme: 'crank-nicolson', dt: 1, ic: 'sine', T0: 1, T_bottom: 0, tol: 1e-13 },
+        tEnd,
+        tEnd,
+      );
       const exact = Math.exp(-alpha * Math.PI ** 2 * (1 + 4) * tEnd);
       return Math.abs(last(result)[column(result, 'T_center')]! - exact);
     });
-    for (let i = 1; i < errors.length; i++) expect(Math.abs(Math.log2(errors[i - 1]! / errors[i]!) - 2)).toBeLessThan(0.1);
+    for (let i = 1; i < errors.length; i++)
+      expect(Math.abs(Math.log2(errors[i - 1]! / errors[i]!) - 2)).toBeLessThan(0.1);
   });
 
   for (const [scheme, order] of [
@@ -72,7 +90,8 @@ describe('heat-plate facts', () => {
         const result = run({ nx: n, ny: n, scheme, dt, ic: 'sine', T0: 1, T_bottom: 0, tol: 1e-13 }, tEnd, tEnd);
         return Math.abs(last(result)[column(result, 'T_center')]! - exact);
       });
-      for (let i = 1; i < errors.length; i++) expect(Math.abs(Math.log2(errors[i - 1]! / errors[i]!) - order)).toBeLessThan(0.125);
+      for (let i = 1; i < errors.length; i++)
+        expect(Math.abs(Math.log2(errors[i - 1]! / errors[i]!) - order)).toBeLessThan(0.125);
     });
   }
 
@@ -121,7 +140,14 @@ describe('heat-plate facts', () => {
 
   for (const scheme of ['explicit', 'crank-nicolson'] as const) {
     it(`${scheme}: an insulated plate keeps its heat`, () => {
-      const insulated = { ...allEdges({ bc: 'neumann', q: 0 }), ic: 'hot-spot', T0: 100, scheme, tol: 1e-12, ...(scheme === 'explicit' ? {} : { dt: 20 }) };
+      const insulated = {
+        ...allEdges({ bc: 'neumann', q: 0 }),
+        ic: 'hot-spot',
+        T0: 100,
+        scheme,
+        tol: 1e-12,
+        ...(scheme === 'explicit' ? {} : { dt: 20 }),
+      };
       const result = run(insulated, 5000, 500);
       expect(result.invariants.T_mean!.conserved).toBe(true);
       expect(result.invariants.T_mean!.largest).toBeLessThan(scheme === 'explicit' ? 1e-13 : 1e-10);
@@ -136,7 +162,18 @@ describe('heat-plate facts', () => {
     let mu = Math.sqrt(Bi);
     for (let i = 0; i < 50; i++) mu -= (mu * Math.tan(mu) - Bi) / (Math.tan(mu) + mu / Math.cos(mu) ** 2);
     const rate = (alpha * mu * mu) / (Ly * Ly);
-    const params = { ...allEdges({ bc: 'neumann', q: 0 }), bc_bottom: 'robin', h_bottom: h, Tinf_bottom: 0, T0: 100, nx: 9, ny: 129, dt: 20, tol: 1e-12, solver: 'cg' };
+    const params = {
+      ...allEdges({ bc: 'neumann', q: 0 }),
+      bc_bottom: 'robin',
+      h_bottom: h,
+      Tinf_bottom: 0,
+      T0: 100,
+      nx: 9,
+      ny: 129,
+      dt: 20,
+      tol: 1e-12,
+      solver: 'cg',
+    };
     const result = run(params, 8000, 2000);
     const mean = result.rows.map((row) => row[column(result, 'T_mean')]!);
     // After the fast modes have died out, ln T_mean falls at the slowest rate.
@@ -145,17 +182,36 @@ describe('heat-plate facts', () => {
   });
 
   it('holds the exact linear steady states of Neumann and Robin edges', () => {
-    const insulatedTopBottom = { bc_top: 'neumann', q_top: 0, bc_bottom: 'neumann', q_bottom: 0, bc_right: 'dirichlet', T_right: 0 };
+    const insulatedTopBottom = {
+      bc_top: 'neumann',
+      q_top: 0,
+      bc_bottom: 'neumann',
+      q_bottom: 0,
+      bc_right: 'dirichlet',
+      T_right: 0,
+    };
     const steady = { scheme: 'implicit', dt: 1e9, tol: 1e-13, nx: 17, ny: 9, k: 2 };
-    const neumann = run({ ...insulatedTopBottom, ...steady, bc_left: 'neumann', q_left: 50 }, 4e9, 4e9, new Set(['field']));
-    const robin = run({ ...insulatedTopBottom, ...steady, bc_left: 'robin', h_left: 3, Tinf_left: 100 }, 4e9, 4e9, new Set(['field']));
+    const neumann = run(
+      { ...insulatedTopBottom, ...steady, bc_left: 'neumann', q_left: 50 },
+      4e9,
+      4e9,
+      new Set(['field']),
+    );
+    const robin = run(
+      { ...insulatedTopBottom, ...steady, bc_left: 'robin', h_left: 3, Tinf_left: 100 },
+      4e9,
+      4e9,
+      new Set(['field']),
+    );
     const slopeRobin = (3 * 100) / (3 * 1 + 2);
     for (const [result, temperature] of [
       [neumann, (x: number) => (50 * (1 - x)) / 2],
       [robin, (x: number) => slopeRobin * (1 - x)],
     ] as const) {
       const field = result.field as { nx: number; ny: number; values: number[] };
-      field.values.forEach((value, p) => expect(Math.abs(value - temperature((p % field.nx) / (field.nx - 1)))).toBeLessThan(1e-7));
+      field.values.forEach((value, p) =>
+        expect(Math.abs(value - temperature((p % field.nx) / (field.nx - 1)))).toBeLessThan(1e-7),
+      );
     }
   });
 
@@ -187,11 +243,14 @@ describe('linear solvers', () => {
     return out;
   });
   const dense = Array.from({ length: op.size }, (_, p) => columns.map((column) => column[p]!));
-  const direct = (lusolve(matrix(dense), Array.from(b)) as unknown as { toArray(): number[][] }).toArray().map((row) => row[0]!);
+  const direct = (lusolve(matrix(dense), Array.from(b)) as unknown as { toArray(): number[][] })
+    .toArray()
+    .map((row) => row[0]!);
 
   const solvers = {
     jacobi: (x: Float64Array) => jacobi(op, x, b, 1e-13, 100000, new SolverWorkspace(op.size)),
-    'gauss-seidel': (x: Float64Array) => successiveOverRelaxation(op, x, b, 1, 1e-13, 100000, new SolverWorkspace(op.size)),
+    'gauss-seidel': (x: Float64Array) =>
+      successiveOverRelaxation(op, x, b, 1, 1e-13, 100000, new SolverWorkspace(op.size)),
     sor: (x: Float64Array) => successiveOverRelaxation(op, x, b, 1.5, 1e-13, 100000, new SolverWorkspace(op.size)),
     cg: (x: Float64Array) => conjugateGradient(op, x, b, 1e-13, 10000, new SolverWorkspace(op.size)),
     multigrid: (x: Float64Array) => new Multigrid(op).solve(x, b, 1e-13, 100),
@@ -216,7 +275,9 @@ describe('linear solvers', () => {
     };
     const smallColumns = Array.from({ length: small.size }, (_, q) => unit(q));
     const smallDense = Array.from({ length: small.size }, (_, p) => smallColumns.map((column) => column[p]!));
-    const exact = (lusolve(matrix(smallDense), Array.from(b)) as unknown as { toArray(): number[][] }).toArray().map((row) => row[0]!);
+    const exact = (lusolve(matrix(smallDense), Array.from(b)) as unknown as { toArray(): number[][] })
+      .toArray()
+      .map((row) => row[0]!);
     const x = new Float64Array(small.size).map((_, p) => (small.fixed[p] ? 100 : 0));
     const result = new Multigrid(small).solve(x, b, 1e-13, 100);
     expect(result.converged).toBe(true);
@@ -234,7 +295,10 @@ describe('linear solvers', () => {
   it('multigrid needs at most 10 V-cycles for 1e-8 at Fo = 100 on 129², 257² and 513²', () => {
     for (const n of [129, 257, 513]) {
       const h = 1 / (n - 1);
-      const fine = new GridOperator(n, n, h, h, 100 * h * h, { ...boundaries, left: { ...boundaries.left, kind: 'dirichlet' } });
+      const fine = new GridOperator(n, n, h, h, 100 * h * h, {
+        ...boundaries,
+        left: { ...boundaries.left, kind: 'dirichlet' },
+      });
       const x = new Float64Array(fine.size);
       const rhs = new Float64Array(fine.size).map((_, p) => (fine.fixed[p] ? 0 : 1));
       const result = new Multigrid(fine).solve(x, rhs, 1e-8, 50);

@@ -5,7 +5,6 @@ import { FOURIER_LIMIT, HeatPlate, type PlateSettings, explicitLimit, fourierNum
 
 const EDGE_LABEL: Record<EdgeName, string> = { left: 'Left', right: 'Right', bottom: 'Bottom', top: 'Top' };
 
-
 type EdgeControls<E extends EdgeName> = { readonly [K in `bc_${E}`]: ParamBuilder<BoundaryKind> } & {
   readonly [K in `T_${E}` | `q_${E}` | `h_${E}` | `Tinf_${E}`]: ParamBuilder<number>;
 };
@@ -14,11 +13,43 @@ type EdgeControls<E extends EdgeName> = { readonly [K in `bc_${E}`]: ParamBuilde
 function edgeParams<E extends EdgeName>(edge: E): EdgeControls<E> {
   const label = EDGE_LABEL[edge];
   return {
-    [`bc_${edge}`]: choice(['dirichlet', 'neumann', 'robin'] as const, { label: `${label} edge`, default: 'dirichlet', group: 'boundary' }),
-    [`T_${edge}`]: num({ label: `${label}: temperature`, unit: '°C', min: -100, max: 1000, default: edge === 'bottom' ? 100 : 0, group: 'boundary' }),
-    [`q_${edge}`]: num({ label: `${label}: inward flux (0 = insulated)`, unit: 'W/m²', min: -1e6, max: 1e6, default: 0, group: 'boundary' }),
-    [`h_${edge}`]: num({ label: `${label}: film coefficient h`, unit: 'W/m²/K', min: 0, max: 1e5, default: 10, group: 'boundary' }),
-    [`Tinf_${edge}`]: num({ label: `${label}: ambient T∞`, unit: '°C', min: -100, max: 1000, default: 0, group: 'boundary' }),
+    [`bc_${edge}`]: choice(['dirichlet', 'neumann', 'robin'] as const, {
+      label: `${label} edge`,
+      default: 'dirichlet',
+      group: 'boundary',
+    }),
+    [`T_${edge}`]: num({
+      label: `${label}: temperature`,
+      unit: '°C',
+      min: -100,
+      max: 1000,
+      default: edge === 'bottom' ? 100 : 0,
+      group: 'boundary',
+    }),
+    [`q_${edge}`]: num({
+      label: `${label}: inward flux (0 = insulated)`,
+      unit: 'W/m²',
+      min: -1e6,
+      max: 1e6,
+      default: 0,
+      group: 'boundary',
+    }),
+    [`h_${edge}`]: num({
+      label: `${label}: film coefficient h`,
+      unit: 'W/m²/K',
+      min: 0,
+      max: 1e5,
+      default: 10,
+      group: 'boundary',
+    }),
+    [`Tinf_${edge}`]: num({
+      label: `${label}: ambient T∞`,
+      unit: '°C',
+      min: -100,
+      max: 1000,
+      default: 0,
+      group: 'boundary',
+    }),
   } as EdgeControls<E>;
 }
 
@@ -27,7 +58,12 @@ type EdgeKinds = { readonly [K in `bc_${EdgeName}`]: BoundaryKind };
 function edgeRelevance<E extends EdgeName>(edge: E) {
   const kindIs = (kind: BoundaryKind) => (p: EdgeKinds) => p[`bc_${edge}`] === kind;
   type Shown = (p: EdgeKinds) => boolean;
-  return { [`T_${edge}`]: kindIs('dirichlet'), [`q_${edge}`]: kindIs('neumann'), [`h_${edge}`]: kindIs('robin'), [`Tinf_${edge}`]: kindIs('robin') } as {
+  return {
+    [`T_${edge}`]: kindIs('dirichlet'),
+    [`q_${edge}`]: kindIs('neumann'),
+    [`h_${edge}`]: kindIs('robin'),
+    [`Tinf_${edge}`]: kindIs('robin'),
+  } as {
     readonly [K in `T_${E}` | `q_${E}` | `h_${E}` | `Tinf_${E}`]: Shown;
   };
 }
@@ -38,15 +74,51 @@ export const plateParams = defineParams(
   {
     Lx: num({ label: 'Width Lx', unit: 'm', min: 0.01, max: 10, default: 1, group: 'physical' }),
     Ly: num({ label: 'Height Ly', unit: 'm', min: 0.01, max: 10, default: 1, group: 'physical' }),
-    alpha: num({ label: 'Diffusivity α', unit: 'm²/s', min: 1e-7, max: 1, default: 1e-4, scale: 'log', group: 'physical' }),
-    k: num({ label: 'Conductivity k', unit: 'W/m/K', min: 0.01, max: 500, default: 1, scale: 'log', group: 'physical' }),
+    alpha: num({
+      label: 'Diffusivity α',
+      unit: 'm²/s',
+      min: 1e-7,
+      max: 1,
+      default: 1e-4,
+      scale: 'log',
+      group: 'physical',
+    }),
+    k: num({
+      label: 'Conductivity k',
+      unit: 'W/m/K',
+      min: 0.01,
+      max: 500,
+      default: 1,
+      scale: 'log',
+      group: 'physical',
+    }),
     T0: num({ label: 'Initial temperature T₀', unit: '°C', min: -100, max: 1000, default: 0, group: 'initial' }),
-    ic: choice(['uniform', 'sine', 'hot-spot'] as const, { label: 'Initial shape', default: 'uniform', group: 'initial' }),
+    ic: choice(['uniform', 'sine', 'hot-spot'] as const, {
+      label: 'Initial shape',
+      default: 'uniform',
+      group: 'initial',
+    }),
     nx: int({ label: 'Nodes in x', min: 3, max: 1025, default: 65, group: 'numerics' }),
     ny: int({ label: 'Nodes in y', min: 3, max: 1025, default: 65, group: 'numerics' }),
-    scheme: choice(['explicit', 'implicit', 'crank-nicolson'] as const, { label: 'Time scheme', default: 'crank-nicolson', group: 'numerics' }),
-    dt: num({ label: 'Time step Δt (0 = explicit limit)', unit: 's', min: 0, max: 1e6, default: 0, scale: 'log', group: 'numerics' }),
-    solver: choice(['jacobi', 'gauss-seidel', 'sor', 'cg', 'multigrid'] as const, { label: 'Linear solver', default: 'multigrid', group: 'numerics' }),
+    scheme: choice(['explicit', 'implicit', 'crank-nicolson'] as const, {
+      label: 'Time scheme',
+      default: 'crank-nicolson',
+      group: 'numerics',
+    }),
+    dt: num({
+      label: 'Time step Δt (0 = explicit limit)',
+      unit: 's',
+      min: 0,
+      max: 1e6,
+      default: 0,
+      scale: 'log',
+      group: 'numerics',
+    }),
+    solver: choice(['jacobi', 'gauss-seidel', 'sor', 'cg', 'multigrid'] as const, {
+      label: 'Linear solver',
+      default: 'multigrid',
+      group: 'numerics',
+    }),
     sor_omega: num({ label: 'SOR ω', min: 1, max: 1.99, default: 1.8, group: 'numerics' }),
     tol: num({ label: 'Solver tolerance', min: 1e-12, max: 1e-2, default: 1e-8, scale: 'log', group: 'numerics' }),
     ...edgeParams('left'),
@@ -54,7 +126,15 @@ export const plateParams = defineParams(
     ...edgeParams('bottom'),
     ...edgeParams('top'),
   },
-  { solver: implicit, sor_omega: (p) => implicit(p) && p.solver === 'sor', tol: implicit, ...edgeRelevance('left'), ...edgeRelevance('right'), ...edgeRelevance('bottom'), ...edgeRelevance('top') },
+  {
+    solver: implicit,
+    sor_omega: (p) => implicit(p) && p.solver === 'sor',
+    tol: implicit,
+    ...edgeRelevance('left'),
+    ...edgeRelevance('right'),
+    ...edgeRelevance('bottom'),
+    ...edgeRelevance('top'),
+  },
 );
 export type PlateParams = ParamsOf<typeof plateParams>;
 
@@ -100,7 +180,8 @@ export function plateAnalysis(p: PlateParams) {
 export type PlateAnalysis = ReturnType<typeof plateAnalysis>;
 
 /** Preset values given to every edge at once. */
-const allEdges = (values: (edge: EdgeName) => Partial<PlateParams>) => Object.assign({}, ...EDGES.map(values)) as Partial<PlateParams>;
+const allEdges = (values: (edge: EdgeName) => Partial<PlateParams>) =>
+  Object.assign({}, ...EDGES.map(values)) as Partial<PlateParams>;
 
 /**
  * The largest grid the page offers: 1025² is 8 MB a field, which the worker can step but a frame
@@ -112,7 +193,8 @@ export const heatPlate: FieldModel<PlateParams, PlateAnalysis> = {
   title: 'Heat conduction in a plate',
   chapter: '7',
   chapterTitle: 'Heat transfer and reaction kinetics',
-  summary: 'A 2-D plate by explicit, implicit and Crank–Nicolson steps, any mix of boundary conditions, and five linear solvers up to multigrid.',
+  summary:
+    'A 2-D plate by explicit, implicit and Crank–Nicolson steps, any mix of boundary conditions, and five linear solvers up to multigrid.',
   params: plateParams.specs,
   presets: [
     { name: 'hot-base', label: 'Heat source at the base (bottom 100 °C)', values: {} },
@@ -127,12 +209,21 @@ export const heatPlate: FieldModel<PlateParams, PlateAnalysis> = {
       label: 'Warm plate cooling by convection',
       values: { T0: 100, ...allEdges((edge) => ({ [`bc_${edge}`]: 'robin', [`h_${edge}`]: 50 })) },
     },
-    { name: 'explicit-unstable', label: 'Explicit, Δt 20 % above its limit', values: { scheme: 'explicit', dt: 0.7324 } },
+    {
+      name: 'explicit-unstable',
+      label: 'Explicit, Δt 20 % above its limit',
+      values: { scheme: 'explicit', dt: 0.7324 },
+    },
     { name: 'stiff-implicit', label: 'Crank–Nicolson at Fo = 10', values: { dt: 24.414 } },
   ],
   stateNames: [],
   observableNames: ['T_center', 'T_mean', 'T_max', 'iterations', 'residual'],
-  invariants: [{ observable: 'T_mean', conservedWhen: (p) => EDGES.every((edge) => p[`bc_${edge}`] === 'neumann' && p[`q_${edge}`] === 0) }],
+  invariants: [
+    {
+      observable: 'T_mean',
+      conservedWhen: (p) => EDGES.every((edge) => p[`bc_${edge}`] === 'neumann' && p[`q_${edge}`] === 0),
+    },
+  ],
   eventNames: [],
   defaults: { tEnd: 600, every: 10, speed: 200 },
   create: (params) => new HeatPlate(plateSettings(params)),

@@ -1,6 +1,13 @@
 import type { FieldSystem, Interaction } from '../../core/model';
 import { type Boundaries, EDGES, type EdgeName, GridOperator } from '../../pde/gridOperator';
-import { type SolveResult, type SolverName, SolverWorkspace, conjugateGradient, jacobi, successiveOverRelaxation } from '../../pde/linearSolvers';
+import {
+  type SolveResult,
+  type SolverName,
+  SolverWorkspace,
+  conjugateGradient,
+  jacobi,
+  successiveOverRelaxation,
+} from '../../pde/linearSolvers';
 import { Multigrid } from '../../pde/multigrid';
 
 export type Scheme = 'explicit' | 'implicit' | 'crank-nicolson';
@@ -42,10 +49,16 @@ export function explicitLimit(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' |
  * 4/Δx² + 4/Δy² plus 2β/Δ for each Robin edge through a node, so forward Euler is stable for
  * Δt ≤ 2/(α·bound). A sufficient limit, not the exact one; without Robin edges it is `explicitLimit`.
  */
-export function explicitLimitWithEdges(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' | 'alpha' | 'boundaries'>): number {
+export function explicitLimitWithEdges(
+  s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' | 'alpha' | 'boundaries'>,
+): number {
   const { dx, dy } = gridSpacing(s);
   const robin = (edge: EdgeName) => (s.boundaries[edge].kind === 'robin' ? s.boundaries[edge].beta : 0);
-  const bound = 4 / (dx * dx) + 4 / (dy * dy) + (2 * Math.max(robin('left'), robin('right'))) / dx + (2 * Math.max(robin('bottom'), robin('top'))) / dy;
+  const bound =
+    4 / (dx * dx) +
+    4 / (dy * dy) +
+    (2 * Math.max(robin('left'), robin('right'))) / dx +
+    (2 * Math.max(robin('bottom'), robin('top'))) / dy;
   return 2 / (s.alpha * bound);
 }
 
@@ -62,7 +75,12 @@ class StepKit {
   readonly forcing: Float64Array;
   hasForcing = false;
 
-  constructor(readonly settings: PlateSettings, readonly dt: number, private readonly boundaryTerms: Float64Array, source: Float64Array) {
+  constructor(
+    readonly settings: PlateSettings,
+    readonly dt: number,
+    private readonly boundaryTerms: Float64Array,
+    source: Float64Array,
+  ) {
     const { nx, ny, alpha, boundaries } = settings;
     const { dx, dy } = gridSpacing(settings);
     const theta = settings.scheme === 'explicit' ? 0 : settings.scheme === 'implicit' ? 1 : 0.5;
@@ -157,7 +175,8 @@ export class HeatPlate implements FieldSystem {
   interact(action: Interaction): boolean {
     const { nx, ny } = this.settings;
     const { dx, dy } = gridSpacing(this.settings);
-    const target = action.kind === 'paint-source' ? this.source : action.kind === 'paint-temperature' ? this.state : null;
+    const target =
+      action.kind === 'paint-source' ? this.source : action.kind === 'paint-temperature' ? this.state : null;
     if (!target) return false;
     const fixed = this.rhsOperator.fixed;
     for (let j = 0; j < ny; j++) {
@@ -200,7 +219,8 @@ export class HeatPlate implements FieldSystem {
 
   /** One θ-step of Δt = dt: the whole step, or the shorter last one onto tEnd. */
   step(t: number, dt: number): string | null {
-    const kit = dt === this.dt ? this.kit : (this.finalKit ??= new StepKit(this.settings, dt, this.boundaryTerms, this.source));
+    const kit =
+      dt === this.dt ? this.kit : (this.finalKit ??= new StepKit(this.settings, dt, this.boundaryTerms, this.source));
     const { state } = this;
     const { forcing } = kit;
     const n = state.length;
@@ -296,4 +316,3 @@ export class HeatPlate implements FieldSystem {
 function format(value: number): string {
   return Number(value.toPrecision(4)).toString();
 }
-

@@ -75,14 +75,22 @@ export class Coupling {
  * The same coupling summed pair by pair, O(N²) (or O(N·k) on the ring): the definition itself,
  * kept as the reference the fast forms are checked and timed against.
  */
-export function pairwiseCoupling(theta: Float64Array, n: number, kind: CouplingKind, strength: number, neighbours: number, out: Float64Array): void {
+export function pairwiseCoupling(
+  theta: Float64Array,
+  n: number,
+  kind: CouplingKind,
+  strength: number,
+  neighbours: number,
+  out: Float64Array,
+): void {
   for (let i = 0; i < n; i++) {
     let sum = 0;
     if (kind === 'all') {
       for (let j = 0; j < n; j++) sum += Math.sin(theta[j]! - theta[i]!);
       out[i] = (strength / n) * sum;
     } else {
-      for (let d = 1; d <= neighbours; d++) sum += Math.sin(theta[(i + d) % n]! - theta[i]!) + Math.sin(theta[(i - d + n) % n]! - theta[i]!);
+      for (let d = 1; d <= neighbours; d++)
+        sum += Math.sin(theta[(i + d) % n]! - theta[i]!) + Math.sin(theta[(i - d + n) % n]! - theta[i]!);
       out[i] = (strength / (2 * neighbours)) * sum;
     }
   }

@@ -55,9 +55,17 @@ export function quantile(distribution: Distribution, gamma: number, p: number): 
  * Acklam's rational approximation of the standard normal quantile (relative error below 1.2e-9):
  * a central rational function in p − ½ and one in √(−2 ln p) for each tail.
  */
-const CENTRAL_NUMERATOR = [-3.969683028665376e1, 2.209460984245205e2, -2.759285104469687e2, 1.38357751867269e2, -3.066479806614716e1, 2.506628277459239];
-const CENTRAL_DENOMINATOR = [-5.447609879822406e1, 1.615858368580409e2, -1.556989798598866e2, 6.680131188771972e1, -1.328068155288572e1, 1];
-const TAIL_NUMERATOR = [-7.784894002430293e-3, -3.223964580411365e-1, -2.400758277161838, -2.549732539343734, 4.374664141464968, 2.938163982698783];
+const CENTRAL_NUMERATOR = [
+  -3.969683028665376e1, 2.209460984245205e2, -2.759285104469687e2, 1.38357751867269e2, -3.066479806614716e1,
+  2.506628277459239,
+];
+const CENTRAL_DENOMINATOR = [
+  -5.447609879822406e1, 1.615858368580409e2, -1.556989798598866e2, 6.680131188771972e1, -1.328068155288572e1, 1,
+];
+const TAIL_NUMERATOR = [
+  -7.784894002430293e-3, -3.223964580411365e-1, -2.400758277161838, -2.549732539343734, 4.374664141464968,
+  2.938163982698783,
+];
 const TAIL_DENOMINATOR = [7.784695709041462e-3, 3.224671290700398e-1, 2.445134137142996, 3.754408661907416, 1];
 const TAIL_START = 0.02425;
 
@@ -96,7 +104,13 @@ export interface Oscillators {
  * sampling puts ωi at the quantiles (i − ½)/N and shuffles them around the ring with the seed, so
  * the set is exact while neighbours on a ring are not sorted by frequency.
  */
-export function oscillators(n: number, distribution: Distribution, gamma: number, sampling: Sampling, seed: number): Oscillators {
+export function oscillators(
+  n: number,
+  distribution: Distribution,
+  gamma: number,
+  sampling: Sampling,
+  seed: number,
+): Oscillators {
   const random = seededRandom(seed);
   const omega = new Float64Array(n);
   const theta0 = new Float64Array(n);
@@ -111,7 +125,11 @@ export function oscillators(n: number, distribution: Distribution, gamma: number
   } else {
     for (let i = 0; i < n; i++) {
       omega[i] =
-        distribution === 'normal' ? gamma * normalVariate(random) : distribution === 'uniform' ? gamma * (2 * random() - 1) : quantile('lorentzian', gamma, random() + HALF_STEP);
+        distribution === 'normal'
+          ? gamma * normalVariate(random)
+          : distribution === 'uniform'
+            ? gamma * (2 * random() - 1)
+            : quantile('lorentzian', gamma, random() + HALF_STEP);
     }
   }
   for (let i = 0; i < n; i++) theta0[i] = 2 * Math.PI * random();

@@ -12,7 +12,15 @@ const rk4 = (dt: number) => ({ method: 'rk4' as const, rtol: 1e-6, atol: 1e-8, d
 
 /** Time average of r over [from, tEnd]. */
 function meanR(params: ParamValues, tEnd: number, from: number, dt = 0.1): number {
-  return runSweepJob(kuramoto, { modelId: kuramoto.id, params, solver: rk4(dt), tEnd, from, every: 0.5, observable: 'r' }).mean;
+  return runSweepJob(kuramoto, {
+    modelId: kuramoto.id,
+    params,
+    solver: rk4(dt),
+    tEnd,
+    from,
+    every: 0.5,
+    observable: 'r',
+  }).mean;
 }
 
 describe('kuramoto: critical coupling Kc = 2/(π g(0))', () => {
@@ -42,7 +50,9 @@ describe('kuramoto: critical coupling Kc = 2/(π g(0))', () => {
     const sorted = (x: Float64Array) => Array.from(x).sort((p, q) => p - q);
     expect(sorted(a.omega)).toEqual(sorted(b.omega));
     expect(a.omega).not.toEqual(b.omega);
-    expect(oscillators(1000, 'normal', 1, 'random', 7).omega).toEqual(oscillators(1000, 'normal', 1, 'random', 7).omega);
+    expect(oscillators(1000, 'normal', 1, 'random', 7).omega).toEqual(
+      oscillators(1000, 'normal', 1, 'random', 7).omega,
+    );
     const normal = oscillators(200000, 'normal', 1.5, 'random', 3).omega;
     const mean = normal.reduce((s, x) => s + x, 0) / normal.length;
     const variance = normal.reduce((s, x) => s + (x - mean) ** 2, 0) / normal.length;
@@ -67,7 +77,13 @@ describe('kuramoto: the O(N) forms equal the pairwise sums', () => {
   });
 
   it('the ring’s sliding window equals the sum over 2k neighbours', () => {
-    for (const [n, k] of [[3, 1], [10, 4], [1000, 1], [1000, 37], [5000, 1000]] as const) {
+    for (const [n, k] of [
+      [3, 1],
+      [10, 4],
+      [1000, 1],
+      [1000, 37],
+      [5000, 1000],
+    ] as const) {
       const { theta0 } = oscillators(n, 'uniform', 1, 'random', k);
       const fast = new Float64Array(n);
       const slow = new Float64Array(n);
@@ -78,7 +94,9 @@ describe('kuramoto: the O(N) forms equal the pairwise sums', () => {
   });
 
   it('rejects a ring with more neighbours than oscillators, naming both', () => {
-    expect(kuramoto.checkParams!({ ...base, coupling: 'ring', N: 20, k_neighbors: 10 })).toMatch(/k_neighbors = 10.*N = 20/);
+    expect(kuramoto.checkParams!({ ...base, coupling: 'ring', N: 20, k_neighbors: 10 })).toMatch(
+      /k_neighbors = 10.*N = 20/,
+    );
     expect(kuramoto.checkParams!({ ...base, coupling: 'all', N: 20, k_neighbors: 10 })).toBeNull();
   });
 });
@@ -86,10 +104,13 @@ describe('kuramoto: the O(N) forms equal the pairwise sums', () => {
 describe('kuramoto: synchronisation', () => {
   const lorentzian = { ...base, N: 20000, dist: 'lorentzian', gamma: 0.5, sampling: 'quantile' };
 
-  it.each([1.5, 2, 3])('K = %s: with 20,000 quantile-sampled Lorentzian frequencies r → √(1 − Kc/K) within 5e-3', (K) => {
-    const r = meanR({ ...lorentzian, K }, 100, 50);
-    expect(Math.abs(r - Math.sqrt(1 - 1 / K))).toBeLessThan(5e-3);
-  });
+  it.each([1.5, 2, 3])(
+    'K = %s: with 20,000 quantile-sampled Lorentzian frequencies r → √(1 − Kc/K) within 5e-3',
+    (K) => {
+      const r = meanR({ ...lorentzian, K }, 100, 50);
+      expect(Math.abs(r - Math.sqrt(1 - 1 / K))).toBeLessThan(5e-3);
+    },
+  );
 
   it('stays incoherent below Kc: r of order 1/√N', () => {
     for (const N of [400, 10000]) {

@@ -16,12 +16,27 @@ export const kuramotoParams = defineParams(
   {
     N: int({ label: 'oscillators N', min: 2, max: 100000, default: 200, scale: 'log', group: 'physical' }),
     K: num({ label: 'coupling K', unit: 'rad/s', min: 0, max: 10, default: 1, group: 'physical' }),
-    dist: choice(['uniform', 'normal', 'lorentzian'] as const, { label: 'frequency distribution', default: 'lorentzian', group: 'physical' }),
+    dist: choice(['uniform', 'normal', 'lorentzian'] as const, {
+      label: 'frequency distribution',
+      default: 'lorentzian',
+      group: 'physical',
+    }),
     gamma: num({ label: 'spread γ', unit: 'rad/s', min: 0, max: 5, default: 0.5, group: 'physical' }),
     coupling: choice(['all', 'ring'] as const, { label: 'coupling', default: 'all', group: 'physical' }),
-    k_neighbors: int({ label: 'neighbours each side k', min: 1, max: 1000, default: 10, scale: 'log', group: 'physical' }),
+    k_neighbors: int({
+      label: 'neighbours each side k',
+      min: 1,
+      max: 1000,
+      default: 10,
+      scale: 'log',
+      group: 'physical',
+    }),
     M: num({ label: 'inertia M', unit: 's', min: 0, max: 10, default: 0, group: 'physical' }),
-    sampling: choice(['random', 'quantile'] as const, { label: 'frequency sampling', default: 'random', group: 'initial' }),
+    sampling: choice(['random', 'quantile'] as const, {
+      label: 'frequency sampling',
+      default: 'random',
+      group: 'initial',
+    }),
     seed: int({ label: 'random seed', min: 1, max: 2147483647, default: 1, group: 'initial' }),
   },
   { k_neighbors: isRing },
@@ -43,7 +58,10 @@ export function criticalCouplingOf(p: KuramotoParams): number {
 }
 
 /** θ̇ = ω + coupling(θ) into `out`: the first-order model's derivative. Reads the first N entries of θ. */
-function firstOrderRates(p: KuramotoParams, omega: Float64Array): (t: number, theta: Float64Array, out: Float64Array) => void {
+function firstOrderRates(
+  p: KuramotoParams,
+  omega: Float64Array,
+): (t: number, theta: Float64Array, out: Float64Array) => void {
   const n = p.N;
   const coupling = new Coupling(n, p.coupling, p.K, p.k_neighbors);
   const term = new Float64Array(n);
@@ -58,7 +76,10 @@ function firstOrderRates(p: KuramotoParams, omega: Float64Array): (t: number, th
  * without it ω + coupling(θ). The evaluator is made once per parameter set; the array it returns is
  * reused by the next call.
  */
-export function phaseVelocities(p: KuramotoParams, omega: Float64Array = oscillatorsOf(p).omega): (state: Float64Array) => Float64Array {
+export function phaseVelocities(
+  p: KuramotoParams,
+  omega: Float64Array = oscillatorsOf(p).omega,
+): (state: Float64Array) => Float64Array {
   if (p.M > 0) {
     const layout = inertialState(p.N);
     return (state) => layout.block(state, 'dtheta');
@@ -94,9 +115,21 @@ export const kuramoto: OdeModel<KuramotoParams, KuramotoAnalysis> = {
   presets: [
     { name: 'incoherent', label: 'Below Kc: incoherent (K = 0.5)', values: { K: 0.5, N: 2000 } },
     { name: 'locking', label: 'Above Kc: a locked cluster (K = 2, N = 2000)', values: { K: 2, N: 2000 } },
-    { name: 'thermodynamic', label: 'N = 20,000, quantile frequencies (K = 1.5)', values: { K: 1.5, N: 20000, sampling: 'quantile' } },
-    { name: 'uniform-onset', label: 'Uniform frequencies just above 4γ/π (K = 0.66)', values: { dist: 'uniform', K: 0.66, N: 5000, sampling: 'quantile' } },
-    { name: 'ring-waves', label: 'Ring, identical oscillators: twisted waves', values: { coupling: 'ring', gamma: 0, K: 2, N: 400, k_neighbors: 5 } },
+    {
+      name: 'thermodynamic',
+      label: 'N = 20,000, quantile frequencies (K = 1.5)',
+      values: { K: 1.5, N: 20000, sampling: 'quantile' },
+    },
+    {
+      name: 'uniform-onset',
+      label: 'Uniform frequencies just above 4γ/π (K = 0.66)',
+      values: { dist: 'uniform', K: 0.66, N: 5000, sampling: 'quantile' },
+    },
+    {
+      name: 'ring-waves',
+      label: 'Ring, identical oscillators: twisted waves',
+      values: { coupling: 'ring', gamma: 0, K: 2, N: 400, k_neighbors: 5 },
+    },
     { name: 'inertia', label: 'With inertia (M = 2): the swing-equation analog', values: { M: 2, K: 3, N: 2000 } },
   ],
   stateNames: [],
@@ -109,14 +142,17 @@ export const kuramoto: OdeModel<KuramotoParams, KuramotoAnalysis> = {
   solverDefaults: { method: 'rk4', rtol: 1e-6, atol: 1e-8, dt: 0.05 },
   checkParams(p) {
     const { N: n, k_neighbors: k } = p;
-    if (isRing(p) && 2 * k >= n) return `k_neighbors = ${k} is not allowed with N = ${n}: a ring of N oscillators has at most (N − 1)/2 neighbours a side, so N must exceed 2·k_neighbors`;
+    if (isRing(p) && 2 * k >= n)
+      return `k_neighbors = ${k} is not allowed with N = ${n}: a ring of N oscillators has at most (N − 1)/2 neighbours a side, so N must exceed 2·k_neighbors`;
     return null;
   },
   warnings(p, solver) {
     const inertia = p.M;
     // RK4's stability interval on the negative real axis ends at −2.785: the velocities relax at rate 1/M.
     if (inertia > 0 && solver?.method === 'rk4' && solver.dt > RK4_REAL_STABILITY * inertia)
-      return [`M = ${inertia} s with an RK4 step of ${solver.dt} s: the velocities relax at rate 1/M, which RK4 follows only for dt < 2.785·M = ${Number((RK4_REAL_STABILITY * inertia).toPrecision(3))} s. Expect this run to blow up; lower the step or raise M.`];
+      return [
+        `M = ${inertia} s with an RK4 step of ${solver.dt} s: the velocities relax at rate 1/M, which RK4 follows only for dt < 2.785·M = ${Number((RK4_REAL_STABILITY * inertia).toPrecision(3))} s. Expect this run to blow up; lower the step or raise M.`,
+      ];
     return [];
   },
   create(p) {

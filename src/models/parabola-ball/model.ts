@@ -69,7 +69,12 @@ export const naiveColumns = stateLayout(NAIVE_COLUMNS);
 class NaiveBall implements CompanionRun {
   private steps = 0;
   private readonly state: Float64Array;
-  constructor(private readonly a: number, private readonly g: number, private readonly e: number, initial: Float64Array) {
+  constructor(
+    private readonly a: number,
+    private readonly g: number,
+    private readonly e: number,
+    initial: Float64Array,
+  ) {
     this.state = initial;
   }
   advanceTo(time: number): void {
@@ -121,7 +126,8 @@ export const parabolaBall: OdeModel<BallParams, BallAnalysis> = {
   title: 'Elastic ball on a parabola',
   chapter: 'A',
   chapterTitle: 'The Art of Computer Simulation',
-  summary: 'A ball dropped onto a parabola-shaped floor: impacts located exactly, against the naive step-and-reflect method.',
+  summary:
+    'A ball dropped onto a parabola-shaped floor: impacts located exactly, against the naive step-and-reflect method.',
   params: ballParams.specs,
   presets: [
     { name: 'default', label: 'Drop off-centre', values: {} },

@@ -32,12 +32,22 @@ export function equalArea(m1: number, m2: number, p1: number, p2: number, a: num
   // Gained minus available area, as a function of the clearing angle, rises monotonically: if it is
   // still ≤ 0 at δmax, the faulted machine never gets that far.
   const surplusAtMax = p * (deltaMax - delta0) + factor * a * (Math.cos(deltaMax) - Math.cos(delta0));
-  if (surplusAtMax <= 0 || factor >= 1) return { meq, peq, delta0: sign * delta0, deltaMax: sign * deltaMax, criticalAngle: null, criticalTime: null };
+  if (surplusAtMax <= 0 || factor >= 1)
+    return { meq, peq, delta0: sign * delta0, deltaMax: sign * deltaMax, criticalAngle: null, criticalTime: null };
   const cosine = ((p / a) * (deltaMax - delta0) + Math.cos(deltaMax) - factor * Math.cos(delta0)) / (1 - factor);
   const critical = Math.acos(Math.min(1, Math.max(-1, cosine)));
-  const time = factor === 0 ? Math.sqrt((2 * meq * (critical - delta0)) / p) : timeToReach(meq, p, factor * a, delta0, critical);
-  if (!Number.isFinite(time)) return { meq, peq, delta0: sign * delta0, deltaMax: sign * deltaMax, criticalAngle: null, criticalTime: null };
-  return { meq, peq, delta0: sign * delta0, deltaMax: sign * deltaMax, criticalAngle: sign * critical, criticalTime: time };
+  const time =
+    factor === 0 ? Math.sqrt((2 * meq * (critical - delta0)) / p) : timeToReach(meq, p, factor * a, delta0, critical);
+  if (!Number.isFinite(time))
+    return { meq, peq, delta0: sign * delta0, deltaMax: sign * deltaMax, criticalAngle: null, criticalTime: null };
+  return {
+    meq,
+    peq,
+    delta0: sign * delta0,
+    deltaMax: sign * deltaMax,
+    criticalAngle: sign * critical,
+    criticalTime: time,
+  };
 }
 
 /** When Meq δ̈ = P − b sin δ, from rest at δ0, reaches `target` (integrated: there is no closed form for b > 0). */

@@ -22,7 +22,11 @@ export const gridParams = defineParams(
     n: int({ label: 'machines n', min: 2, max: 50, default: 2, group: 'physical' }),
     // Two machines share one line whatever the network; the default must still be valid once n grows
     // (a slider dragged from 2 to 3 would otherwise meet an error on a control it cannot see yet).
-    topology: choice(['pair', 'ring', 'star', 'complete'] as const, { label: 'network (n > 2)', default: 'complete', group: 'physical' }),
+    topology: choice(['pair', 'ring', 'star', 'complete'] as const, {
+      label: 'network (n > 2)',
+      default: 'complete',
+      group: 'physical',
+    }),
     M1: num({ label: 'inertia M₁ (odd machines)', unit: 's', min: 0.1, max: 20, default: 1, group: 'physical' }),
     M2: num({ label: 'inertia M₂ (even machines)', unit: 's', min: 0.1, max: 20, default: 1, group: 'physical' }),
     D1: num({ label: 'damping D₁', min: 0, max: 5, default: 0.1, group: 'physical' }),
@@ -66,28 +70,50 @@ export const powerGrid: OdeModel<GridParams, GridAnalysis> = {
   summary: 'Synchronous machines swing against each other; a line fault cleared too late makes them slip out of step.',
   params: gridParams.specs,
   presets: [
-    { name: 'stable-clearing', label: 'Undamped, cleared before the critical time (1.29 s)', values: { D1: 0, D2: 0, t_fault: 1, t_clear: 2.29 } },
-    { name: 'late-clearing', label: 'Undamped, cleared after the critical time (1.34 s)', values: { D1: 0, D2: 0, t_fault: 1, t_clear: 2.34 } },
-    { name: 'slipping', label: 'P > a₁₂: no equilibrium, the machines slip', values: { P1: 1.2, P2: -1.2, t_fault: 10000, t_clear: 10000 } },
-    { name: 'ring', label: 'Ring of 10 machines, partial fault', values: { n: 10, topology: 'ring', a: 2, fault_factor: 0.3, t_fault: 5, t_clear: 5.5 } },
+    {
+      name: 'stable-clearing',
+      label: 'Undamped, cleared before the critical time (1.29 s)',
+      values: { D1: 0, D2: 0, t_fault: 1, t_clear: 2.29 },
+    },
+    {
+      name: 'late-clearing',
+      label: 'Undamped, cleared after the critical time (1.34 s)',
+      values: { D1: 0, D2: 0, t_fault: 1, t_clear: 2.34 },
+    },
+    {
+      name: 'slipping',
+      label: 'P > a₁₂: no equilibrium, the machines slip',
+      values: { P1: 1.2, P2: -1.2, t_fault: 10000, t_clear: 10000 },
+    },
+    {
+      name: 'ring',
+      label: 'Ring of 10 machines, partial fault',
+      values: { n: 10, topology: 'ring', a: 2, fault_factor: 0.3, t_fault: 5, t_clear: 5.5 },
+    },
   ],
   stateNames: gridState(gridParams.defaults).names,
   stateNamesFor: (p) => gridState(p).names,
   observableNames: ['delta12', 'E'],
-  invariants: [{ observable: 'E', conservedWhen: (p) => p.D1 === 0 && p.D2 === 0 && (!hasFault(p) || p.fault_factor === 1) }],
+  invariants: [
+    { observable: 'E', conservedWhen: (p) => p.D1 === 0 && p.D2 === 0 && (!hasFault(p) || p.fault_factor === 1) },
+  ],
   eventNames: ['fault', 'clear'],
   defaults: { tEnd: 30, every: 0.02 },
   solverDefaults: { method: 'dop853', rtol: 1e-10, atol: 1e-12, dt: 0.001 },
   checkParams(p) {
     const { n } = p;
-    if (n > 2 && p.topology === 'pair') return `topology = pair joins exactly two machines, not n = ${n}: choose ring, star or complete`;
-    if (p.t_clear < p.t_fault) return `t_clear = ${p.t_clear} s comes before t_fault = ${p.t_fault} s: a fault is cleared after it starts`;
+    if (n > 2 && p.topology === 'pair')
+      return `topology = pair joins exactly two machines, not n = ${n}: choose ring, star or complete`;
+    if (p.t_clear < p.t_fault)
+      return `t_clear = ${p.t_clear} s comes before t_fault = ${p.t_fault} s: a fault is cleared after it starts`;
     return null;
   },
   warnings(p) {
     return operatingPoint(networkOf(p)).synchronous
       ? []
-      : ['These powers admit no synchronous state (the lines cannot carry them): the machines start at δ = 0 and slip.'];
+      : [
+          'These powers admit no synchronous state (the lines cannot carry them): the machines start at δ = 0 and slip.',
+        ];
   },
   create(p) {
     const network = networkOf(p);

@@ -61,7 +61,8 @@ export function linePower(network: Network, delta: Float64Array, factor: number,
 /** Σ over lines of aij (1 − cos(δi − δj)) × factor: the lines' potential energy. */
 export function lineEnergy(network: Network, delta: Float64Array, factor: number): number {
   let energy = 0;
-  for (let l = 0; l < network.from.length; l++) energy += factor * network.capacity[l]! * (1 - Math.cos(delta[network.from[l]!]! - delta[network.to[l]!]!));
+  for (let l = 0; l < network.from.length; l++)
+    energy += factor * network.capacity[l]! * (1 - Math.cos(delta[network.from[l]!]! - delta[network.to[l]!]!));
   return energy;
 }
 
@@ -123,7 +124,8 @@ export function operatingPoint(network: Network): OperatingPoint {
     for (let i = 1; i < n; i++) delta[i]! += residual[i - 1]!;
   }
   // Only the branch where every line carries less than its capacity at an angle below π/2 is stable.
-  for (let l = 0; l < network.from.length && synchronous; l++) if (Math.cos(delta[network.from[l]!]! - delta[network.to[l]!]!) <= 0) synchronous = false;
+  for (let l = 0; l < network.from.length && synchronous; l++)
+    if (Math.cos(delta[network.from[l]!]! - delta[network.to[l]!]!) <= 0) synchronous = false;
   if (!synchronous) delta.fill(0);
   const mean = sum(delta) / n;
   for (let i = 0; i < n; i++) delta[i]! -= mean;

@@ -9,16 +9,19 @@ const column = (result: RunResult, name: string) => result.rows.map((row) => row
 const noFault = { t_fault: 10000, t_clear: 10000 };
 
 describe('power-grid: locking and slipping', () => {
-  it.each([0.2, 0.5, 0.9])('P = %s ≤ a12: the machines lock at δ12 = asin(P/a12) and return there after a cleared fault', (P) => {
-    const params = { ...base, P1: P, P2: -P, a12: 1, D1: 0.5, D2: 0.5, t_fault: 2, t_clear: 2.1 };
-    const result = runModel(powerGrid, params, { tEnd: 80, every: 0.1, solver: null });
-    const delta12 = column(result, 'delta12');
-    expect(delta12[0]).toBeCloseTo(Math.asin(P), 12);
-    // The fault knocks it away; damping brings it back to the same equilibrium.
-    expect(Math.max(...delta12)).toBeGreaterThan(Math.asin(P) + 0.01);
-    expect(Math.abs(delta12.at(-1)! - Math.asin(P))).toBeLessThan(1e-4);
-    expect(Math.abs(column(result, 'domega_1').at(-1)!)).toBeLessThan(1e-4);
-  });
+  it.each([0.2, 0.5, 0.9])(
+    'P = %s ≤ a12: the machines lock at δ12 = asin(P/a12) and return there after a cleared fault',
+    (P) => {
+      const params = { ...base, P1: P, P2: -P, a12: 1, D1: 0.5, D2: 0.5, t_fault: 2, t_clear: 2.1 };
+      const result = runModel(powerGrid, params, { tEnd: 80, every: 0.1, solver: null });
+      const delta12 = column(result, 'delta12');
+      expect(delta12[0]).toBeCloseTo(Math.asin(P), 12);
+      // The fault knocks it away; damping brings it back to the same equilibrium.
+      expect(Math.max(...delta12)).toBeGreaterThan(Math.asin(P) + 0.01);
+      expect(Math.abs(delta12.at(-1)! - Math.asin(P))).toBeLessThan(1e-4);
+      expect(Math.abs(column(result, 'domega_1').at(-1)!)).toBeLessThan(1e-4);
+    },
+  );
 
   it('P > a12: no equilibrium exists and the machines slip (δ12 grows without bound)', () => {
     const params = { ...base, P1: 1.2, P2: -1.2, a12: 1, ...noFault };
@@ -68,7 +71,16 @@ describe('power-grid: the equal-area criterion (D = 0, full outage)', () => {
     const c = equalArea(1, 1, P, -P, 1, f)!;
     expect(c.criticalTime).not.toBeNull();
     const max = (fraction: number) =>
-      Math.max(...column(runModel(powerGrid, { ...undamped, P1: P, P2: -P, fault_factor: f, t_fault: 1, t_clear: 1 + fraction * c.criticalTime! }, { tEnd: 40, every: 0.01, solver: null }), 'delta12'));
+      Math.max(
+        ...column(
+          runModel(
+            powerGrid,
+            { ...undamped, P1: P, P2: -P, fault_factor: f, t_fault: 1, t_clear: 1 + fraction * c.criticalTime! },
+            { tEnd: 40, every: 0.01, solver: null },
+          ),
+          'delta12',
+        ),
+      );
     expect(max(0.99)).toBeLessThan(Math.PI - delta0);
     expect(max(1.01)).toBeGreaterThan(4 * Math.PI);
   });
@@ -80,7 +92,11 @@ describe('power-grid: the equal-area criterion (D = 0, full outage)', () => {
 
 describe('power-grid: energy', () => {
   it('is conserved with D = 0 and no fault (slipping machines, t = 0…40), to 1e-9 of its terms', () => {
-    const result = runModel(powerGrid, { ...undamped, P1: 1.3, P2: -1.3, ...noFault }, { tEnd: 40, every: 0.1, solver: null });
+    const result = runModel(
+      powerGrid,
+      { ...undamped, P1: 1.3, P2: -1.3, ...noFault },
+      { tEnd: 40, every: 0.1, solver: null },
+    );
     expect(result.invariants.E!.conserved).toBe(true);
     // E starts at 0 and is the difference of kinetic and potential terms that grow with the slip (the pair
     // accelerates apart, δ12 ≈ P t²), and the solver's error in δ is relative to δ,
@@ -92,7 +108,11 @@ describe('power-grid: energy', () => {
   });
 
   it('stays constant while two undamped machines swing after a cleared fault', () => {
-    const result = runModel(powerGrid, { ...undamped, t_fault: 1, t_clear: 2 }, { tEnd: 100, every: 0.05, solver: null });
+    const result = runModel(
+      powerGrid,
+      { ...undamped, t_fault: 1, t_clear: 2 },
+      { tEnd: 100, every: 0.05, solver: null },
+    );
     const t = column(result, 't');
     const energy = column(result, 'E').filter((_, i) => t[i]! >= 2);
     const delta12 = column(result, 'delta12').filter((_, i) => t[i]! >= 2);
@@ -101,9 +121,22 @@ describe('power-grid: energy', () => {
   });
 
   it('is conserved on a 6-machine complete grid swinging after a fault, once the fault is cleared', () => {
-    const params = { ...undamped, n: 6, topology: 'complete', a: 1, P1: 0.4, P2: -0.4, fault_factor: 0.5, t_fault: 0.5, t_clear: 1 };
+    const params = {
+      ...undamped,
+      n: 6,
+      topology: 'complete',
+      a: 1,
+      P1: 0.4,
+      P2: -0.4,
+      fault_factor: 0.5,
+      t_fault: 0.5,
+      t_clear: 1,
+    };
     const result = runModel(powerGrid, params, { tEnd: 50, every: 0.1, solver: null });
-    expect(result.columns.slice(1, 13)).toEqual([...[1, 2, 3, 4, 5, 6].map((i) => `delta_${i}`), ...[1, 2, 3, 4, 5, 6].map((i) => `domega_${i}`)]);
+    expect(result.columns.slice(1, 13)).toEqual([
+      ...[1, 2, 3, 4, 5, 6].map((i) => `delta_${i}`),
+      ...[1, 2, 3, 4, 5, 6].map((i) => `domega_${i}`),
+    ]);
     const t = column(result, 't');
     const energy = column(result, 'E').filter((_, i) => t[i]! >= 1);
     const spread = Math.max(...energy) - Math.min(...energy);
@@ -115,7 +148,11 @@ describe('power-grid: energy', () => {
     // Undamped, the energy with the lines as they are is constant between switches; at t_fault the
     // potential term drops to fault_factor of itself, at t_clear it comes back. Samples fall on both
     // switching times, which belong to the phase they start (the fault is on at t_fault, off at t_clear).
-    const result = runModel(powerGrid, { ...undamped, fault_factor: 0.5, t_fault: 1, t_clear: 2 }, { tEnd: 4, every: 0.25, solver: null });
+    const result = runModel(
+      powerGrid,
+      { ...undamped, fault_factor: 0.5, t_fault: 1, t_clear: 2 },
+      { tEnd: 4, every: 0.25, solver: null },
+    );
     const t = column(result, 't');
     const energy = column(result, 'E');
     const phase = (lo: number, hi: number) => energy.filter((_, i) => t[i]! >= lo && t[i]! < hi);

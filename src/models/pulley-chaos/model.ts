@@ -51,7 +51,8 @@ export const pulleyChaos: OdeModel<PulleyParams, PulleyAnalysis> = {
   title: 'Two pulleys and a rubber rope',
   chapter: 'A',
   chapterTitle: 'The Art of Computer Simulation',
-  summary: 'A frictionless two-pulley system that is periodic for small motion and chaotic for large, with a live Poincaré map.',
+  summary:
+    'A frictionless two-pulley system that is periodic for small motion and chaotic for large, with a live Poincaré map.',
   params: pulleyParams.specs,
   presets: [
     { name: 'linear-symmetric', label: 'Linear, symmetric (0.2, 0.2)', values: { x1: 0.2, x2: 0.2 } },

@@ -34,11 +34,18 @@ describe('pulley-chaos', () => {
   });
 
   it('keeps |ΔH/H| below 1e-8 over t = 1000 of chaotic motion with its default settings', () => {
-    const result = runModel(pulleyChaos, applyPreset(pulleyChaos.params, pulleyChaos.presets.find((p) => p.name === 'complex')!), {
-      tEnd: 1000,
-      every: 1,
-      solver,
-    });
+    const result = runModel(
+      pulleyChaos,
+      applyPreset(
+        pulleyChaos.params,
+        pulleyChaos.presets.find((p) => p.name === 'complex')!,
+      ),
+      {
+        tEnd: 1000,
+        every: 1,
+        solver,
+      },
+    );
     expect(result.status).toBe('completed');
     expect(result.invariants.H!.largest).toBeLessThan(1e-8);
   });
@@ -47,7 +54,8 @@ describe('pulley-chaos', () => {
     const system = pulleyChaos.create({ ...defaults, omega: 1.5 });
     const out = new Float64Array(1);
     system.observe(0, Float64Array.of(0.3, -0.2, 0.7, -1.1), out);
-    const expected = 0.5 * ((1 + 4 * 0.09) * 0.49 + (1 + 4 * 0.04) * 1.21) + 0.5 * 2.25 * (0.25 + (0.09 + 0.04 + 2) ** 2);
+    const expected =
+      0.5 * ((1 + 4 * 0.09) * 0.49 + (1 + 4 * 0.04) * 1.21) + 0.5 * 2.25 * (0.25 + (0.09 + 0.04 + 2) ** 2);
     expect(out[0]).toBeCloseTo(expected, 13);
   });
 
