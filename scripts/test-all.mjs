@@ -1,5 +1,5 @@
-// `npm test`: type-check, unit and numerics tests, build, browser tests; then one closing line
-// `N passed, N failed, N flaky` counting every test (a failed type-check or build counts as one
+// `npm test`: type-check, lint, unit and numerics tests, build, browser tests; then one closing line
+// `N passed, N failed, N flaky` counting every test (a failed type-check, lint or build counts as one
 // failure; a browser test that passed only on a retry is flaky, not passed).
 // Chromium is looked for first: where it is missing, root gets Debian's package installed
 // (SIMLAB_INSTALL_CHROMIUM=0 declines, as a user without root would), anyone else the command to run.
@@ -62,6 +62,10 @@ function flakyTitles(suites, path = []) {
 }
 
 if (step('type-check', 'npx', ['tsc', '--noEmit'])) passed++;
+else failed++;
+
+// ESLint, then prettier --check: the one definition is package.json's `lint` script.
+if (step('lint', 'npm', ['run', '--silent', 'lint'])) passed++;
 else failed++;
 
 const unitOk = step('unit and numerics tests', 'npx', [
