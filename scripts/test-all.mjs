@@ -1,6 +1,7 @@
 // `npm test`: type-check, lint, unit and numerics tests, build, browser tests; then one closing line
-// `N passed, N failed, N flaky` counting every test (a failed type-check, lint or build counts as one
-// failure; a browser test that passed only on a retry is flaky, not passed).
+// `N passed, N failed` counting every test (a failed type-check, lint or build counts as one failure),
+// in the plain form CI reads. A browser test that passed only on a retry is flaky, not passed: it is
+// named, and counted on the line just above the closing one.
 // Chromium is looked for first: where it is missing, root gets Debian's package installed
 // (SIMLAB_INSTALL_CHROMIUM=0 declines, as a user without root would), anyone else the command to run.
 import { spawnSync } from 'node:child_process';
@@ -22,7 +23,7 @@ try {
   if (!chromium) throw new Error(missingChromiumMessage());
 } catch (error) {
   console.error(error.message);
-  console.log('\n0 passed, 1 failed, 0 flaky');
+  console.log('\n0 passed, 1 failed');
   process.exit(1);
 }
 console.log(`Chromium: ${chromium}`);
@@ -99,5 +100,7 @@ if (step('build', 'npx', ['vite', 'build'])) {
   failed++;
 }
 
-console.log(`\n${passed} passed, ${failed} failed, ${flaky} flaky`);
+console.log(
+  `\n${flaky > 0 ? `${flaky} flaky (passed only on a retry, not counted as passed)\n` : ''}${passed} passed, ${failed} failed`,
+);
 process.exitCode = failed === 0 ? 0 : 1;
