@@ -1,5 +1,5 @@
 import { defineConfig } from '@playwright/test';
-import { findChromium, missingChromiumMessage } from './scripts/chromium.mjs';
+import { CHROMIUM_ARGS, findChromium, missingChromiumMessage } from './scripts/chromium.mjs';
 
 /** SIMLAB_PORT lets several checkouts run their browser tests side by side. */
 const port = Number(process.env.SIMLAB_PORT ?? 4173);
@@ -19,15 +19,7 @@ export default defineConfig({
     viewport: { width: 1400, height: 1000 },
     launchOptions: {
       executablePath: chromium,
-      args: [
-        '--no-sandbox',
-        '--disable-gpu',
-        '--disable-quic',
-        '--no-first-run',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-      ],
+      args: CHROMIUM_ARGS,
     },
   },
   webServer: {

@@ -4,19 +4,10 @@
 // machine changes them, so they live here and `npm test` stays green on a loaded laptop.
 import { spawn, spawnSync } from 'node:child_process';
 import { chromium } from '@playwright/test';
-import { findChromium } from '../scripts/chromium.mjs';
+import { CHROMIUM_ARGS, findChromium } from '../scripts/chromium.mjs';
 
 const PORT = Number(process.env.SIMLAB_BENCH_PORT ?? 4177);
 const BASE = `http://127.0.0.1:${PORT}/`;
-const ARGS = [
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
 
 /** Each page: the query, a plot whose presence means the page is ready, and how long to measure. */
 const PAGES = [
@@ -111,7 +102,7 @@ const server = spawn('npx', ['vite', 'preview', '--host', '127.0.0.1', '--port',
 let browser;
 try {
   await waitForServer(server);
-  browser = await chromium.launch({ executablePath, args: ARGS });
+  browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
   const idle = await openWarm(browser, '', null);
   const baseline = (await measure(idle, 3000)).fps;
   await idle.close();

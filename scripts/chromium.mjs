@@ -5,6 +5,20 @@ import { delimiter, join } from 'node:path';
 
 const NAMES = ['chromium', 'chromium-browser', 'google-chrome', 'google-chrome-stable'];
 
+/**
+ * Chromium's flags for every headless use here (tests, bench, screenshots): as root it needs
+ * --no-sandbox, and the rest keep it off the network, which is closed on these machines.
+ */
+export const CHROMIUM_ARGS = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
+
 /** Debian's package, the one the tests are run against. */
 export const INSTALL_COMMAND = 'apt-get update && apt-get install -y chromium';
 

@@ -3,22 +3,14 @@
 //   WIDTHxHEIGHT: the viewport (default 1400x1000); with `iframe`, the page is shown inside an
 //   iframe of that size on an otherwise empty page, as a slide deck embeds it.
 import { chromium } from '@playwright/test';
-import { findChromium } from './chromium.mjs';
+import { CHROMIUM_ARGS, findChromium } from './chromium.mjs';
 
 const [query = '', out = 'screenshot.png', wait = '3000', size = '1400x1000', mode = ''] = process.argv.slice(2);
 const [width, height] = size.split('x').map(Number);
 const url = `http://127.0.0.1:${process.env.SIMLAB_PORT ?? 4173}/${query}`;
 const browser = await chromium.launch({
   executablePath: findChromium() ?? '/usr/bin/chromium',
-  args: [
-    '--no-sandbox',
-    '--disable-gpu',
-    '--disable-quic',
-    '--no-first-run',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-  ],
+  args: CHROMIUM_ARGS,
 });
 const inFrame = mode === 'iframe';
 const page = await browser.newPage({
