@@ -6,6 +6,14 @@ import { threadSweepPort } from './threadSweepPort';
 
 // The sweep thread sits beside this file: both built (.mjs), or both sources run by tsx (.ts).
 const sweepThread = new URL(`./sweepThread${import.meta.url.slice(import.meta.url.lastIndexOf('.'))}`, import.meta.url);
+// The reader went away (`simlab … | head -1`): stop at once and quietly, as a Unix tool that gets
+// SIGPIPE does, with its status (128 + 13), instead of a stack trace.
+process.stdout.on('error', (error: NodeJS.ErrnoException) => {
+  if (error.code === 'EPIPE') process.exit(141);
+  process.stderr.write(`simlab: the output could not be written: ${error.message}\n`);
+  process.exit(1);
+});
+
 const [command, ...rest] = process.argv.slice(2);
 const result =
   command === 'sweep'

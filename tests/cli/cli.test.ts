@@ -168,6 +168,21 @@ describe('simlab run', () => {
       'simlab: omega=99 is not allowed: omega must be a number from 0.1 to 5 rad/s',
     ]);
   });
+
+  it('stops quietly when the reader closes the pipe, with the SIGPIPE status 141', () => {
+    // 100,000 CSV rows are far more than a pipe buffers, so the writer meets the closed pipe.
+    const piped = spawnSync(
+      'bash',
+      [
+        '-c',
+        'npm run --silent simlab -- run pulley-chaos --t-end 1000 --every 0.01 --format csv | head -1; exit "${PIPESTATUS[0]}"',
+      ],
+      { encoding: 'utf8' },
+    );
+    expect(piped.stdout).toBe('t,x1,x2,v1,v2,H\n');
+    expect(piped.stderr).toBe('');
+    expect(piped.status).toBe(141);
+  });
 });
 
 describe('simlab run heat-plate', () => {
