@@ -1,4 +1,5 @@
 import type { EventRecord, ParamValues } from '../core/model';
+import { type PlotFrame, PointLayer, type AxisRanges, PointStore } from './pointCloud';
 import type { SampleHistory } from './sampleHistory';
 import type { Theme } from './theme';
 
@@ -68,8 +69,66 @@ export type PlotSpec<P = ParamValues> = PlotExtras<P> &
 
 type PlotlyModule = typeof import('plotly.js-basic-dist-min').default;
 
-/** Poincaré maps keep this many points; older ones are dropped first. */
-const MAX_EVENT_POINTS = 20000;
+/** How an axis's range is made from its values (see `axisRange`). */
+export interface RangeOptions {
+  /** A log axis: the range is in decades (log10, as Plotly takes it), from the positive values only. */
+  readonly log?: boolean;
+  /**
+   * The smallest span shown, in the axis's units (decades on a log axis): values closer together
+   * than this are drawn as a flat line instead of magnifying their round-off.
+   */
+  readonly minSpan?: number;
+  /** Room on each side, as a fraction of the span. */
+  readonly pad?: number;
+  /** Where a span too small grows: around the values (the default), or up from the lowest (a time axis). */
+  readonly grow?: 'around' | 'up';
+}
+
+/** Values that agree to this relative precision are equal on a plot: a span is at least this share of their magnitude. */
+const RELATIVE_RESOLUTION = 1e-6;
+/** The smallest span of a linear axis whose values are all near zero (round-off at 1e-13 stays a flat line). */
+const ABSOLUTE_RESOLUTION = 1e-9;
+/** The smallest span of a log axis, in decades: one labelled tick at least. */
+const LOG_RESOLUTION = 1;
+/** The range of an axis with nothing finite to show. */
+const EMPTY_RANGE: [number, number] = [0, 1];
+
+/**
+ * The range [lo, hi] of an axis showing `series`, computed from their finite values (NaN and ±∞ are
+ * left out; on a log axis so are zero and negative values). Every plot's axes come from here, so
+ * Plotly never autoranges: it fails on spans it cannot scale (subnormal values near 1e-320). The
+ * range is always finite with lo < hi and contains every value it was made from.
+ */
+export function axisRange(series: readonly ArrayLike<number>[], options: RangeOptions = {}): [number, number] {
+  const { log = false, pad = 0, grow = 'around' } = options;
+  let lo = Number.POSITIVE_INFINITY;
+  let hi = Number.NEGATIVE_INFINITY;
+  for (const values of series)
+    for (let i = 0; i < values.length; i++) {
+      const raw = values[i]!;
+      if (log && !(raw > 0)) continue;
+      const value = log ? Math.log10(raw) : raw;
+      if (!Number.isFinite(value)) continue;
+      if (value < lo) lo = value;
+      if (value > hi) hi = value;
+    }
+  if (lo > hi) return [...EMPTY_RANGE];
+  const floor =
+    options.minSpan !== undefined && options.minSpan > 0 ? options.minSpan : log ? LOG_RESOLUTION : ABSOLUTE_RESOLUTION;
+  // Halves throughout: (hi − lo) overflows when the values reach ±1.8e308, their halves never do.
+  const magnitude = Math.max(Math.abs(lo), Math.abs(hi));
+  const minHalf = Math.max(floor / 2, (RELATIVE_RESOLUTION / 2) * magnitude);
+  let middle = lo / 2 + hi / 2;
+  let half = hi / 2 - lo / 2;
+  if (half < minHalf) {
+    if (grow === 'up') middle = Math.min(lo + minHalf, Number.MAX_VALUE - minHalf);
+    half = minHalf;
+  }
+  half *= 1 + 2 * pad;
+  const from = Math.max(-Number.MAX_VALUE, Math.min(lo, middle - half));
+  const to = Math.min(Number.MAX_VALUE, Math.max(hi, middle + half));
+  return [from, to];
+}
 
 let plotlyPromise: Promise<PlotlyModule> | null = null;
 /** Plotly is large: it loads after the first paint, on first use. */
@@ -88,12 +147,50 @@ export interface PlotData<P = ParamValues> {
   readonly params: P;
 }
 
+/** Poincaré maps and other event scatters keep this many points; older ones are dropped first. */
+const MAX_EVENT_POINTS = 30000;
+/** Room around an event scatter's points, as a fraction of their span (Plotly's own padding for markers). */
+const POINT_PAD = 0.05;
+/** Room above and below a line, as a fraction of its span, so it does not run along the frame. */
+const LINE_PAD = 0.04;
+/** The smallest span of a time axis, in seconds (a run's first frames are shown over its first second). */
+const TIME_RESOLUTION = 1;
+/** The smallest span of a relative drift: below about 50 ε it is the round-off of the subtraction itself. */
+const DRIFT_RESOLUTION = 1e-14;
+
+/** What Plotly keeps on a plot's element once drawn: the laid-out axes and data area. */
+type PlottedElement = HTMLElement & {
+  _fullLayout?: {
+    _size?: { l: number; t: number; w: number; h: number };
+    xaxis?: { range: [number, number] };
+    yaxis?: { range: [number, number] };
+  };
+  on?(event: string, handler: () => void): void;
+};
+
+/** The data area and axis ranges Plotly laid out on `element`, or null before its first plot. */
+function plotFrame(element: PlottedElement): PlotFrame | null {
+  const layout = element._fullLayout;
+  const size = layout?._size;
+  if (!size || !layout.xaxis || !layout.yaxis) return null;
+  return { left: size.l, top: size.t, width: size.w, height: size.h, x: layout.xaxis.range, y: layout.yaxis.range };
+}
+
+/** An event scatter's points, the canvas they are painted on, and what its axes were last drawn for. */
+interface PointCloud {
+  readonly store: PointStore;
+  readonly layer: PointLayer;
+  drawn: { ranges: AxisRanges; params: ParamValues } | null;
+}
+
 /**
  * A grid of Plotly plots described by PlotSpecs. Redraws are spread out, one plot per call, so no
- * single main-thread task grows with the number of plots.
+ * single main-thread task grows with the number of plots. Event scatters are painted on a canvas
+ * over their Plotly axes (see pointCloud.ts).
  */
 export class PlotPanel {
   private readonly elements = new Map<string, HTMLElement>();
+  private readonly clouds = new Map<string, PointCloud>();
   private readonly stale = new Set<string>();
   private readonly drawnRevisions = new Map<string, unknown>();
   private plotly: PlotlyModule | null = null;
@@ -115,6 +212,10 @@ export class PlotPanel {
       figure.append(element);
       container.append(figure);
       this.elements.set(spec.id, element);
+      if (spec.kind === 'events') {
+        const store = new PointStore(MAX_EVENT_POINTS, (values) => axisRange([values], { pad: POINT_PAD }));
+        this.clouds.set(spec.id, { store, layer: new PointLayer(element, store, theme.series[0]!), drawn: null });
+      }
     }
     this.ready = loadPlotly().then((plotly) => {
       this.plotly = plotly;
@@ -123,6 +224,22 @@ export class PlotPanel {
 
   /** Resolves once Plotly has loaded (its parse is the page's one long task: better before the run). */
   readonly ready: Promise<void>;
+
+  /** Adds a frame's events to the scatters that show them. */
+  record(events: readonly EventRecord[]): void {
+    for (const spec of this.specs) {
+      if (spec.kind !== 'events') continue;
+      const { store } = this.clouds.get(spec.id)!;
+      for (const event of events)
+        if (event.name === spec.event)
+          store.push(event.values[spec.x] ?? Number.NaN, event.values[spec.y] ?? Number.NaN);
+    }
+  }
+
+  /** Empties the event scatters (a new run). */
+  clearPoints(): void {
+    for (const cloud of this.clouds.values()) cloud.store.clear();
+  }
 
   /** Marks every plot for redrawing. */
   invalidate(): void {
@@ -174,20 +291,61 @@ export class PlotPanel {
       if (this.drawnRevisions.has(spec.id) && this.drawnRevisions.get(spec.id) === revision) return;
       this.drawnRevisions.set(spec.id, revision);
     }
+    if (spec.kind === 'events') return this.drawPoints(spec, data.params);
+    const plotTraces = traces(spec, data, this.theme);
+    await this.plot(spec, plotTraces, layout(spec, data.params, this.theme, rangesOf(spec, plotTraces)));
+  }
+
+  /** An event scatter: its axes are redrawn only when their ranges change; the new points are painted either way. */
+  private async drawPoints(spec: PlotSpec & { kind: 'events' }, params: ParamValues): Promise<void> {
+    const cloud = this.clouds.get(spec.id)!;
+    const ranges = cloud.store.ranges();
+    if (cloud.drawn?.ranges !== ranges || cloud.drawn.params !== params) {
+      // An empty trace makes the axes a scatter's; the points themselves are the canvas's.
+      const empty = { type: 'scatter', mode: 'markers', name: spec.event, x: [], y: [], hoverinfo: 'skip' };
+      await this.plot(spec, [empty], layout(spec, params, this.theme, ranges));
+      cloud.drawn = { ranges, params };
+    }
+    cloud.layer.sync(plotFrame(this.elements.get(spec.id)!));
+  }
+
+  private async plot(spec: PlotSpec, plotTraces: object[], plotLayout: object): Promise<void> {
     if (!this.plotly) return;
-    await this.plotly.react(
-      this.elements.get(spec.id)!,
-      traces(spec, data, this.theme),
-      layout(spec, data.params, this.theme),
-      { displayModeBar: false, responsive: true },
-    );
+    const element: PlottedElement = this.elements.get(spec.id)!;
+    const first = element._fullLayout === undefined;
+    await this.plotly.react(element, plotTraces, plotLayout, { displayModeBar: false, responsive: true });
+    const cloud = this.clouds.get(spec.id);
+    // A resize or a zoom lays the axes out again without a call from here: the canvas follows them.
+    if (first && cloud)
+      for (const event of ['plotly_afterplot', 'plotly_relayout'])
+        element.on?.(event, () => cloud.layer.sync(plotFrame(element)));
   }
 }
 
+/** The x and y ranges of a plot, from every trace's coordinates, with the settings of the plot's kind. */
+function rangesOf(spec: PlotSpec, plotTraces: object[]): AxisRanges {
+  const coordinates = (axis: 'x' | 'y') =>
+    plotTraces.flatMap((trace) => {
+      const values = (trace as Record<string, unknown>)[axis];
+      return Array.isArray(values) || ArrayBuffer.isView(values) ? [values as ArrayLike<number>] : [];
+    });
+  const overTime = spec.kind === 'series' || spec.kind === 'drift';
+  return {
+    x: axisRange(
+      coordinates('x'),
+      overTime ? { grow: 'up', minSpan: TIME_RESOLUTION } : { pad: spec.kind === 'path' ? LINE_PAD : 0 },
+    ),
+    y: axisRange(coordinates('y'), {
+      pad: LINE_PAD,
+      log: spec.kind === 'series' && spec.logY === true,
+      ...(spec.kind === 'drift' ? { minSpan: DRIFT_RESOLUTION } : {}),
+    }),
+  };
+}
 /** At most this many points a line trace: a plot is a few hundred pixels wide, more only cost time. */
 const MAX_LINE_POINTS = 600;
 
-function traces(spec: PlotSpec, data: PlotData, theme: Theme): object[] {
+function traces(spec: Exclude<PlotSpec, { kind: 'events' }>, data: PlotData, theme: Theme): object[] {
   const colours = theme.series;
   const { history } = data;
   switch (spec.kind) {
@@ -215,19 +373,6 @@ function traces(spec: PlotSpec, data: PlotData, theme: Theme): object[] {
           line: { color: colours[0], width: 1.5 },
         },
       ];
-    case 'events': {
-      const points = data.events.filter((event) => event.name === spec.event).slice(-MAX_EVENT_POINTS);
-      return [
-        {
-          type: 'scatter',
-          mode: 'markers',
-          name: spec.event,
-          x: points.map((event) => event.values[spec.x]),
-          y: points.map((event) => event.values[spec.y]),
-          marker: { color: colours[0], size: 4 },
-        },
-      ];
-    }
     case 'custom':
       return spec.traces(data);
     case 'drift': {
@@ -248,7 +393,7 @@ function traces(spec: PlotSpec, data: PlotData, theme: Theme): object[] {
   }
 }
 
-function layout(spec: PlotSpec, params: ParamValues, theme: Theme): object {
+function layout(spec: PlotSpec, params: ParamValues, theme: Theme, ranges: AxisRanges): object {
   const axisFont = { size: 15 };
   const xTitle = spec.kind === 'series' || spec.kind === 'drift' ? 't (s)' : spec.xLabel;
   const yTitle = spec.kind === 'series' ? spec.yLabel : spec.kind === 'drift' ? 'relative drift' : spec.yLabel;
@@ -258,9 +403,10 @@ function layout(spec: PlotSpec, params: ParamValues, theme: Theme): object {
     margin: { l: 78, r: 16, t: 44, b: 56 },
     font: { family: theme.font.drawing, size: 14, color: theme.ink },
     // Few ticks: each is SVG text to lay out on every redraw, and a projector shows few anyway.
-    xaxis: { title: { text: xTitle, font: axisFont }, zeroline: false, nticks: 7 },
+    xaxis: { title: { text: xTitle, font: axisFont }, zeroline: false, nticks: 7, range: [...ranges.x] },
     yaxis: {
       title: { text: yTitle, font: axisFont },
+      range: [...ranges.y],
       zeroline: false,
       exponentformat: 'e',
       nticks: 7,

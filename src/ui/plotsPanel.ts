@@ -34,8 +34,14 @@ export function plotsPanel(lab: Lab, specs: readonly PlotSpec[]): PlotsPanel {
   let lastPlot = 0;
   let scheduled = false;
   const invalidate = () => (dirty = true);
-  lab.on('frame', invalidate);
-  lab.on('restart', invalidate);
+  lab.on('frame', (frame) => {
+    plots.record(frame.events);
+    invalidate();
+  });
+  lab.on('restart', () => {
+    plots.clearPoints();
+    invalidate();
+  });
   lab.on('invalidate', invalidate);
   lab.on('tick', (now) => {
     if (dirty && !plots.pending) {

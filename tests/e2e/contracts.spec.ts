@@ -15,14 +15,14 @@ for (const entry of entries) {
     await expect.poll(() => simTime(page), { timeout: 20_000 }).toBeGreaterThan(start);
     for (const plot of plots) await expect(page.getByTestId(`plot-${plot.id}`)).toBeVisible();
     const first = page.getByTestId(`plot-${plots[0]!.id}`);
-    // Plotly keeps the traces on its element: some trace of the first plot has points.
+    // Plotly keeps the traces on its element, and an event scatter's canvas counts its points: the first plot has points.
     await expect
       .poll(
         () =>
           first.evaluate((element) =>
             ((element as HTMLElement & { data?: { x?: ArrayLike<unknown> }[] }).data ?? []).reduce(
               (points, trace) => points + (trace.x?.length ?? 0),
-              0,
+              Number(element.querySelector('canvas')?.dataset.points ?? 0),
             ),
           ),
         { timeout: 40_000 },

@@ -110,8 +110,11 @@ test('presets, solver choice and speed go through the store and the URL', async 
 
 test('the Poincaré map fills in live', async ({ page }) => {
   await page.goto('./?model=pulley-chaos&speed=20');
-  const points = page.getByTestId('plot-poincare').locator('.point');
-  await expect.poll(() => points.count(), { timeout: 20_000 }).toBeGreaterThan(5);
+  // The points are painted on a canvas over the plot's axes, which counts them.
+  const canvas = page.getByTestId('plot-poincare').locator('canvas');
+  await expect
+    .poll(async () => Number(await canvas.getAttribute('data-points')), { timeout: 20_000 })
+    .toBeGreaterThan(5);
 });
 
 test('the parabola page runs the naive method beside the located one', async ({ page }) => {
