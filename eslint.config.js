@@ -22,8 +22,11 @@ export default defineConfig([
     files: ['src/cli/**', 'src/**/*.test.ts', 'scripts/**', 'bench/**', 'tests/**', '*.config.*'],
     languageOptions: { globals: globals.node },
   },
-  // The frame bench runs in Node, but the functions it hands to Playwright run in the page.
-  { files: ['bench/frames.mjs'], languageOptions: { globals: { ...globals.node, ...globals.browser } } },
+  // The page benches run in Node, but the functions they hand to Playwright run in the page.
+  {
+    files: ['bench/frames.mjs', 'bench/soak.mjs'],
+    languageOptions: { globals: { ...globals.node, ...globals.browser } },
+  },
   // Tableau coefficients are kept digit for digit as published, so they can be checked against the
   // source; the parser rounds each to the nearest double, which is the value meant.
   // The same for the bench's and the tests' reference values.

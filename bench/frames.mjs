@@ -2,12 +2,7 @@
 // headless Chromium, as ratios against the frame rate of an idle page measured in the same run, and
 // the sweep's time on two workers against one. These are measurements, not pass/fail tests: a busy
 // machine changes them, so they live here and `npm test` stays green on a loaded laptop.
-import { spawn, spawnSync } from 'node:child_process';
-import { chromium } from '@playwright/test';
-import { CHROMIUM_ARGS, findChromium } from '../scripts/chromium.mjs';
-
-const PORT = Number(process.env.SIMLAB_BENCH_PORT ?? 4177);
-const BASE = `http://127.0.0.1:${PORT}/`;
+import { BASE, withBuiltSite } from './site.mjs';
 
 /** Each page: the query, a plot whose presence means the page is ready, and how long to measure. */
 const PAGES = [
@@ -75,60 +70,33 @@ async function sweepSeconds(page, workers) {
   return Number(await status.getAttribute('data-seconds'));
 }
 
-async function waitForServer(server) {
-  for (let attempt = 0; attempt < 100; attempt++) {
-    if (server.exitCode !== null) throw new Error(`vite preview exited (${server.exitCode}): is port ${PORT} taken?`);
-    try {
-      if ((await fetch(BASE)).ok) return;
-    } catch {
-      // not listening yet
+await withBuiltSite(
+  'page frame rates (built site, headless Chromium; ratio = fps against an idle page in the same run)',
+  async (browser) => {
+    const idle = await openWarm(browser, '', null);
+    const baseline = (await measure(idle, 3000)).fps;
+    await idle.close();
+    console.log(`  idle gallery page: ${baseline.toFixed(1)} fps (the baseline)`);
+    for (const { title, query, ready, ms } of PAGES) {
+      const page = await openWarm(browser, query, ready);
+      const { fps, longTasks, simRate } = await measure(page, ms);
+      const longest = longTasks.length > 0 ? `, longest ${Math.max(...longTasks).toFixed(0)} ms` : '';
+      console.log(
+        `  ${title}: ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle; ${longTasks.length} long tasks${longest}; ${simRate.toFixed(1)} simulated s per s`,
+      );
+      await page.close();
     }
-    await new Promise((resolve) => setTimeout(resolve, 200));
-  }
-  throw new Error(`vite preview did not answer on ${BASE}`);
-}
-
-const executablePath = findChromium();
-if (!executablePath) {
-  console.log('\npage frame rates: skipped (no Chromium found; see the README)');
-  process.exit(0);
-}
-console.log('\npage frame rates (built site, headless Chromium; ratio = fps against an idle page in the same run):');
-if (spawnSync('npx', ['vite', 'build', '--logLevel', 'error'], { stdio: 'inherit' }).status !== 0) process.exit(1);
-const server = spawn('npx', ['vite', 'preview', '--host', '127.0.0.1', '--port', String(PORT), '--strictPort'], {
-  stdio: 'ignore',
-  detached: true,
-});
-let browser;
-try {
-  await waitForServer(server);
-  browser = await chromium.launch({ executablePath, args: CHROMIUM_ARGS });
-  const idle = await openWarm(browser, '', null);
-  const baseline = (await measure(idle, 3000)).fps;
-  await idle.close();
-  console.log(`  idle gallery page: ${baseline.toFixed(1)} fps (the baseline)`);
-  for (const { title, query, ready, ms } of PAGES) {
-    const page = await openWarm(browser, query, ready);
-    const { fps, longTasks, simRate } = await measure(page, ms);
-    const longest = longTasks.length > 0 ? `, longest ${Math.max(...longTasks).toFixed(0)} ms` : '';
-    console.log(
-      `  ${title}: ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle; ${longTasks.length} long tasks${longest}; ${simRate.toFixed(1)} simulated s per s`,
-    );
-    await page.close();
-  }
-  const cores = await (await browser.newPage()).evaluate(() => navigator.hardwareConcurrency);
-  if (cores >= 2) {
-    const page = await openWarm(browser, '?model=kuramoto&N=2000&play=0', 'sweep');
-    await page.getByTestId('sweep').locator('summary').click();
-    await page.getByTestId('sweep-t_end').fill('100');
-    await page.getByTestId('sweep-t_end').press('Enter');
-    const one = await sweepSeconds(page, 1);
-    const two = await sweepSeconds(page, 2);
-    console.log(
-      `  kuramoto sweep of 20 K values (N = 2000, t = 100): ${one.toFixed(2)} s on one worker, ${two.toFixed(2)} s on two = ${(one / two).toFixed(2)}× faster`,
-    );
-  }
-} finally {
-  await browser?.close();
-  process.kill(-server.pid);
-}
+    const cores = await (await browser.newPage()).evaluate(() => navigator.hardwareConcurrency);
+    if (cores >= 2) {
+      const page = await openWarm(browser, '?model=kuramoto&N=2000&play=0', 'sweep');
+      await page.getByTestId('sweep').locator('summary').click();
+      await page.getByTestId('sweep-t_end').fill('100');
+      await page.getByTestId('sweep-t_end').press('Enter');
+      const one = await sweepSeconds(page, 1);
+      const two = await sweepSeconds(page, 2);
+      console.log(
+        `  kuramoto sweep of 20 K values (N = 2000, t = 100): ${one.toFixed(2)} s on one worker, ${two.toFixed(2)} s on two = ${(one / two).toFixed(2)}× faster`,
+      );
+    }
+  },
+);
