@@ -24,6 +24,8 @@ export class PointStore {
   readonly ys: Float64Array;
   /** Points added since the last clear; the i-th sits in slot i % capacity. */
   total = 0;
+  /** How many times the store was cleared (a new run): what was painted before is gone. */
+  clears = 0;
   private current: AxisRanges | null = null;
   /** Points up to this total have been checked against the current ranges. */
   private checked = 0;
@@ -51,6 +53,7 @@ export class PointStore {
   }
 
   clear(): void {
+    this.clears++;
     this.total = 0;
     this.checked = 0;
     this.rangedAt = 0;
@@ -107,9 +110,10 @@ const POINT_SIZE = 3.5;
 export class PointLayer {
   readonly canvas: HTMLCanvasElement;
   private frame: PlotFrame | null = null;
-  /** The store's total painted so far, and at the last full paint. */
+  /** The store's total painted so far and at the last full paint, and its clears when painted. */
   private painted = 0;
   private paintedAllAt = 0;
+  private paintedClears = 0;
 
   constructor(
     host: HTMLElement,
@@ -147,8 +151,9 @@ export class PointLayer {
     const context = this.canvas.getContext('2d');
     if (!frame || !context) return;
     const all =
-      this.paintedAllAt < 0 || store.total < this.painted || store.total - this.paintedAllAt >= store.capacity;
+      this.paintedAllAt < 0 || store.clears !== this.paintedClears || store.total - this.paintedAllAt >= store.capacity;
     if (all) {
+      this.paintedClears = store.clears;
       context.setTransform(1, 0, 0, 1, 0, 0);
       context.clearRect(0, 0, this.canvas.width, this.canvas.height);
       this.paintedAllAt = store.total;
