@@ -11,7 +11,11 @@ import type { Theme } from './theme';
 /** Wall time the worker may spend on one frame; the rest of the 16.7 ms frame is the page's. */
 export const FRAME_BUDGET_MS = 10;
 const HISTORY_ROWS = 20000;
-const MAX_EVENTS = 50000;
+/**
+ * Events kept for the views (a fault and its clearing): the Poincaré maps keep their own points, so
+ * a few thousand are enough. Trimmed back once twice that, so the copy is rare, not every frame.
+ */
+const MAX_EVENTS = 5000;
 /** How long the pace (simulated over asked-for time) is measured over before it is reported. */
 const PACE_WINDOW_MS = 1000;
 
@@ -272,7 +276,7 @@ export class Lab {
     this.history.push(frame.samples, frame.sampleWidth);
     if (frame.events.length > 0) {
       this.events.push(...frame.events);
-      if (this.events.length > MAX_EVENTS) this.events = this.events.slice(-MAX_EVENTS);
+      if (this.events.length > 2 * MAX_EVENTS) this.events = this.events.slice(-MAX_EVENTS);
     }
     // The clock slows rather than the physics degrading: a frame cut short by its budget sets it back.
     if (frame.cutShort) this.clock = frame.t;
