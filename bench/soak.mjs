@@ -61,9 +61,15 @@ const show = ({ heap, nodes, fps, worstGap, t }) =>
 
 await withBuiltSite(`soak: each page at max speed for ${SECONDS} s (SOAK_SECONDS), main thread`, async (browser) => {
   const gallery = await browser.newPage();
+  await gallery.addInitScript(watchFrames);
   await gallery.goto(BASE);
   const ids = await gallery.$$eval('[data-testid^="model-"]', (links) =>
     links.map((link) => link.dataset.testid.slice(6)),
+  );
+  // A loaded machine lowers every page's frame rate: the idle gallery's says by how much.
+  const idle = await frames(gallery, WINDOW_MS);
+  console.log(
+    `  idle gallery page: ${idle.fps.toFixed(1)} fps, worst gap ${idle.worstGap.toFixed(0)} ms (the baseline)`,
   );
   await gallery.close();
   const wanted = process.env.SOAK_MODELS?.split(',');
