@@ -9,6 +9,7 @@ import type {
   SampleSink,
   SimulationRun,
 } from '../core/model';
+import { LastFinite, allFinite, formatTime, stoppedAt } from './finite';
 import { InvariantTracker } from './invariantTracker';
 
 export interface FieldSimulationOptions {
@@ -32,7 +33,8 @@ const NEGLIGIBLE_STEP = 1e-9;
  * the two step ends around each sample, since a field step has no dense output), tracks the
  * invariants' drift, keeps to the caller's deadline and lands the last step on tEnd. The state is
  * checked after every step and the observables wherever they are computed: a run whose numbers
- * stop being finite ends as failed at that time and never reports them as a sample.
+ * stop being finite ends as failed, never reports them as a sample, and reports as its end the
+ * last observables that were finite (the state, stepped in place, cannot go back).
  * Observables may cost a sweep of the field, so they are computed only around sample times and
  * where the run reports.
  */
@@ -46,6 +48,7 @@ export class FieldSimulation implements SimulationRun {
   readonly dt: number;
 
   private readonly invariants: InvariantTracker;
+  private readonly lastFinite: LastFinite;
   /** 1 where a sample interpolates the observable, 0 where it takes the step's value. */
   private readonly interpolated: Uint8Array;
   /** The observables at the start of a step that crosses a sample time. */
@@ -79,6 +82,7 @@ export class FieldSimulation implements SimulationRun {
     this.interpolated = Uint8Array.from(names.map((name) => (stepwise.includes(name) ? 0 : 1)));
     this.invariants = new InvariantTracker(model, params);
     this.drift = this.invariants.entries;
+    this.lastFinite = new LastFinite(0, names.length, 0);
     if (!allFinite(system.state)) {
       this.fail('the initial state is not finite');
       return;
@@ -131,15 +135,16 @@ export class FieldSimulation implements SimulationRun {
       this.t = end;
       this.observed = false;
       if (failure !== null) {
+        // The model stops while its numbers are finite: the run ends at this step, with its reason.
         this.observe();
-        this.fail(failure);
+        if (this.status === 'running') this.fail(failure);
+        else this.fail(`${failure}: ${stoppedAt(this.t)}`);
         break;
       }
       if (!allFinite(this.system.state)) {
-        this.fail(
-          `the state became non-finite at t = ${format(end)} s (step ${this.steps}, Δt = ${format(dt)} s): the run stopped there`,
+        this.breakDown(
+          `the state became non-finite at t = ${formatTime(end)} s (step ${this.steps}, Δt = ${format(dt)} s)`,
         );
-        this.observe();
         break;
       }
       if (sampleDue) this.emitSamples(start, sink);
@@ -184,52 +189,44 @@ export class FieldSimulation implements SimulationRun {
       const fraction = (time - start) / (this.t - start);
       for (let k = 0; k < row.length; k++)
         row[k] = interpolated[k] ? before[k]! + fraction * (observables[k]! - before[k]!) : observables[k]!;
+      if (!allFinite(row)) {
+        this.breakDown(`the interpolated observables became non-finite at t = ${formatTime(time)} s`);
+        return;
+      }
       sink?.(time, NO_STATE, row);
       this.sampleIndex++;
     }
   }
 
-  /** Brings the observables and the drift up to the current state, once per state. */
+  /**
+   * Brings the observables and the drift up to the current state, once per state. Observables
+   * that are not finite fail the run (once it has failed, nothing is observed again).
+   */
   private observe(): void {
-    if (this.observed) return;
+    if (this.observed || this.status !== 'running') return;
     this.observed = true;
     this.system.observe(this.t, this.observables);
     for (let k = 0; k < this.observables.length; k++) {
       if (Number.isFinite(this.observables[k]!)) continue;
-      if (this.status === 'running')
-        this.fail(
-          `${this.model.observableNames[k]} became non-finite at t = ${format(this.t)} s: the run stopped there`,
-        );
+      this.breakDown(`${this.model.observableNames[k]} became non-finite at t = ${formatTime(this.t)} s`);
       return;
     }
     this.invariants.update(this.observables);
+    this.lastFinite.keep(this.t, this.observables);
+  }
+
+  /** Fails for `reason` and reports the last observables that were finite, and their time. */
+  private breakDown(reason: string): void {
+    this.t = this.lastFinite.t;
+    this.observables.set(this.lastFinite.observables);
+    this.observed = true;
+    this.fail(`${reason}: ${stoppedAt(this.t)}`);
   }
 
   private fail(message: string): void {
     this.status = 'failed';
     this.message = message;
   }
-}
-
-/**
- * Every value finite: 0·x is 0 for finite x and NaN otherwise, so a sum tells. Four sums break
- * the chain of dependent additions: it runs once a step, at a few per cent of an explicit step.
- */
-function allFinite(values: Float64Array): boolean {
-  let s0 = 0;
-  let s1 = 0;
-  let s2 = 0;
-  let s3 = 0;
-  const whole = values.length - (values.length & 3);
-  let i = 0;
-  for (; i < whole; i += 4) {
-    s0 += values[i]! * 0;
-    s1 += values[i + 1]! * 0;
-    s2 += values[i + 2]! * 0;
-    s3 += values[i + 3]! * 0;
-  }
-  for (; i < values.length; i++) s0 += values[i]! * 0;
-  return s0 + s1 + s2 + s3 === 0;
 }
 
 function format(value: number): string {

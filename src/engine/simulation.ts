@@ -13,6 +13,7 @@ import type {
   ReportedEvent,
   TimeEvent,
 } from '../core/model';
+import { LastFinite, allFinite, firstNonFinite, formatTime, stoppedAt } from './finite';
 import { InvariantTracker } from './invariantTracker';
 import { crosses, cubicAt, cubicCriticalPoints, locateRoot } from '../solvers/events';
 import { findMethod } from '../solvers/methods';
@@ -74,6 +75,7 @@ export class Simulation implements SimulationRun {
   private readonly sampleState: Float64Array;
   private readonly pending: EventRecord[] = [];
   private readonly invariants: InvariantTracker;
+  private readonly lastFinite: LastFinite;
   private readonly every: number;
   private readonly t0: number;
   private readonly tEnd: number;
@@ -141,8 +143,11 @@ export class Simulation implements SimulationRun {
     this.invariants = new InvariantTracker(model, params);
     this.invariants.rebase(this.observables);
     this.drift = this.invariants.entries;
+    this.lastFinite = new LastFinite(n, this.observables.length, this.modes.length);
     this.evaluateEvents(this.t0, y0, this.eventBefore);
-    if (!allFinite(y0)) this.fail('the initial state is not finite');
+    if (allFinite(y0) && allFinite(this.observables))
+      this.lastFinite.keep(this.t0, this.observables, this.state, this.modes);
+    else this.fail(`${this.nonFiniteName(this.state, this.observables)} is not finite at the start`);
   }
 
   /**
@@ -156,20 +161,23 @@ export class Simulation implements SimulationRun {
     let stepsSinceClock = 0;
     for (;;) {
       if (this.every > 0) this.emitSamples(Math.min(this.segmentEnd, goal), sink);
+      if (this.status !== 'running') return true;
       if (this.segmentEnd >= goal) {
         this.report(goal);
         return true;
       }
       if (this.haltPending !== null) {
         this.report(this.segmentEnd);
-        this.status = 'halted';
-        this.message = this.haltPending;
+        if (this.status === 'running') {
+          this.status = 'halted';
+          this.message = this.haltPending;
+        }
         return true;
       }
       // Reading the clock costs about as much as a small step: look every 16 steps.
       if (deadline !== undefined && (++stepsSinceClock & 15) === 0 && performance.now() > deadline) {
         this.report(this.segmentEnd);
-        return false;
+        return this.status !== 'running';
       }
       if (this.jumpPending) {
         this.jumpPending = false;
@@ -184,8 +192,10 @@ export class Simulation implements SimulationRun {
             ? Math.min(this.tEnd, this.timeEvents[this.nextTimeEvent]!.time)
             : this.tEnd;
         if (!this.stepper.step(bound)) {
+          // The stepper keeps its last accepted step, whose state is finite.
           this.report(this.stepper.t);
-          this.fail(this.stepper.failure ?? 'the solver stopped');
+          if (this.status === 'running')
+            this.fail(`${this.stepper.failure ?? 'the solver stopped'}: ${stoppedAt(this.t)}`);
           return true;
         }
         this.segmentEnd = this.stepper.t;
@@ -236,26 +246,55 @@ export class Simulation implements SimulationRun {
     return this.jumpPending && time === this.segmentEnd ? this.jumpModes : this.stepperModes;
   }
 
+  /** Brings the reported state, modes, observables and drift to `time`, or fails where they stop being finite. */
   private report(time: number): void {
-    this.t = time;
     if (time === this.stepper.t && !this.jumpPending) this.state.set(this.stepper.y);
     else this.stepper.denseAt(time, this.state);
     this.modes.set(this.modesAt(time));
     this.system.observe(time, this.state, this.observables, this.modes);
+    if (!this.finiteAt(time, this.state, this.observables)) return;
+    this.t = time;
     this.invariants.update(this.observables);
-    if (!allFinite(this.state)) this.fail(`the solution became non-finite at t = ${Number(time.toPrecision(10))} s`);
+    this.lastFinite.keep(time, this.observables, this.state, this.modes);
   }
 
+  /** Sends the samples due up to `limit`; none with a non-finite value: the run fails there instead. */
   private emitSamples(limit: number, sink: SampleSink | undefined): void {
     for (;;) {
       const time = this.t0 + this.sampleIndex * this.every;
       if (time > limit) return;
       this.stepper.denseAt(time, this.probe);
-      this.system.observe(time, this.probe, this.observables, this.modesAt(time));
+      const modes = this.modesAt(time);
+      this.system.observe(time, this.probe, this.observables, modes);
+      if (!this.finiteAt(time, this.probe, this.observables)) return;
       this.invariants.update(this.observables);
+      this.lastFinite.keep(time, this.observables, this.probe, modes);
       sink?.(time, this.sampleState, this.observables);
       this.sampleIndex++;
     }
+  }
+
+  /**
+   * Whether the state and observables at `time` are all finite. If not, the run fails, naming the
+   * first bad value, and goes back to its last finite values: its end is a state it really had.
+   */
+  private finiteAt(time: number, state: Float64Array, observables: Float64Array): boolean {
+    if (allFinite(state) && allFinite(observables)) return true;
+    const reason = `${this.nonFiniteName(state, observables)} became non-finite at t = ${formatTime(time)} s`;
+    const last = this.lastFinite;
+    this.t = last.t;
+    this.state.set(last.state);
+    this.observables.set(last.observables);
+    this.modes.set(last.modes);
+    this.fail(`${reason}: ${stoppedAt(last.t)}`);
+    return false;
+  }
+
+  /** The name of the first non-finite value: a state variable, else an observable. */
+  private nonFiniteName(state: Float64Array, observables: Float64Array): string {
+    const index = firstNonFinite(state);
+    if (index >= 0) return (this.model.stateNamesFor?.(this.params) ?? this.model.stateNames)[index] ?? `y[${index}]`;
+    return this.model.observableNames[firstNonFinite(observables)] ?? 'an observable';
   }
 
   private evaluateEvents(t: number, y: Float64Array, out: Float64Array): void {
@@ -378,9 +417,4 @@ export class Simulation implements SimulationRun {
     this.status = 'failed';
     this.message = message;
   }
-}
-
-function allFinite(values: Float64Array): boolean {
-  for (let i = 0; i < values.length; i++) if (!Number.isFinite(values[i]!)) return false;
-  return true;
 }

@@ -161,13 +161,16 @@ describe('field driver', () => {
     const { run } = simulate({ y0: [1], rates: [-300], dt: 1 }, { every: 1, tEnd: 10 });
     const rows = collect(run, [10]);
     expect(run.status).toBe('failed');
-    expect(run.message).toMatch(/state became non-finite at t = 3 s/);
-    expect(run.t).toBe(3);
+    expect(run.message).toMatch(/state became non-finite at t = 3 s .*: the run stopped at t = 2 s/);
+    // It ends where its values were last finite, the last row: e^{600} at t = 2.
+    expect(run.t).toBe(2);
+    expect(run.observables[0]).toBe(rows[2]![1]);
+    expect(Math.abs(run.observables[0]! / Math.exp(600) - 1)).toBeLessThan(1e-12);
     expect(rows.map((row) => row[0])).toEqual([0, 1, 2]);
     for (const row of rows) for (const value of row) expect(Number.isFinite(value)).toBe(true);
     // A failed run stays where it stopped.
     expect(run.advanceTo(20)).toBe(true);
-    expect(run.t).toBe(3);
+    expect(run.t).toBe(2);
   });
 
   it('fails when an observable becomes non-finite although the state is finite', () => {

@@ -177,6 +177,45 @@ describe('sampling and slicing', () => {
       expect(result.status).toBe('failed');
       expect(result.message).toMatch(/blowing up|non-finite/);
       for (const row of result.rows) for (const value of row) expect(Number.isFinite(value)).toBe(true);
+      // The message's time is the last row's: where the run stopped, with the values it had there.
+      const last = result.rows.at(-1)!;
+      expect(result.message).toContain(`: the run stopped at t = ${Number(last[0]!.toPrecision(12))} s`);
     }
+  });
+
+  it('fails where an observable overflows although the state is finite, and never samples it', () => {
+    // x = e^t; x^200 passes 1.8e308 when x > 10^(308.25/200), at t = 3.549.
+    const overflow = oscillatorModel(() => [], {
+      create: () => ({
+        initialState: () => Float64Array.of(1, 0),
+        derivative(_t, y, dydt) {
+          dydt[0] = y[0]!;
+          dydt[1] = 0;
+        },
+        observe(_t, y, out) {
+          out[0] = y[0]! ** 200;
+        },
+        events: [],
+      }),
+    });
+    const result = runModel(overflow, { x0: 1 }, { tEnd: 10, every: 0.5, solver: solver('dopri5') });
+    expect(result.status).toBe('failed');
+    expect(result.message).toBe(
+      'E became non-finite at t = 4 s: the run stopped at t = 3.5 s, the last time every value was finite',
+    );
+    expect(result.rows.map((row) => row[0])).toEqual([0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5]);
+    for (const row of result.rows) for (const value of row) expect(Number.isFinite(value)).toBe(true);
+    expect(result.rows.at(-1)![1]).toBeCloseTo(Math.exp(3.5), 6);
+    expect(Number.isFinite(result.invariants.E!.largest)).toBe(true);
+
+    // Sliced into frames, the run stops at the same place, and stays there.
+    const sliced = new Simulation(overflow, { x0: 1 }, { solver: solver('dopri5'), every: 0.5, tEnd: 10 });
+    const times: number[] = [];
+    for (let target = 0.3; target < 10; target += 0.3) sliced.advanceTo(target, (t) => times.push(t));
+    expect(sliced.status).toBe('failed');
+    expect(sliced.t).toBe(3.5);
+    expect(times.at(-1)).toBe(3.5);
+    expect(sliced.state[0]).toBeCloseTo(Math.exp(3.5), 6);
+    expect(sliced.observables[0]).toBe(sliced.state[0]! ** 200);
   });
 });
