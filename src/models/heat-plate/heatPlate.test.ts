@@ -123,6 +123,27 @@ describe('heat-plate facts', () => {
     for (const row of result.rows) for (const value of row) expect(Number.isFinite(value)).toBe(true);
   });
 
+  it('warns of the limit the Robin edges lower, and the cooling preset run explicit fails at its last row', () => {
+    // Gershgorin on the 65² unit plate with h = 50 (β = 50) on every edge: 2/(α(8/Δ² + 4β/Δ)), Δ = 1/64.
+    const cooling = { ...defaults, T0: 100, ...allEdges({ bc: 'robin', h: 50 }), scheme: 'explicit' };
+    const bound = 2 / (1e-4 * (8 * 64 * 64 + 4 * 50 * 64));
+    const analysis = heatPlate.analysis!(cooling);
+    expect(analysis.explicitLimitWithEdges).toBeCloseTo(bound, 14);
+    expect(analysis.explicitLimit).toBeCloseTo((1 / 64) ** 2 / (4 * 1e-4), 14);
+    expect(heatPlate.warnings!(cooling)).toEqual([
+      expect.stringMatching(/within Fo ≤ 0\.25, but the Robin edges' film coefficients lower .*Δt ≤ 0\.4389 s/),
+    ]);
+    expect(heatPlate.warnings!({ ...cooling, dt: 0.99 * bound })).toEqual([]);
+    expect(heatPlate.warnings!({ ...cooling, scheme: 'crank-nicolson' })).toEqual([]);
+
+    const result = run(cooling, 3600, 600);
+    expect(result.status).toBe('failed');
+    for (const row of result.rows) for (const value of row) expect(Number.isFinite(value)).toBe(true);
+    // The message's time is the last row's, to the digits the row prints.
+    const stoppedAt = Number(/at t = ([\d.e+-]+) s, so the run stopped/.exec(result.message!)![1]);
+    expect(stoppedAt).toBe(Number(last(result)[0]!.toPrecision(12)));
+  });
+
   it('runs the explicit scheme stably with a Robin edge below the bound 2/(α(4/Δx² + 4/Δy² + 2β/Δx))', () => {
     const h = 1 / 64;
     const dt = 2 / (1e-4 * (8 / (h * h) + (2 * 50) / h));

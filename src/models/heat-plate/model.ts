@@ -1,7 +1,15 @@
 import type { FieldModel } from '../../core/model';
 import { type ParamBuilder, type ParamsOf, choice, defineParams, int, num } from '../../core/paramBuilders';
 import { type Boundaries, type BoundaryKind, EDGES, type EdgeName } from '../../pde/gridOperator';
-import { FOURIER_LIMIT, HeatPlate, type PlateSettings, explicitLimit, fourierNumber, gridSpacing } from './plate';
+import {
+  FOURIER_LIMIT,
+  HeatPlate,
+  type PlateSettings,
+  explicitLimit,
+  explicitLimitWithEdges,
+  fourierNumber,
+  gridSpacing,
+} from './plate';
 
 const EDGE_LABEL: Record<EdgeName, string> = { left: 'Left', right: 'Right', bottom: 'Bottom', top: 'Top' };
 
@@ -175,7 +183,21 @@ export function plateAnalysis(p: PlateParams) {
   const { dx, dy } = gridSpacing(settings);
   const limit = explicitLimit(settings);
   const dt = settings.dt > 0 ? settings.dt : limit;
-  return { dx, dy, dt, explicitLimit: limit, fourier: fourierNumber(settings, dt), fourierLimit: FOURIER_LIMIT };
+  return {
+    dx,
+    dy,
+    dt,
+    explicitLimit: limit,
+    /** The step the explicit scheme is stable below for certain: lower than `explicitLimit` with a Robin edge. */
+    explicitLimitWithEdges: explicitLimitWithEdges(settings),
+    fourier: fourierNumber(settings, dt),
+    fourierLimit: FOURIER_LIMIT,
+  };
+}
+
+/** Whether an explicit step within Fo ≤ ¼ is above the limit that the Robin edges lower (the guard watches it). */
+export function aboveEdgeLimit(a: PlateAnalysis): boolean {
+  return a.dt > a.explicitLimitWithEdges * (1 + 1e-12);
 }
 export type PlateAnalysis = ReturnType<typeof plateAnalysis>;
 
@@ -234,11 +256,17 @@ export const heatPlate: FieldModel<PlateParams, PlateAnalysis> = {
     return Math.min(10, 20 * dt);
   },
   warnings(p) {
-    const { fourier, explicitLimit: limit, dt } = plateAnalysis(p);
-    return p.scheme === 'explicit' && fourier > FOURIER_LIMIT
-      ? [
-          `Δt = ${dt.toPrecision(4)} s is above the explicit limit ${limit.toPrecision(4)} s: Fo = ${Number(fourier.toPrecision(3))} > ${FOURIER_LIMIT}. The explicit scheme will blow up, and the run stops when it does.`,
-        ]
-      : [];
+    const a = plateAnalysis(p);
+    const { fourier, explicitLimit: limit, dt } = a;
+    if (p.scheme !== 'explicit') return [];
+    if (fourier > FOURIER_LIMIT)
+      return [
+        `Δt = ${dt.toPrecision(4)} s is above the explicit limit ${limit.toPrecision(4)} s: Fo = ${Number(fourier.toPrecision(3))} > ${FOURIER_LIMIT}. The explicit scheme will blow up, and the run stops when it does.`,
+      ];
+    if (aboveEdgeLimit(a))
+      return [
+        `Δt = ${dt.toPrecision(4)} s is within Fo ≤ ${FOURIER_LIMIT}, but the Robin edges' film coefficients lower the explicit limit: Δt ≤ ${a.explicitLimitWithEdges.toPrecision(4)} s is stable for certain. The explicit scheme may blow up, and the run stops when it does.`,
+      ];
+    return [];
   },
 };

@@ -250,7 +250,7 @@ export class HeatPlate implements FieldSystem {
       this.history = kit === this.kit ? Math.min(2, this.history + 1) : 0;
     }
     if (!this.lastSolve.converged)
-      return `${this.settings.solver} did not reach the relative residual ${this.settings.tol} at t = ${format(t + dt)} s (it stopped at ${this.lastSolve.residual.toExponential(2)} after ${this.lastSolve.iterations} ${this.settings.solver === 'multigrid' ? 'V-cycles' : 'iterations'}): choose multigrid, or a looser tol`;
+      return `${this.settings.solver} did not reach the relative residual ${this.settings.tol} at t = ${formatTime(t + dt)} s (it stopped at ${this.lastSolve.residual.toExponential(2)} after ${this.lastSolve.iterations} ${this.settings.solver === 'multigrid' ? 'V-cycles' : 'iterations'}): choose multigrid, or a looser tol`;
     return this.guarded ? this.checkStability(t + dt) : null;
   }
 
@@ -280,7 +280,7 @@ export class HeatPlate implements FieldSystem {
     }
     if (largest <= this.blowUpBound) return null;
     // The last finite field stays on show; the observables say how far it went.
-    const reached = `|T| reached ${largest.toExponential(2)} °C at t = ${format(t)} s, so the run stopped. Lower Δt or choose an implicit scheme`;
+    const reached = `|T| reached ${largest.toExponential(2)} °C at t = ${formatTime(t)} s, so the run stopped. Lower Δt or choose an implicit scheme`;
     return this.fourier > FOURIER_LIMIT
       ? `the explicit scheme is unstable at Fourier number Fo = ${format(this.fourier)} > ${FOURIER_LIMIT} (Δt = ${format(this.dt)} s, limit ${format(explicitLimit(this.settings))} s): ${reached}`
       : `the explicit scheme is unstable at Δt = ${format(this.dt)} s: Fo = ${format(this.fourier)} is within ${FOURIER_LIMIT}, but the Robin edges' film coefficients lower the limit (Δt ≤ ${format(explicitLimitWithEdges(this.settings))} s is stable for certain). ${reached}`;
@@ -315,4 +315,9 @@ export class HeatPlate implements FieldSystem {
 
 function format(value: number): string {
   return Number(value.toPrecision(4)).toString();
+}
+
+/** A time as the run's rows show it, to twelve digits: a message's time must read as its last row's. */
+function formatTime(t: number): string {
+  return String(Number(t.toPrecision(12)));
 }

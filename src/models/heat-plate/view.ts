@@ -3,7 +3,7 @@ import { h } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import type { Stage } from '../../ui/stage';
 import { type Theme, canvasFont, translucent } from '../../ui/theme';
-import type { PlateAnalysis, PlateParams } from './model';
+import { type PlateAnalysis, type PlateParams, aboveEdgeLimit } from './model';
 
 type Ramp = Theme['fieldRamp'];
 
@@ -335,7 +335,7 @@ export const createView: ViewFactory<PlateParams, PlateAnalysis> = (host) => {
       return `<h3>Grid and time step</h3>
         <p data-testid="fourier">Δx = ${f(a.dx)} m, Δy = ${f(a.dy)} m, Δt = ${f(a.dt)} s:
         Fourier number <b>Fo = ${f(a.fourier)}</b>; the explicit scheme needs Fo ≤ ${a.fourierLimit}, i.e. Δt ≤ ${f(a.explicitLimit)} s.
-        ${explicit ? (a.fourier > a.fourierLimit ? '<b>Above the limit: this run will blow up.</b>' : 'Within the limit.') : 'Implicit and Crank–Nicolson are stable at any Δt; their accuracy still needs a small one.'}</p>
+        ${explicit ? explicitVerdict(a) : 'Implicit and Crank–Nicolson are stable at any Δt; their accuracy still needs a small one.'}</p>
         <p>Drag the dashed probe line to move the profile; choose a paint mode to set temperatures or heat sources with the pointer
         (painting changes the running state; it is not part of the link).</p>
         <p>Boundary nodes on Neumann and Robin edges are unknowns whose stencil uses a ghost node removed through the
@@ -344,3 +344,12 @@ export const createView: ViewFactory<PlateParams, PlateAnalysis> = (host) => {
     },
   };
 };
+
+/** What the note says of an explicit step: above Fo ≤ ¼, above the limit the Robin edges lower, or stable. */
+function explicitVerdict(a: PlateAnalysis): string {
+  const f = (v: number) => Number(v.toPrecision(4));
+  if (a.fourier > a.fourierLimit) return '<b>Above the limit: this run will blow up.</b>';
+  if (aboveEdgeLimit(a))
+    return `<b>Within Fo ≤ ${a.fourierLimit}, but the Robin edges' film coefficients lower the limit: Δt ≤ ${f(a.explicitLimitWithEdges)} s is stable for certain, and this run may blow up.</b>`;
+  return 'Within the limit.';
+}
