@@ -84,7 +84,7 @@ export class FieldSimulation implements SimulationRun {
     this.drift = this.invariants.entries;
     this.lastFinite = new LastFinite(0, names.length, 0);
     if (!allFinite(system.state)) {
-      this.fail('the initial state is not finite');
+      this.fail('the initial state is not finite, at t = 0 s');
       return;
     }
     this.observe();

@@ -34,6 +34,9 @@ const NO_STATE = new Float64Array(0);
 /** Jumps closer together than this (relative to t) count as one accumulation (Zeno) streak. */
 const ZENO_SPACING = 1e-9;
 const ZENO_STREAK = 50;
+/** Work between two looks at the clock, when there is a deadline (ms), and the most steps between two. */
+const CLOCK_INTERVAL_MS = 0.05;
+const MAX_CLOCK_STRIDE = 16;
 
 /**
  * A model, its parameters and a solver: advances in time, samples output at exact times from the
@@ -147,7 +150,10 @@ export class Simulation implements SimulationRun {
     this.evaluateEvents(this.t0, y0, this.eventBefore);
     if (allFinite(y0) && allFinite(this.observables))
       this.lastFinite.keep(this.t0, this.observables, this.state, this.modes);
-    else this.fail(`${this.nonFiniteName(this.state, this.observables)} is not finite at the start`);
+    else
+      this.fail(
+        `${this.nonFiniteName(this.state, this.observables)} is not finite at the start, t = ${formatTime(this.t0)} s`,
+      );
   }
 
   /**
@@ -158,7 +164,12 @@ export class Simulation implements SimulationRun {
   advanceTo(target: number, sink?: SampleSink, deadline?: number): boolean {
     if (this.status !== 'running') return true;
     const goal = Math.min(target, this.tEnd);
-    let stepsSinceClock = 0;
+    // Reading the clock costs about as much as a small step: look every step while steps are
+    // slow (100,000 oscillators), every few when they are fast, and only after a first step, so
+    // that every call makes progress.
+    let clockStride = 1;
+    let clockCountdown = 2;
+    let lastClock = deadline === undefined ? 0 : performance.now();
     for (;;) {
       if (this.every > 0) this.emitSamples(Math.min(this.segmentEnd, goal), sink);
       if (this.status !== 'running') return true;
@@ -174,10 +185,18 @@ export class Simulation implements SimulationRun {
         }
         return true;
       }
-      // Reading the clock costs about as much as a small step: look every 16 steps.
-      if (deadline !== undefined && (++stepsSinceClock & 15) === 0 && performance.now() > deadline) {
-        this.report(this.segmentEnd);
-        return this.status !== 'running';
+      if (deadline !== undefined && --clockCountdown === 0) {
+        const now = performance.now();
+        if (now > deadline) {
+          this.report(this.segmentEnd);
+          return this.status !== 'running';
+        }
+        clockStride =
+          now - lastClock < CLOCK_INTERVAL_MS
+            ? Math.min(2 * clockStride, MAX_CLOCK_STRIDE)
+            : Math.max(1, clockStride >> 1);
+        clockCountdown = clockStride;
+        lastClock = now;
       }
       if (this.jumpPending) {
         this.jumpPending = false;

@@ -125,7 +125,7 @@ describe('heat-plate facts', () => {
 
   it('warns of the limit the Robin edges lower, and the cooling preset run explicit fails at its last row', () => {
     // Gershgorin on the 65² unit plate with h = 50 (β = 50) on every edge: 2/(α(8/Δ² + 4β/Δ)), Δ = 1/64.
-    const cooling = { ...defaults, T0: 100, ...allEdges({ bc: 'robin', h: 50 }), scheme: 'explicit' };
+    const cooling = { ...defaults, T0: 100, ...allEdges({ bc: 'robin', h: 50 }), scheme: 'explicit' as const };
     const bound = 2 / (1e-4 * (8 * 64 * 64 + 4 * 50 * 64));
     const analysis = heatPlate.analysis!(cooling);
     expect(analysis.explicitLimitWithEdges).toBeCloseTo(bound, 14);

@@ -68,11 +68,14 @@ export type FreeMotion =
   | { readonly motion: 'rotation'; readonly T_exact: number; readonly T_small?: number }
   | { readonly motion: 'rest' | 'separatrix'; readonly T_small?: number };
 
-export function freeMotion(g: number, L: number, theta0: number, omega0: number): FreeMotion {
+export function freeMotion(gravity: number, L: number, theta0: number, omega0: number): FreeMotion {
+  // The small-angle period 2π√(L/g), where there is gravity to swing in. A subnormal g swings in
+  // none either (L/g overflows): its motion is that of g = 0.
+  const period = 2 * Math.PI * Math.sqrt(L / gravity);
+  const g = Number.isFinite(period) ? gravity : 0;
+  const small = g > 0 ? { T_small: period } : {};
   const E0 = pendulumEnergy(g, L, theta0, omega0);
   const separatrix = 2 * g * L;
-  // The small-angle period 2π√(L/g), where there is gravity to swing in.
-  const small = g > 0 ? { T_small: 2 * Math.PI * Math.sqrt(L / g) } : {};
   if (E0 === 0 || E0 === separatrix) return { motion: E0 === 0 ? 'rest' : 'separatrix', ...small };
   if (E0 < separatrix) {
     // m = E0/(2gL) = sin²(θmax/2); from rest m = sin²(θ0/2). The swing takes 4√(L/g)·K(m).
@@ -81,7 +84,7 @@ export function freeMotion(g: number, L: number, theta0: number, omega0: number)
       motion: 'libration',
       T_exact: 4 * Math.sqrt(L / g) * ellipticK(m),
       theta_max: 2 * Math.asin(Math.sqrt(m)),
-      T_small: 2 * Math.PI * Math.sqrt(L / g),
+      T_small: period,
     };
   }
   // One revolution, ∫₀^{2π} dθ/|θ̇| = 2L√(2/E0)·K(2gL/E0): 2π/|ω0| without gravity.
@@ -103,6 +106,9 @@ export function pendulumAnalysis(p: PendulumParams) {
           ? 'underdamped'
           : 'overdamped';
   const response = Math.hypot(omega_n * omega_n - Omega * Omega, alpha * Omega);
+  // Figures that do not exist (no gravity, resonance without damping) or overflow are left out.
+  const zeta = alpha / (2 * omega_n);
+  const steadyAmplitude = A / response;
   return {
     /** Natural angular frequency √(g/L) of small swings (rad/s). */
     omega_n,
@@ -111,9 +117,9 @@ export function pendulumAnalysis(p: PendulumParams) {
     ...freeMotion(g, L, p.theta0, p.omega0),
     damping,
     /** ζ = α/(2ω_n), where there is gravity. */
-    ...(g > 0 ? { zeta: alpha / (2 * omega_n) } : {}),
+    ...(g > 0 && Number.isFinite(zeta) ? { zeta } : {}),
     /** Steady amplitude of the linearised driven pendulum, A/√((ω_n² − Ω²)² + (αΩ)²) (rad): when driven, and not undamped at resonance. */
-    ...(A > 0 && response > 0 ? { steady_amplitude: A / response } : {}),
+    ...(A > 0 && Number.isFinite(steadyAmplitude) ? { steady_amplitude: steadyAmplitude } : {}),
   };
 }
 export type PendulumAnalysis = ReturnType<typeof pendulumAnalysis>;
