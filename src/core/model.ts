@@ -253,7 +253,7 @@ export interface EventRecord {
 export interface InvariantDrift {
   readonly name: string;
   readonly initial: number;
-  /** Relative drift (I − I0)/|I0| at the reported time (absolute when I0 = 0). */
+  /** Relative drift (I − I0)/|I0| at the reported time (absolute when I0 is 0 or too small to divide by). */
   current: number;
   /** Largest |drift| seen at any sample or reported time. */
   largest: number;

@@ -35,12 +35,16 @@ export class InvariantTracker {
     }
   }
 
-  /** The relative drift (I − I0)/|I0| at these observables (absolute when I0 = 0), and the largest so far. */
+  /**
+   * The relative drift (I − I0)/|I0| at these observables, and the largest so far. Absolute where
+   * I0 is too small to divide by: at I0 = 0, and where the quotient overflows (I0 = 5e-324).
+   */
   update(observables: Float64Array): void {
     for (let i = 0; i < this.drifts.length; i++) {
       const entry = this.drifts[i]!;
       const value = observables[this.index[i]!]!;
-      const drift = entry.initial === 0 ? value : (value - entry.initial) / Math.abs(entry.initial);
+      const relative = (value - entry.initial) / Math.abs(entry.initial);
+      const drift = Number.isFinite(relative) ? relative : value - entry.initial;
       entry.current = drift;
       if (Math.abs(drift) > entry.largest) entry.largest = Math.abs(drift);
     }

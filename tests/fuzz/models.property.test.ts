@@ -70,6 +70,24 @@ const counterexamples: readonly { readonly model: string; readonly why: string; 
     },
   },
   {
+    model: 'pendulum',
+    why: 'at a subnormal initial energy E0 = 5e-324 the relative drift (E − E0)/|E0| overflowed: it is absolute there',
+    draw: {
+      params: { g: 5e-324, L: 0.25000000000000006, alpha: 0, A: 20, Omega: 0, theta0: -1.047197551196598, omega0: 0 },
+      solver: { method: 'dop853', rtol: 1e-11, atol: 1e-12, dt: 0.001 },
+      window: { tEnd: 1, every: 0.02 },
+    },
+  },
+  {
+    model: 'pendulum',
+    why: 'ω0 = 2e-161 without gravity: E0 underflowed to 5e-324 and the revolution time 2π/|ω0| came out infinite',
+    draw: {
+      params: { g: 0, L: 0.1, alpha: 0, A: 0, Omega: 0, theta0: 0, omega0: -2.2227587494850775e-161 },
+      solver: { method: 'rk4', rtol: 0.01, atol: 1e-16, dt: 1 },
+      window: { tEnd: 1, every: 0.02 },
+    },
+  },
+  {
     model: 'power-grid',
     why: 'a damping of 3e-308 puts the steady frequency ΣP/ΣD near overflow: the run must fail at t = 0, saying so',
     draw: {

@@ -87,8 +87,13 @@ export function freeMotion(gravity: number, L: number, theta0: number, omega0: n
       T_small: period,
     };
   }
-  // One revolution, ∫₀^{2π} dθ/|θ̇| = 2L√(2/E0)·K(2gL/E0): 2π/|ω0| without gravity.
-  return { motion: 'rotation', T_exact: 2 * L * Math.sqrt(2 / E0) * ellipticK(separatrix / E0), ...small };
+  // One revolution, ∫₀^{2π} dθ/|θ̇| = 2L√(2/E0)·K(2gL/E0): 2π/|ω0| without gravity. With
+  // √(2E0) = hypot(Lω0, 2 sin(θ0/2)√(gL)), that is 4L/√(2E0)·K(4gL/(2E0)), which a tiny E0 does
+  // not underflow; a revolution that still takes longer than any double is no motion at all.
+  const rootTwiceEnergy = Math.hypot(L * omega0, 2 * Math.sin(0.5 * theta0) * Math.sqrt(g * L));
+  const revolution = ((4 * L) / rootTwiceEnergy) * ellipticK(((2 * Math.sqrt(g * L)) / rootTwiceEnergy) ** 2);
+  if (!Number.isFinite(revolution)) return { motion: 'rest', ...small };
+  return { motion: 'rotation', T_exact: revolution, ...small };
 }
 
 /** How the linearised free motion θ̈ + αθ̇ + ω_n²θ = 0 decays: oscillating while α < 2ω_n. */

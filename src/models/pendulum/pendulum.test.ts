@@ -102,6 +102,20 @@ describe('pendulum: the elliptic integral by the arithmetic–geometric mean', (
 });
 
 describe('pendulum: the period', () => {
+  it('keeps its figures finite and right at the ends of double precision (draws the fuzzing found)', () => {
+    // Without gravity one revolution takes 2π/|ω0|, however slow: E0 = ½L²ω0² underflows, the period must not.
+    const slow = pendulumAnalysis({ ...defaults, g: 0, L: 0.1, theta0: 0, omega0: -2.2227587494850775e-161 });
+    expect(slow.motion).toBe('rotation');
+    if (slow.motion !== 'rotation') return;
+    expect(Math.abs(slow.T_exact / ((2 * Math.PI) / 2.2227587494850775e-161) - 1)).toBeLessThan(1e-14);
+    // A subnormal g swings as no gravity: no small-angle period, no resonance amplitude, nothing infinite.
+    const weightless = pendulumAnalysis({ ...defaults, g: 5e-324, L: 0.1, A: 1e-14, Omega: 0, theta0: 0, omega0: 0 });
+    expect(weightless).not.toHaveProperty('T_small');
+    expect(weightless).not.toHaveProperty('steady_amplitude');
+    for (const value of Object.values(weightless))
+      if (typeof value === 'number') expect(Number.isFinite(value)).toBe(true);
+  });
+
   for (const theta0 of [0.5, 1, 2, 3]) {
     it(`swings from rest at θ0 = ${theta0} with the period 4√(L/g)·K(sin²(θ0/2)) to 1e-8`, () => {
       const analysis = pendulumAnalysis({ ...defaults, theta0 });
