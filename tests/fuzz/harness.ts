@@ -14,13 +14,13 @@ import { methodNames } from '../../src/solvers/methods';
 const BUDGET_MS = 100;
 
 /**
- * Where one draw would outlast any deadline, the fuzz narrows a range. A single implicit step of
- * a 1025² plate takes seconds to minutes (CG: 164 s) and looks at no clock inside the step, so the
- * field driver's deadline, checked between steps, cannot bound it; the command line refuses such
- * runs by their work estimate.
+ * Where one draw would outlast any deadline, the fuzz narrows a range. A single implicit step looks
+ * at no clock inside its linear solve, so the field driver's deadline, checked between steps,
+ * cannot bound it: on a 1025² plate one CG step takes 164 s, and Jacobi to tol = 1e-12 takes 8 s
+ * on 129². At 65² the slowest step (20,000 Jacobi sweeps) stays under half a second.
  */
 const NARROWED: Readonly<Record<string, Readonly<Record<string, number>>>> = {
-  'heat-plate': { nx: 129, ny: 129 },
+  'heat-plate': { nx: 65, ny: 65 },
 };
 
 /** log-uniform on [lo, hi] (lo > 0), as a log slider spreads its values. */
