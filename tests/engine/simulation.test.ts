@@ -183,6 +183,24 @@ describe('sampling and slicing', () => {
     }
   });
 
+  it('makes progress at every call with a deadline already past, and slices into the same run', () => {
+    const model = oscillatorModel(() => []);
+    const options = { solver: solver('dopri5'), every: 0.5, tEnd: 10 };
+    const whole: number[][] = [];
+    new Simulation(model, { x0: 1 }, options).advanceTo(10, (t, state) => whole.push([t, ...state]));
+    const sliced = new Simulation(model, { x0: 1 }, options);
+    const rows: number[][] = [];
+    let calls = 0;
+    for (let before = -1; sliced.t < 10; calls++) {
+      expect(sliced.advanceTo(10, (t, state) => rows.push([t, ...state]), performance.now() - 1)).toBe(sliced.t >= 10);
+      expect(sliced.t).toBeGreaterThan(before);
+      before = sliced.t;
+    }
+    // One step a call, the clock being past: as many calls as steps.
+    expect(calls).toBe(sliced.stats.steps);
+    expect(rows).toEqual(whole);
+  });
+
   it('fails where an observable overflows although the state is finite, and never samples it', () => {
     // x = e^t; x^200 passes 1.8e308 when x > 10^(308.25/200), at t = 3.549.
     const overflow = oscillatorModel(() => [], {
