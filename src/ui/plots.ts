@@ -180,7 +180,8 @@ function plotFrame(element: PlottedElement): PlotFrame | null {
 interface PointCloud {
   readonly store: PointStore;
   readonly layer: PointLayer;
-  drawn: { ranges: AxisRanges; params: ParamValues } | null;
+  /** The points' ranges and the parameters the axes were last drawn for. */
+  drawn: { points: AxisRanges; params: ParamValues } | null;
 }
 
 /**
@@ -293,18 +294,21 @@ export class PlotPanel {
     }
     if (spec.kind === 'events') return this.drawPoints(spec, data.params);
     const plotTraces = traces(spec, data, this.theme);
-    await this.plot(spec, plotTraces, layout(spec, data.params, this.theme, rangesOf(spec, plotTraces)));
+    const overrides = spec.layout?.(data.params) ?? {};
+    await this.plot(spec, plotTraces, layout(spec, overrides, this.theme, rangesOf(spec, plotTraces, overrides)));
   }
 
   /** An event scatter: its axes are redrawn only when their ranges change; the new points are painted either way. */
   private async drawPoints(spec: PlotSpec & { kind: 'events' }, params: ParamValues): Promise<void> {
     const cloud = this.clouds.get(spec.id)!;
-    const ranges = cloud.store.ranges();
-    if (cloud.drawn?.ranges !== ranges || cloud.drawn.params !== params) {
+    const points = cloud.store.ranges();
+    if (cloud.drawn?.points !== points || cloud.drawn.params !== params) {
+      const overrides = spec.layout?.(params) ?? {};
+      const around = (axis: 'x' | 'y') => axisRange([points[axis], shapeCoordinates(overrides.shapes, axis)]);
       // An empty trace makes the axes a scatter's; the points themselves are the canvas's.
       const empty = { type: 'scatter', mode: 'markers', name: spec.event, x: [], y: [], hoverinfo: 'skip' };
-      await this.plot(spec, [empty], layout(spec, params, this.theme, ranges));
-      cloud.drawn = { ranges, params };
+      await this.plot(spec, [empty], layout(spec, overrides, this.theme, { x: around('x'), y: around('y') }));
+      cloud.drawn = { points, params };
     }
     cloud.layer.sync(plotFrame(this.elements.get(spec.id)!));
   }
@@ -323,12 +327,14 @@ export class PlotPanel {
 }
 
 /** The x and y ranges of a plot, from every trace's coordinates, with the settings of the plot's kind. */
-function rangesOf(spec: PlotSpec, plotTraces: object[]): AxisRanges {
-  const coordinates = (axis: 'x' | 'y') =>
-    plotTraces.flatMap((trace) => {
+function rangesOf(spec: PlotSpec, plotTraces: object[], overrides: Record<string, unknown>): AxisRanges {
+  const coordinates = (axis: 'x' | 'y') => [
+    ...plotTraces.flatMap((trace) => {
       const values = (trace as Record<string, unknown>)[axis];
       return Array.isArray(values) || ArrayBuffer.isView(values) ? [values as ArrayLike<number>] : [];
-    });
+    }),
+    shapeCoordinates(overrides.shapes, axis),
+  ];
   const overTime = spec.kind === 'series' || spec.kind === 'drift';
   return {
     x: axisRange(
@@ -393,7 +399,25 @@ function traces(spec: Exclude<PlotSpec, { kind: 'events' }>, data: PlotData, the
   }
 }
 
-function layout(spec: PlotSpec, params: ParamValues, theme: Theme, ranges: AxisRanges): object {
+/**
+ * The data coordinates of a layout's shapes on one axis (those not placed on the paper): Plotly's
+ * autorange took them in, so a separatrix or a fault's band stays in view as before.
+ */
+function shapeCoordinates(shapes: unknown, axis: 'x' | 'y'): number[] {
+  if (!Array.isArray(shapes)) return [];
+  const coordinates: number[] = [];
+  for (const shape of shapes as Record<string, unknown>[]) {
+    if (shape[`${axis}ref`] === 'paper') continue;
+    if (typeof shape.path === 'string') {
+      // An SVG path of "Mx,y Lx,y …": its numbers alternate x and y.
+      const numbers = shape.path.match(/-?[\d.]+(?:e[-+]?\d+)?/gi)?.map(Number) ?? [];
+      for (let i = axis === 'x' ? 0 : 1; i < numbers.length; i += 2) coordinates.push(numbers[i]!);
+    } else for (const end of [shape[`${axis}0`], shape[`${axis}1`]]) if (typeof end === 'number') coordinates.push(end);
+  }
+  return coordinates;
+}
+
+function layout(spec: PlotSpec, overrides: Record<string, unknown>, theme: Theme, ranges: AxisRanges): object {
   const axisFont = { size: 15 };
   const xTitle = spec.kind === 'series' || spec.kind === 'drift' ? 't (s)' : spec.xLabel;
   const yTitle = spec.kind === 'series' ? spec.yLabel : spec.kind === 'drift' ? 'relative drift' : spec.yLabel;
@@ -421,8 +445,6 @@ function layout(spec: PlotSpec, params: ParamValues, theme: Theme, ranges: AxisR
     plot_bgcolor: theme.plotBackground,
     uirevision: spec.id,
   };
-  if (!spec.layout) return shared;
-  const overrides = spec.layout(params);
   const merged: Record<string, unknown> = { ...shared };
   // One level deep: an axis or the legend keeps its shared settings and takes the given ones.
   for (const [key, value] of Object.entries(overrides))
