@@ -3,7 +3,9 @@ import type { EventRecord, Interaction, ParamValues, RunStatus, SolverSettings }
 /**
  * Messages between the page and the simulation worker, typed on both sides: the page sends only
  * `ToWorker`, the worker posts only `FromWorker`. Every run is numbered (`run`): the page drops
- * frames of a run it has replaced, so a reload or a slider drag never shows stale data.
+ * frames of a run it has replaced, so a reload or a slider drag never shows stale data. Every load
+ * and advance is numbered too (`request`) and answered exactly once, in order: the page knows what
+ * the worker is busy with and since when, so it can tell a worker that is stuck or gone.
  */
 export type ToWorker = LoadMessage | InteractMessage | AdvanceMessage;
 
@@ -11,6 +13,7 @@ export type ToWorker = LoadMessage | InteractMessage | AdvanceMessage;
 export interface LoadMessage {
   readonly kind: 'load';
   readonly run: number;
+  readonly request: number;
   readonly modelId: string;
   readonly params: ParamValues;
   readonly solver: SolverSettings | null;
@@ -28,13 +31,24 @@ export interface InteractMessage {
 export interface AdvanceMessage {
   readonly kind: 'advance';
   readonly run: number;
+  readonly request: number;
   readonly target: number;
   readonly budgetMs: number;
   /** State buffers of earlier frames the page is done with, handed back for reuse. */
   readonly recycled: ArrayBuffer[];
 }
 
-export type FromWorker = LoadedMessage | Frame | ErrorMessage;
+export type FromWorker = ReadyMessage | LoadedMessage | Frame | ErrorMessage;
+
+/**
+ * The worker started. With `lifeLock`, it holds the Web Lock named after the worker (its `name`)
+ * for as long as it lives: the page asks for the same lock and is granted it the moment the worker
+ * is gone (closed, crashed, killed for memory).
+ */
+export interface ReadyMessage {
+  readonly kind: 'ready';
+  readonly lifeLock: boolean;
+}
 
 /** A companion as the page sees it: its sample columns follow the run's and earlier companions'. */
 export interface CompanionColumns {
@@ -46,6 +60,7 @@ export interface CompanionColumns {
 export interface LoadedMessage {
   readonly kind: 'loaded';
   readonly run: number;
+  readonly request: number;
   /** The run's own columns: t, the state names (unless compact), the observables. */
   readonly columns: readonly string[];
   /** In the order their columns appear in each sample row. */
@@ -62,6 +77,7 @@ export interface DriftReading {
 export interface Frame {
   readonly kind: 'frame';
   readonly run: number;
+  readonly request: number;
   readonly t: number;
   readonly target: number;
   /** The compute budget ran out before `target`: the page's clock falls back to `t`. */
@@ -83,9 +99,14 @@ export interface Frame {
   readonly computeMs: number;
 }
 
-/** The load or a step failed (an unknown model, a model that threw). */
+/**
+ * The load or a step failed (an unknown model, a model that threw, a failed allocation), or an
+ * advance named a run the worker does not hold. The run is over: a failed load leaves no run.
+ */
 export interface ErrorMessage {
   readonly kind: 'error';
   readonly run: number;
+  /** The load or advance this answers; null for a failed interaction. */
+  readonly request: number | null;
   readonly message: string;
 }

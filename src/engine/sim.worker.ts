@@ -56,28 +56,37 @@ function collect(t: number, state: Float64Array, observables: Float64Array): voi
   }
 }
 
+/**
+ * Builds the whole run (simulation, companions, sample layout) before it replaces anything, so a
+ * load that throws leaves no half-made run. The old run is dropped either way: the page has moved on.
+ */
 function load(message: LoadMessage): void {
+  simulation = null;
+  companions = [];
+  run = message.run;
   const model = findModel(message.modelId);
   if (!model) throw new Error(`unknown model ${message.modelId}`);
-  run = message.run;
-  simulation = createRun(model, message.params, { solver: message.solver, every: message.every });
+  const built = createRun(model, message.params, { solver: message.solver, every: message.every });
   const specs = model.companions ?? [];
-  const taken = new Set(simulation.columns);
+  const taken = new Set(built.columns);
   for (const spec of specs)
     for (const column of spec.columns) {
       if (taken.has(column)) throw new Error(`${model.id}: companion ${spec.name} repeats the column ${column}`);
       taken.add(column);
     }
-  companions = specs.map((spec) => ({
+  const builtCompanions = specs.map((spec) => ({
     run: spec.create(message.params),
     values: new Float64Array(spec.columns.length),
   }));
+  simulation = built;
+  companions = builtCompanions;
   sampleWidth = taken.size;
   filled = 0;
   post({
     kind: 'loaded',
     run,
-    columns: simulation.columns,
+    request: message.request,
+    columns: built.columns,
     companions: specs.map(({ name, title, columns }) => ({ name, title, columns })),
   });
 }
@@ -85,7 +94,7 @@ function load(message: LoadMessage): void {
 function advance(message: AdvanceMessage): void {
   pool.push(...message.recycled);
   if (pool.length > 4) pool.splice(0, pool.length - 4);
-  if (!simulation || message.run !== run) return;
+  if (!simulation || message.run !== run) throw new Error(`run ${message.run} is not loaded in the worker`);
   const started = performance.now();
   filled = 0;
   const complete = simulation.advanceTo(message.target, collect, started + message.budgetMs);
@@ -96,6 +105,7 @@ function advance(message: AdvanceMessage): void {
     {
       kind: 'frame',
       run,
+      request: message.request,
       t: simulation.t,
       target: message.target,
       cutShort: !complete,
@@ -131,9 +141,27 @@ scope.onmessage = (event: MessageEvent<ToWorker>) => {
         unhandled(message);
     }
   } catch (error) {
-    post({ kind: 'error', run: message.run, message: error instanceof Error ? error.message : String(error) });
+    post({
+      kind: 'error',
+      run: message.run,
+      request: message.kind === 'interact' ? null : message.request,
+      message: error instanceof Error ? error.message : String(error),
+    });
   }
 };
+
+/**
+ * The worker holds a lock named after itself until it ends; the page waits for the same lock, so
+ * it learns at once when the worker is gone, whatever ended it. Web Locks need a secure context:
+ * without them the page falls back on its deadlines.
+ */
+const locks = (scope.navigator as Navigator & { locks?: LockManager }).locks;
+if (locks && scope.name)
+  void locks.request(scope.name, () => {
+    post({ kind: 'ready', lifeLock: true });
+    return new Promise<never>(() => {});
+  });
+else post({ kind: 'ready', lifeLock: false });
 
 /** A message kind added to `ToWorker` but not handled above is a compile error here. */
 function unhandled(message: never): never {
