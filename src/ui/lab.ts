@@ -26,6 +26,8 @@ export interface LabEvents {
   frame: Frame;
   /** Messages for the reader (a rejected value, a failed worker); an empty list clears them. */
   messages: readonly string[];
+  /** The run cannot go on (it failed or halted, or never started): why, in plain words. */
+  stopped: string;
   /** Once an animation frame, after the lab has advanced its clock and asked for the next frame. */
   tick: number;
   /** Something the plots show changed outside the run (a probe moved, a sweep progressed). */
@@ -50,6 +52,8 @@ export class Lab {
   /** Values of every column at t = 0 of the current run (for drift). */
   initial = new Map<string, number>();
   latest: Frame | null = null;
+  /** Why the run ended without a frame that says so (a failed load or step, a worker that could not be restored). */
+  private failure: string | null = null;
   /** The simulated time the page asks the worker to reach. */
   private clock = 0;
   private readonly client: SimClient;
@@ -59,6 +63,7 @@ export class Lab {
     loaded: new Set(),
     frame: new Set(),
     messages: new Set(),
+    stopped: new Set(),
     tick: new Set(),
     invalidate: new Set(),
     pace: new Set(),
@@ -93,9 +98,14 @@ export class Lab {
       },
       frame: (frame) => this.receive(frame),
       error: (message) => {
-        this.setPlaying(false);
-        this.report([message]);
+        this.failure = this.latest
+          ? `the run stopped at t = ${this.latest.t.toFixed(3)} s: ${message}`
+          : `the run could not start: ${message}`;
+        this.store.set({ playing: false });
+        this.report([this.failure]);
+        this.emit('stopped', this.failure);
       },
+      notice: (message) => this.report([message]),
     });
   }
 
@@ -109,6 +119,18 @@ export class Lab {
 
   get playing(): boolean {
     return this.store.get().playing;
+  }
+
+  /** Why the run cannot go on (it failed, halted or never started), or null while it can. */
+  get stopReason(): string | null {
+    if (this.failure) return this.failure;
+    const latest = this.latest;
+    return latest && latest.status !== 'running' ? (latest.message ?? `the run ${latest.status}`) : null;
+  }
+
+  /** What the worker is doing that the reader should see (restoring a run, a long frame), or null. */
+  workerCondition(): string | null {
+    return this.client.condition(performance.now());
   }
 
   /** The model's analysis of the current parameters (critical values, grid spacings). */
@@ -172,6 +194,7 @@ export class Lab {
     this.initial = new Map();
     this.events = [];
     this.latest = null;
+    this.failure = null;
     this.clock = 0;
     this.emit('restart', state);
     this.client.load(
@@ -221,9 +244,10 @@ export class Lab {
     this.store.set({ speed });
   }
 
-  /** A run that has stopped stays paused. */
+  /** A run that has stopped stays paused. A pause needs the worker's answer soon: it must not be stuck. */
   setPlaying(playing: boolean): void {
-    if (playing && this.latest && this.latest.status !== 'running') return;
+    if (playing && this.stopReason !== null) return;
+    if (!playing) this.client.needAnswer();
     this.store.set({ playing });
   }
 
@@ -276,8 +300,10 @@ export class Lab {
     }
     // The clock slows rather than the physics degrading: a frame cut short by its budget sets it back.
     if (frame.cutShort) this.clock = frame.t;
-    if (frame.status !== 'running') this.setPlaying(false);
+    const stopped = frame.status !== 'running';
+    if (stopped) this.setPlaying(false);
     this.emit('frame', frame);
+    if (stopped) this.emit('stopped', this.stopReason!);
   }
 
   private readonly tick = (now: number): void => {

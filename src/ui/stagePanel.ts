@@ -7,15 +7,14 @@ import { Stage } from './stage';
 export interface StagePanel {
   /** The canvas in its frame. */
   readonly stage: HTMLElement;
-  /** What goes under the transport: the view's tools, the model's warnings, the run's status. */
+  /** What goes under the transport: the view's tools and the model's warnings. */
   readonly notices: HTMLElement[];
 }
 
-/** The canvas the view draws on each new frame, the pointer sent to the view, warnings and status. */
+/** The canvas the view draws on each new frame, the pointer sent to the view, and warnings. */
 export function stagePanel(lab: Lab, view: ModelView): StagePanel {
   const { model } = lab;
   const canvas = h('canvas', { 'data-testid': 'stage', 'aria-label': `${model.title} animation` });
-  const status = h('div', { 'data-testid': 'status', role: 'status', class: 'status' });
   const warning = h('div', { 'data-testid': 'warning', class: 'warning', hidden: true });
   const tools = view.tools?.() ?? null;
   const frame = h('div', { class: 'stage' }, canvas);
@@ -48,15 +47,8 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
   // Shown at once, not when the run starts (after the plots exist): a warning is about the settings.
   showWarnings(lab.store.get());
   lab.on('restart', (state) => {
-    status.textContent = '';
-    status.classList.remove('warn');
     stage.setWorld(view.world(state.params));
     showWarnings(state);
-  });
-  lab.on('frame', (latest) => {
-    if (latest.status === 'running') return;
-    status.textContent = `Paused: ${latest.message ?? latest.status}`;
-    status.classList.add('warn');
   });
 
   // Redraw when there is something new to show: a frame, or a resized (cleared) canvas.
@@ -79,6 +71,6 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
   });
   return {
     stage: frame,
-    notices: [tools, warning, status].filter((element): element is HTMLElement => element !== null),
+    notices: [tools, warning].filter((element): element is HTMLElement => element !== null),
   };
 }

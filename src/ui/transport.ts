@@ -9,7 +9,11 @@ const SLOWED_PACE = 0.9;
 
 const speedValue = (speed: number) => (speed === Number.POSITIVE_INFINITY ? 'max' : String(speed));
 
-/** Play, step, reset, speed, the simulated time and whether the clock keeps up. */
+/**
+ * Play, step, reset, speed, the simulated time, whether the clock keeps up, what the worker is
+ * doing when the reader should know (restoring a run, a frame that takes long), and, once the run
+ * cannot go on, that it stopped and why: Play is then disabled, never "Pause" over a dead run.
+ */
 export function transportPanel(lab: Lab): HTMLElement {
   const playButton = h('button', {
     'data-testid': 'play',
@@ -22,6 +26,8 @@ export function transportPanel(lab: Lab): HTMLElement {
   const speedSelect = h('select', { 'data-testid': 'speed', 'aria-label': 'Speed (simulated seconds per second)' });
   const simTime = h('output', { 'data-testid': 'sim-time', text: '0.000' });
   const clockStatus = h('span', { 'data-testid': 'clock-status', class: 'clock' });
+  const workerStatus = h('span', { 'data-testid': 'worker-status', class: 'clock' });
+  const status = h('div', { 'data-testid': 'status', role: 'status', class: 'status' });
 
   for (const value of [...new Set([...SPEEDS, lab.store.get().speed])].sort((a, b) => a - b))
     speedSelect.append(
@@ -35,11 +41,26 @@ export function transportPanel(lab: Lab): HTMLElement {
   lab.listen(stepButton, 'click', () => lab.step());
   lab.listen(resetButton, 'click', () => lab.reset());
 
-  lab.watch((state) => {
-    playButton.textContent = state.playing ? '❚❚ Pause' : '▶ Play';
-    playButton.setAttribute('aria-pressed', String(state.playing));
+  const showPlaying = (playing: boolean) => {
+    const stopped = lab.stopReason;
+    playButton.textContent = playing ? '❚❚ Pause' : '▶ Play';
+    playButton.setAttribute('aria-pressed', String(playing));
+    playButton.disabled = stopped !== null;
+    playButton.title = stopped === null ? 'Play or pause (space)' : 'The run has stopped: Reset or change a setting';
+  };
+  lab.watch((state) => showPlaying(state.playing));
+  lab.on('restart', () => {
+    setText(simTime, (0).toFixed(3));
+    setText(status, '');
+    status.classList.remove('warn');
+    showPlaying(lab.playing);
   });
-  lab.on('restart', () => setText(simTime, (0).toFixed(3)));
+  lab.on('stopped', (reason) => {
+    setText(status, `Stopped: ${reason}`);
+    status.classList.add('warn');
+    showPlaying(lab.playing);
+  });
+  lab.on('tick', () => setText(workerStatus, lab.workerCondition() ?? ''));
   onReadoutTick(lab, (frame) => setText(simTime, frame.t.toFixed(3)));
   lab.on('pace', (pace) =>
     setText(
@@ -57,5 +78,7 @@ export function transportPanel(lab: Lab): HTMLElement {
     h('label', { class: 'speed' }, 'Speed ', speedSelect),
     h('span', { class: 'time' }, 't = ', simTime, ' s'),
     clockStatus,
+    workerStatus,
+    status,
   );
 }

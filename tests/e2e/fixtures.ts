@@ -35,3 +35,13 @@ export async function simTime(page: Page): Promise<number> {
 export async function waitForTime(page: Page, t: number): Promise<void> {
   await expect.poll(() => simTime(page), { timeout: 20_000 }).toBeGreaterThan(t);
 }
+
+/**
+ * Ends the page's simulation worker from inside, as a crash or the browser's memory limit would;
+ * the evaluation itself never returns.
+ */
+export async function killSimulationWorker(page: Page): Promise<void> {
+  const worker = page.workers()[0];
+  if (!worker) throw new Error('the page has no worker');
+  await Promise.race([worker.evaluate(() => self.close()).catch(() => undefined), page.waitForTimeout(500)]);
+}
