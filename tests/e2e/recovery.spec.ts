@@ -185,6 +185,7 @@ test('a step that takes minutes: Pause replaces the stuck worker and the page st
   await page.getByTestId('play').click();
   const alert = page.getByTestId('error');
   await expect(alert).toContainText('replaced by a fresh one');
+  console.log(`deadline: pause replaced the stuck worker ${Date.now() - paused} ms after the click`);
   await expect(alert).toContainText('restored at t = 0 s', { timeout: 30_000 });
   console.log(`deadline: pause restored the run at t = 0 ${Date.now() - paused} ms after the click`);
   await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
