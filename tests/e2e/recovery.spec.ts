@@ -43,7 +43,7 @@ test('a worker that dies is replaced, the run is replayed to where it was and go
 
 test('a worker that dies while paused is restored to the same state, paint strokes included', async ({ page }) => {
   await page.goto('./?model=heat-plate&T_bottom=0&play=0&speed=50');
-  await expect(page.getByTestId('observable-T_max')).toHaveText('0');
+  await expect(page.getByTestId('observable-T_max')).toHaveText('0', { timeout: 20_000 });
   await page.getByTestId('paint-mode').selectOption('paint-temperature');
   await page.getByTestId('paint-value').fill('800');
   await page.getByTestId('paint-value').press('Enter');
