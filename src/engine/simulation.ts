@@ -224,17 +224,25 @@ export class Simulation implements SimulationRun {
     }
   }
 
-  /** Whether the integration stands on the next time event (landing on it may leave an ulp either side). */
+  /**
+   * Whether the integration stands on the next time event: landing on it may leave an ulp either
+   * side, and one nearer ahead than the shortest step a stepper takes (16 ε·max(1, |t|)) cannot be
+   * stepped to at all (a fault at t = 1e-131 s), so it happens here.
+   */
   private timeEventDue(): boolean {
     if (this.nextTimeEvent >= this.timeEvents.length) return false;
     const time = this.timeEvents[this.nextTimeEvent]!.time;
-    return this.stepper.t >= time - 4 * Number.EPSILON * Math.abs(time);
+    const t = this.stepper.t;
+    return (
+      t >= time - 4 * Number.EPSILON * Math.abs(time) || time - t <= 16 * Number.EPSILON * Math.max(1, Math.abs(t))
+    );
   }
 
   /** Applies every time event due now, as one jump: the integration restarts from their combined effect. */
   private applyTimeEvents(): void {
     const time = this.timeEvents[this.nextTimeEvent]!.time;
-    if (time === this.stepper.t) this.jumpState.set(this.stepper.y);
+    // At or just short of the event the state there is the step's end, to within what a step resolves.
+    if (time >= this.stepper.t) this.jumpState.set(this.stepper.y);
     else this.stepper.denseAt(time, this.jumpState);
     this.jumpModes.set(this.stepperModes);
     for (

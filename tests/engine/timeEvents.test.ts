@@ -106,6 +106,34 @@ describe('time events', () => {
     expect(result.events[1]!.values.y).toBeCloseTo(exactPulse(tOff), 11);
   });
 
+  it('happen at a time nearer than any step can reach, instead of failing the run (found by fuzzing)', () => {
+    // A switch at 1e-131 s: the shortest step a stepper takes from t = 0 is 16ε. The pulse then starts there.
+    const early = 1e-131;
+    const model = relaxation(() => ({
+      modes: drive,
+      timeEvents: [switched('on', early, 1), switched('off', 1, 0)],
+      derivative(_t, y, dydt, modes) {
+        dydt[0] = -y[0]! + modes![0]!;
+      },
+      input: (_t, modes) => modes[0]!,
+      events: [],
+    }));
+    for (const method of ['rk4', 'dopri5'] as const) {
+      const result = runModel(
+        model,
+        {},
+        { tEnd: 2, every: 0.5, solver: { method, rtol: 1e-10, atol: 1e-12, dt: 0.01 } },
+      );
+      expect(result.status, result.message ?? '').toBe('completed');
+      expect(result.events.map((event) => [event.name, event.t])).toEqual([
+        ['on', early],
+        ['off', 1],
+      ]);
+      expect(result.events[0]!.values.y).toBe(0);
+      expect(result.rows[1]![1]).toBeCloseTo(1 - Math.exp(-0.5), method === 'rk4' ? 8 : 9);
+    }
+  });
+
   it('show observe the mode at the reported time, though the stepper has already switched it', () => {
     const model = relaxation(() => ({
       modes: drive,
