@@ -116,20 +116,41 @@ describe('heat-plate facts', () => {
   });
 
   it('stops an explicit run that a Robin edge makes unstable at Fo = 1/4, while its numbers are finite', () => {
-    // Today's run to 3600 s grows to 1e307 and then to NaN; it must end as failed, not completed.
-    const result = run({ scheme: 'explicit', bc_left: 'robin', h_left: 50 }, 3600, 10);
+    // Run to 3600 s at the Fourier limit, the run grew to 1e307 and then to NaN; it must end as failed, not completed.
+    const fourierLimit = (1 / 64) ** 2 / (4 * 1e-4);
+    const result = run({ scheme: 'explicit', bc_left: 'robin', h_left: 50, dt: fourierLimit }, 3600, 10);
     expect(result.status).toBe('failed');
     expect(result.message).toMatch(/unstable at Δt = 0\.6104 s: .*Robin.*t = \d+(\.\d+)? s/);
     for (const row of result.rows) for (const value of row) expect(Number.isFinite(value)).toBe(true);
   });
 
-  it('warns of the limit the Robin edges lower, and the cooling preset run explicit fails at its last row', () => {
+  it('takes the step the Robin edges lower at dt = 0, so the cooling preset run explicit is stable', () => {
     // Gershgorin on the 65² unit plate with h = 50 (β = 50) on every edge: 2/(α(8/Δ² + 4β/Δ)), Δ = 1/64.
     const cooling = { ...defaults, T0: 100, ...allEdges({ bc: 'robin', h: 50 }), scheme: 'explicit' as const };
     const bound = 2 / (1e-4 * (8 * 64 * 64 + 4 * 50 * 64));
     const analysis = heatPlate.analysis!(cooling);
     expect(analysis.explicitLimitWithEdges).toBeCloseTo(bound, 14);
-    expect(analysis.explicitLimit).toBeCloseTo((1 / 64) ** 2 / (4 * 1e-4), 14);
+    expect(analysis.dt).toBeCloseTo(bound, 14);
+    expect(heatPlate.warnings!(cooling)).toEqual([]);
+    const result = run(cooling, 3600, 600);
+    expect(result.status).toBe('completed');
+    // Cooling towards the 0 °C ambient: T_max never rises above T0 and T_mean falls every row.
+    const mean = result.rows.map((row) => row[column(result, 'T_mean')]!);
+    for (const row of result.rows) expect(row[column(result, 'T_max')]!).toBeLessThanOrEqual(100);
+    for (let k = 1; k < mean.length; k++) expect(mean[k]!).toBeLessThan(mean[k - 1]!);
+  });
+
+  it('warns of the limit the Robin edges lower, and the cooling preset at the Fourier limit fails at its last row', () => {
+    const fourierLimit = (1 / 64) ** 2 / (4 * 1e-4);
+    const cooling = {
+      ...defaults,
+      T0: 100,
+      ...allEdges({ bc: 'robin', h: 50 }),
+      scheme: 'explicit' as const,
+      dt: fourierLimit,
+    };
+    const bound = 2 / (1e-4 * (8 * 64 * 64 + 4 * 50 * 64));
+    expect(heatPlate.analysis!(cooling).explicitLimit).toBeCloseTo(fourierLimit, 14);
     expect(heatPlate.warnings!(cooling)).toEqual([
       expect.stringMatching(/within Fo ≤ 0\.25, but the Robin edges' film coefficients lower .*Δt ≤ 0\.4389 s/),
     ]);

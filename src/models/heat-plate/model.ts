@@ -5,6 +5,7 @@ import {
   FOURIER_LIMIT,
   HeatPlate,
   type PlateSettings,
+  automaticStep,
   explicitLimit,
   explicitLimitWithEdges,
   fourierNumber,
@@ -182,7 +183,7 @@ export function plateAnalysis(p: PlateParams) {
   const settings = plateSettings(p);
   const { dx, dy } = gridSpacing(settings);
   const limit = explicitLimit(settings);
-  const dt = settings.dt > 0 ? settings.dt : limit;
+  const dt = settings.dt > 0 ? settings.dt : automaticStep(settings);
   return {
     dx,
     dy,
