@@ -1,17 +1,29 @@
 import type { Model, ParamValue, ParamValues, SolverSettings } from '../core/model';
 import { solverSpecs } from '../core/solverSettings';
-import { ParamError, applyPreset, defaultParams, findSpec, parseParam } from '../core/params';
-import { runModel } from '../engine/run';
-import type { SweepJob } from '../engine/sweep';
+import { ParamError, applyPreset, defaultParams, findSpec, parseNumber, parseParam, shortValue } from '../core/params';
+import { type RunBudget, TooLongError, runModel } from '../engine/run';
+import { type SweepJob, type SweepOutcome, runSweepJob, samplesInWindow } from '../engine/sweep';
 import { type SweepPort, SweepPool } from '../engine/sweepPool';
 import { findModel, models } from '../models/registry';
 import { type MethodEntry, methodTable } from '../solvers/methods';
+import { ProgressLine, type ProgressSink, formatDuration } from './progress';
 
 export interface CommandResult {
   stdout: string;
   stderr: string;
   code: number;
 }
+
+/** What a command sees of its surroundings, so a test can stand in for the terminal and the clock. */
+export interface CommandIo {
+  /** Where a long run draws its progress line: given only when stderr is a terminal. */
+  readonly progress?: ProgressSink;
+  /** The wall clock (ms) for the time limit and the progress; performance.now by default. */
+  readonly now?: () => number;
+}
+
+/** Exit codes besides 0, 1 (failed) and 2 (refused): a run its time limit stopped, with its rows so far. */
+export const EXIT_TIME_LIMIT = 3;
 
 /** A usage error: reported as one line on stderr, exit code 2. */
 class UsageError extends Error {}
@@ -23,23 +35,31 @@ const SOLVER_USAGE = solverSpecs
 
 const USAGE = `usage: simlab list
        simlab run <model> [--set name=value]... [--preset NAME] [--t-end T] [--every DT]
-                  ${SOLVER_USAGE} [--format json|csv] [--field] [--state]
+                  ${SOLVER_USAGE} [--format json|csv] [--field] [--state] [--max-seconds S] [--quiet]
        simlab sweep <model> --vary name=from:to:count [--observable NAME] [--from T0] [--workers N]
-                  [--set name=value]... [--preset NAME] [--t-end T] [--every DT] [solver options] [--format json|csv]`;
+                  [--set name=value]... [--preset NAME] [--t-end T] [--every DT] [solver options] [--format json|csv]
+                  [--max-seconds S] [--quiet]`;
 
 /** The most rows one run may print; beyond it the output is a mistake more often than a wish. */
 const MAX_ROWS = 5_000_000;
 /** The most values (rows × columns) one run may print: every phase of 100,000 oscillators adds up fast. */
 const MAX_CELLS = 50_000_000;
+/** The default limit on a command's wall time (s); --max-seconds sets another. */
+const DEFAULT_MAX_SECONDS = 60;
+/** How long a run goes before its pace is extrapolated to its end (ms). */
+const PROBE_MS = 250;
 
-export function runCommand(argv: readonly string[]): CommandResult {
+export function runCommand(argv: readonly string[], io: CommandIo = {}): CommandResult {
   try {
     const [command, ...rest] = argv;
-    if (command === 'list') return ok(`${JSON.stringify(models.map(describeModel), null, 2)}\n`);
-    if (command === 'run') return run(rest);
+    if (command === 'list') {
+      if (rest.length > 0) throw new UsageError(`list takes no arguments, got '${shortValue(rest[0]!)}'`);
+      return ok(`${JSON.stringify(models.map(describeModel), null, 2)}\n`);
+    }
+    if (command === 'run') return run(rest, io);
     if (command === undefined || command === '--help' || command === '-h' || command === 'help')
       return ok(`${USAGE}\n`);
-    throw new UsageError(`unknown command '${command}': use list, run or sweep`);
+    throw new UsageError(`unknown command '${shortValue(command)}': use list, run or sweep`);
   } catch (error) {
     return failure(error);
   }
@@ -54,16 +74,17 @@ export async function runSweepCommand(
   args: readonly string[],
   spawn: () => SweepPort,
   defaultWorkers: number,
+  io: CommandIo = {},
 ): Promise<CommandResult> {
   try {
-    return await sweep(args, spawn, defaultWorkers);
+    return await sweep(args, spawn, defaultWorkers, io);
   } catch (error) {
     return failure(error);
   }
 }
 
 function failure(error: unknown): CommandResult {
-  if (error instanceof UsageError || error instanceof ParamError)
+  if (error instanceof UsageError || error instanceof ParamError || error instanceof TooLongError)
     return { stdout: '', stderr: `simlab: ${error.message}`, code: 2 };
   const message = error instanceof Error ? error.message : String(error);
   return { stdout: '', stderr: `simlab: internal error: ${message}`, code: 1 };
@@ -117,9 +138,11 @@ interface RunArguments {
 }
 
 const SOLVER_OPTIONS = solverSpecs.map((spec) => `--${spec.name}`);
-const VALUE_OPTIONS = ['--preset', '--t-end', '--every', ...SOLVER_OPTIONS, '--format'];
+/** Options of both run and sweep: the wall-time limit, and silence on the terminal. */
+const LIMIT_OPTIONS = ['--max-seconds'];
+const VALUE_OPTIONS = ['--preset', '--t-end', '--every', ...SOLVER_OPTIONS, '--format', ...LIMIT_OPTIONS];
 /** Options that switch on an extra output: the heat plate's final field, every phase of the Kuramoto ring. */
-const FLAG_OPTIONS = ['--field', '--state'];
+const FLAG_OPTIONS = ['--field', '--state', '--quiet'];
 
 function parseArguments(
   command: string,
@@ -128,29 +151,41 @@ function parseArguments(
   flagOptions: readonly string[],
 ): RunArguments {
   const [modelId, ...rest] = args;
-  if (modelId === undefined || modelId.startsWith('--'))
+  if (modelId === undefined || modelId.startsWith('-'))
     throw new UsageError(`${command} needs a model id: see simlab list`);
   const sets: [string, string][] = [];
   const options = new Map<string, string>();
   for (let i = 0; i < rest.length; i++) {
     const arg = rest[i]!;
-    const [flag, inline] =
-      arg.includes('=') && arg.startsWith('--')
-        ? [arg.slice(0, arg.indexOf('=')), arg.slice(arg.indexOf('=') + 1)]
-        : [arg, undefined];
-    if (flagOptions.includes(flag) && inline === undefined) {
+    if (!arg.startsWith('--'))
+      throw new UsageError(
+        `unexpected word '${shortValue(arg)}': ${command} takes one model id, then options (see simlab --help)`,
+      );
+    const [flag, inline] = arg.includes('=')
+      ? [arg.slice(0, arg.indexOf('=')), arg.slice(arg.indexOf('=') + 1)]
+      : [arg, undefined];
+    if (flagOptions.includes(flag)) {
+      if (inline !== undefined) throw new UsageError(`${flag} takes no value, got '${shortValue(arg)}'`);
+      if (options.has(flag)) throw new UsageError(`${flag} is given twice: give it once`);
       options.set(flag, 'true');
       continue;
     }
     if (flag !== '--set' && !valueOptions.includes(flag))
-      throw new UsageError(`unknown option '${arg}' for ${command}`);
-    const value = inline ?? rest[++i];
+      throw new UsageError(`unknown option '${shortValue(arg)}' for ${command}`);
+    // A flag never takes the next flag as its value: `--t-end --format csv` lacks the end time.
+    const next = rest[i + 1];
+    const value = inline ?? (next !== undefined && !next.startsWith('--') ? rest[++i] : undefined);
     if (value === undefined) throw new UsageError(`${flag} needs a value`);
     if (flag === '--set') {
       const eq = value.indexOf('=');
-      if (eq <= 0) throw new UsageError(`--set takes name=value, got '${value}'`);
-      sets.push([value.slice(0, eq), value.slice(eq + 1)]);
+      if (eq <= 0) throw new UsageError(`--set takes name=value, got '${shortValue(value)}'`);
+      const name = value.slice(0, eq);
+      const earlier = sets.find(([given]) => given === name);
+      if (earlier) throw new UsageError(twice(`--set ${name}`, earlier[1], value.slice(eq + 1)));
+      sets.push([name, value.slice(eq + 1)]);
     } else {
+      const earlier = options.get(flag);
+      if (earlier !== undefined) throw new UsageError(twice(flag, earlier, value));
       options.set(flag, value);
     }
   }
@@ -158,12 +193,18 @@ function parseArguments(
   return { modelId, sets, options, ...(preset !== undefined ? { preset } : {}) };
 }
 
+function twice(what: string, first: string, second: string): string {
+  return `${shortValue(what)} is given twice ('${shortValue(first)}' and '${shortValue(second)}'): give it once`;
+}
+
 function positiveNumber(options: Map<string, string>, flag: string, fallback: number, allowZero = false): number {
   const raw = options.get(flag);
   if (raw === undefined) return fallback;
-  const value = raw.trim() === '' ? Number.NaN : Number(raw);
+  const value = parseNumber(raw);
   if (!Number.isFinite(value) || value < 0 || (!allowZero && value === 0))
-    throw new UsageError(`${flag}=${raw} is not allowed: ${flag} must be a finite number ${allowZero ? '≥ 0' : '> 0'}`);
+    throw new UsageError(
+      `${flag}=${shortValue(raw)} is not allowed: ${flag} must be a finite number ${allowZero ? '≥ 0' : '> 0'}, in decimal or scientific notation`,
+    );
   return value;
 }
 
@@ -179,13 +220,15 @@ function solverOption(options: Map<string, string>, name: string, fallback: Para
 function modelAndParams(parsed: RunArguments): { model: Model; params: ParamValues } {
   const model = findModel(parsed.modelId);
   if (!model)
-    throw new UsageError(`unknown model '${parsed.modelId}': known models are ${models.map((m) => m.id).join(', ')}`);
+    throw new UsageError(
+      `unknown model '${shortValue(parsed.modelId)}': known models are ${models.map((m) => m.id).join(', ')}`,
+    );
   let params: ParamValues = defaultParams(model.params);
   if (parsed.preset !== undefined) {
     const preset = model.presets.find((p) => p.name === parsed.preset);
     if (!preset)
       throw new UsageError(
-        `unknown preset '${parsed.preset}' for ${model.id}: use one of ${model.presets.map((p) => p.name).join(', ')}`,
+        `unknown preset '${shortValue(parsed.preset)}' for ${model.id}: use one of ${model.presets.map((p) => p.name).join(', ')}`,
       );
     params = applyPreset(model.params, preset);
   }
@@ -193,7 +236,7 @@ function modelAndParams(parsed: RunArguments): { model: Model; params: ParamValu
     const spec = findSpec(model.params, name);
     if (!spec)
       throw new UsageError(
-        `unknown parameter '${name}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`,
+        `unknown parameter '${shortValue(name)}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`,
       );
     params[name] = parseParam(spec, raw);
   }
@@ -223,24 +266,82 @@ function solverFor(model: Model, options: Map<string, string>): SolverSettings |
 function formatOf(options: Map<string, string>): 'json' | 'csv' {
   const format = options.get('--format') ?? 'json';
   if (format !== 'json' && format !== 'csv')
-    throw new UsageError(`--format=${format} is not allowed: --format must be json or csv`);
+    throw new UsageError(`--format=${shortValue(format)} is not allowed: --format must be json or csv`);
   return format;
+}
+
+/** A CSV cell: a number as JSON writes it (a non-finite one empty, as JSON's null), text quoted when it must be. */
+function csvCell(value: number | string | null): string {
+  if (value === null) return '';
+  if (typeof value === 'number') return Number.isFinite(value) ? String(value) : '';
+  return /[",\n\r]/.test(value) ? `"${value.replaceAll('"', '""')}"` : value;
 }
 
 function output(
   format: 'json' | 'csv',
-  result: { columns: readonly string[]; rows: readonly (readonly number[])[] },
+  result: { columns: readonly string[]; rows: readonly (readonly (number | string | null)[])[] },
   stderr: string,
   code: number,
 ): CommandResult {
   if (format === 'csv') {
-    const lines = [result.columns.join(','), ...result.rows.map((row) => row.join(','))];
+    const lines = [result.columns.join(','), ...result.rows.map((row) => row.map(csvCell).join(','))];
     return { stdout: `${lines.join('\n')}\n`, stderr, code };
   }
   return { stdout: `${JSON.stringify(result)}\n`, stderr, code };
 }
 
-function run(args: readonly string[]): CommandResult {
+/** A number in a message: a few digits, in exponent form when large or small. */
+function short(value: number): string {
+  const size = Math.abs(value);
+  if (size !== 0 && (size >= 1e6 || size < 1e-3))
+    return value
+      .toExponential(2)
+      .replace(/\.?0+e/, 'e')
+      .replace('e+', 'e');
+  return String(Number(value.toPrecision(4)));
+}
+
+/** The time limit from --max-seconds (or the default), in ms. */
+function limitOf(options: Map<string, string>): { seconds: number; ms: number } {
+  const seconds = positiveNumber(options, '--max-seconds', DEFAULT_MAX_SECONDS);
+  return { seconds, ms: seconds * 1000 };
+}
+
+/** The settings that make each step cost what it does, for a message: the ones given, the numerics, the solver flags. */
+function costSettings(model: Model, parsed: RunArguments, exclude = ''): string {
+  const given = parsed.sets.filter(([name]) => name !== exclude).map(([name, value]) => `${name}=${shortValue(value)}`);
+  const numerics = model.params
+    .filter((spec) => spec.group === 'numerics' && !parsed.sets.some(([name]) => name === spec.name))
+    .map((spec) => spec.name);
+  const settings = [...given, ...numerics, ...(model.kind === 'ode' ? SOLVER_OPTIONS : [])];
+  return settings.length > 0 ? `, make each step cheaper (${settings.join(', ')})` : '';
+}
+
+/** The message of a run refused for its estimated wall time: what it reached, what it would take, what to change. */
+function tooLongMessage(
+  what: string,
+  error: TooLongError,
+  tEnd: number,
+  limit: { seconds: number },
+  model: Model,
+  parsed: RunArguments,
+  extraAdvice = '',
+): string {
+  const estimate = error.estimateMs / 1000;
+  const fits = error.reached > 0 ? (tEnd * limit.seconds) / estimate : 0;
+  const outputBound = error.samples > error.steps;
+  const advice = [
+    `lower --t-end${fits > 0 ? ` (about ${short(fits)} s fits)` : ''}`,
+    ...(outputBound ? [`raise --every (${error.samples} samples in ${error.steps} steps)`] : []),
+  ].join(', ');
+  return (
+    `${what} would take about ${formatDuration(estimate)} of wall time, over the limit of ${limit.seconds} s: ` +
+    `in ${short(error.elapsedMs / 1000)} s it reached t = ${short(error.reached)} of ${short(tEnd)} s. ` +
+    `To run it, ${advice}${extraAdvice}${costSettings(model, parsed)} or raise --max-seconds`
+  );
+}
+
+function run(args: readonly string[], io: CommandIo): CommandResult {
   const parsed = parseArguments('run', args, VALUE_OPTIONS, FLAG_OPTIONS);
   const { model, params } = modelAndParams(parsed);
   const defaults = model.defaults;
@@ -248,12 +349,16 @@ function run(args: readonly string[]): CommandResult {
   const every = positiveNumber(parsed.options, '--every', defaults.every);
   const solver = solverFor(model, parsed.options);
   const format = formatOf(parsed.options);
+  const limit = limitOf(parsed.options);
   if (tEnd / every > MAX_ROWS)
     throw new UsageError(
       `--t-end=${tEnd} with --every=${every} gives more than ${MAX_ROWS} rows: raise --every or lower --t-end`,
     );
+  checkExtras(model, parsed.options);
 
-  const extras = new Set(FLAG_OPTIONS.filter((flag) => parsed.options.has(flag)).map((flag) => flag.slice(2)));
+  const extras = new Set(
+    FLAG_OPTIONS.filter((flag) => flag !== '--quiet' && parsed.options.has(flag)).map((flag) => flag.slice(2)),
+  );
   const fullState = extras.delete('state');
   const width =
     1 +
@@ -264,16 +369,56 @@ function run(args: readonly string[]): CommandResult {
       `--t-end=${tEnd} with --every=${every} and ${width} columns gives more than ${MAX_CELLS} values: raise --every, lower --t-end or drop --state`,
     );
   const warnings = model.warnings?.(params, solver) ?? [];
-  const result = {
-    ...runModel(model, params, { tEnd, every, solver, extras, fullState }),
-    ...(warnings.length > 0 ? { warnings } : {}),
+  const now = io.now ?? (() => performance.now());
+  const line = new ProgressLine(parsed.options.has('--quiet') ? undefined : io.progress, now);
+  const budget: RunBudget = {
+    now,
+    endsAt: now() + limit.ms,
+    probeMs: Math.min(PROBE_MS, limit.ms / 2),
+    stopMessage: (t) =>
+      `the time limit of ${limit.seconds} s (--max-seconds) stopped the run at t = ${short(t)} s, before --t-end = ${short(tEnd)} s: the rows so far are kept`,
+    progress: (t, elapsedMs) => {
+      const rate = t / (elapsedMs / 1000);
+      const left = rate > 0 ? (tEnd - t) / rate : Number.POSITIVE_INFINITY;
+      line.update(
+        t / tEnd,
+        `t = ${short(t)} of ${short(tEnd)} s, ${short(rate)} simulated s/s, ${formatDuration(left)} left`,
+      );
+    },
   };
+  let ran;
+  try {
+    ran = runModel(model, params, { tEnd, every, solver, extras, fullState, budget });
+  } catch (error) {
+    if (error instanceof TooLongError)
+      throw new UsageError(
+        tooLongMessage(`run ${model.id} to --t-end=${short(tEnd)}`, error, tEnd, limit, model, parsed),
+      );
+    throw error;
+  } finally {
+    line.clear();
+  }
+  const result = { ...ran, ...(warnings.length > 0 ? { warnings } : {}) };
   // A failure the parameters were warned about says why, on the same one line.
   const reason = result.status === 'failed' && warnings.length > 0 ? ` (${warnings[0]})` : '';
   const note = result.message
     ? `simlab: ${result.status === 'failed' ? 'error' : 'note'}: ${result.message}${reason}`
     : '';
-  return output(format, result, note, result.status === 'failed' ? 1 : 0);
+  const outOfTime = result.status === 'halted' && result.rows.at(-1)![0]! < tEnd && budget.now() > budget.endsAt;
+  return output(format, result, note, result.status === 'failed' ? 1 : outOfTime ? EXIT_TIME_LIMIT : 0);
+}
+
+/** --field and --state ask for what only some models have; elsewhere they are refused, not ignored. */
+function checkExtras(model: Model, options: Map<string, string>): void {
+  if (options.has('--field') && model.kind !== 'field')
+    throw new UsageError(
+      `--field does not apply to ${model.id}: only a field model has a field to print (${models
+        .filter((m) => m.kind === 'field')
+        .map((m) => m.id)
+        .join(', ')})`,
+    );
+  if (options.has('--state') && !model.compactColumns)
+    throw new UsageError(`--state does not apply to ${model.id}: its rows hold the whole state already`);
 }
 
 const SWEEP_OPTIONS = [
@@ -286,25 +431,33 @@ const SWEEP_OPTIONS = [
   '--observable',
   '--from',
   '--workers',
+  ...LIMIT_OPTIONS,
 ];
 /** More runs than this in one sweep is a typo more often than a wish. */
 const MAX_SWEEP_VALUES = 1000;
 
-async function sweep(args: readonly string[], spawn: () => SweepPort, defaultWorkers: number): Promise<CommandResult> {
-  const parsed = parseArguments('sweep', args, SWEEP_OPTIONS, []);
+async function sweep(
+  args: readonly string[],
+  spawn: () => SweepPort,
+  defaultWorkers: number,
+  io: CommandIo,
+): Promise<CommandResult> {
+  const parsed = parseArguments('sweep', args, SWEEP_OPTIONS, ['--quiet']);
   const { model, params } = modelAndParams(parsed);
   const vary = parsed.options.get('--vary');
   if (vary === undefined) throw new UsageError('sweep needs --vary name=from:to:count (e.g. --vary K=0:3:20)');
   const match = /^([^=]+)=([^:]+):([^:]+):([^:]+)$/.exec(vary);
-  if (!match) throw new UsageError(`--vary=${vary} is not allowed: --vary takes name=from:to:count`);
+  if (!match) throw new UsageError(`--vary=${shortValue(vary)} is not allowed: --vary takes name=from:to:count`);
   const [, name, rawFrom, rawTo, rawCount] = match as unknown as [string, string, string, string, string];
   const spec = findSpec(model.params, name);
   if (!spec)
     throw new UsageError(
-      `unknown parameter '${name}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`,
+      `unknown parameter '${shortValue(name)}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`,
     );
   if (spec.kind !== 'number' && spec.kind !== 'integer')
     throw new UsageError(`--vary ${name}: only numeric parameters can be swept, and ${name} is a ${spec.kind}`);
+  if (parsed.sets.some(([set]) => set === name))
+    throw new UsageError(`--vary ${name} and --set ${name} both give ${name}: give it once`);
   const from = parseParam(spec, rawFrom) as number;
   const to = parseParam(spec, rawTo) as number;
   const count = parseParam(
@@ -315,6 +468,11 @@ async function sweep(args: readonly string[], spawn: () => SweepPort, defaultWor
     const value = from + ((to - from) * i) / (count - 1);
     return spec.kind === 'integer' ? Math.round(value) : value;
   });
+  const distinct = new Set(values).size;
+  if (distinct < count)
+    throw new UsageError(
+      `--vary ${shortValue(vary)} gives ${count} runs but only ${distinct} distinct values of the whole number ${name}: use a count of at most ${Math.abs(to - from) + 1}`,
+    );
   for (const value of values) {
     const conflict = model.checkParams?.({ ...params, [name]: value });
     if (conflict) throw new UsageError(`--vary ${name}=${value}: ${conflict}`);
@@ -322,13 +480,22 @@ async function sweep(args: readonly string[], spawn: () => SweepPort, defaultWor
   const observable = parsed.options.get('--observable') ?? model.observableNames[0]!;
   if (!model.observableNames.includes(observable))
     throw new UsageError(
-      `--observable=${observable} is not allowed: ${model.id}'s observables are ${model.observableNames.join(', ')}`,
+      `--observable=${shortValue(observable)} is not allowed: ${model.id}'s observables are ${model.observableNames.join(', ')}`,
     );
   const tEnd = positiveNumber(parsed.options, '--t-end', model.defaults.tEnd);
   const averageFrom = positiveNumber(parsed.options, '--from', tEnd / 2, true);
   if (averageFrom >= tEnd)
     throw new UsageError(`--from=${averageFrom} is not allowed: the average needs --from below --t-end (${tEnd})`);
   const every = positiveNumber(parsed.options, '--every', model.defaults.every);
+  if (tEnd / every > MAX_ROWS)
+    throw new UsageError(
+      `--t-end=${tEnd} with --every=${every} gives more than ${MAX_ROWS} samples a run: raise --every or lower --t-end`,
+    );
+  const samples = samplesInWindow(averageFrom, tEnd, every);
+  if (samples < 2)
+    throw new UsageError(
+      `the average from --from=${averageFrom} to --t-end=${tEnd} with --every=${every} holds ${samples} sample${samples === 1 ? '' : 's'}: it needs at least 2; lower --every (to at most ${short((tEnd - averageFrom) / 2)}) or lower --from`,
+    );
   const workers = parsed.options.has('--workers')
     ? (parseParam(
         { name: '--workers', label: 'workers', unit: '', kind: 'integer', min: 1, max: 256, default: 1 },
@@ -337,6 +504,8 @@ async function sweep(args: readonly string[], spawn: () => SweepPort, defaultWor
     : defaultWorkers;
   const solver = solverFor(model, parsed.options);
   const format = formatOf(parsed.options);
+  const limit = limitOf(parsed.options);
+  const poolSize = Math.min(workers, values.length);
 
   const jobs: SweepJob[] = values.map((value) => ({
     modelId: model.id,
@@ -347,28 +516,110 @@ async function sweep(args: readonly string[], spawn: () => SweepPort, defaultWor
     every,
     observable,
   }));
-  const outcomes = await new SweepPool(Math.min(workers, jobs.length), spawn).run(jobs);
-  const failed = outcomes
-    .map((outcome, i) => (outcome.message ? `${name}=${values[i]}: ${outcome.message}` : null))
-    .filter((text) => text !== null);
+  const now = io.now ?? (() => performance.now());
+  const started = now();
+  const deadline = Date.now() + limit.ms;
+  refuseLongSweep(model, parsed, jobs, poolSize, limit, now);
+  const line = new ProgressLine(parsed.options.has('--quiet') ? undefined : io.progress, now);
+  let outcomes: SweepOutcome[];
+  try {
+    outcomes = await new SweepPool(poolSize, spawn).run(
+      jobs.map((job) => ({ ...job, deadline })),
+      ({ done, total }) => {
+        const perRun = (now() - started) / 1000 / done;
+        line.update(
+          done / total,
+          `${done} of ${total} runs, ${formatDuration(((total - done) * perRun) / poolSize)} left`,
+        );
+      },
+    );
+  } finally {
+    line.clear();
+  }
   const result = {
     model: model.id,
     params,
     ...(solver ? { solver } : {}),
     vary: { name, values },
     observable,
-    average: { from: averageFrom, to: tEnd },
-    workers: Math.min(workers, jobs.length),
-    columns: [name, `${observable}_mean`, `${observable}_spread`],
-    rows: outcomes.map((outcome, i) => [values[i]!, outcome.mean, outcome.spread]),
+    average: { from: averageFrom, to: tEnd, samples },
+    workers: poolSize,
+    columns: [name, `${observable}_mean`, `${observable}_spread`, 'status', 'message'],
+    rows: outcomes.map((outcome, i) => [values[i]!, outcome.mean, outcome.spread, outcome.status, outcome.message]),
     analysis: model.analysis?.(params) ?? {},
   };
-  return output(
-    format,
-    result,
-    failed.length > 0
-      ? `simlab: error: ${failed.length} run${failed.length > 1 ? 's' : ''} failed, first ${failed[0]}`
-      : '',
-    failed.length > 0 ? 1 : 0,
+  const { stderr, code } = sweepVerdict(name, values, outcomes, `${observable}_mean`, Date.now() > deadline);
+  return output(format, result, stderr, code);
+}
+
+/**
+ * Runs the sweep's first and last job (the ends of the range, where the cost is most different)
+ * for a moment each, and refuses the sweep when their pace says it would outlast its limit.
+ */
+function refuseLongSweep(
+  model: Model,
+  parsed: RunArguments,
+  jobs: readonly SweepJob[],
+  poolSize: number,
+  limit: { seconds: number; ms: number },
+  now: () => number,
+): void {
+  const ends = jobs.length > 1 ? [jobs[0]!, jobs.at(-1)!] : [jobs[0]!];
+  const probeMs = Math.min(PROBE_MS, limit.ms / 4);
+  const estimates = ends.map((job) => {
+    const started = now();
+    const outcome = runSweepJob(model, job, { now, endsAt: started + probeMs, stopMessage: () => '' });
+    const elapsed = now() - started;
+    const cut = outcome.status === 'halted' && outcome.message === '';
+    return {
+      job,
+      elapsed,
+      reached: outcome.reached,
+      estimate: cut ? (outcome.reached > 0 ? elapsed * (job.tEnd / outcome.reached) : Infinity) : elapsed,
+    };
+  });
+  const perJob = estimates.reduce((sum, { estimate }) => sum + estimate, 0) / estimates.length;
+  const total = (perJob * jobs.length) / poolSize;
+  if (total <= limit.ms) return;
+  const slowest = estimates.reduce((a, b) => (b.estimate > a.estimate ? b : a));
+  const tEnd = slowest.job.tEnd;
+  const varied = parsed.options.get('--vary')!;
+  throw new UsageError(
+    tooLongMessage(
+      `sweep ${model.id} of ${jobs.length} runs to --t-end=${short(tEnd)} on ${poolSize} worker${poolSize > 1 ? 's' : ''}`,
+      new TooLongError(total, slowest.reached, slowest.elapsed, 0, 1),
+      tEnd,
+      limit,
+      model,
+      parsed,
+      `, fewer values in --vary ${shortValue(varied)}, more --workers`,
+    ),
   );
+}
+
+/** The sweep's stderr line and exit code: failures first, then runs without a value, then halts. */
+function sweepVerdict(
+  name: string,
+  values: readonly number[],
+  outcomes: readonly SweepOutcome[],
+  column: string,
+  outOfTime: boolean,
+): { stderr: string; code: number } {
+  const first = (status: SweepOutcome['status']) => {
+    const indices = outcomes.flatMap((outcome, i) => (outcome.status === status ? [i] : []));
+    if (indices.length === 0) return null;
+    const i = indices[0]!;
+    return `${indices.length} of ${outcomes.length} runs ${status}, the first ${name}=${values[i]}: ${outcomes[i]!.message}`;
+  };
+  const failed = first('failed');
+  const halted = first('halted');
+  const valued = outcomes.filter((outcome) => outcome.samples > 0 && Number.isFinite(outcome.mean)).length;
+  const empty = valued === 0 ? `no run gave a value of ${column}` : null;
+  const parts = [failed, empty, halted].filter((part) => part !== null);
+  if (parts.length === 0) return { stderr: '', code: 0 };
+  const bad = failed !== null || empty !== null;
+  return {
+    stderr: `simlab: ${bad ? 'error' : 'note'}: ${parts.join('; ')}`,
+    code: bad ? 1 : halted !== null && outOfTime ? EXIT_TIME_LIMIT : 0,
+  };
 }

@@ -7,9 +7,31 @@ export class ParamError extends Error {
     readonly rawValue: string,
     readonly allowed: string,
   ) {
-    super(`${param}=${rawValue} is not allowed: ${param} must be ${allowed}`);
+    super(`${shortValue(param)}=${shortValue(rawValue)} is not allowed: ${shortValue(param)} must be ${allowed}`);
     this.name = 'ParamError';
   }
+}
+
+/** The longest text a message echoes whole; a longer one is cut, so a pasted megabyte stays one readable line. */
+const SHOWN_LENGTH = 40;
+
+/** A value as a message shows it: whole when short, else its start, an ellipsis and its length. */
+export function shortValue(raw: string): string {
+  return raw.length <= SHOWN_LENGTH ? raw : `${raw.slice(0, SHOWN_LENGTH)}… (${raw.length} characters)`;
+}
+
+/** Decimal and scientific notation only: no hex, binary or octal, no Infinity, no empty string. */
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
+
+/**
+ * The number written in `text` (surrounding blanks allowed), or NaN when it is not a finite
+ * decimal: the one reading of a number typed anywhere (command line, URL, text field).
+ */
+export function parseNumber(text: string): number {
+  const trimmed = text.trim();
+  if (!DECIMAL.test(trimmed)) return Number.NaN;
+  const value = Number(trimmed);
+  return Number.isFinite(value) ? value : Number.NaN;
 }
 
 export function describeAllowed(spec: ParamSpec): string {
@@ -29,6 +51,12 @@ function formatBound(value: number | undefined): string {
   return value === undefined ? '?' : String(value);
 }
 
+/** A number JavaScript would read but a person may not mean (0x2, 0b11, 0o7): refused with a word on notation. */
+function otherNotation(text: string): boolean {
+  const trimmed = text.trim();
+  return trimmed !== '' && Number.isFinite(Number(trimmed)) && !DECIMAL.test(trimmed);
+}
+
 /**
  * The one place where a parameter value from any boundary (URL, slider, text field, command line)
  * is checked. Strings are parsed; numbers are range-checked. Throws ParamError.
@@ -38,10 +66,11 @@ export function parseParam(spec: ParamSpec, raw: string | number): ParamValue {
   switch (spec.kind) {
     case 'number':
     case 'integer': {
-      const text = typeof raw === 'string' ? raw.trim() : '';
-      const value = typeof raw === 'number' ? raw : text === '' ? Number.NaN : Number(text);
+      const value = typeof raw === 'number' ? raw : parseNumber(raw);
       const min = spec.min ?? -Infinity;
       const max = spec.max ?? Infinity;
+      if (typeof raw === 'string' && otherNotation(raw))
+        throw new ParamError(spec.name, shown, `${describeAllowed(spec)}, written in decimal or scientific notation`);
       if (!Number.isFinite(value) || value < min || value > max)
         throw new ParamError(spec.name, shown, describeAllowed(spec));
       if (spec.kind === 'integer' && !Number.isInteger(value))

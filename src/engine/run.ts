@@ -1,4 +1,4 @@
-import type { EventRecord, Model, ParamValues, SolverSettings } from '../core/model';
+import type { EventRecord, Model, ParamValues, SampleSink, SimulationRun, SolverSettings } from '../core/model';
 import { createRun } from './createRun';
 
 export interface RunOptions {
@@ -10,6 +10,82 @@ export interface RunOptions {
   readonly extras?: ReadonlySet<string>;
   /** Every state value in the columns, even for models that keep them compact. */
   readonly fullState?: boolean;
+  /** A limit on wall time; none: the run goes to tEnd whatever it costs. */
+  readonly budget?: RunBudget;
+}
+
+/** How long a run may take, in the wall time of `now`, and who hears how it goes. */
+export interface RunBudget {
+  /** The clock, in milliseconds. */
+  readonly now: () => number;
+  /** The run stops as halted when `now()` passes this. */
+  readonly endsAt: number;
+  /**
+   * After this long (ms), the run's pace so far is extrapolated to tEnd, and a run that would end
+   * after `endsAt` throws a TooLongError instead of going on. None: no estimate, only the limit.
+   */
+  readonly probeMs?: number;
+  /** The halted run's message, from the time it reached. */
+  stopMessage(t: number): string;
+  /** Called as the run goes, with the simulated time reached and the wall time spent (ms). */
+  progress?(t: number, elapsedMs: number): void;
+}
+
+/** A run whose pace at the start says it would end after its budget; it stopped at the probe. */
+export class TooLongError extends Error {
+  constructor(
+    /** The estimated wall time of the whole run (ms; Infinity when it did not move). */
+    readonly estimateMs: number,
+    /** The simulated time reached in the probe, and the wall time it took (ms). */
+    readonly reached: number,
+    readonly elapsedMs: number,
+    /** The samples (rows) the probe took and the steps it made, to tell what costs. */
+    readonly samples: number,
+    readonly steps: number,
+  ) {
+    super(`the run would take about ${Math.round(estimateMs / 1000)} s`);
+    this.name = 'TooLongError';
+  }
+}
+
+/** The advance is cut into this many legs to tEnd, so the budget and the progress are looked at as it goes. */
+const LEGS = 200;
+/** The longest one advance runs before the budget is looked at again (ms of performance.now). */
+const LEG_MS = 100;
+
+/**
+ * Advances `run` to tEnd within the budget: the one loop of a command-line run and a sweep job.
+ * Returns whether it got there (or the model ended it); false when the budget ran out first.
+ * Cutting the advance changes no number: a run lands on the same steps whatever its targets.
+ */
+export function advanceWithin(run: SimulationRun, tEnd: number, sink: SampleSink, budget?: RunBudget): boolean {
+  if (!budget) {
+    run.advanceTo(tEnd, sink);
+    return true;
+  }
+  const started = budget.now();
+  let samples = 0;
+  const counting: SampleSink = (t, state, observables) => {
+    samples++;
+    sink(t, state, observables);
+  };
+  let probed = budget.probeMs === undefined;
+  for (let leg = 1; leg <= LEGS && run.status === 'running';) {
+    const target = leg === LEGS ? tEnd : tEnd * (leg / LEGS);
+    if (run.advanceTo(target, counting, performance.now() + LEG_MS)) leg++;
+    const now = budget.now();
+    const elapsed = now - started;
+    if (run.status !== 'running' || leg > LEGS) break;
+    if (!probed && elapsed >= budget.probeMs!) {
+      probed = true;
+      const estimate = run.t > 0 ? elapsed * (tEnd / run.t) : Number.POSITIVE_INFINITY;
+      if (started + estimate > budget.endsAt)
+        throw new TooLongError(estimate, run.t, elapsed, samples, run.stats.steps ?? 0);
+    }
+    if (now > budget.endsAt) return false;
+    budget.progress?.(run.t, elapsed);
+  }
+  return true;
 }
 
 export interface RunResult {
@@ -21,7 +97,10 @@ export interface RunResult {
   readonly events: EventRecord[];
   readonly stats: Readonly<Record<string, number>>;
   readonly invariants: Record<string, { drift: number; largest: number; conserved: boolean }>;
-  /** completed: reached tEnd; halted: the model ended the run (an event); failed: numerics broke down. */
+  /**
+   * completed: reached tEnd; halted: the model ended the run (an event) or its time budget ran out;
+   * failed: numerics broke down.
+   */
   readonly status: 'completed' | 'halted' | 'failed';
   readonly message: string | null;
   readonly analysis: Record<string, unknown>;
@@ -38,10 +117,15 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
   });
   const rows: number[][] = [];
   let lastSample = Number.NEGATIVE_INFINITY;
-  run.advanceTo(options.tEnd, (t, state, observables) => {
-    rows.push([t, ...state, ...observables]);
-    lastSample = t;
-  });
+  const inTime = advanceWithin(
+    run,
+    options.tEnd,
+    (t, state, observables) => {
+      rows.push([t, ...state, ...observables]);
+      lastSample = t;
+    },
+    options.budget,
+  );
   // The last row is the final state, whether the run reached tEnd or halted before it.
   // Rows hold the state only when the columns do (not a field, not a compact state).
   const stateInRows = run.columns.length > 1 + run.observables.length;
@@ -49,6 +133,7 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
   const invariants: RunResult['invariants'] = {};
   for (const entry of run.drift)
     invariants[entry.name] = { drift: entry.current, largest: entry.largest, conserved: entry.conserved };
+  const outOfTime = !inTime && run.status === 'running';
   return {
     model: model.id,
     params,
@@ -58,8 +143,8 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
     events: run.drainEvents(),
     stats: run.stats,
     invariants,
-    status: run.status === 'running' ? 'completed' : run.status,
-    message: run.message,
+    status: outOfTime ? 'halted' : run.status === 'running' ? 'completed' : run.status,
+    message: outOfTime ? options.budget!.stopMessage(run.t) : run.message,
     analysis: model.analysis?.(params) ?? {},
     ...(run.extras && options.extras ? run.extras(options.extras) : {}),
   };

@@ -47,7 +47,8 @@ export class SweepPool {
         worker.listen((answer) => {
           if (this.cancelled) return;
           if (answer.kind === 'error') return fail(answer.message);
-          outcomes[answer.id] = { mean: answer.mean, spread: answer.spread, message: answer.message };
+          const { mean, spread, samples, reached, status, message } = answer;
+          outcomes[answer.id] = { mean, spread, samples, reached, status, message };
           done++;
           progress({ done, total: jobs.length, outcomes });
           if (done === jobs.length) {

@@ -1,5 +1,5 @@
 import type { Model, ModelInfo, ParamValues, SolverSettings } from '../core/model';
-import { ParamError, defaultParams, findSpec, parseParam } from '../core/params';
+import { ParamError, defaultParams, findSpec, parseParam, shortValue } from '../core/params';
 import { solverSpecs, speedSpec } from '../core/solverSettings';
 
 /** The page's slow state; the query string holds all of it, so a link reproduces a run exactly. */
@@ -58,10 +58,15 @@ export function parseQuery(
 ): { state: LabState | null; errors: string[] } {
   const query = new URLSearchParams(search);
   const errors: string[] = [];
-  const modelId = query.get('model');
-  if (modelId === null) return { state: null, errors };
+  const twice = repeatedKeys(query);
+  const models = query.getAll('model');
+  if (models.length === 0) return { state: null, errors };
+  if (twice.has('model')) return { state: null, errors: [twice.get('model')!] };
+  const modelId = models[0]!;
   const model = findModel(modelId);
-  if (!model) return { state: null, errors: [`unknown model '${modelId}': pick one from the gallery`] };
+  if (!model) return { state: null, errors: [`unknown model '${shortValue(modelId)}': pick one from the gallery`] };
+  // A key given twice is ambiguous: both values are refused, and the default stands.
+  for (const message of twice.values()) errors.push(message);
 
   const base = initialLabState(model);
   const params: ParamValues = { ...base.params };
@@ -77,13 +82,14 @@ export function parseQuery(
     }
   };
   for (const [key, raw] of query) {
+    if (twice.has(key)) continue;
     if (key.startsWith(SOLVER_PREFIX)) {
       const name = key.slice(SOLVER_PREFIX.length);
       const spec = findSpec(solverSpecs, name);
-      if (!solver) errors.push(`${key} does not apply to ${model.id} (ignored): it has its own stepper`);
+      if (!solver) errors.push(`${shortValue(key)} does not apply to ${model.id} (ignored): it has its own stepper`);
       else if (!spec)
         errors.push(
-          `unknown solver setting '${key}' (ignored): settings are ${solverSpecs.map((s) => SOLVER_PREFIX + s.name).join(', ')}`,
+          `unknown solver setting '${shortValue(key)}' (ignored): settings are ${solverSpecs.map((s) => SOLVER_PREFIX + s.name).join(', ')}`,
         );
       else attempt(() => setSolver(solver, spec.name, parseParam({ ...spec, name: key }, raw)));
       continue;
@@ -92,19 +98,19 @@ export function parseQuery(
     const spec = findSpec(model.params, key);
     if (!spec) {
       errors.push(
-        `unknown parameter '${key}' for ${model.id} (ignored): parameters are ${model.params.map((p) => p.name).join(', ')}`,
+        `unknown parameter '${shortValue(key)}' for ${model.id} (ignored): parameters are ${model.params.map((p) => p.name).join(', ')}`,
       );
       continue;
     }
     attempt(() => (params[key] = parseParam(spec, raw)));
   }
-  const speedRaw = query.get('speed');
+  const speedRaw = twice.has('speed') ? null : query.get('speed');
   if (speedRaw === 'max') speed = Number.POSITIVE_INFINITY;
   else if (speedRaw !== null) attempt(() => (speed = parseParam(speedSpec, speedRaw) as number));
-  const playRaw = query.get('play');
+  const playRaw = twice.has('play') ? null : query.get('play');
   if (playRaw !== null) {
     if (playRaw === '1' || playRaw === '0') playing = playRaw === '1';
-    else errors.push(`play=${playRaw} is not allowed: play must be 1 or 0`);
+    else errors.push(`play=${shortValue(playRaw)} is not allowed: play must be 1 or 0`);
   }
   const conflict = model.checkParams?.(params);
   if (conflict) {
@@ -112,6 +118,20 @@ export function parseQuery(
     return { state: { ...base, solver, speed, playing }, errors };
   }
   return { state: { modelId: model.id, params, solver, speed, playing }, errors };
+}
+
+/** A message for each key the query gives more than once, naming its values. */
+function repeatedKeys(query: URLSearchParams): Map<string, string> {
+  const repeated = new Map<string, string>();
+  for (const key of new Set(query.keys())) {
+    const values = query.getAll(key);
+    if (values.length > 1)
+      repeated.set(
+        key,
+        `${shortValue(key)} is given ${values.length} times (${values.map((value) => `'${shortValue(value)}'`).join(', ')}): give it once${key === 'model' ? '' : '; the default is used'}`,
+      );
+  }
+  return repeated;
 }
 
 /** Sets one solver setting; `parseParam` has checked the value against that setting's spec. */

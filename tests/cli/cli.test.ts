@@ -1,14 +1,16 @@
 import { execFileSync, spawnSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { runCommand, runSweepCommand } from '../../src/cli/commands';
+import { EXIT_TIME_LIMIT, runCommand, runSweepCommand } from '../../src/cli/commands';
+import { terminalProgress } from '../../src/cli/progress';
 import { threadSweepPort } from '../../src/cli/threadSweepPort';
-import { type FromSweepWorker, answerSweepJob } from '../../src/engine/sweep';
+import { type FromSweepWorker, answerSweepJob, runSweepJob } from '../../src/engine/sweep';
 import type { SweepPort } from '../../src/engine/sweepPool';
 import type { PlateAnalysis } from '../../src/models/heat-plate/model';
 import type { KuramotoAnalysis } from '../../src/models/kuramoto/model';
 import type { GridAnalysis } from '../../src/models/power-grid/model';
 import type { PulleyAnalysis } from '../../src/models/pulley-chaos/model';
-import { models } from '../../src/models/registry';
+import { findModel, models } from '../../src/models/registry';
 import { methodNames } from '../../src/solvers/methods';
 import { parseList, parseRun, parseSweep } from './output';
 
@@ -150,7 +152,48 @@ describe('simlab run', () => {
     [['run', 'pulley-chaos', '--t-end'], /--t-end needs a value/],
     [['run', 'parabola-ball', '--set', 'x0=2', '--set', 'a=5'], /y0=1.5 is not above the floor/],
     [['fly'], /unknown command 'fly'/],
+    [['run', 'pulley-chaos', '--t-end', '--format', 'csv'], /^simlab: --t-end needs a value$/],
+    [['run', 'pulley-chaos', '--set', '--t-end', '1'], /^simlab: --set needs a value$/],
+    [
+      ['run', 'pulley-chaos', '--set', 'omega=0x2'],
+      /^simlab: omega=0x2 is not allowed: omega must be a number from 0.1 to 5 rad\/s, written in decimal or scientific notation$/,
+    ],
+    [['run', 'pulley-chaos', '--set', 'omega=0b11'], /omega=0b11 is not allowed: .*decimal or scientific notation/],
+    [['run', 'pulley-chaos', '--set', 'omega=0o7'], /omega=0o7 is not allowed/],
+    [['run', 'pulley-chaos', '--set', 'omega=Infinity'], /omega=Infinity is not allowed/],
+    [['run', 'pulley-chaos', '--t-end', '0x10'], /--t-end=0x10 is not allowed: .*decimal or scientific notation/],
+    [['run', 'pulley-chaos', '--t-end', 'Infinity'], /--t-end=Infinity is not allowed/],
+    [['run', 'pulley-chaos', '--every', ''], /--every= is not allowed/],
+    [
+      ['run', 'pulley-chaos', '--max-seconds', '0'],
+      /--max-seconds=0 is not allowed: --max-seconds must be a finite number > 0/,
+    ],
+    [
+      ['run', 'pulley-chaos', '--set', 'omega=1', '--set', 'omega=2'],
+      /^simlab: --set omega is given twice \('1' and '2'\): give it once$/,
+    ],
+    [['run', 'pulley-chaos', '--t-end', '1', '--t-end=2'], /--t-end is given twice \('1' and '2'\)/],
+    [['list', 'extra'], /^simlab: list takes no arguments, got 'extra'$/],
+    [['run', 'pulley-chaos', 'extra'], /unexpected word 'extra': run takes one model id, then options/],
+    [['run', 'pulley-chaos', '--field'], /--field does not apply to pulley-chaos: only a field model .*heat-plate/],
+    [['run', 'pulley-chaos', '--state'], /--state does not apply to pulley-chaos/],
+    [['run', 'heat-plate', '--field=yes'], /--field takes no value/],
   ])('rejects %j with exit code 2 and one line on stderr', (argv, pattern) => rejects(argv, pattern));
+
+  it('cuts a huge value short in its message, naming its length', () => {
+    const huge = '7'.repeat(100_000);
+    for (const argv of [
+      ['run', 'pulley-chaos', '--set', `omega=${huge}`],
+      ['run', 'pulley-chaos', '--t-end', huge],
+      ['run', huge],
+      ['run', 'pulley-chaos', '--set', `${huge}=1`],
+    ]) {
+      const result = runCommand(argv);
+      expect(result.code).toBe(2);
+      expect(result.stderr).toContain(`${'7'.repeat(40)}… (100000 characters)`);
+      expect(result.stderr.length).toBeLessThan(400);
+    }
+  });
 
   it('works as a real command, as a user runs it', () => {
     const stdout = execFileSync(
@@ -182,6 +225,98 @@ describe('simlab run', () => {
     expect(piped.stdout).toBe('t,x1,x2,v1,v2,H\n');
     expect(piped.stderr).toBe('');
     expect(piped.status).toBe(141);
+  });
+});
+
+describe('simlab with stdout closed', () => {
+  it.skipIf(!existsSync('/proc/self/fdinfo'))(
+    'exits 1 with one line when the shell closed stdout, 0 into /dev/null',
+    () => {
+      const closed = spawnSync('bash', ['-c', 'npm run --silent simlab -- list >&-'], { encoding: 'utf8' });
+      expect(closed.stderr).toBe('simlab: write error: stdout is closed (Bad file descriptor)\n');
+      expect(closed.status).toBe(1);
+      const discarded = spawnSync('bash', ['-c', 'npm run --silent simlab -- list > /dev/null'], { encoding: 'utf8' });
+      expect(discarded.stderr).toBe('');
+      expect(discarded.status).toBe(0);
+    },
+  );
+});
+
+describe('simlab run: bounded work', () => {
+  it.each([
+    [['run', 'pulley-chaos', '--t-end', '1e12', '--every', '1e7'], /lower --t-end \(about .* s fits\)/],
+    [['run', 'pulley-chaos', '--t-end', '1e308', '--every', '1e306'], /--t-end=1e308/],
+  ])('refuses %j, whose pace says it would outlast the limit, naming what to change', (argv, pattern) => {
+    const result = runCommand(argv);
+    expect(result.code).toBe(2);
+    expect(result.stdout).toBe('');
+    expect(result.stderr.trim().split('\n')).toHaveLength(1);
+    expect(result.stderr).toMatch(/would take about .* of wall time, over the limit of 60 s: in .* s it reached t = /);
+    expect(result.stderr).toMatch(pattern);
+    expect(result.stderr).toMatch(/make each step cheaper \(--method, --rtol, --atol, --dt\) or raise --max-seconds$/);
+  });
+
+  it('refuses a 1025 × 1025 plate at its default end time, naming the grid', () => {
+    rejects(
+      ['run', 'heat-plate', '--set', 'nx=1025', '--set', 'ny=1025'],
+      /run heat-plate to --t-end=600 would take .*make each step cheaper \(nx=1025, ny=1025, scheme, dt/,
+    );
+  });
+
+  /** A clock that speeds up (k² ms at its k-th reading): the start's pace looks fine, then time runs out. */
+  const acceleratingClock = () => {
+    let readings = 0;
+    return () => (++readings) ** 2;
+  };
+
+  it('halts a run its time limit stops, with its rows so far and a distinct exit code', () => {
+    const argv = ['run', 'pulley-chaos', '--t-end', '100', '--every', '0.5', '--max-seconds', '10'];
+    const result = runCommand(argv, { now: acceleratingClock() });
+    expect(result.code).toBe(EXIT_TIME_LIMIT);
+    expect(result.stderr).toMatch(
+      /^simlab: note: the time limit of 10 s \(--max-seconds\) stopped the run at t = [\d.]+ s, before --t-end = 100 s: the rows so far are kept$/,
+    );
+    const out = parseRun(result.stdout);
+    expect(out.status).toBe('halted');
+    const last = out.rows.at(-1)![0]!;
+    expect(last).toBeGreaterThan(0);
+    expect(last).toBeLessThan(100);
+    // The rows so far are the full run's rows: stopping early changes no number.
+    const full = json([...argv.slice(0, -2), '--max-seconds', '3600']);
+    expect(full.status).toBe('completed');
+    expect(out.rows.slice(0, -1)).toEqual(full.rows.slice(0, out.rows.length - 1));
+  });
+
+  it('draws a progress line in place on a terminal once a run passes 2 s, and wipes it at the end', () => {
+    const written: string[] = [];
+    let readings = 0;
+    // 100 ms a reading: the run "lasts" long enough to show progress, whatever the machine.
+    const clock = () => 100 * ++readings;
+    const argv = ['run', 'pulley-chaos', '--t-end', '50', '--every', '1', '--max-seconds', '1e6'];
+    const result = runCommand(argv, { progress: (text) => written.push(text), now: clock });
+    expect(result.code, result.stderr).toBe(0);
+    expect(written.length).toBeGreaterThan(2);
+    for (const text of written) expect(text.startsWith('\r')).toBe(true);
+    expect(written[0]).toMatch(
+      /^\rsimlab: \[[#.]{20}\] +\d+% {2}t = [\d.]+ of 50 s, [\d.e]+ simulated s\/s, [\d.]+ (s|min) left$/,
+    );
+    expect(written.at(-1)).toMatch(/^\r +\r$/);
+    expect(parseRun(result.stdout).rows).toEqual(json(argv).rows);
+  });
+
+  it('shows no progress with --quiet, nor when stderr is not a terminal', () => {
+    const written: string[] = [];
+    let readings = 0;
+    const clock = () => 100 * ++readings;
+    const argv = ['run', 'pulley-chaos', '--t-end', '50', '--every', '1', '--max-seconds', '1e6', '--quiet'];
+    expect(runCommand(argv, { progress: (text) => written.push(text), now: clock }).code).toBe(0);
+    expect(written).toEqual([]);
+    const file = { isTTY: false, write: (text: string) => written.push(text) };
+    expect(terminalProgress(file)).toBeUndefined();
+    expect(terminalProgress({ write: (text: string) => written.push(text) })).toBeUndefined();
+    const terminal = { isTTY: true, write: (text: string) => written.push(text) };
+    terminalProgress(terminal)!('\rsimlab: 50%');
+    expect(written).toEqual(['\rsimlab: 50%']);
   });
 });
 
@@ -335,12 +470,18 @@ describe('simlab sweep', () => {
       '100',
       '--every',
       '0.5',
+      // Four runs of 20,000 oscillators, one after another in this process: a loaded machine may need more than a minute.
+      '--max-seconds',
+      '3600',
     ]);
-    expect(result.code).toBe(0);
+    expect(result.code, result.stderr).toBe(0);
     const output = parseSweep(result.stdout);
-    expect(output.columns).toEqual(['K', 'r_mean', 'r_spread']);
-    expect(output.average).toEqual({ from: 50, to: 100 });
-    for (const [K, r] of output.rows) expect(Math.abs(r - Math.sqrt(1 - 1 / K))).toBeLessThan(5e-3);
+    expect(output.columns).toEqual(['K', 'r_mean', 'r_spread', 'status', 'message']);
+    expect(output.average).toEqual({ from: 50, to: 100, samples: 101 });
+    for (const [K, r, , status, message] of output.rows) {
+      expect(Math.abs(r! - Math.sqrt(1 - 1 / K))).toBeLessThan(5e-3);
+      expect([status, message]).toEqual(['completed', null]);
+    }
   });
 
   it('prints CSV and rounds integer parameters', async () => {
@@ -358,7 +499,7 @@ describe('simlab sweep', () => {
       'csv',
     ]);
     expect(result.code).toBe(0);
-    expect(result.stdout.split('\n')[0]).toBe('n,delta12_mean,delta12_spread');
+    expect(result.stdout.split('\n')[0]).toBe('n,delta12_mean,delta12_spread,status,message');
     expect(
       result.stdout
         .trim()
@@ -383,12 +524,78 @@ describe('simlab sweep', () => {
       /--vary N=10: k_neighbors = 6 is not allowed with N = 10/,
     ],
     [['kuramoto', '--vary', 'K=0:3:3', '--field'], /unknown option '--field' for sweep/],
+    [
+      ['kuramoto', '--vary', 'K=0:3:3', '--t-end', '50', '--every', '100'],
+      /^simlab: the average from --from=25 to --t-end=50 with --every=100 holds 0 samples: it needs at least 2; lower --every \(to at most 12.5\) or lower --from$/,
+    ],
+    [
+      ['kuramoto', '--vary', 'K=0:3:3', '--t-end', '50', '--every', '40'],
+      /--every=40 holds 1 sample: it needs at least 2/,
+    ],
+    [['kuramoto', '--vary', 'K=0:3:3', '--every', '1e-9'], /more than 5000000 samples a run: raise --every/],
+    [
+      ['kuramoto', '--vary', 'N=2:3:10'],
+      /^simlab: --vary N=2:3:10 gives 10 runs but only 2 distinct values of the whole number N: use a count of at most 2$/,
+    ],
+    [['kuramoto', '--vary', 'K=0x0:3:3'], /K=0x0 is not allowed/],
+    [['kuramoto', '--vary', 'K=0:3:3', '--set', 'K=1'], /--vary K and --set K both give K/],
+    [['kuramoto', '--vary', 'K=0:3:3', 'extra'], /unexpected word 'extra'/],
+    [
+      ['kuramoto', '--vary', 'K=0:3:3', '--t-end', '1e12', '--every', '1e9'],
+      /sweep kuramoto of 3 runs to --t-end=1e12 on 2 workers would take about .*, fewer values in --vary K=0:3:3, more --workers/,
+    ],
   ])('refuses %j on one line, exit 2', async (args, pattern) => {
     const result = await sweep(args);
     expect(result.code).toBe(2);
     expect(result.stdout).toBe('');
     expect(result.stderr.trim().split('\n')).toHaveLength(1);
     expect(result.stderr).toMatch(pattern);
+  });
+
+  it('gives each row its run status and message: a halted run says why, with exit 0 and a note', async () => {
+    const result = await sweep(['parabola-ball', '--vary', 'e=0:0.5:3', '--t-end', '20']);
+    expect(result.code, result.stderr).toBe(0);
+    expect(result.stderr).toMatch(
+      /^simlab: note: 1 of 3 runs halted, the first e=0: the ball stays on the floor at t = /,
+    );
+    const output = parseSweep(result.stdout);
+    expect(output.rows[0]!.slice(0, 4)).toEqual([0, null, null, 'halted']);
+    expect(output.rows[0]![4]).toMatch(/the ball stays on the floor/);
+    for (const row of output.rows.slice(1)) expect(row.slice(3)).toEqual(['completed', null]);
+    const csv = await sweep(['parabola-ball', '--vary', 'e=0:0.5:3', '--t-end', '20', '--format', 'csv']);
+    const lines = csv.stdout.trim().split('\n');
+    expect(lines[0]).toBe('e,E_mean,E_spread,status,message');
+    expect(lines[1]).toMatch(/^0,,,halted,"the ball stays on the floor at t = [\d.]+ s \(e = 0\): .*"$/);
+    expect(lines[2]).toMatch(/^0.25,[\d.e-]+,[\d.e-]+,completed,$/);
+  });
+
+  it('exits 1 when every run failed, each row saying so', async () => {
+    const result = await sweep(['kuramoto', '--vary', 'K=1:2:2', '--set', 'M=0.01', '--set', 'N=50', '--t-end', '50']);
+    expect(result.code).toBe(1);
+    expect(result.stderr.trim().split('\n')).toHaveLength(1);
+    expect(result.stderr).toMatch(/^simlab: error: 2 of 2 runs failed, the first K=1: the solution became non-finite/);
+    const output = parseSweep(result.stdout);
+    for (const row of output.rows) {
+      expect(row[3]).toBe('failed');
+      expect(row[4]).toMatch(/non-finite/);
+    }
+  });
+
+  it('halts a job whose deadline has passed, saying so', () => {
+    const outcome = runSweepJob(findModel('pulley-chaos')!, {
+      modelId: 'pulley-chaos',
+      params: { omega: 1, x1: 1.6, x2: -0.4, v1: 0, v2: 0 },
+      solver: null,
+      tEnd: 100,
+      from: 50,
+      every: 0.05,
+      observable: 'H',
+      deadline: Date.now() - 1,
+    });
+    expect(outcome.status).toBe('halted');
+    expect(outcome.message).toMatch(/^the sweep's time limit ran out at t = [\d.]+ s, before --t-end = 100 s$/);
+    expect(outcome.reached).toBeLessThan(100);
+    expect(outcome.samples).toBe(0);
   });
 
   it('runs on real worker threads, as the command line does', async () => {

@@ -41,11 +41,18 @@ export interface RunOutput<A = Record<string, unknown>> {
   readonly field?: { readonly nx: number; readonly ny: number; readonly values: readonly number[] };
 }
 
-/** `simlab sweep`: a row per value, [value, mean, spread]. */
+/** A sweep run's status, as `simlab run` gives it. */
+export type SweepStatus = 'completed' | 'halted' | 'failed';
+
+/**
+ * `simlab sweep`: a row per value, [value, mean, spread, status, message]; the mean and spread are
+ * null when the run has no sample in the average, the message null when the run completed.
+ */
 export interface SweepOutput {
   readonly columns: readonly string[];
-  readonly rows: readonly (readonly [number, number, number])[];
-  readonly average: { readonly from: number; readonly to: number };
+  readonly rows: readonly (readonly [number, number | null, number | null, SweepStatus, string | null])[];
+  /** The window of the average, and the samples a run that reaches its end has in it. */
+  readonly average: { readonly from: number; readonly to: number; readonly samples: number };
   readonly workers: number;
 }
 
