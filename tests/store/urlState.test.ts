@@ -74,6 +74,50 @@ describe('URL state', () => {
     expect(state!.params.x0).toBe(0.3);
   });
 
+  it('reads decimal and scientific notation only: hex, binary, octal, Infinity and blanks are refused', () => {
+    const { state, errors } = parseQuery(
+      '?model=pulley-chaos&omega=0x2&x1=0b1&x2=0o1&v1=Infinity&v2=&ode.rtol=1e-7&ode.atol=.5e-9',
+      findModel,
+    );
+    expect(errors).toEqual([
+      'omega=0x2 is not allowed: omega must be a number from 0.1 to 5 rad/s, written in decimal or scientific notation',
+      'x1=0b1 is not allowed: x1 must be a number from -4 to 4 c, written in decimal or scientific notation',
+      'x2=0o1 is not allowed: x2 must be a number from -4 to 4 c, written in decimal or scientific notation',
+      'v1=Infinity is not allowed: v1 must be a number from -10 to 10 c/s',
+      'v2= is not allowed: v2 must be a number from -10 to 10 c/s',
+    ]);
+    expect(state!.params).toEqual(initialLabState(pulleyChaos).params);
+    expect(state!.solver).toMatchObject({ rtol: 1e-7, atol: 5e-10 });
+  });
+
+  it('refuses a key given twice, naming both values, and keeps the default', () => {
+    const { state, errors } = parseQuery('?model=pulley-chaos&omega=2&x1=1&omega=3&speed=2&speed=4', findModel);
+    expect(errors).toEqual([
+      "omega is given 2 times ('2', '3'): give it once; the default is used",
+      "speed is given 2 times ('2', '4'): give it once; the default is used",
+    ]);
+    expect(state!.params).toMatchObject({ omega: 1, x1: 1 });
+    expect(state!.speed).toBe(1);
+  });
+
+  it('refuses a repeated model, naming both, and shows the gallery', () => {
+    expect(parseQuery('?model=pulley-chaos&model=kuramoto', findModel)).toEqual({
+      state: null,
+      errors: ["model is given 2 times ('pulley-chaos', 'kuramoto'): give it once"],
+    });
+  });
+
+  it('cuts a huge value or key short in its message', () => {
+    const huge = '9'.repeat(100_000);
+    const { errors } = parseQuery(`?model=pulley-chaos&omega=${huge}&${huge}=1`, findModel);
+    expect(errors).toHaveLength(2);
+    for (const error of errors) {
+      expect(error).toContain(`${'9'.repeat(40)}… (100000 characters)`);
+      expect(error.length).toBeLessThan(300);
+    }
+    expect(parseQuery(`?model=${huge}`, findModel).errors[0]!.length).toBeLessThan(300);
+  });
+
   it('shows the gallery without a model', () => {
     expect(parseQuery('', findModel)).toEqual({ state: null, errors: [] });
   });

@@ -1,0 +1,58 @@
+import { describe, expect, it } from 'vitest';
+import type { ParamSpec } from '../../src/core/model';
+import { ParamError, parseNumber, parseParam, shortValue } from '../../src/core/params';
+
+describe('parseNumber: the one reading of a typed number', () => {
+  it.each([
+    ['2', 2],
+    ['-2.5', -2.5],
+    ['+0.5', 0.5],
+    ['.5', 0.5],
+    ['5.', 5],
+    ['1e-3', 1e-3],
+    ['2.5E+4', 2.5e4],
+    [' 7 ', 7],
+    ['1e308', 1e308],
+  ])('reads %j as %d', (text, value) => expect(parseNumber(text)).toBe(value));
+
+  it.each([
+    '0x2',
+    '0b11',
+    '0o7',
+    'Infinity',
+    '-Infinity',
+    'NaN',
+    '',
+    ' ',
+    '1e',
+    'e3',
+    '1_000',
+    '1,5',
+    '2x',
+    '1e999',
+    '--1',
+    '١',
+  ])('refuses %j', (text) => expect(parseNumber(text)).toBeNaN());
+});
+
+describe('parseParam', () => {
+  const spec: ParamSpec = { name: 'omega', label: 'ω', unit: 'rad/s', kind: 'number', min: 0, max: 5, default: 1 };
+
+  it('names the parameter, the value and what is allowed, with a word on notation where it matters', () => {
+    expect(() => parseParam(spec, '0x2')).toThrow(
+      new ParamError('omega', '0x2', 'a number from 0 to 5 rad/s, written in decimal or scientific notation'),
+    );
+    expect(() => parseParam(spec, 'fast')).toThrow(
+      'omega=fast is not allowed: omega must be a number from 0 to 5 rad/s',
+    );
+    expect(parseParam(spec, '2e0')).toBe(2);
+  });
+
+  it('cuts a long value short, keeping its start and giving its length', () => {
+    expect(shortValue('x'.repeat(40))).toBe('x'.repeat(40));
+    expect(shortValue('x'.repeat(41))).toBe(`${'x'.repeat(40)}… (41 characters)`);
+    expect(() => parseParam(spec, '1'.repeat(100_000))).toThrow(
+      `omega=${'1'.repeat(40)}… (100000 characters) is not allowed`,
+    );
+  });
+});
