@@ -1,5 +1,5 @@
 import type { ParamSpec, ParamValue, ParamValues } from '../core/model';
-import type { SweepJob, SweepOutcome } from '../engine/sweep';
+import { type SweepJob, type SweepOutcome, samplesInWindow } from '../engine/sweep';
 import { SweepPool, browserSweepWorker } from '../engine/sweepPool';
 import { ParamControl } from './controls';
 import { formatNumber, h } from './dom';
@@ -157,6 +157,12 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     const tEnd = Number(settings.t_end);
     const workers = Number(settings.workers);
     const observable = String(settings.observable);
+    const every = model.defaults.every;
+    const samples = samplesInWindow(tEnd / 2, tEnd, every);
+    if (samples < 2)
+      return showError(
+        `The average over the second half of a ${tEnd} s run, sampled every ${every} s, holds ${samples} sample${samples === 1 ? '' : 's'}: it needs at least 2. Make the run length at least ${4 * every} s.`,
+      );
     const params = lab.params;
     const values = Array.from({ length: count }, (_, i) => {
       const value = from + ((to - from) * i) / (count - 1);
@@ -168,7 +174,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
       solver: lab.solver,
       tEnd,
       from: tEnd / 2,
-      every: model.defaults.every,
+      every,
       observable,
     }));
     revision++;
@@ -187,23 +193,17 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
         run.outcomes = outcomes;
         progress.value = done / total;
         status.textContent = `${done} of ${total} runs…`;
+        reportTrouble(run);
         lab.invalidatePlots();
       })
-      .then((outcomes) => {
+      .then(() => {
         if (pool !== running) return;
         const seconds = (performance.now() - started) / 1000;
         finish(
           `${count} runs of t = ${tEnd} s on ${workers} worker${workers > 1 ? 's' : ''}: ${seconds.toFixed(2)} s.`,
         );
         status.dataset.seconds = String(seconds);
-        // A run that broke down has no average to plot: say which and why instead of leaving a gap.
-        const failed = outcomes.findIndex((outcome) => outcome.message !== null);
-        if (failed >= 0) {
-          const failures = outcomes.filter((outcome) => outcome.message !== null).length;
-          showError(
-            `${failures} of ${count} runs failed; the first, ${spec.name} = ${formatNumber(values[failed]!, 4)}: ${outcomes[failed]!.message}`,
-          );
-        }
+        reportTrouble(run);
       })
       .catch((failure: unknown) => {
         if (pool !== running) return;
@@ -211,6 +211,22 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
         showError(`The sweep failed: ${failure instanceof Error ? failure.message : String(failure)}`);
       });
   });
+
+  /**
+   * A run that failed or halted says which and why, as the outcomes arrive, instead of leaving a
+   * gap: the failures first, then the halts (the plot marks both).
+   */
+  function reportTrouble(run: SweepRun): void {
+    const parts = (['failed', 'halted'] as const).flatMap((kind) => {
+      const indices = run.outcomes.flatMap((outcome, i) => (outcome?.status === kind ? [i] : []));
+      if (indices.length === 0) return [];
+      const i = indices[0]!;
+      return [
+        `${indices.length} of ${run.values.length} runs ${kind}; the first, ${run.parameter} = ${formatNumber(run.values[i]!, 4)}: ${run.outcomes[i]!.message}`,
+      ];
+    });
+    if (parts.length > 0) showError(parts.join(' '));
+  }
 
   const element = h(
     'details',
@@ -248,7 +264,33 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
         : `none:${summary.textContent}`,
     layout: () => {
       const [from, to] = result ? [result.values[0]!, result.values.at(-1)!] : rangeOf(parameterSpec()).map(Number);
-      return { xaxis: { range: [from, to! + (to! - from!) * 0.03] }, ...hook.layout?.(result, lab.theme) };
+      // A run without a value has no point: a dashed line and a ✕ at its value mark it, its message on hover.
+      const missing = result ? withoutValue(result) : [];
+      return {
+        xaxis: { range: [from, to! + (to! - from!) * 0.03] },
+        shapes: missing.map(([value]) => ({
+          type: 'line',
+          xref: 'x',
+          yref: 'paper',
+          x0: value,
+          x1: value,
+          y0: 0,
+          y1: 1,
+          line: { color: lab.theme.danger, width: 1, dash: 'dot' },
+        })),
+        annotations: missing.map(([value, outcome]) => ({
+          xref: 'x',
+          yref: 'paper',
+          x: value,
+          y: 1,
+          yanchor: 'bottom',
+          text: '✕',
+          showarrow: false,
+          font: { color: lab.theme.danger, size: 14 },
+          hovertext: `${outcome.status}: ${outcome.message ?? 'no sample in the average'}`,
+        })),
+        ...hook.layout?.(result, lab.theme),
+      };
     },
     traces: () => {
       if (!result) {
@@ -266,24 +308,56 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
           },
         ];
       }
-      const { values, outcomes } = result;
-      const shown = values
-        .map((value, i) => [value, outcomes[i]] as const)
-        .filter((pair): pair is readonly [number, SweepOutcome] => pair[1] !== undefined);
+      const finished = arrived(result).filter(([, outcome]) => hasValue(outcome));
+      const completed = finished.filter(([, outcome]) => outcome.status === 'completed');
+      // A halted run's average covers the samples before it stopped: drawn hollow, apart from the rest.
+      const partial = finished.filter(([, outcome]) => outcome.status !== 'completed');
       const accent = lab.theme.accent;
+      const points = (shown: readonly (readonly [number, SweepOutcome])[]) => ({
+        x: shown.map(([value]) => value),
+        y: shown.map(([, outcome]) => outcome.mean),
+        error_y: { type: 'data', array: shown.map(([, outcome]) => outcome.spread), visible: true, color: accent },
+      });
       return [
         {
           type: 'scatter',
           mode: 'markers',
           name: hook.label?.(result.params) ?? `${result.observable}∞`,
-          x: shown.map(([value]) => value),
-          y: shown.map(([, outcome]) => outcome.mean),
-          error_y: { type: 'data', array: shown.map(([, outcome]) => outcome.spread), visible: true, color: accent },
+          ...points(completed),
           marker: { color: accent, size: 8 },
         },
+        ...(partial.length > 0
+          ? [
+              {
+                type: 'scatter',
+                mode: 'markers',
+                name: 'halted early (part of the window)',
+                ...points(partial),
+                text: partial.map(([, outcome]) => outcome.message ?? ''),
+                marker: { color: accent, size: 9, symbol: 'circle-open', line: { width: 2 } },
+              },
+            ]
+          : []),
         ...(hook.traces?.(result, lab.theme) ?? []),
       ];
     },
   };
   return { element, plot };
+}
+
+/** The outcomes that have arrived, each with its value of the parameter. */
+function arrived(run: SweepRun): (readonly [number, SweepOutcome])[] {
+  return run.values
+    .map((value, i) => [value, run.outcomes[i]] as const)
+    .filter((pair): pair is readonly [number, SweepOutcome] => pair[1] !== undefined);
+}
+
+/** Whether the run gives a point: it did not fail, and its average has a sample. */
+function hasValue(outcome: SweepOutcome): boolean {
+  return outcome.status !== 'failed' && outcome.samples > 0 && Number.isFinite(outcome.mean);
+}
+
+/** The runs that give no point: they failed, or halted before the average had a sample. */
+function withoutValue(run: SweepRun): (readonly [number, SweepOutcome])[] {
+  return arrived(run).filter(([, outcome]) => !hasValue(outcome));
 }

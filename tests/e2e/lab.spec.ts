@@ -400,6 +400,10 @@ test('a sweep whose runs break down says which and why', async ({ page }) => {
   await expect(page.getByTestId('sweep-error')).toContainText(
     /2 of 3 runs failed; the first, K = 1.5: the solution became non-finite at t = [\d.]+ s/,
   );
+  // The failed runs have no point: each is marked at its K instead of left out silently.
+  const sweep = page.getByTestId('plot-sweep');
+  await expect(sweep.locator('.annotation-text')).toHaveText(['✕', '✕']);
+  await expect.poll(() => sweep.locator('.scatterlayer .trace').first().locator('path.point').count()).toBe(1);
 });
 
 test('a running sweep can be cancelled, and the page goes on', async ({ page }) => {
