@@ -47,7 +47,7 @@ const MAX_CELLS = 50_000_000;
 /** The default limit on a command's wall time (s); --max-seconds sets another. */
 const DEFAULT_MAX_SECONDS = 60;
 /** How long a run goes before its pace is extrapolated to its end (ms). */
-const PROBE_MS = 250;
+const PROBE_MS = 400;
 
 export function runCommand(argv: readonly string[], io: CommandIo = {}): CommandResult {
   try {
@@ -374,7 +374,7 @@ function run(args: readonly string[], io: CommandIo): CommandResult {
   const budget: RunBudget = {
     now,
     endsAt: now() + limit.ms,
-    probeMs: Math.min(PROBE_MS, limit.ms / 2),
+    probe: { afterMs: Math.min(PROBE_MS, limit.ms / 2), refuseAbove: now() + limit.ms },
     stopMessage: (t) =>
       `the time limit of ${limit.seconds} s (--max-seconds) stopped the run at t = ${short(t)} s, before --t-end = ${short(tEnd)} s: the rows so far are kept`,
     progress: (t, elapsedMs) => {
@@ -553,8 +553,8 @@ async function sweep(
 }
 
 /**
- * Runs the sweep's first and last job (the ends of the range, where the cost is most different)
- * for a moment each, and refuses the sweep when their pace says it would outlast its limit.
+ * Runs the sweep's first and last job (the ends of the range, where the cost differs most) for a
+ * moment each, and refuses the sweep when either one's pace says the sweep would outlast its limit.
  */
 function refuseLongSweep(
   model: Model,
@@ -566,35 +566,33 @@ function refuseLongSweep(
 ): void {
   const ends = jobs.length > 1 ? [jobs[0]!, jobs.at(-1)!] : [jobs[0]!];
   const probeMs = Math.min(PROBE_MS, limit.ms / 4);
-  const estimates = ends.map((job) => {
+  /** The share of the limit one run may take, the runs spread over the pool. */
+  const share = (limit.ms * poolSize) / jobs.length;
+  for (const job of ends) {
     const started = now();
-    const outcome = runSweepJob(model, job, { now, endsAt: started + probeMs, stopMessage: () => '' });
-    const elapsed = now() - started;
-    const cut = outcome.status === 'halted' && outcome.message === '';
-    return {
-      job,
-      elapsed,
-      reached: outcome.reached,
-      estimate: cut ? (outcome.reached > 0 ? elapsed * (job.tEnd / outcome.reached) : Infinity) : elapsed,
-    };
-  });
-  const perJob = estimates.reduce((sum, { estimate }) => sum + estimate, 0) / estimates.length;
-  const total = (perJob * jobs.length) / poolSize;
-  if (total <= limit.ms) return;
-  const slowest = estimates.reduce((a, b) => (b.estimate > a.estimate ? b : a));
-  const tEnd = slowest.job.tEnd;
-  const varied = parsed.options.get('--vary')!;
-  throw new UsageError(
-    tooLongMessage(
-      `sweep ${model.id} of ${jobs.length} runs to --t-end=${short(tEnd)} on ${poolSize} worker${poolSize > 1 ? 's' : ''}`,
-      new TooLongError(total, slowest.reached, slowest.elapsed, 0, 1),
-      tEnd,
-      limit,
-      model,
-      parsed,
-      `, fewer values in --vary ${shortValue(varied)}, more --workers`,
-    ),
-  );
+    try {
+      runSweepJob(model, job, {
+        now,
+        endsAt: started + probeMs,
+        probe: { afterMs: probeMs, refuseAbove: started + share },
+        stopMessage: () => '',
+      });
+    } catch (error) {
+      if (!(error instanceof TooLongError)) throw error;
+      const total = (error.estimateMs * jobs.length) / poolSize;
+      throw new UsageError(
+        tooLongMessage(
+          `sweep ${model.id} of ${jobs.length} runs to --t-end=${short(job.tEnd)} on ${poolSize} worker${poolSize > 1 ? 's' : ''}`,
+          new TooLongError(total, error.reached, error.elapsedMs, error.samples, error.steps),
+          job.tEnd,
+          limit,
+          model,
+          parsed,
+          `, fewer values in --vary ${shortValue(parsed.options.get('--vary')!)}, more --workers`,
+        ),
+      );
+    }
+  }
 }
 
 /** The sweep's stderr line and exit code: failures first, then runs without a value, then halts. */

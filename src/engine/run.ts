@@ -21,10 +21,11 @@ export interface RunBudget {
   /** The run stops as halted when `now()` passes this. */
   readonly endsAt: number;
   /**
-   * After this long (ms), the run's pace so far is extrapolated to tEnd, and a run that would end
-   * after `endsAt` throws a TooLongError instead of going on. None: no estimate, only the limit.
+   * After `afterMs`, the run's pace over the second half of that time is extrapolated to tEnd, and
+   * a run that would end after `refuseAbove` (a now() value) throws a TooLongError instead of going
+   * on. None: no estimate, only the limit.
    */
-  readonly probeMs?: number;
+  readonly probe?: { readonly afterMs: number; readonly refuseAbove: number };
   /** The halted run's message, from the time it reached. */
   stopMessage(t: number): string;
   /** Called as the run goes, with the simulated time reached and the wall time spent (ms). */
@@ -48,17 +49,24 @@ export class TooLongError extends Error {
   }
 }
 
-/** The advance is cut into this many legs to tEnd, so the budget and the progress are looked at as it goes. */
+/** The advance goes in about this many legs to tEnd, so the budget and the progress are looked at as it goes. */
 const LEGS = 200;
-/** The longest one advance runs before the budget is looked at again (ms of performance.now). */
+/** The longest one leg runs before the budget is looked at anyway (ms of performance.now). */
 const LEG_MS = 100;
 
 /**
  * Advances `run` to tEnd within the budget: the one loop of a command-line run and a sweep job.
  * Returns whether it got there (or the model ended it); false when the budget ran out first.
- * Cutting the advance changes no number: a run lands on the same steps whatever its targets.
+ * The legs end on sample times (multiples of `every`), where the run reports what it just sampled,
+ * so they change no number; only a leg that outlasts LEG_MS is cut at a step's end.
  */
-export function advanceWithin(run: SimulationRun, tEnd: number, sink: SampleSink, budget?: RunBudget): boolean {
+export function advanceWithin(
+  run: SimulationRun,
+  tEnd: number,
+  every: number,
+  sink: SampleSink,
+  budget?: RunBudget,
+): boolean {
   if (!budget) {
     run.advanceTo(tEnd, sink);
     return true;
@@ -69,18 +77,32 @@ export function advanceWithin(run: SimulationRun, tEnd: number, sink: SampleSink
     samples++;
     sink(t, state, observables);
   };
-  let probed = budget.probeMs === undefined;
-  for (let leg = 1; leg <= LEGS && run.status === 'running';) {
-    const target = leg === LEGS ? tEnd : tEnd * (leg / LEGS);
-    if (run.advanceTo(target, counting, performance.now() + LEG_MS)) leg++;
+  const stride = Math.max(1, Math.ceil(Math.floor(tEnd / every) / LEGS));
+  const probe = budget.probe;
+  let probed = probe === undefined;
+  /** Where the probe's second half starts: the pace is taken from there on, past the start-up (JIT) work. */
+  let checkpoint: { t: number; elapsed: number } | null = null;
+  for (let index = stride; run.status === 'running';) {
+    const target = index * every < tEnd ? index * every : tEnd;
+    if (run.advanceTo(target, counting, performance.now() + LEG_MS)) {
+      if (target === tEnd) break;
+      index += stride;
+    }
+    if (run.status !== 'running') break;
     const now = budget.now();
     const elapsed = now - started;
-    if (run.status !== 'running' || leg > LEGS) break;
-    if (!probed && elapsed >= budget.probeMs!) {
-      probed = true;
-      const estimate = run.t > 0 ? elapsed * (tEnd / run.t) : Number.POSITIVE_INFINITY;
-      if (started + estimate > budget.endsAt)
-        throw new TooLongError(estimate, run.t, elapsed, samples, run.stats.steps ?? 0);
+    if (!probed) {
+      const outOfTime = now > budget.endsAt;
+      if (checkpoint === null && !outOfTime && elapsed >= probe!.afterMs / 2) checkpoint = { t: run.t, elapsed };
+      else if (outOfTime || elapsed >= probe!.afterMs) {
+        probed = true;
+        // Without a checkpoint (the limit came first), the pace from the start has to do.
+        const from = checkpoint ?? { t: 0, elapsed: 0 };
+        const pace = (run.t - from.t) / (elapsed - from.elapsed);
+        const estimate = pace > 0 ? elapsed + (tEnd - run.t) / pace : Number.POSITIVE_INFINITY;
+        if (started + estimate > probe!.refuseAbove)
+          throw new TooLongError(estimate, run.t, elapsed, samples, run.stats.steps ?? 0);
+      }
     }
     if (now > budget.endsAt) return false;
     budget.progress?.(run.t, elapsed);
@@ -120,6 +142,7 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
   const inTime = advanceWithin(
     run,
     options.tEnd,
+    options.every,
     (t, state, observables) => {
       rows.push([t, ...state, ...observables]);
       lastSample = t;

@@ -68,6 +68,7 @@ export function runSweepJob(model: Model, job: SweepJob, budget?: RunBudget): Sw
   const inTime = advanceWithin(
     run,
     job.tEnd,
+    job.every,
     (t, _state, observables) => {
       if (t < job.from) return;
       const value = observables[index]!;
