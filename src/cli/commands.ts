@@ -404,7 +404,7 @@ function run(args: readonly string[], io: CommandIo): CommandResult {
   const note = result.message
     ? `simlab: ${result.status === 'failed' ? 'error' : 'note'}: ${result.message}${reason}`
     : '';
-  const outOfTime = result.status === 'halted' && result.rows.at(-1)![0]! < tEnd && budget.now() > budget.endsAt;
+  const outOfTime = result.status === 'halted' && (result.rows.at(-1)?.[0] ?? 0) < tEnd && budget.now() > budget.endsAt;
   return output(format, result, note, result.status === 'failed' ? 1 : outOfTime ? EXIT_TIME_LIMIT : 0);
 }
 
