@@ -521,19 +521,25 @@ async function sweep(
   const deadline = Date.now() + limit.ms;
   refuseLongSweep(model, parsed, jobs, poolSize, limit, now);
   const line = new ProgressLine(parsed.options.has('--quiet') ? undefined : io.progress, now);
+  let done = 0;
+  // Redrawn on a timer too, since one run may take longer than the line may stand still.
+  const draw = () => {
+    const elapsed = (now() - started) / 1000;
+    const left = done > 0 ? `, ${formatDuration(((jobs.length - done) * elapsed) / done)} left` : '';
+    line.update(done / jobs.length, `${done} of ${jobs.length} runs, ${formatDuration(elapsed)} so far${left}`);
+  };
+  const timer = io.progress ? setInterval(draw, 250) : undefined;
   let outcomes: SweepOutcome[];
   try {
     outcomes = await new SweepPool(poolSize, spawn).run(
       jobs.map((job) => ({ ...job, deadline })),
-      ({ done, total }) => {
-        const perRun = (now() - started) / 1000 / done;
-        line.update(
-          done / total,
-          `${done} of ${total} runs, ${formatDuration(((total - done) * perRun) / poolSize)} left`,
-        );
+      (progress) => {
+        done = progress.done;
+        draw();
       },
     );
   } finally {
+    clearInterval(timer);
     line.clear();
   }
   const result = {

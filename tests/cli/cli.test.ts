@@ -598,6 +598,24 @@ describe('simlab sweep', () => {
     expect(outcome.samples).toBe(0);
   });
 
+  it('draws its progress in runs done on a terminal, and wipes it at the end', async () => {
+    const written: string[] = [];
+    let readings = 0;
+    // A second a reading: each run finished "takes" long enough to show progress.
+    const clock = () => 1000 * ++readings;
+    const result = await runSweepCommand(
+      ['parabola-ball', '--vary', 'e=0.2:0.6:3', '--t-end', '10', '--max-seconds', '1e6'],
+      inProcess,
+      2,
+      { progress: (text) => written.push(text), now: clock },
+    );
+    expect(result.code, result.stderr).toBe(0);
+    expect(
+      written.some((text) => /^\rsimlab: \[[#.]{20}\] +\d+% {2}[1-3] of 3 runs, [\d.]+ s so far, /.test(text)),
+    ).toBe(true);
+    expect(written.at(-1)).toMatch(/^\r +\r$/);
+  });
+
   it('runs on real worker threads, as the command line does', async () => {
     const threads = threadSweepPort(new URL('../../src/cli/sweepThread.ts', import.meta.url));
     const result = await runSweepCommand(
