@@ -20,6 +20,16 @@ export interface CommandIo {
   readonly progress?: ProgressSink;
   /** The wall clock (ms) for the time limit and the progress; performance.now by default. */
   readonly now?: () => number;
+  /**
+   * The clock (ms) a run's pace is measured by, to refuse what would outlast the limit: the
+   * process's CPU time by default, which a busy machine does not stretch as it does wall time.
+   */
+  readonly work?: () => number;
+}
+
+function cpuMilliseconds(): number {
+  const { user, system } = process.cpuUsage();
+  return (user + system) / 1000;
 }
 
 /** Exit codes besides 0, 1 (failed) and 2 (refused): a run its time limit stopped, with its rows so far. */
@@ -335,8 +345,8 @@ function tooLongMessage(
     ...(outputBound ? [`raise --every (${error.samples} samples in ${error.steps} steps)`] : []),
   ].join(', ');
   return (
-    `${what} would take about ${formatDuration(estimate)} of wall time, over the limit of ${limit.seconds} s: ` +
-    `in ${short(error.elapsedMs / 1000)} s it reached t = ${short(error.reached)} of ${short(tEnd)} s. ` +
+    `${what} would take about ${formatDuration(estimate)}, over the limit of ${limit.seconds} s: ` +
+    `its first ${short(error.elapsedMs / 1000)} s of CPU time reached t = ${short(error.reached)} of ${short(tEnd)} s. ` +
     `To run it, ${advice}${extraAdvice}${costSettings(model, parsed)} or raise --max-seconds`
   );
 }
@@ -374,7 +384,7 @@ function run(args: readonly string[], io: CommandIo): CommandResult {
   const budget: RunBudget = {
     now,
     endsAt: now() + limit.ms,
-    probe: { afterMs: Math.min(PROBE_MS, limit.ms / 2), refuseAbove: now() + limit.ms },
+    probe: { afterMs: Math.min(PROBE_MS, limit.ms / 2), limitMs: limit.ms, clock: io.work ?? cpuMilliseconds },
     stopMessage: (t) =>
       `the time limit of ${limit.seconds} s (--max-seconds) stopped the run at t = ${short(t)} s, before --t-end = ${short(tEnd)} s: the rows so far are kept`,
     progress: (t, elapsedMs) => {
@@ -519,7 +529,7 @@ async function sweep(
   const now = io.now ?? (() => performance.now());
   const started = now();
   const deadline = Date.now() + limit.ms;
-  refuseLongSweep(model, parsed, jobs, poolSize, limit, now);
+  refuseLongSweep(model, parsed, jobs, poolSize, limit, now, io.work ?? cpuMilliseconds);
   const line = new ProgressLine(parsed.options.has('--quiet') ? undefined : io.progress, now);
   let done = 0;
   // Redrawn on a timer too, since one run may take longer than the line may stand still.
@@ -569,6 +579,7 @@ function refuseLongSweep(
   poolSize: number,
   limit: { seconds: number; ms: number },
   now: () => number,
+  clock: () => number,
 ): void {
   const ends = jobs.length > 1 ? [jobs[0]!, jobs.at(-1)!] : [jobs[0]!];
   const probeMs = Math.min(PROBE_MS, limit.ms / 4);
@@ -580,7 +591,7 @@ function refuseLongSweep(
       runSweepJob(model, job, {
         now,
         endsAt: started + probeMs,
-        probe: { afterMs: probeMs, refuseAbove: started + share },
+        probe: { afterMs: probeMs, limitMs: share, clock },
         stopMessage: () => '',
       });
     } catch (error) {

@@ -20,16 +20,23 @@ export interface RunBudget {
   readonly now: () => number;
   /** The run stops as halted when `now()` passes this. */
   readonly endsAt: number;
-  /**
-   * After `afterMs`, the run's pace over the second half of that time is extrapolated to tEnd, and
-   * a run that would end after `refuseAbove` (a now() value) throws a TooLongError instead of going
-   * on. None: no estimate, only the limit.
-   */
-  readonly probe?: { readonly afterMs: number; readonly refuseAbove: number };
+  /** An estimate of the whole run's cost from its start, to refuse what would outlast the limit; none: only the limit. */
+  readonly probe?: RunProbe;
   /** The halted run's message, from the time it reached. */
   stopMessage(t: number): string;
   /** Called as the run goes, with the simulated time reached and the wall time spent (ms). */
   progress?(t: number, elapsedMs: number): void;
+}
+
+/**
+ * After `afterMs` of `now`, the run's pace over the second half of that time (in `clock`'s
+ * milliseconds: CPU time, say, which a busy machine does not stretch) is extrapolated to tEnd; a
+ * run that would take more than `limitMs` of it throws a TooLongError instead of going on.
+ */
+export interface RunProbe {
+  readonly afterMs: number;
+  readonly limitMs: number;
+  readonly clock: () => number;
 }
 
 /** A run whose pace at the start says it would end after its budget; it stopped at the probe. */
@@ -37,7 +44,7 @@ export class TooLongError extends Error {
   constructor(
     /** The estimated wall time of the whole run (ms; Infinity when it did not move). */
     readonly estimateMs: number,
-    /** The simulated time reached in the probe, and the wall time it took (ms). */
+    /** The simulated time reached in the probe, and the time it took (ms of the probe's clock). */
     readonly reached: number,
     readonly elapsedMs: number,
     /** The samples (rows) the probe took and the steps it made, to tell what costs. */
@@ -79,9 +86,10 @@ export function advanceWithin(
   };
   const stride = Math.max(1, Math.ceil(Math.floor(tEnd / every) / LEGS));
   const probe = budget.probe;
+  const workStarted = probe?.clock() ?? 0;
   let probed = probe === undefined;
   /** Where the probe's second half starts: the pace is taken from there on, past the start-up (JIT) work. */
-  let checkpoint: { t: number; elapsed: number } | null = null;
+  let checkpoint: { t: number; work: number } | null = null;
   for (let index = stride; run.status === 'running';) {
     const target = index * every < tEnd ? index * every : tEnd;
     if (run.advanceTo(target, counting, performance.now() + LEG_MS)) {
@@ -93,15 +101,15 @@ export function advanceWithin(
     const elapsed = now - started;
     if (!probed) {
       const outOfTime = now > budget.endsAt;
-      if (checkpoint === null && !outOfTime && elapsed >= probe!.afterMs / 2) checkpoint = { t: run.t, elapsed };
+      const work = probe!.clock() - workStarted;
+      if (checkpoint === null && !outOfTime && elapsed >= probe!.afterMs / 2) checkpoint = { t: run.t, work };
       else if (outOfTime || elapsed >= probe!.afterMs) {
         probed = true;
         // Without a checkpoint (the limit came first), the pace from the start has to do.
-        const from = checkpoint ?? { t: 0, elapsed: 0 };
-        const pace = (run.t - from.t) / (elapsed - from.elapsed);
-        const estimate = pace > 0 ? elapsed + (tEnd - run.t) / pace : Number.POSITIVE_INFINITY;
-        if (started + estimate > probe!.refuseAbove)
-          throw new TooLongError(estimate, run.t, elapsed, samples, run.stats.steps ?? 0);
+        const from = checkpoint ?? { t: 0, work: 0 };
+        const pace = (run.t - from.t) / (work - from.work);
+        const estimate = pace > 0 ? work + (tEnd - run.t) / pace : Number.POSITIVE_INFINITY;
+        if (estimate > probe!.limitMs) throw new TooLongError(estimate, run.t, work, samples, run.stats.steps ?? 0);
       }
     }
     if (now > budget.endsAt) return false;

@@ -251,7 +251,9 @@ describe('simlab run: bounded work', () => {
     expect(result.code).toBe(2);
     expect(result.stdout).toBe('');
     expect(result.stderr.trim().split('\n')).toHaveLength(1);
-    expect(result.stderr).toMatch(/would take about .* of wall time, over the limit of 60 s: in .* s it reached t = /);
+    expect(result.stderr).toMatch(
+      /would take about .*, over the limit of 60 s: its first .* s of CPU time reached t = /,
+    );
     expect(result.stderr).toMatch(pattern);
     expect(result.stderr).toMatch(/make each step cheaper \(--method, --rtol, --atol, --dt\) or raise --max-seconds$/);
   });
