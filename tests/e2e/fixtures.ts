@@ -1,10 +1,26 @@
 import { test as base, expect, type Page } from '@playwright/test';
 
-/** Every page test fails on a console error, an uncaught exception or a failed request. */
+/** The prefix of the console error a page logs for each Content-Security-Policy violation. */
+export const CSP_VIOLATION = 'CSP violation:';
+
+/**
+ * Every page test fails on a console error, an uncaught exception, a failed request, a
+ * Content-Security-Policy violation or a dialog (an alert() is how an injected script shows itself).
+ */
 export const test = base.extend<{ problems: string[] }>({
   problems: [
     async ({ page }, use) => {
       const problems: string[] = [];
+      // In every frame, before the page's own scripts: a violation becomes a console error.
+      await page.addInitScript((prefix) => {
+        document.addEventListener('securitypolicyviolation', (event) =>
+          console.error(`${prefix} ${event.effectiveDirective} refused ${event.blockedURI || 'inline code'}`),
+        );
+      }, CSP_VIOLATION);
+      page.on('dialog', (dialog) => {
+        problems.push(`dialog: ${dialog.type()} ${dialog.message()}`);
+        void dialog.dismiss();
+      });
       page.on('console', (message) => {
         if (message.type() === 'error' || message.type() === 'warning')
           problems.push(`console.${message.type()}: ${message.text()}`);
