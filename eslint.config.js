@@ -34,10 +34,10 @@ export default defineConfig([
     files: ['src/**'],
     plugins: { 'no-unsanitized': noUnsanitized },
     rules: {
-      // HTML is written only from KaTeX's renderer (its output escapes the TeX it is given) and from
-      // a view's notes, which the view builds from its own text and the run's numbers.
+      // HTML is written only from KaTeX's renderer (its output escapes the TeX it is given). A view's
+      // notes are markup too, but the page rebuilds them element by element (explainPanel.ts).
       'no-unsanitized/method': ['error', { escape: { methods: ['katex.renderToString'] } }],
-      'no-unsanitized/property': ['error', { escape: { methods: ['view.notes'] } }],
+      'no-unsanitized/property': 'error',
     },
   },
 ]);

@@ -3,6 +3,10 @@ import { h } from './dom';
 import type { Lab } from './lab';
 import type { ModelView } from './modelView';
 
+/** The markup a view's notes may use; any other element is dropped and its text kept. */
+const NOTE_TAGS = new Set(['h3', 'p', 'ul', 'li', 'b', 'i', 'sub', 'sup', 'br']);
+const NOTE_ATTRIBUTES = new Set(['data-testid']);
+
 /** The model's equations (KaTeX) and the view's notes, rewritten for each run's parameters. */
 export function explainPanel(lab: Lab, view: ModelView): HTMLElement {
   const equations = h('div', { class: 'equations' });
@@ -10,9 +14,30 @@ export function explainPanel(lab: Lab, view: ModelView): HTMLElement {
     equations.insertAdjacentHTML('beforeend', katex.renderToString(tex, { displayMode: true, throwOnError: false }));
   const notes = h('div', { class: 'notes', 'data-testid': 'notes' });
   const write = () => {
-    if (view.notes) notes.innerHTML = view.notes(lab.params, lab.analysis());
+    if (view.notes) notes.replaceChildren(...noteNodes(view.notes(lab.params, lab.analysis())));
   };
   write();
   lab.on('restart', write);
   return h('section', { class: 'explain' }, h('h2', { text: 'Equations' }), equations, notes);
+}
+
+/**
+ * The notes' markup rebuilt element by element from an inert parse (where no script runs and
+ * nothing loads), keeping only the tags and attributes above and every text as text: a value
+ * interpolated into the notes can never become markup that acts.
+ */
+function noteNodes(markup: string): Node[] {
+  const copy = (node: Node): Node[] => {
+    if (node.nodeType === Node.TEXT_NODE) return [document.createTextNode(node.textContent ?? '')];
+    if (node.nodeType !== Node.ELEMENT_NODE) return [];
+    const source = node as Element;
+    const children = [...source.childNodes].flatMap(copy);
+    const tag = source.tagName.toLowerCase();
+    if (!NOTE_TAGS.has(tag)) return children;
+    const element = document.createElement(tag);
+    for (const { name, value } of source.attributes) if (NOTE_ATTRIBUTES.has(name)) element.setAttribute(name, value);
+    element.append(...children);
+    return [element];
+  };
+  return [...new DOMParser().parseFromString(markup, 'text/html').body.childNodes].flatMap(copy);
 }
