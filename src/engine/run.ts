@@ -1,4 +1,4 @@
-import type { EventRecord, Model, ParamValues, SolverSettings } from '../core/model';
+import type { EventRecord, Model, ParamValues, SampleSink, SimulationRun, SolverSettings } from '../core/model';
 import { createRun } from './createRun';
 
 export interface RunOptions {
@@ -10,6 +10,112 @@ export interface RunOptions {
   readonly extras?: ReadonlySet<string>;
   /** Every state value in the columns, even for models that keep them compact. */
   readonly fullState?: boolean;
+  /** A limit on wall time; none: the run goes to tEnd whatever it costs. */
+  readonly budget?: RunBudget;
+}
+
+/** How long a run may take, in the wall time of `now`, and who hears how it goes. */
+export interface RunBudget {
+  /** The clock, in milliseconds. */
+  readonly now: () => number;
+  /** The run stops as halted when `now()` passes this. */
+  readonly endsAt: number;
+  /** An estimate of the whole run's cost from its start, to refuse what would outlast the limit; none: only the limit. */
+  readonly probe?: RunProbe;
+  /** The halted run's message, from the time it reached. */
+  stopMessage(t: number): string;
+  /** Called as the run goes, with the simulated time reached and the wall time spent (ms). */
+  progress?(t: number, elapsedMs: number): void;
+}
+
+/**
+ * After `afterMs` of `now`, the run's pace over the second half of that time (in `clock`'s
+ * milliseconds: CPU time, say, which a busy machine does not stretch) is extrapolated to tEnd; a
+ * run that would take more than `limitMs` of it throws a TooLongError instead of going on.
+ */
+export interface RunProbe {
+  readonly afterMs: number;
+  readonly limitMs: number;
+  readonly clock: () => number;
+}
+
+/** A run whose pace at the start says it would end after its budget; it stopped at the probe. */
+export class TooLongError extends Error {
+  constructor(
+    /** The estimated wall time of the whole run (ms; Infinity when it did not move). */
+    readonly estimateMs: number,
+    /** The simulated time reached in the probe, and the time it took (ms of the probe's clock). */
+    readonly reached: number,
+    readonly elapsedMs: number,
+    /** The samples (rows) the probe took and the steps it made, to tell what costs. */
+    readonly samples: number,
+    readonly steps: number,
+  ) {
+    super(`the run would take about ${Math.round(estimateMs / 1000)} s`);
+    this.name = 'TooLongError';
+  }
+}
+
+/** The advance goes in about this many legs to tEnd, so the budget and the progress are looked at as it goes. */
+const LEGS = 200;
+/** The longest one leg runs before the budget is looked at anyway (ms of performance.now). */
+const LEG_MS = 100;
+
+/**
+ * Advances `run` to tEnd within the budget: the one loop of a command-line run and a sweep job.
+ * Returns whether it got there (or the model ended it); false when the budget ran out first.
+ * The legs end on sample times (multiples of `every`), where the run reports what it just sampled,
+ * so they change no number; only a leg that outlasts LEG_MS is cut at a step's end.
+ */
+export function advanceWithin(
+  run: SimulationRun,
+  tEnd: number,
+  every: number,
+  sink: SampleSink,
+  budget?: RunBudget,
+): boolean {
+  if (!budget) {
+    run.advanceTo(tEnd, sink);
+    return true;
+  }
+  const started = budget.now();
+  let samples = 0;
+  const counting: SampleSink = (t, state, observables) => {
+    samples++;
+    sink(t, state, observables);
+  };
+  const stride = Math.max(1, Math.ceil(Math.floor(tEnd / every) / LEGS));
+  const probe = budget.probe;
+  const workStarted = probe?.clock() ?? 0;
+  let probed = probe === undefined;
+  /** Where the probe's second half starts: the pace is taken from there on, past the start-up (JIT) work. */
+  let checkpoint: { t: number; work: number } | null = null;
+  for (let index = stride; run.status === 'running';) {
+    const target = index * every < tEnd ? index * every : tEnd;
+    if (run.advanceTo(target, counting, performance.now() + LEG_MS)) {
+      if (target === tEnd) break;
+      index += stride;
+    }
+    if (run.status !== 'running') break;
+    const now = budget.now();
+    const elapsed = now - started;
+    if (!probed) {
+      const outOfTime = now > budget.endsAt;
+      const work = probe!.clock() - workStarted;
+      if (checkpoint === null && !outOfTime && elapsed >= probe!.afterMs / 2) checkpoint = { t: run.t, work };
+      else if (outOfTime || elapsed >= probe!.afterMs) {
+        probed = true;
+        // Without a checkpoint (the limit came first), the pace from the start has to do.
+        const from = checkpoint ?? { t: 0, work: 0 };
+        const pace = (run.t - from.t) / (work - from.work);
+        const estimate = pace > 0 ? work + (tEnd - run.t) / pace : Number.POSITIVE_INFINITY;
+        if (estimate > probe!.limitMs) throw new TooLongError(estimate, run.t, work, samples, run.stats.steps ?? 0);
+      }
+    }
+    if (now > budget.endsAt) return false;
+    budget.progress?.(run.t, elapsed);
+  }
+  return true;
 }
 
 export interface RunResult {
@@ -21,7 +127,10 @@ export interface RunResult {
   readonly events: EventRecord[];
   readonly stats: Readonly<Record<string, number>>;
   readonly invariants: Record<string, { drift: number; largest: number; conserved: boolean }>;
-  /** completed: reached tEnd; halted: the model ended the run (an event); failed: numerics broke down. */
+  /**
+   * completed: reached tEnd; halted: the model ended the run (an event) or its time budget ran out;
+   * failed: numerics broke down.
+   */
   readonly status: 'completed' | 'halted' | 'failed';
   readonly message: string | null;
   readonly analysis: Record<string, unknown>;
@@ -38,10 +147,16 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
   });
   const rows: number[][] = [];
   let lastSample = Number.NEGATIVE_INFINITY;
-  run.advanceTo(options.tEnd, (t, state, observables) => {
-    rows.push([t, ...state, ...observables]);
-    lastSample = t;
-  });
+  const inTime = advanceWithin(
+    run,
+    options.tEnd,
+    options.every,
+    (t, state, observables) => {
+      rows.push([t, ...state, ...observables]);
+      lastSample = t;
+    },
+    options.budget,
+  );
   // The last row is the final state, whether the run reached tEnd or halted before it.
   // Rows hold the state only when the columns do (not a field, not a compact state).
   const stateInRows = run.columns.length > 1 + run.observables.length;
@@ -49,6 +164,7 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
   const invariants: RunResult['invariants'] = {};
   for (const entry of run.drift)
     invariants[entry.name] = { drift: entry.current, largest: entry.largest, conserved: entry.conserved };
+  const outOfTime = !inTime && run.status === 'running';
   return {
     model: model.id,
     params,
@@ -58,8 +174,8 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
     events: run.drainEvents(),
     stats: run.stats,
     invariants,
-    status: run.status === 'running' ? 'completed' : run.status,
-    message: run.message,
+    status: outOfTime ? 'halted' : run.status === 'running' ? 'completed' : run.status,
+    message: outOfTime ? options.budget!.stopMessage(run.t) : run.message,
     analysis: model.analysis?.(params) ?? {},
     ...(run.extras && options.extras ? run.extras(options.extras) : {}),
   };
