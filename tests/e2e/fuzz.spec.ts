@@ -13,9 +13,12 @@ import { expect, test, waitForTime } from './fixtures';
  * stay free of errors, responsive and honest. Every step is drawn from a PRNG seeded by FUZZ_SEED
  * and the model's id: a failure prints the seed and the steps that led to it, and
  * `FUZZ_SEED=<seed> npx playwright test tests/e2e/fuzz.spec.ts -g <model>` replays them.
+ * `npm test` uses a fixed seed, so CI meets the same inputs every time; `FUZZ_SEED=random` (what
+ * `npm run fuzz` sets) explores new ones.
  */
 const SECONDS = Number(process.env.FUZZ_SECONDS ?? 7);
-const SEED = process.env.FUZZ_SEED ? Number(process.env.FUZZ_SEED) : Math.floor(Math.random() * 2 ** 32);
+const SEED =
+  process.env.FUZZ_SEED === 'random' ? Math.floor(Math.random() * 2 ** 32) : Number(process.env.FUZZ_SEED ?? 20261214);
 /** The longest garbage value in a link: servers refuse request lines past 8–16 kB. */
 const LINK_LONGEST = 2000;
 /** How long the page's main thread may take to answer a round trip. */
