@@ -88,6 +88,8 @@ export interface RangeOptions {
 const RELATIVE_RESOLUTION = 1e-6;
 /** The smallest span of a linear axis whose values are all near zero (round-off at 1e-13 stays a flat line). */
 const ABSOLUTE_RESOLUTION = 1e-9;
+/** The span of a linear axis whose values are all exactly zero (no iterations yet): ticks at 0 and ±0.5, not ±4e-10. */
+const ZERO_SPAN = 1;
 /** The smallest span of a log axis, in decades: one labelled tick at least. */
 const LOG_RESOLUTION = 1;
 /** The range of an axis with nothing finite to show. */
@@ -113,10 +115,16 @@ export function axisRange(series: readonly ArrayLike<number>[], options: RangeOp
       if (value > hi) hi = value;
     }
   if (lo > hi) return [...EMPTY_RANGE];
-  const floor =
-    options.minSpan !== undefined && options.minSpan > 0 ? options.minSpan : log ? LOG_RESOLUTION : ABSOLUTE_RESOLUTION;
   // Halves throughout: (hi − lo) overflows when the values reach ±1.8e308, their halves never do.
   const magnitude = Math.max(Math.abs(lo), Math.abs(hi));
+  const floor =
+    options.minSpan !== undefined && options.minSpan > 0
+      ? options.minSpan
+      : log
+        ? LOG_RESOLUTION
+        : magnitude === 0
+          ? ZERO_SPAN
+          : ABSOLUTE_RESOLUTION;
   const minHalf = Math.max(floor / 2, (RELATIVE_RESOLUTION / 2) * magnitude);
   let middle = lo / 2 + hi / 2;
   let half = hi / 2 - lo / 2;

@@ -59,6 +59,10 @@ describe('axisRange', () => {
     expect(hi - lo).toBeGreaterThanOrEqual(1e-9);
   });
 
+  it('gives values that are all exactly zero (no solver iterations yet) a unit span, not ±5e-10', () => {
+    expect(axisRange([[0, 0, -0, 0]])).toEqual([-0.5, 0.5]);
+  });
+
   it('keeps a real spread as it is, padded by the given fraction', () => {
     expect(axisRange([[1, 3]])).toEqual([1, 3]);
     const [lo, hi] = axisRange([[1, 3]], { pad: 0.1 });
