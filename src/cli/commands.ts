@@ -337,6 +337,14 @@ function tooLongMessage(
   parsed: RunArguments,
   extraAdvice = '',
 ): string {
+  if (error.steps === 0) {
+    // Not one step ended within the limit (the step gave up at it): there is no pace to extrapolate.
+    const cheaper = costSettings(model, parsed);
+    return (
+      `${what} did not finish its first step within the limit of ${limit.seconds} s ` +
+      `(${short(error.elapsedMs / 1000)} s of CPU time). To run it${cheaper}${cheaper ? ' or' : ','} raise --max-seconds`
+    );
+  }
   const estimate = error.estimateMs / 1000;
   const fits = error.reached > 0 ? (tEnd * limit.seconds) / estimate : 0;
   const outputBound = error.samples > error.steps;

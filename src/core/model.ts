@@ -207,6 +207,9 @@ export interface FieldModel<P = ParamValues, A extends object = Analysis> extend
   readonly companions?: readonly Companion<P>[];
 }
 
+/** What a field step returns when it gave up at its `abortAt` time, its state untouched. */
+export const STEP_ABORTED: unique symbol = Symbol('step aborted');
+
 /**
  * What a field model supplies to the driver. `state` is what the view draws (the temperature
  * field, the particles); field runs tabulate t and the observables, never the state.
@@ -219,9 +222,11 @@ export interface FieldSystem {
   /**
    * Advances `state` from t to t + dt (dt is `this.dt`, or the shorter last step). Must not
    * allocate. Returns null, or why the run must stop (a solve that did not converge, an
-   * instability seen coming): the run then ends as failed at t + dt with that message.
+   * instability seen coming): the run then ends as failed at t + dt with that message. A step that
+   * is still working at `abortAt` (a performance.now() time: a long linear solve) may give up and
+   * return STEP_ABORTED, leaving the state as it was at t.
    */
-  step(t: number, dt: number): string | null;
+  step(t: number, dt: number, abortAt?: number): string | null | typeof STEP_ABORTED;
   /** Writes the observables at time t (`observableNames` order). May cost a sweep: called only where reported. */
   observe(t: number, out: Float64Array): void;
   /**
@@ -287,8 +292,13 @@ export interface SimulationRun {
   readonly status: RunStatus;
   readonly message: string | null;
   readonly stats: Readonly<Record<string, number>>;
-  /** Returns false when the deadline cut the advance short (the caller's clock should slow). */
-  advanceTo(target: number, sink?: SampleSink, deadline?: number): boolean;
+  /**
+   * Returns false when the deadline cut the advance short (the caller's clock should slow). The
+   * deadline is looked at between steps; a step still working at `abortAt` (both performance.now()
+   * times) may give up, leaving the run where it was: a command line's time limit holds even when
+   * one step would take minutes.
+   */
+  advanceTo(target: number, sink?: SampleSink, deadline?: number, abortAt?: number): boolean;
   drainEvents(): EventRecord[];
   interact?(action: Interaction): void;
   /** Extra data for the command line's JSON (e.g. the final field), by option name. */

@@ -1,13 +1,14 @@
-import type {
-  EventRecord,
-  FieldModel,
-  FieldSystem,
-  Interaction,
-  InvariantDrift,
-  ParamValues,
-  RunStatus,
-  SampleSink,
-  SimulationRun,
+import {
+  type EventRecord,
+  type FieldModel,
+  type FieldSystem,
+  type Interaction,
+  type InvariantDrift,
+  type ParamValues,
+  type RunStatus,
+  STEP_ABORTED,
+  type SampleSink,
+  type SimulationRun,
 } from '../core/model';
 import { LastFinite, allFinite, formatTime, stoppedAt } from './finite';
 import { InvariantTracker } from './invariantTracker';
@@ -103,7 +104,7 @@ export class FieldSimulation implements SimulationRun {
    * Steps while the next step ends by `target` (the reported time is the last step's end, or tEnd).
    * Returns false when the deadline (a performance.now() value) cut the advance short.
    */
-  advanceTo(target: number, sink?: SampleSink, deadline?: number): boolean {
+  advanceTo(target: number, sink?: SampleSink, deadline?: number, abortAt?: number): boolean {
     if (this.status !== 'running') return true;
     const goal = Math.min(target, this.tEnd);
     if (this.every > 0 && this.sampleIndex === 0) {
@@ -129,7 +130,11 @@ export class FieldSimulation implements SimulationRun {
         if (this.status !== 'running') break;
         this.before.set(this.observables);
       }
-      const failure = this.system.step(start, dt);
+      const failure = this.system.step(start, dt, abortAt);
+      if (failure === STEP_ABORTED) {
+        complete = false;
+        break;
+      }
       this.steps++;
       // Whole steps end on exact multiples of dt, not on a sum that gathers round-off.
       this.t = end;

@@ -92,7 +92,9 @@ export function advanceWithin(
   let checkpoint: { t: number; work: number } | null = null;
   for (let index = stride; run.status === 'running';) {
     const target = index * every < tEnd ? index * every : tEnd;
-    if (run.advanceTo(target, counting, performance.now() + LEG_MS)) {
+    // A step still working when the budget runs out gives up (abortAt), so one step of minutes cannot outlast the limit.
+    const legStart = performance.now();
+    if (run.advanceTo(target, counting, legStart + LEG_MS, legStart + (budget.endsAt - budget.now()))) {
       if (target === tEnd) break;
       index += stride;
     }

@@ -5,6 +5,16 @@ export interface SolveResult {
   /** Final ‖b − M x‖ relative to the right side with the boundary values in it (GridOperator.rightSideNorm). */
   readonly residual: number;
   readonly converged: boolean;
+  /** The solve gave up at its `abortAt` time before it converged: x is a partial iterate, not an answer. */
+  readonly aborted: boolean;
+}
+
+/**
+ * Whether a solve should give up at iteration `iterations`: past `abortAt` (a performance.now()
+ * time; Infinity: never). The clock is read every 8 iterations, each of which costs a grid sweep.
+ */
+export function expired(abortAt: number, iterations: number): boolean {
+  return abortAt !== Number.POSITIVE_INFINITY && (iterations & 7) === 0 && performance.now() > abortAt;
 }
 
 export type SolverName = 'jacobi' | 'gauss-seidel' | 'sor' | 'cg' | 'multigrid';
@@ -35,18 +45,20 @@ export function jacobi(
   tol: number,
   maxIterations: number,
   work: SolverWorkspace,
+  abortAt = Number.POSITIVE_INFINITY,
 ): SolveResult {
   const { r, diagonal } = work;
   op.diagonalEntries(diagonal);
   const scale = scaleOf(op, x, b);
   let residual = op.residual(x, b, r) / scale;
   let iterations = 0;
-  while (residual > tol && iterations < maxIterations) {
+  let aborted = false;
+  while (residual > tol && iterations < maxIterations && !(aborted = expired(abortAt, iterations))) {
     for (let p = 0; p < op.size; p++) x[p] = x[p]! + r[p]! / diagonal[p]!;
     iterations++;
     residual = op.residual(x, b, r) / scale;
   }
-  return { iterations, residual, converged: residual <= tol };
+  return { iterations, residual, converged: residual <= tol, aborted: aborted && residual > tol };
 }
 
 /**
@@ -62,16 +74,18 @@ export function successiveOverRelaxation(
   tol: number,
   maxIterations: number,
   work: SolverWorkspace,
+  abortAt = Number.POSITIVE_INFINITY,
 ): SolveResult {
   const scale = scaleOf(op, x, b);
   let residual = op.residual(x, b, work.r) / scale;
   let iterations = 0;
-  while (residual > tol && iterations < maxIterations) {
+  let aborted = false;
+  while (residual > tol && iterations < maxIterations && !(aborted = expired(abortAt, iterations))) {
     op.sweepRedBlack(x, b, omega);
     iterations++;
     residual = op.residual(x, b, work.r) / scale;
   }
-  return { iterations, residual, converged: residual <= tol };
+  return { iterations, residual, converged: residual <= tol, aborted: aborted && residual > tol };
 }
 
 /**
@@ -85,23 +99,25 @@ export function conjugateGradient(
   tol: number,
   maxIterations: number,
   work: SolverWorkspace,
+  abortAt = Number.POSITIVE_INFINITY,
 ): SolveResult {
   const { r, p, q } = work;
   const w = op.weight;
   const n = op.size;
   const scale = scaleOf(op, x, b);
   let iterations = 0;
+  let aborted = false;
   let residual = op.residual(x, b, r) / scale;
   // The recurrence's residual drifts from the true one; when it claims convergence the true
   // residual decides, and CG restarts from it if that is not yet good enough.
-  for (let restart = 0; restart < 10 && residual > tol && iterations < maxIterations; restart++) {
+  for (let restart = 0; restart < 10 && residual > tol && iterations < maxIterations && !aborted; restart++) {
     let rr = 0;
     for (let k = 0; k < n; k++) {
       p[k] = r[k]!;
       rr += w[k]! * r[k]! * r[k]!;
     }
     let norm = residual * scale;
-    while (norm / scale > tol && iterations < maxIterations) {
+    while (norm / scale > tol && iterations < maxIterations && !(aborted = expired(abortAt, iterations))) {
       op.apply(p, q);
       let pq = 0;
       for (let k = 0; k < n; k++) pq += w[k]! * p[k]! * q[k]!;
@@ -124,5 +140,5 @@ export function conjugateGradient(
     }
     residual = op.residual(x, b, r) / scale;
   }
-  return { iterations, residual, converged: residual <= tol };
+  return { iterations, residual, converged: residual <= tol, aborted: aborted && residual > tol };
 }

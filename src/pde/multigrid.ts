@@ -1,5 +1,5 @@
 import { type Boundaries, GridOperator } from './gridOperator';
-import { type SolveResult, SolverWorkspace, conjugateGradient } from './linearSolvers';
+import { type SolveResult, SolverWorkspace, conjugateGradient, expired } from './linearSolvers';
 
 interface Level {
   readonly op: GridOperator;
@@ -67,19 +67,27 @@ export class Multigrid {
   }
 
   /** V-cycles from the given x until the relative residual (GridOperator.rightSideNorm) is at most tol. */
-  solve(x: Float64Array, b: Float64Array, tol: number, maxCycles: number): SolveResult {
+  solve(
+    x: Float64Array,
+    b: Float64Array,
+    tol: number,
+    maxCycles: number,
+    abortAt = Number.POSITIVE_INFINITY,
+  ): SolveResult {
     const fine = this.levels[0]!.op;
     const scale = fine.rightSideNorm(x, b);
     const radius = jacobiRadius(fine);
-    if (radius <= SMOOTHING_ONLY_RADIUS) return this.relax(x, b, tol, maxCycles * 8, scale, radius);
+    if (radius <= SMOOTHING_ONLY_RADIUS) return this.relax(x, b, tol, maxCycles * 8, scale, radius, abortAt);
     let residual = fine.residual(x, b, this.fineResidual) / scale;
     let iterations = 0;
-    while (residual > tol && iterations < maxCycles) {
+    let aborted = false;
+    // A V-cycle costs a few sweeps: the clock is read before each one.
+    while (residual > tol && iterations < maxCycles && !(aborted = expired(abortAt, 0))) {
       this.cycle(0, x, b);
       iterations++;
       residual = fine.residual(x, b, this.fineResidual) / scale;
     }
-    return { iterations, residual, converged: residual <= tol };
+    return { iterations, residual, converged: residual <= tol, aborted: aborted && residual > tol };
   }
 
   /**
@@ -95,6 +103,7 @@ export class Multigrid {
     maxSweeps: number,
     scale: number,
     radius: number,
+    abortAt: number,
   ): SolveResult {
     const fine = this.levels[0]!.op;
     const omega = 2 / (1 + Math.sqrt(1 - radius * radius));
@@ -104,14 +113,15 @@ export class Multigrid {
     let batch = Math.max(0, this.lastSweeps - 1);
     let sweeps = 0;
     let residual: number;
+    let aborted = false;
     for (;;) {
       for (let k = 0; k < batch && sweeps < maxSweeps; k++, sweeps++) fine.sweepRedBlack(x, b, omega);
       residual = fine.residual(x, b, this.fineResidual) / scale;
-      if (residual <= tol || sweeps >= maxSweeps) break;
+      if (residual <= tol || sweeps >= maxSweeps || (aborted = expired(abortAt, 0))) break;
       batch = Math.max(1, Math.ceil(Math.log(tol / residual) / Math.log(contraction)));
     }
     this.lastSweeps = sweeps;
-    return { iterations: sweeps, residual, converged: residual <= tol };
+    return { iterations: sweeps, residual, converged: residual <= tol, aborted };
   }
 
   private cycle(depth: number, x: Float64Array, b: Float64Array): void {

@@ -265,6 +265,15 @@ describe('simlab run: bounded work', () => {
     );
   });
 
+  it('refuses a run whose first step outlasts the limit, giving that step up at the limit', () => {
+    // One Jacobi solve to 1e-12 on 513² at Fo ≈ 1e7 runs 20,000 sweeps, many seconds: it gives up at 1 s.
+    const grid = ['nx=513', 'ny=513', 'scheme=implicit', 'solver=jacobi', 'tol=1e-12', 'dt=1e6'];
+    rejects(
+      ['run', 'heat-plate', ...grid.flatMap((value) => ['--set', value]), '--t-end', '1e6', '--max-seconds', '1'],
+      /did not finish its first step within the limit of 1 s \(.* s of CPU time\)\. To run it, make each step cheaper \(nx=513, ny=513, scheme=implicit, solver=jacobi, tol=1e-12, dt=1e6/,
+    );
+  });
+
   /** A clock that speeds up (k² ms at its k-th reading): the start's pace looks fine, then time runs out. */
   const acceleratingClock = () => {
     let readings = 0;

@@ -1,5 +1,6 @@
 import { lusolve, matrix } from 'mathjs';
 import { describe, expect, it } from 'vitest';
+import { STEP_ABORTED } from '../../core/model';
 import { runModel } from '../../engine/run';
 import { heatPlate, plateParams } from './model';
 import { type Boundaries, GridOperator } from '../../pde/gridOperator';
@@ -290,21 +291,45 @@ describe('linear solvers', () => {
     .map((row) => row[0]!);
 
   const solvers = {
-    jacobi: (x: Float64Array) => jacobi(op, x, b, 1e-13, 100000, new SolverWorkspace(op.size)),
-    'gauss-seidel': (x: Float64Array) =>
-      successiveOverRelaxation(op, x, b, 1, 1e-13, 100000, new SolverWorkspace(op.size)),
-    sor: (x: Float64Array) => successiveOverRelaxation(op, x, b, 1.5, 1e-13, 100000, new SolverWorkspace(op.size)),
-    cg: (x: Float64Array) => conjugateGradient(op, x, b, 1e-13, 10000, new SolverWorkspace(op.size)),
-    multigrid: (x: Float64Array) => new Multigrid(op).solve(x, b, 1e-13, 100),
+    jacobi: (x: Float64Array, abortAt?: number) =>
+      jacobi(op, x, b, 1e-13, 100000, new SolverWorkspace(op.size), abortAt),
+    'gauss-seidel': (x: Float64Array, abortAt?: number) =>
+      successiveOverRelaxation(op, x, b, 1, 1e-13, 100000, new SolverWorkspace(op.size), abortAt),
+    sor: (x: Float64Array, abortAt?: number) =>
+      successiveOverRelaxation(op, x, b, 1.5, 1e-13, 100000, new SolverWorkspace(op.size), abortAt),
+    cg: (x: Float64Array, abortAt?: number) =>
+      conjugateGradient(op, x, b, 1e-13, 10000, new SolverWorkspace(op.size), abortAt),
+    multigrid: (x: Float64Array, abortAt?: number) => new Multigrid(op).solve(x, b, 1e-13, 100, abortAt),
   };
   for (const [name, solve] of Object.entries(solvers)) {
     it(`${name} converges to the direct solution (mixed boundaries, 9 × 7)`, () => {
       const x = new Float64Array(op.size).map((_, p) => (op.fixed[p] ? 100 : 0));
       const result = solve(x);
       expect(result.converged).toBe(true);
+      expect(result.aborted).toBe(false);
       x.forEach((value, p) => expect(Math.abs(value - direct[p]!)).toBeLessThan(1e-9));
     });
+
+    it(`${name} gives up at an abortAt already past, saying so instead of converging`, () => {
+      const x = new Float64Array(op.size).map((_, p) => (op.fixed[p] ? 100 : 0));
+      const result = solve(x, performance.now() - 1);
+      expect(result.aborted).toBe(true);
+      expect(result.converged).toBe(false);
+    });
   }
+
+  it('a plate step still solving at its abortAt gives up with the field untouched, and the next step is whole', () => {
+    const params = { ...defaults, scheme: 'implicit' as const, solver: 'jacobi' as const, dt: 10, tol: 1e-8 };
+    const plate = heatPlate.create(params);
+    const before = plate.state.slice();
+    expect(plate.step(0, plate.dt, performance.now() - 1)).toBe(STEP_ABORTED);
+    expect(plate.state).toEqual(before);
+    // Retried without a limit, the step is the one a plate never cut takes.
+    const uncut = heatPlate.create(params);
+    expect(plate.step(0, plate.dt)).toBeNull();
+    expect(uncut.step(0, uncut.dt)).toBeNull();
+    expect(plate.state).toEqual(uncut.state);
+  });
 
   it('multigrid at a small Fourier number (over-relaxed smoothing alone) matches the direct solution too', () => {
     const small = new GridOperator(9, 7, 1 / 8, 1 / 6, 0.002, boundaries);

@@ -1,4 +1,4 @@
-import type { FieldSystem, Interaction } from '../../core/model';
+import { type FieldSystem, type Interaction, STEP_ABORTED } from '../../core/model';
 import { type Boundaries, EDGES, type EdgeName, GridOperator } from '../../pde/gridOperator';
 import {
   type SolveResult,
@@ -111,7 +111,7 @@ class StepKit {
 
 const MAX_SWEEPS = 20000;
 const MAX_CYCLES = 100;
-const EXPLICIT_STEP: SolveResult = Object.freeze({ iterations: 0, residual: 0, converged: true });
+const EXPLICIT_STEP: SolveResult = Object.freeze({ iterations: 0, residual: 0, converged: true, aborted: false });
 
 /**
  * 2-D transient conduction, ∂T/∂t = α∇²T + q/(ρ c_p), by the θ-method on the node grid:
@@ -139,7 +139,7 @@ export class HeatPlate implements FieldSystem {
   private finalKit: StepKit | null = null;
   private readonly rhsOperator: GridOperator;
   private readonly workspace: SolverWorkspace;
-  private lastSolve: SolveResult = { iterations: 0, residual: 0, converged: true };
+  private lastSolve: SolveResult = EXPLICIT_STEP;
   private readonly blowUpBound: number;
   /** The explicit step is above its limit (by Fo, or by the Robin edges'): watch for the blow-up. */
   private readonly guarded: boolean;
@@ -223,7 +223,7 @@ export class HeatPlate implements FieldSystem {
   }
 
   /** One θ-step of Δt = dt: the whole step, or the shorter last one onto tEnd. */
-  step(t: number, dt: number): string | null {
+  step(t: number, dt: number, abortAt = Number.POSITIVE_INFINITY): string | null | typeof STEP_ABORTED {
     const kit =
       dt === this.dt ? this.kit : (this.finalKit ??= new StepKit(this.settings, dt, this.boundaryTerms, this.source));
     const { state } = this;
@@ -247,7 +247,13 @@ export class HeatPlate implements FieldSystem {
       if (this.history >= 2) for (let p = 0; p < n; p++) guess[p] = 3 * (state[p]! - previous[p]!) + guess[p]!;
       else if (this.history === 1) for (let p = 0; p < n; p++) guess[p] = 2 * state[p]! - previous[p]!;
       else guess.set(state);
-      this.lastSolve = this.solve(kit, guess, this.rhs);
+      const solved = this.solve(kit, guess, this.rhs, abortAt);
+      if (solved.aborted) {
+        // The state is untouched; the guess overwrote the oldest field, so the next warm start begins afresh.
+        this.history = 0;
+        return STEP_ABORTED;
+      }
+      this.lastSolve = solved;
       this.totalIterations += this.lastSolve.iterations;
       this.older = previous;
       this.next = state;
@@ -259,20 +265,20 @@ export class HeatPlate implements FieldSystem {
     return this.guarded ? this.checkStability(t + dt) : null;
   }
 
-  private solve(kit: StepKit, x: Float64Array, b: Float64Array): SolveResult {
+  private solve(kit: StepKit, x: Float64Array, b: Float64Array, abortAt: number): SolveResult {
     const op = kit.lhs!;
     const { solver, tol, sorOmega } = this.settings;
     switch (solver) {
       case 'jacobi':
-        return jacobi(op, x, b, tol, MAX_SWEEPS, this.workspace);
+        return jacobi(op, x, b, tol, MAX_SWEEPS, this.workspace, abortAt);
       case 'gauss-seidel':
-        return successiveOverRelaxation(op, x, b, 1, tol, MAX_SWEEPS, this.workspace);
+        return successiveOverRelaxation(op, x, b, 1, tol, MAX_SWEEPS, this.workspace, abortAt);
       case 'sor':
-        return successiveOverRelaxation(op, x, b, sorOmega, tol, MAX_SWEEPS, this.workspace);
+        return successiveOverRelaxation(op, x, b, sorOmega, tol, MAX_SWEEPS, this.workspace, abortAt);
       case 'cg':
-        return conjugateGradient(op, x, b, tol, Math.max(MAX_SWEEPS, 4 * op.size), this.workspace);
+        return conjugateGradient(op, x, b, tol, Math.max(MAX_SWEEPS, 4 * op.size), this.workspace, abortAt);
       case 'multigrid':
-        return kit.multigrid!.solve(x, b, tol, MAX_CYCLES);
+        return kit.multigrid!.solve(x, b, tol, MAX_CYCLES, abortAt);
     }
   }
 
