@@ -49,16 +49,37 @@ export function jacobi(
 ): SolveResult {
   const { r, diagonal } = work;
   op.diagonalEntries(diagonal);
+  // r holds b − M x of the current x: each sweep is x ← x + D⁻¹ r, then r is renewed with the residual.
+  const sweep = () => {
+    for (let p = 0; p < op.size; p++) x[p] = x[p]! + r[p]! / diagonal[p]!;
+  };
+  return iterate(op, x, b, tol, maxIterations, r, abortAt, sweep);
+}
+
+/**
+ * Sweeps x until its relative residual is at most tol, maxIterations sweeps are done or abortAt
+ * passes: the loop of the stationary methods. `r` receives b − M x after every sweep.
+ */
+function iterate(
+  op: GridOperator,
+  x: Float64Array,
+  b: Float64Array,
+  tol: number,
+  maxIterations: number,
+  r: Float64Array,
+  abortAt: number,
+  sweep: () => void,
+): SolveResult {
   const scale = scaleOf(op, x, b);
   let residual = op.residual(x, b, r) / scale;
   let iterations = 0;
   let aborted = false;
   while (residual > tol && iterations < maxIterations && !(aborted = expired(abortAt, iterations))) {
-    for (let p = 0; p < op.size; p++) x[p] = x[p]! + r[p]! / diagonal[p]!;
+    sweep();
     iterations++;
     residual = op.residual(x, b, r) / scale;
   }
-  return { iterations, residual, converged: residual <= tol, aborted: aborted && residual > tol };
+  return { iterations, residual, converged: residual <= tol, aborted };
 }
 
 /**
@@ -76,16 +97,7 @@ export function successiveOverRelaxation(
   work: SolverWorkspace,
   abortAt = Number.POSITIVE_INFINITY,
 ): SolveResult {
-  const scale = scaleOf(op, x, b);
-  let residual = op.residual(x, b, work.r) / scale;
-  let iterations = 0;
-  let aborted = false;
-  while (residual > tol && iterations < maxIterations && !(aborted = expired(abortAt, iterations))) {
-    op.sweepRedBlack(x, b, omega);
-    iterations++;
-    residual = op.residual(x, b, work.r) / scale;
-  }
-  return { iterations, residual, converged: residual <= tol, aborted: aborted && residual > tol };
+  return iterate(op, x, b, tol, maxIterations, work.r, abortAt, () => op.sweepRedBlack(x, b, omega));
 }
 
 /**

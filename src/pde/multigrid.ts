@@ -87,7 +87,7 @@ export class Multigrid {
       iterations++;
       residual = fine.residual(x, b, this.fineResidual) / scale;
     }
-    return { iterations, residual, converged: residual <= tol, aborted: aborted && residual > tol };
+    return { iterations, residual, converged: residual <= tol, aborted };
   }
 
   /**

@@ -5,7 +5,6 @@ import {
   FOURIER_LIMIT,
   HeatPlate,
   type PlateSettings,
-  automaticStep,
   explicitLimit,
   explicitLimitWithEdges,
   fourierNumber,
@@ -183,14 +182,15 @@ export function plateAnalysis(p: PlateParams) {
   const settings = plateSettings(p);
   const { dx, dy } = gridSpacing(settings);
   const limit = explicitLimit(settings);
-  const dt = settings.dt > 0 ? settings.dt : automaticStep(settings);
+  const edgeLimit = explicitLimitWithEdges(settings);
+  const dt = settings.dt > 0 ? settings.dt : edgeLimit;
   return {
     dx,
     dy,
     dt,
     explicitLimit: limit,
     /** The step the explicit scheme is stable below for certain: lower than `explicitLimit` with a Robin edge. */
-    explicitLimitWithEdges: explicitLimitWithEdges(settings),
+    explicitLimitWithEdges: edgeLimit,
     fourier: fourierNumber(settings, dt),
     fourierLimit: FOURIER_LIMIT,
   };

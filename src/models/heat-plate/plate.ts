@@ -62,11 +62,6 @@ export function explicitLimitWithEdges(
   return 2 / (s.alpha * bound);
 }
 
-/** The step `dt = 0` asks for: the largest one the explicit scheme is stable at for certain, Robin edges included. */
-export function automaticStep(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' | 'alpha' | 'boundaries'>): number {
-  return explicitLimitWithEdges(s);
-}
-
 export function fourierNumber(s: Pick<PlateSettings, 'nx' | 'ny' | 'Lx' | 'Ly' | 'alpha'>, dt: number): number {
   const { dx, dy } = gridSpacing(s);
   return (s.alpha * dt * (1 / (dx * dx) + 1 / (dy * dy))) / 2;
@@ -150,7 +145,8 @@ export class HeatPlate implements FieldSystem {
     const { nx, ny } = settings;
     const { dx, dy } = gridSpacing(settings);
     const size = nx * ny;
-    this.dt = settings.dt > 0 ? settings.dt : automaticStep(settings);
+    // dt = 0: the largest step the explicit scheme is stable at for certain, Robin edges included.
+    this.dt = settings.dt > 0 ? settings.dt : explicitLimitWithEdges(settings);
     this.fourier = fourierNumber(settings, this.dt);
     this.state = new Float64Array(size);
     this.next = new Float64Array(size);
