@@ -40,6 +40,8 @@ const ZENO_STREAK = 50;
 /** Work between two looks at the clock, when there is a deadline (ms), and the most steps between two. */
 const CLOCK_INTERVAL_MS = 0.05;
 const MAX_CLOCK_STRIDE = 16;
+/** Samples sent between two looks at the clock, when one step holds many of them. */
+const SAMPLES_BETWEEN_CLOCKS = 16;
 
 /**
  * A model, its parameters and a solver: advances in time, samples output at exact times from the
@@ -186,7 +188,11 @@ export class Simulation implements SimulationRun {
     let clockCountdown = 2;
     let lastClock = deadline === undefined ? 0 : performance.now();
     for (;;) {
-      if (this.every > 0) this.emitSamples(Math.min(this.segmentEnd, goal), sink);
+      if (this.every > 0 && !this.emitSamples(Math.min(this.segmentEnd, goal), sink, deadline)) {
+        // Out of time inside one long step (a structure at rest steps 10⁴ s at a time): stop at the last sample sent.
+        this.report(this.t0 + (this.sampleIndex - 1) * this.every);
+        return this.status !== 'running';
+      }
       if (this.status !== 'running') return true;
       if (this.segmentEnd >= goal) {
         this.report(goal);
@@ -304,22 +310,25 @@ export class Simulation implements SimulationRun {
 
   /**
    * Sends the samples due up to `limit`; none with a non-finite value: the run fails there instead.
-   * None before the first step, whose size the sample at the start reports.
+   * None before the first step, whose size the sample at the start reports. With a `deadline`, it
+   * looks at the clock every few samples and returns false, with at least one sample sent, when
+   * time is up before the last.
    */
-  private emitSamples(limit: number, sink: SampleSink | undefined): void {
-    if (this.stepSize === 0) return;
-    for (;;) {
+  private emitSamples(limit: number, sink: SampleSink | undefined, deadline: number | undefined): boolean {
+    if (this.stepSize === 0) return true;
+    for (let sent = 1; ; sent++) {
       const time = this.t0 + this.sampleIndex * this.every;
-      if (time > limit) return;
+      if (time > limit) return true;
       this.stepper.denseAt(time, this.probe);
       const modes = this.modesAt(time);
       this.system.observe(time, this.probe, this.modelObservables, modes);
       this.observables[this.stepSizeIndex] = this.stepSize;
-      if (!this.finiteAt(time, this.probe, this.observables)) return;
+      if (!this.finiteAt(time, this.probe, this.observables)) return true;
       this.invariants.update(this.observables);
       this.lastFinite.keep(time, this.observables, this.probe, modes);
       sink?.(time, this.sampleState, this.observables);
       this.sampleIndex++;
+      if (deadline !== undefined && sent % SAMPLES_BETWEEN_CLOCKS === 0 && performance.now() > deadline) return false;
     }
   }
 

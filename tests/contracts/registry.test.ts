@@ -47,6 +47,12 @@ function nonFinite(value: unknown, path: string, out: string[] = []): string[] {
   return out;
 }
 
+/**
+ * The most samples a frame sends once its deadline has passed: the ODE engine looks at the clock
+ * every 16 samples, after its first two steps; a field stepper's step is short.
+ */
+const MOST_SAMPLES_PAST_DEADLINE = 64;
+
 /** A run long enough for a few samples, short enough for every preset of every model. */
 function shortEnd(model: Model): number {
   return Math.min(model.defaults.tEnd, 20 * model.defaults.every);
@@ -149,6 +155,23 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
       ).toBe(true);
       const { message: _message, ...numbers } = output;
       expect(nonFinite(numbers, 'output'), label).toEqual([]);
+    }
+  });
+
+  it("keeps a page frame's work bounded when its time is up, however far its target and however long one step", () => {
+    // The page's frame at "max" asks for a far target within a few ms. A structure at rest steps
+    // 10⁴ s at a time: the samples of one such step once held the worker for seconds. (That each
+    // frame still moves on is the engines' own tests'.)
+    const page = (params: ParamValues) =>
+      createRun(model, params, { solver: null, every: model.displayEvery?.(params) ?? model.defaults.every });
+    for (const [label, params] of parameterSets(model)) {
+      const run = page(params);
+      for (let frame = 0; frame < 200 && run.status === 'running'; frame++) {
+        const before = run.t;
+        let samples = 0;
+        run.advanceTo(before + 1e9, () => samples++, performance.now() - 1);
+        expect(samples, `${label}, frame ${frame} from t = ${before}`).toBeLessThanOrEqual(MOST_SAMPLES_PAST_DEADLINE);
+      }
     }
   });
 

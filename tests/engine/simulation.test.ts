@@ -201,6 +201,29 @@ describe('sampling and slicing', () => {
     expect(rows).toEqual(whole);
   });
 
+  it('stops inside one long step when its time is up, a few samples on, and slices into the same run', () => {
+    // At rest the error estimate is zero and the steps grow without bound: one step holds thousands of samples.
+    const model = oscillatorModel(() => []);
+    const options = { solver: solver('dopri5'), every: 0.01, tEnd: 200 };
+    const whole: number[][] = [];
+    const complete = new Simulation(model, { x0: 0 }, options);
+    complete.advanceTo(200, (t, state) => whole.push([t, ...state]));
+    expect(complete.stats.steps).toBeLessThan(40);
+    const sliced = new Simulation(model, { x0: 0 }, options);
+    const rows: number[][] = [];
+    while (sliced.t < 200) {
+      const before = rows.length;
+      sliced.advanceTo(200, (t, state) => rows.push([t, ...state]), performance.now() - 1);
+      // The rest of the step it stood in, then one new step's: 16 each before a look at the clock.
+      expect(rows.length - before).toBeLessThanOrEqual(32);
+      // The reported time is at or just past the last sample's: no sample is skipped.
+      const last = rows.at(-1)![0]!;
+      expect(sliced.t).toBeGreaterThanOrEqual(last);
+      expect(sliced.t).toBeLessThan(last + options.every);
+    }
+    expect(rows).toEqual(whole);
+  });
+
   it('fails where an observable overflows although the state is finite, and never samples it', () => {
     // x = e^t; x^200 passes 1.8e308 when x > 10^(308.25/200), at t = 3.549.
     const overflow = oscillatorModel(() => [], {
