@@ -22,6 +22,14 @@ export const RESERVED_KEYS: readonly string[] = [
   'speed',
   'play',
   'embed',
+  // The page's presentation, for slides and projectors: which parts show, where the run starts,
+  // which origins may drive it, the theme, and a preset applied over the defaults.
+  'show',
+  't',
+  'origin',
+  'present',
+  'theme',
+  'preset',
   ...solverSpecs.map((spec) => SOLVER_PREFIX + spec.name),
 ];
 

@@ -12,6 +12,7 @@ import { plotsPanel } from './plotsPanel';
 import { readoutsPanel } from './readouts';
 import { solverPanel } from './solverPanel';
 import { stagePanel } from './stagePanel';
+import { strings } from './strings';
 import { sweepPanel } from './sweepPanel';
 import type { Theme } from './theme';
 import { transportPanel } from './transport';
@@ -48,13 +49,13 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   const { stage, notices } = stagePanel(lab, view);
   const sweep = view.sweep ? sweepPanel(lab, view.sweep) : null;
   const plots = plotsPanel(lab, [...view.plots, ...closedFormPlots(model), ...(sweep ? [sweep.plot] : [])]);
-  const share = h('a', { class: 'share', href: '#', 'data-testid': 'share', text: 'Link to this run' });
+  const share = h('a', { class: 'share', href: '#', 'data-testid': 'share', text: strings.shareLink });
 
   root.replaceChildren(
     h(
       'header',
       { class: 'topbar' },
-      h('a', { href: './', class: 'brand', text: 'SimLab' }),
+      h('a', { href: './', class: 'brand', text: strings.brand }),
       h('span', { class: 'crumb', text: `Chapter ${model.chapter} · ${model.chapterTitle}` }),
       h('h1', { text: model.title }),
       share,

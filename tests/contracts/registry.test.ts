@@ -73,7 +73,10 @@ describe('parameter names stay out of the link’s own keys', () => {
 
   it('reserves the page keys and every solver key', () => {
     expect(RESERVED_KEYS).toEqual(
-      expect.arrayContaining(['model', 'speed', 'play', 'embed', 'ode.method', 'ode.rtol', 'ode.atol', 'ode.dt']),
+      expect.arrayContaining([
+        ...['model', 'speed', 'play', 'embed', 'show', 't', 'origin', 'present', 'theme', 'preset'],
+        ...['ode.method', 'ode.rtol', 'ode.atol', 'ode.dt'],
+      ]),
     );
   });
 });
