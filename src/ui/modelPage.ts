@@ -50,6 +50,8 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   const sweep = view.sweep ? sweepPanel(lab, view.sweep) : null;
   const plots = plotsPanel(lab, [...view.plots, ...closedFormPlots(model), ...(sweep ? [sweep.plot] : [])]);
   const share = h('a', { class: 'share', href: '#', 'data-testid': 'share', text: strings.shareLink });
+  // The page's own buttons (share, export, present, fullscreen, theme), each part adding its own.
+  const actions = h('div', { class: 'page-actions', role: 'toolbar', 'aria-label': 'Page' }, share);
 
   root.replaceChildren(
     h(
@@ -58,7 +60,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
       h('a', { href: './', class: 'brand', text: strings.brand }),
       h('span', { class: 'crumb', text: `Chapter ${model.chapter} · ${model.chapterTitle}` }),
       h('h1', { text: model.title }),
-      share,
+      actions,
     ),
     alert,
     h(
