@@ -247,6 +247,7 @@ export class PlotPanel {
       const element = document.createElement('div');
       element.className = 'plot-area';
       element.dataset.testid = `plot-${spec.id}`;
+      element.setAttribute('role', 'img');
       element.setAttribute('aria-label', spec.title);
       figure.append(element);
       container.append(figure);

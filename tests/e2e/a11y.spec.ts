@@ -1,0 +1,29 @@
+import AxeBuilder from '@axe-core/playwright';
+import type { Page } from '@playwright/test';
+import { entries } from '../../src/models/registry';
+import { expect, test, waitForTime } from './fixtures';
+
+/** Each violation as one line a reader can act on: the rule, what it says, and where. */
+async function violations(page: Page): Promise<string[]> {
+  const results = await new AxeBuilder({ page }).analyze();
+  return results.violations.flatMap((violation) =>
+    violation.nodes.map((node) => `${violation.id}: ${violation.help} at ${node.target.join(' ')}`),
+  );
+}
+
+test('axe finds nothing on the gallery', async ({ page }) => {
+  await page.goto('./');
+  await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
+  expect(await violations(page)).toEqual([]);
+});
+
+/** Every model of the registry, on its page and embedded, running and with its plots drawn. */
+for (const { model } of entries) {
+  for (const link of [`?model=${model.id}`, `?model=${model.id}&embed=1`])
+    test(`axe finds nothing on ${link}`, async ({ page }) => {
+      await page.goto(`./${link}`);
+      await expect(page.locator('.plot .main-svg').first()).toBeVisible({ timeout: 20_000 });
+      await waitForTime(page, 0);
+      expect(await violations(page)).toEqual([]);
+    });
+}
