@@ -22,6 +22,7 @@ export class ParamControl {
   private value: ParamValue;
   private readonly labelText = document.createTextNode('');
   private readonly unitText = h('span', { class: 'unit' });
+  private unit = '';
 
   constructor(
     private readonly spec: ParamSpec,
@@ -84,6 +85,7 @@ export class ParamControl {
       this.commit(String(value));
     });
     this.slider = slider;
+    this.speakValue();
     this.element = h('div', { class: 'param' }, label, h('div', { class: 'param-inputs' }, slider, field), range);
   }
 
@@ -91,7 +93,9 @@ export class ParamControl {
   relabel(label: string, unit: string): void {
     this.labelText.data = label;
     this.unitText.textContent = unit ? ` (${unit})` : '';
+    this.unit = unit;
     this.slider?.setAttribute('aria-label', `${label} slider`);
+    this.speakValue();
   }
 
   /** Shows a value set from elsewhere (a preset, a reset) without reporting it back. */
@@ -99,6 +103,12 @@ export class ParamControl {
     this.value = value;
     this.field.value = String(value);
     if (this.slider) this.slider.value = String(this.toSlider(Number(value)));
+    this.speakValue();
+  }
+
+  /** A screen reader says the slider's value and unit ("2.5 rad/s"), not its position out of 1000. */
+  private speakValue(): void {
+    this.slider?.setAttribute('aria-valuetext', this.unit ? `${this.value} ${this.unit}` : String(this.value));
   }
 
   private commit(raw: string): void {

@@ -24,7 +24,8 @@ export function transportPanel(lab: Lab): HTMLElement {
   const stepButton = h('button', { 'data-testid': 'step', text: 'Step ▸', title: 'Advance one frame (→)' });
   const resetButton = h('button', { 'data-testid': 'reset', text: 'Reset', title: 'Start again from t = 0 (r)' });
   const speedSelect = h('select', { 'data-testid': 'speed', 'aria-label': 'Speed (simulated seconds per second)' });
-  const simTime = h('output', { 'data-testid': 'sim-time', text: '0.000' });
+  // Plain text, not an <output> (a live region): a clock read out ten times a second drowns a screen reader.
+  const simTime = h('span', { 'data-testid': 'sim-time', text: '0.000' });
   const clockStatus = h('span', { 'data-testid': 'clock-status', class: 'clock' });
   const workerStatus = h('span', { 'data-testid': 'worker-status', class: 'clock' });
   const status = h('div', { 'data-testid': 'status', role: 'status', class: 'status' });
