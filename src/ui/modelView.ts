@@ -45,6 +45,18 @@ export interface ModelView<P = ParamValues, A = Analysis> {
    * on release the run starts there, with the new values in the controls and the link.
    */
   grab?(input: GrabInput<P>): Grab<P> | null;
+  /**
+   * Where each body that `grab` takes can be taken hold of, in world coordinates, for the
+   * keyboard: the stage picks one up there and moves it as a pointer would. A view with `grab`
+   * has these too, so that every drag has a keyboard alternative.
+   */
+  handles?(input: Omit<GrabInput<P>, 'x' | 'y'>): readonly GrabHandle[];
+  /**
+   * The stage in a sentence for a screen reader (where the bodies are, how they move), from the
+   * frame on screen; the page adds the time and the counts of events. Without it the page names
+   * the state's values.
+   */
+  describe?(input: DescribeInput<P>): string;
   /** The model's settings for the page's sweep panel; without it the page has none. */
   readonly sweep?: SweepHook<P>;
 }
@@ -80,6 +92,24 @@ export interface GrabInput<P = ParamValues> {
   /** The state on screen, and the parameters of its run. */
   readonly state: Float64Array;
   readonly params: P;
+}
+
+/** A body the keyboard can take hold of: its name for a screen reader, and a point on it (world coordinates). */
+export interface GrabHandle {
+  readonly label: string;
+  readonly x: number;
+  readonly y: number;
+}
+
+/** The frame a description is made of. */
+export interface DescribeInput<P = ParamValues> {
+  readonly t: number;
+  readonly state: Float64Array;
+  /** In the model's `observableNames` order. */
+  readonly observables: Float64Array;
+  readonly params: P;
+  /** An observable's value by name (NaN if the model has none of that name). */
+  readonly observable: (name: string) => number;
 }
 
 /** A body being dragged. */

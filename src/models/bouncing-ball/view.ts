@@ -161,6 +161,10 @@ export const createView: ViewFactory<BouncingBallParams, BouncingBallAnalysis> =
         32,
       );
     },
+    handles({ unitsPerPixel, state, params }) {
+      const drawn = drawnBall(params, state[bouncingBallState.z]!, magnificationOf(params), 1 / unitsPerPixel);
+      return [{ label: 'the ball', x: 0, y: drawn.centre }];
+    },
     grab({ x, y, unitsPerPixel, state, params }) {
       const drawn = drawnBall(params, state[bouncingBallState.z]!, magnificationOf(params), 1 / unitsPerPixel);
       const offset = y - drawn.centre;
@@ -168,6 +172,15 @@ export const createView: ViewFactory<BouncingBallParams, BouncingBallAnalysis> =
       // The ball follows the pointer up and down, and is let go from rest there: its centre is
       // drawn `radius` above its lowest point, which is z0 − R above the floor.
       return { move: (_px, py) => ({ z0: py - offset - drawn.radius + params.R, v0: 0 }) };
+    },
+    describe({ state, params, observable }) {
+      const w = observable('w');
+      const v = state[bouncingBallState.v]!;
+      const where =
+        w > 0
+          ? `on the floor, compressed by ${formatNumber(w, 3)} m`
+          : `${formatNumber(state[bouncingBallState.z]! - params.R, 3)} m above the floor`;
+      return `The ball is ${where}, moving ${v > 0 ? 'up' : 'down'} at ${formatNumber(Math.abs(v), 3)} m/s`;
     },
     plots: [
       {

@@ -1,3 +1,4 @@
+import { fromStraightDown } from '../../ui/stageDescription';
 import { formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle, strokeTrail } from '../../ui/stage';
@@ -149,6 +150,10 @@ export const createView: ViewFactory<BouncingPendulumParams, BouncingPendulumAna
         );
       }
     },
+    handles({ state, params }) {
+      const theta = state[bouncingPendulumState.theta]!;
+      return [{ label: 'the bob', x: params.L * Math.sin(theta), y: -params.L * Math.cos(theta) }];
+    },
     grab({ x, y, unitsPerPixel, state, params }) {
       const theta = state[bouncingPendulumState.theta]!;
       const reach = Math.max(params.R, GRAB_PIXELS * unitsPerPixel);
@@ -156,6 +161,10 @@ export const createView: ViewFactory<BouncingPendulumParams, BouncingPendulumAna
       // The bob follows the pointer round the pivot and is let go from rest there; the page keeps
       // the last angle outside the wall, which checkParams refuses to cross.
       return { move: (px, py) => ({ theta0: Math.atan2(px, -py), omega0: 0 }) };
+    },
+    describe({ state, observable }) {
+      const contact = observable('w') > 0 ? ', pressed into the wall' : '';
+      return `The bob is ${fromStraightDown(state[bouncingPendulumState.theta]!)}${contact}, turning at ${formatNumber(state[bouncingPendulumState.omega]!, 3)} rad/s`;
     },
     plots: [
       {

@@ -183,6 +183,14 @@ export const createView: ViewFactory<BuildingParams, BuildingAnalysis> = ({ them
         );
       }
     },
+    handles({ state, params }) {
+      const factor = factorOf(params);
+      return Array.from({ length: FLOORS }, (_, i) => ({
+        label: `floor ${i + 1}`,
+        x: factor * displacement(state, i + 1),
+        y: floorHeight(i + 1),
+      }));
+    },
     grab({ x, y, unitsPerPixel, state, params }) {
       const factor = factorOf(params);
       const reach = GRAB_PIXELS * unitsPerPixel;
@@ -198,6 +206,10 @@ export const createView: ViewFactory<BuildingParams, BuildingAnalysis> = ({ them
         return { move: (px: number) => ({ [name]: (px - offset) / factor }) };
       }
       return null;
+    },
+    describe({ state }) {
+      const storeys = Array.from({ length: FLOORS }, (_, i) => `${formatNumber(displacement(state, i + 1), 3)} m`);
+      return `The floors sway by ${storeys.join(', ')}, from the roof down`;
     },
     plots: [
       {

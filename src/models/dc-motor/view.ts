@@ -117,6 +117,9 @@ export const createView: ViewFactory<MotorParams, MotorAnalysis> = ({ theme }) =
     context.textBaseline = 'bottom';
     context.fillText(`${formatNumber(angle / (2 * Math.PI), 3)} turns`, cx, cy - radius - 8);
   },
+  describe({ state }) {
+    return `The rotor turns at ${formatNumber(state[motorState.omega]!, 4)} rad/s, the armature carries ${formatNumber(state[motorState.i]!, 3)} A`;
+  },
   plots: [
     {
       kind: 'series',

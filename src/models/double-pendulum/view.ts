@@ -1,3 +1,4 @@
+import { fromStraightDown } from '../../ui/stageDescription';
 import { formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import type { SampleHistory } from '../../ui/sampleHistory';
@@ -186,6 +187,13 @@ export const createView: ViewFactory<DoublePendulumParams, DoublePendulumAnalysi
       // observables: E, twin_E, sep.
       context.fillText(`sep = ${observables[2]!.toExponential(2)}`, stage.width - 12, 10);
     },
+    handles({ state, params }) {
+      const { x1, y1, x2, y2 } = bobs(params, state[THETA1]!, state[THETA2]!);
+      return [
+        { label: 'the upper bob', x: x1, y: y1 },
+        { label: 'the lower bob', x: x2, y: y2 },
+      ];
+    },
     grab({ x, y, unitsPerPixel, state, params }) {
       const theta1 = state[THETA1]!;
       const theta2 = state[THETA2]!;
@@ -208,6 +216,9 @@ export const createView: ViewFactory<DoublePendulumParams, DoublePendulumAnalysi
       return {
         move: (px, py) => ({ theta1: Math.atan2(px, -py), theta2: wrapAngle(theta2), ...rest }),
       };
+    },
+    describe({ state }) {
+      return `The upper rod is ${fromStraightDown(state[THETA1]!)}, the lower rod ${fromStraightDown(state[THETA2]!)}`;
     },
     plots: [
       {

@@ -1,3 +1,4 @@
+import { formatNumber } from '../../ui/dom';
 import { EDGES } from '../../pde/gridOperator';
 import { h } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
@@ -270,6 +271,10 @@ export const createView: ViewFactory<PlateParams, PlateAnalysis> = (host) => {
       if (!painting || !inside) return painting;
       host.interact({ kind: brush.mode, x: event.x, y: event.y, radius: brush.radius, value: brush.value });
       return true;
+    },
+    describe({ observable }) {
+      const T = (name: string) => `${formatNumber(observable(name), 4)} °C`;
+      return `The plate's centre is at ${T('T_center')}, its mean ${T('T_mean')}, its hottest point ${T('T_max')}`;
     },
     plots: [
       {

@@ -249,6 +249,9 @@ export const createView: ViewFactory<KuramotoParams, KuramotoAnalysis> = ({
       context.fillText('slow   natural ω   fast', keyX + 2, 30);
       strip = drawPhaseStrip(stage, theme, state.subarray(s.theta, s.theta + s.n), s.n, strip);
     },
+    describe({ observable }) {
+      return `Order parameter r = ${formatNumber(observable('r'), 3)} (0: phases scattered, 1: all in step)`;
+    },
     plots: [
       {
         kind: 'custom',

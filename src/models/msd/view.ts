@@ -395,6 +395,10 @@ export const createView: ViewFactory<MsdParams, MsdAnalysis> = ({ theme }) => {
       }
       drawMechanical(stage, theme, params, state, observables[msdObservables.F]!);
     },
+    describe({ state, params }) {
+      const { coordinate, rate } = of(params);
+      return `${coordinate.name} ${coordinate.symbol} = ${formatNumber(state[msdState.z]!, 3)} ${coordinate.unit}, ${rate.name} ${rate.symbol} = ${formatNumber(state[msdState.v]!, 3)} ${rate.unit}`;
+    },
     plots: [
       {
         kind: 'series',
@@ -454,6 +458,12 @@ export const createView: ViewFactory<MsdParams, MsdAnalysis> = ({ theme }) => {
     ],
     equations: analogyEquations,
     paramLabels: analogyLabels,
+    handles({ state, params }) {
+      if (isCircuit(params)) return [];
+      const { height, floor } = layoutOf(msdReach(params));
+      const body = params.analogy === 'rotational' ? 'the flywheel' : 'the mass';
+      return [{ label: body, x: state[msdState.z]!, y: floor + 0.5 * height }];
+    },
     grab({ x, y, unitsPerPixel, state, params }) {
       // A circuit has no body to drag; the mass (or flywheel) does: its box, and a finger's width around it.
       if (isCircuit(params)) return null;

@@ -1,3 +1,4 @@
+import { formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle, strokeCurve, strokeTrail } from '../../ui/stage';
 import { canvasFont, translucent } from '../../ui/theme';
@@ -72,6 +73,10 @@ export const createView: ViewFactory<BallParams, BallAnalysis> = ({ theme }) => 
     context.lineWidth = 3;
     context.stroke();
     context.fillText('naive: step, detect penetration, reflect', 38, 50);
+  },
+  describe({ state }) {
+    const speed = Math.hypot(state[ballState.vx]!, state[ballState.vy]!);
+    return `The ball is at x = ${formatNumber(state[ballState.x]!, 3)} m, y = ${formatNumber(state[ballState.y]!, 3)} m, moving at ${formatNumber(speed, 3)} m/s`;
   },
   plots: [
     {

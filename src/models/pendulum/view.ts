@@ -1,3 +1,4 @@
+import { fromStraightDown } from '../../ui/stageDescription';
 import { wrapAngle } from '../../core/angles';
 import { formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
@@ -113,12 +114,19 @@ export const createView: ViewFactory<PendulumParams, PendulumAnalysis> = ({ them
         context.fillText(`drive A cos(Ωt) = ${(A * Math.cos(Omega * t)).toFixed(2)} rad/s²`, 12, 10);
       }
     },
+    handles({ state, params }) {
+      const theta = state[pendulumState.theta]!;
+      return [{ label: 'the bob', x: params.L * Math.sin(theta), y: -params.L * Math.cos(theta) }];
+    },
     grab({ x, y, unitsPerPixel, state, params }) {
       const theta = state[pendulumState.theta]!;
       const reach = GRAB_PIXELS * unitsPerPixel;
       if (Math.hypot(x - params.L * Math.sin(theta), y + params.L * Math.cos(theta)) > reach) return null;
       // The bob follows the pointer round the pivot, and is let go from rest there.
       return { move: (px, py) => ({ theta0: Math.atan2(px, -py), omega0: 0 }) };
+    },
+    describe({ state }) {
+      return `The bob is ${fromStraightDown(state[pendulumState.theta]!)}, turning at ${formatNumber(state[pendulumState.omega]!, 3)} rad/s`;
     },
     plots: [
       {

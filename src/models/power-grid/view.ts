@@ -129,6 +129,9 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
       context.fillStyle = theme.muted;
       context.fillText('phasors rotate with δᵢ: the frame turns at the nominal frequency', 12, stage.height - 26);
     },
+    describe({ observable }) {
+      return `Machines 1 and 2 are δ12 = ${formatNumber(observable('delta12'), 4)} rad apart`;
+    },
     plots: [
       {
         kind: 'series',

@@ -178,6 +178,13 @@ export const createView: ViewFactory<TwoCartsParams, TwoCartsAnalysis> = ({ them
         );
       }
     },
+    handles({ state }) {
+      const y = WHEEL + 0.5 * CART_HEIGHT;
+      return [
+        { label: 'cart 1', x: centre(0, state), y },
+        { label: 'cart 2', x: centre(1, state), y },
+      ];
+    },
     grab({ x, y, unitsPerPixel, state }) {
       const reach = GRAB_PIXELS * unitsPerPixel;
       const inside = (c: number) =>
@@ -189,6 +196,9 @@ export const createView: ViewFactory<TwoCartsParams, TwoCartsAnalysis> = ({ them
       return {
         move: (px) => (hit === 0 ? { x1: px - offset - REST[0], v1: 0 } : { x2: px - offset - REST[1], v2: 0 }),
       };
+    },
+    describe({ state }) {
+      return `Cart 1 is ${formatNumber(state[twoCartsState.x1]!, 3)} m and cart 2 ${formatNumber(state[twoCartsState.x2]!, 3)} m from rest (positive: to the right)`;
     },
     plots: [
       {
