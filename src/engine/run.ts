@@ -173,7 +173,8 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
     ...(model.kind === 'ode' ? { solver: options.solver ?? model.solverDefaults } : {}),
     columns: run.columns,
     rows,
-    events: run.drainEvents(),
+    // The last step may reach past the end (it is not shortened to land there): its later events are not the run's.
+    events: run.drainEvents().filter((event) => event.t <= run.t),
     stats: run.stats,
     invariants,
     status: outOfTime ? 'halted' : run.status === 'running' ? 'completed' : run.status,

@@ -227,10 +227,12 @@ export class Simulation implements SimulationRun {
       }
       // A crossing may have restarted the integration right on the next switching time.
       if (!this.timeEventDue()) {
+        // Steps never shorten to land on tEnd, only on time events: a run to tEnd is then the start of
+        // the run to any later time, sample for sample, and the page (which has no end) matches it.
         const bound =
           this.nextTimeEvent < this.timeEvents.length
-            ? Math.min(this.tEnd, this.timeEvents[this.nextTimeEvent]!.time)
-            : this.tEnd;
+            ? this.timeEvents[this.nextTimeEvent]!.time
+            : Number.POSITIVE_INFINITY;
         if (!this.stepper.step(bound)) {
           // The stepper keeps its last accepted step, whose state is finite.
           this.report(this.stepper.t);

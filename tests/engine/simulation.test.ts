@@ -138,14 +138,29 @@ describe('sampling and slicing', () => {
   });
 
   it('counts steps, rejections and evaluations', () => {
+    // A step of 1/64 s is exact in binary, so 640 of them end on t = 10 itself (1000 of 0.01 s end an ulp short).
     const result = runModel(
       oscillatorModel(() => []),
       { x0: 1 },
-      { tEnd: 10, every: 1, solver: solver('rk4') },
+      { tEnd: 10, every: 1, solver: { ...solver('rk4'), dt: 1 / 64 } },
     );
-    expect(result.stats.steps).toBe(1000);
+    expect(result.stats.steps).toBe(640);
     expect(result.stats.rejected).toBe(0);
-    expect(result.stats.evaluations).toBe(4 * 1000 + 1);
+    expect(result.stats.evaluations).toBe(4 * 640 + 1);
+  });
+
+  it('a run to tEnd is the start of a longer or endless run: steps are not shortened to land on it', () => {
+    const model = oscillatorModel(() => []);
+    for (const method of ['dopri5', 'rk4'] as const) {
+      const short = runModel(model, { x0: 1 }, { tEnd: 3.3, every: 0.1, solver: solver(method) });
+      const long = runModel(model, { x0: 1 }, { tEnd: 7, every: 0.1, solver: solver(method) });
+      expect(short.rows.slice(0, -1)).toEqual(long.rows.slice(0, short.rows.length - 1));
+      // The page's run has no end; paused at 3.3 s, its state is the command line's last row, to the bit.
+      const endless = new Simulation(model, { x0: 1 }, { solver: solver(method), every: 0.1 });
+      for (let t = 0; t < 3.3; t += 0.7) endless.advanceTo(t);
+      endless.advanceTo(3.3);
+      expect([endless.t, ...endless.state, ...endless.observables]).toEqual(short.rows.at(-1));
+    }
   });
 
   it('tracks invariant drift', () => {
