@@ -21,6 +21,8 @@ test('axe finds nothing on the gallery', async ({ page }) => {
 for (const { model } of entries) {
   for (const link of [`?model=${model.id}`, `?model=${model.id}&embed=1`])
     test(`axe finds nothing on ${link}`, async ({ page }) => {
+      // axe reads the whole page, Plotly's plots included: slow on a loaded machine.
+      test.setTimeout(180_000);
       await page.goto(`./${link}`);
       await expect(page.locator('.plot .main-svg').first()).toBeVisible({ timeout: 20_000 });
       await waitForTime(page, 0);
