@@ -17,7 +17,7 @@ export default defineConfig([
   },
   { files: ['**/*.js', '**/*.mjs'], extends: [tseslint.configs.disableTypeChecked] },
   // The page and its workers run in the browser; everything else runs in Node.
-  { files: ['src/**'], languageOptions: { globals: globals.browser } },
+  { files: ['src/**', 'public/**'], languageOptions: { globals: globals.browser } },
   {
     files: ['src/cli/**', 'src/**/*.test.ts', 'scripts/**', 'bench/**', 'tests/**', '*.config.*'],
     languageOptions: { globals: globals.node },

@@ -38,6 +38,8 @@ function contentSecurityPolicy(): Plugin {
         attrs: { 'http-equiv': 'Content-Security-Policy', content: CONTENT_SECURITY_POLICY },
         injectTo: 'head-prepend',
       },
+      // A classic script (public/boot.js), which runs where modules cannot: from a file.
+      { tag: 'script', attrs: { src: './boot.js' }, injectTo: 'body' },
     ],
     generateBundle() {
       this.emitFile({

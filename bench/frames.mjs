@@ -21,8 +21,12 @@ function watchFrames() {
   ).observe({
     entryTypes: ['longtask'],
   });
+  // The first frame whose time readout is past 0: the canvas shows the run moving (ms since navigation).
+  window.benchFirstMotion = null;
   const count = () => {
     window.benchFrames++;
+    if (window.benchFirstMotion === null && Number(document.querySelector('[data-testid="sim-time"]')?.textContent) > 0)
+      window.benchFirstMotion = performance.now();
     requestAnimationFrame(count);
   };
   requestAnimationFrame(count);
@@ -75,9 +79,15 @@ await withBuiltSite(
   async (browser) => {
     const idle = await openWarm(browser, '', null);
     const baseline = (await measure(idle, 3000)).fps;
+    // The gallery's first paint is the baseline of a page's first moving frame: what loading costs at all here.
+    const galleryPaint = await idle.evaluate(
+      () => performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? Number.NaN,
+    );
     await idle.close();
-    console.log(`  idle gallery page: ${baseline.toFixed(1)} fps (the baseline)`);
-    for (const { title, query, ready, ms } of PAGES) {
+    console.log(
+      `  idle gallery page: ${baseline.toFixed(1)} fps, first paint ${galleryPaint.toFixed(0)} ms (the baselines)`,
+    );
+    for (const { title, query, ready, ms } of process.env.FRAMES_MODELS ? [] : PAGES) {
       const page = await openWarm(browser, query, ready);
       const { fps, longTasks, simRate } = await measure(page, ms);
       const longest = longTasks.length > 0 ? `, longest ${Math.max(...longTasks).toFixed(0)} ms` : '';
@@ -93,16 +103,19 @@ await withBuiltSite(
       links.map((link) => link.dataset.testid.slice(6)),
     );
     await gallery.close();
-    for (const id of ids) {
+    const wanted = process.env.FRAMES_MODELS?.split(',');
+    for (const id of ids.filter((model) => !wanted || wanted.includes(model))) {
       const page = await openWarm(browser, `?model=${id}&speed=1`, null);
+      await page.waitForFunction(() => window.benchFirstMotion !== null, null, { timeout: 30_000 });
+      const firstMotion = await page.evaluate(() => window.benchFirstMotion);
       const { fps, longTasks, simRate } = await measure(page, 2000);
       console.log(
-        `  ${id}, speed 1: ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle; ${longTasks.length} long tasks; ${simRate.toFixed(2)} simulated s per s`,
+        `  ${id}, speed 1: ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle; ${longTasks.length} long tasks; ${simRate.toFixed(2)} simulated s per s; first moving frame ${firstMotion.toFixed(0)} ms = ${(firstMotion / galleryPaint).toFixed(1)}× the gallery's first paint`,
       );
       await page.close();
     }
     const cores = await (await browser.newPage()).evaluate(() => navigator.hardwareConcurrency);
-    if (cores >= 2) {
+    if (cores >= 2 && !process.env.FRAMES_MODELS) {
       const page = await openWarm(browser, '?model=kuramoto&N=2000&play=0', 'sweep');
       await page.getByTestId('sweep').locator('summary').click();
       await page.getByTestId('sweep-t_end').fill('100');

@@ -84,8 +84,8 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   syncUrl(lab, share);
   bindKeys(lab);
 
-  // Start once Plotly is parsed, so that its one long task falls before the run, not during it.
-  await plots.ready.catch(() => lab.report(['the plots could not load; the simulation runs without them']));
+  // The run and the canvas start at once; each plot joins once Plotly has loaded, one per idle task.
   lab.start();
+  void plots.ready.catch(() => lab.report(['the plots could not load; the simulation runs without them']));
   return lab;
 }

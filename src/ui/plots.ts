@@ -305,18 +305,6 @@ export class PlotPanel {
     }
   }
 
-  /**
-   * Creates every plot, empty, one task each: creating a Plotly plot costs several times what
-   * redrawing it does, so the page does it before the run starts.
-   */
-  async createAll(data: PlotData): Promise<void> {
-    await this.ready;
-    for (const spec of this.specs) {
-      await this.draw(spec, data);
-      await new Promise((resolve) => setTimeout(resolve, 0));
-    }
-  }
-
   /** Frees every plot's Plotly state; nothing is drawn after this. */
   dispose(): void {
     this.stale.clear();

@@ -13,7 +13,7 @@ function whenIdle(work: () => void): void {
 
 export interface PlotsPanel {
   readonly element: HTMLElement;
-  /** Resolves once every plot exists (empty): the run starts after it, so Plotly's long parse falls before. */
+  /** Resolves once Plotly has loaded: from then on the plots are drawn, the stale ones first; rejects if it cannot load. */
   readonly ready: Promise<void>;
 }
 
@@ -57,5 +57,5 @@ export function plotsPanel(lab: Lab, specs: readonly PlotSpec[]): PlotsPanel {
       void plots.drawNext(data());
     });
   });
-  return { element, ready: plots.createAll(data()) };
+  return { element, ready: plots.ready };
 }
