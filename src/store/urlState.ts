@@ -1,5 +1,5 @@
 import type { Model, ModelInfo, ParamValues, SolverSettings } from '../core/model';
-import { ParamError, defaultParams, findSpec, parseParam, shortValue } from '../core/params';
+import { ParamError, applyPreset, defaultParams, findSpec, parseParam, shortValue } from '../core/params';
 import { solverSpecs, speedSpec } from '../core/solverSettings';
 
 /** The page's slow state; the query string holds all of it, so a link reproduces a run exactly. */
@@ -77,7 +77,17 @@ export function parseQuery(
   for (const message of twice.values()) errors.push(message);
 
   const base = initialLabState(model);
-  const params: ParamValues = { ...base.params };
+  // A preset is the starting point (the instructor's link `?model=pendulum&preset=damped`); the
+  // link's own values go over it.
+  const presetName = twice.has('preset') ? null : query.get('preset');
+  const preset = presetName === null ? undefined : model.presets.find((p) => p.name === presetName);
+  if (presetName !== null && !preset)
+    errors.push(
+      model.presets.length === 0
+        ? `preset=${shortValue(presetName)} does not apply: ${model.id} has no presets`
+        : `unknown preset '${shortValue(presetName)}' for ${model.id} (ignored): presets are ${model.presets.map((p) => p.name).join(', ')}`,
+    );
+  const params: ParamValues = preset ? applyPreset(model.params, preset) : { ...base.params };
   const solver: SolverSettings | null = base.solver ? { ...base.solver } : null;
   let speed = base.speed;
   let playing = base.playing;

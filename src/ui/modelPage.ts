@@ -10,6 +10,7 @@ import type { ViewContext } from './modelView';
 import { closedFormPlots } from './plots';
 import { plotsPanel } from './plotsPanel';
 import { readoutsPanel } from './readouts';
+import { resetAllButton } from './resetAll';
 import { solverPanel } from './solverPanel';
 import { stagePanel } from './stagePanel';
 import { strings } from './strings';
@@ -70,6 +71,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
       h(
         'aside',
         { class: 'controls', 'aria-label': 'Controls' },
+        resetAllButton(lab),
         ...controlsPanel(lab, view),
         solverPanel(lab),
         readoutsPanel(lab),

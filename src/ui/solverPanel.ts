@@ -15,6 +15,10 @@ export function solverPanel(lab: Lab): HTMLElement | null {
   const controls = solverSpecs.map(
     (spec) => [spec.name, new ParamControl(spec, initial[spec.name as keyof SolverSettings], sink, 'solver')] as const,
   );
+  // A reset drops what was typed and not entered, and shows the settings the run goes on with.
+  lab.on('reset', (state) => {
+    for (const [name, control] of controls) control.show(state.solver![name as keyof SolverSettings]);
+  });
   // Settings the chosen method does not use are greyed out, as the method table says.
   lab.watch((state) => {
     const method = state.solver?.method;

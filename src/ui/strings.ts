@@ -6,6 +6,10 @@
 export const strings = {
   brand: 'SimLab',
   shareLink: 'Link to this run',
+  resetAll: {
+    label: 'Reset all',
+    title: 'Every parameter, the solver and the speed back to the defaults, and start again from t = 0',
+  },
 
   /** Layout, presentation mode, themes, fullscreen. */
   presentation: {},

@@ -1,3 +1,4 @@
+import { initialLabState } from '../store/urlState';
 import { h } from './dom';
 import type { Lab } from './lab';
 import { onReadoutTick, setText } from './readouts';
@@ -29,7 +30,9 @@ export function transportPanel(lab: Lab): HTMLElement {
   const workerStatus = h('span', { 'data-testid': 'worker-status', class: 'clock' });
   const status = h('div', { 'data-testid': 'status', role: 'status', class: 'status' });
 
-  for (const value of [...new Set([...SPEEDS, lab.store.get().speed])].sort((a, b) => a - b))
+  // The link's speed and the model's own (which "Reset all" goes back to) are always offered.
+  const offered = new Set([...SPEEDS, lab.store.get().speed, initialLabState(lab.model).speed]);
+  for (const value of [...offered].sort((a, b) => a - b))
     speedSelect.append(
       h('option', { value: speedValue(value), text: value === Number.POSITIVE_INFINITY ? 'max' : `${value}×` }),
     );
@@ -40,6 +43,7 @@ export function transportPanel(lab: Lab): HTMLElement {
   lab.listen(playButton, 'click', () => lab.togglePlaying());
   lab.listen(stepButton, 'click', () => lab.step());
   lab.listen(resetButton, 'click', () => lab.reset());
+  lab.on('reset', (state) => (speedSelect.value = speedValue(state.speed)));
 
   const showPlaying = (playing: boolean) => {
     const stopped = lab.stopReason;

@@ -118,6 +118,25 @@ describe('URL state', () => {
     expect(parseQuery(`?model=${huge}`, findModel).errors[0]!.length).toBeLessThan(300);
   });
 
+  it('starts from a preset, with the link’s own values over it', () => {
+    const { state, errors } = parseQuery('?model=pendulum&preset=resonance&A=0.3', findModel);
+    expect(errors).toEqual([]);
+    expect(state!.params).toMatchObject({ alpha: 0.2, Omega: 3.1, theta0: 0, A: 0.3 });
+    // What the preset leaves alone keeps its default.
+    expect(state!.params.L).toBe(parseQuery('?model=pendulum', findModel).state!.params.L);
+  });
+
+  it('refuses an unknown preset, naming the ones there are, and keeps the defaults', () => {
+    const { state, errors } = parseQuery('?model=pendulum&preset=wild&theta0=1', findModel);
+    expect(errors).toEqual([
+      expect.stringMatching(/^unknown preset 'wild' for pendulum \(ignored\): presets are small-swing, large-swing, /),
+    ]);
+    expect(state!.params.theta0).toBe(1);
+    expect(parseQuery('?model=pendulum&preset=damped&preset=wild', findModel).errors).toEqual([
+      expect.stringContaining("preset is given 2 times ('damped', 'wild')"),
+    ]);
+  });
+
   it('shows the gallery without a model', () => {
     expect(parseQuery('', findModel)).toEqual({ state: null, errors: [] });
   });

@@ -1,0 +1,47 @@
+import { expect, simTime, test, waitForTime } from './fixtures';
+
+test('the run and the canvas start before Plotly has loaded; the plots join once it has', async ({ page }) => {
+  let release: () => void = () => undefined;
+  const held = new Promise<void>((resolve) => (release = resolve));
+  // Plotly's chunk is held back until the run has moved: a page that waited for its plots would not move.
+  await page.route(/plotly[^/]*\.js$/, async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.goto('./?model=pendulum');
+  await waitForTime(page, 0.5);
+  await expect(page.locator('.js-plotly-plot')).toHaveCount(0);
+  release();
+  await expect(page.getByTestId('plot-angle').locator('.main-svg').first()).toBeVisible();
+  expect(await simTime(page)).toBeGreaterThan(0.5);
+});
+
+test('a link may start from a preset, with its own values over it', async ({ page }) => {
+  await page.goto('./?model=pendulum&preset=resonance&A=0.3');
+  await expect(page.getByTestId('param-Omega')).toHaveValue('3.1');
+  await expect(page.getByTestId('param-A')).toHaveValue('0.3');
+  await expect(page.getByTestId('error')).toBeHidden();
+  // The address bar then holds every value, so the link stands without the preset.
+  await expect(page).toHaveURL(/Omega=3.1/);
+  await expect(page).not.toHaveURL(/preset=/);
+});
+
+test('an unknown preset in the link is refused, naming the ones there are', async ({ page }) => {
+  await page.goto('./?model=pendulum&preset=wild');
+  await expect(page.getByTestId('error')).toContainText("unknown preset 'wild' for pendulum (ignored): presets are");
+  await waitForTime(page, 0.2);
+});
+
+test('Reset all puts every parameter, the solver and the speed back to the defaults', async ({ page }) => {
+  await page.goto('./?model=pendulum&theta0=2&alpha=0.7&ode.method=rk4&ode.dt=0.002&speed=5');
+  await waitForTime(page, 0.5);
+  await page.getByTestId('reset-all').click();
+  await expect(page.getByTestId('param-theta0')).toHaveValue('1');
+  await expect(page.getByTestId('param-alpha')).toHaveValue('0');
+  await expect(page.getByTestId('solver-method')).toHaveValue('dop853');
+  await expect(page.getByTestId('speed')).toHaveValue('1');
+  await expect(page).toHaveURL(/theta0=1&/);
+  await expect(page).toHaveURL(/ode.method=dop853/);
+  await expect(page).toHaveURL(/speed=1&/);
+  await waitForTime(page, 0.1);
+});
