@@ -144,6 +144,12 @@ export interface RunDefaults {
   readonly every: number;
   /** The page's starting playback speed (simulated seconds per second), when 1 is too slow to see. */
   readonly speed?: number;
+  /**
+   * The preset a page opens with when its link names no parameter and no preset, where the
+   * defaults show little (a building at rest): the first thing a reader sees moves. The command
+   * line and "Reset all" keep the defaults.
+   */
+  readonly opening?: string;
 }
 
 /** What a model's analysis may hold: named figures, printed in the command line's JSON. */

@@ -79,7 +79,10 @@ export function parseQuery(
   const base = initialLabState(model);
   // A preset is the starting point (the instructor's link `?model=pendulum&preset=damped`); the
   // link's own values go over it.
-  const presetName = twice.has('preset') ? null : query.get('preset');
+  const namesParameter = [...query.keys()].some((key) => !RESERVED_KEYS.includes(key));
+  const presetName = twice.has('preset')
+    ? null
+    : (query.get('preset') ?? (namesParameter ? null : (model.defaults.opening ?? null)));
   const preset = presetName === null ? undefined : model.presets.find((p) => p.name === presetName);
   if (presetName !== null && !preset)
     errors.push(

@@ -108,6 +108,8 @@ export interface RangeOptions {
    * than this are drawn as a flat line instead of magnifying their round-off.
    */
   readonly minSpan?: number;
+  /** The smallest span shown as a share of the values' magnitude (round-off is flat below it; default 1e-6). */
+  readonly relativeSpan?: number;
   /** Room on each side, as a fraction of the span. */
   readonly pad?: number;
   /** Where a span too small grows: around the values (the default), or up from the lowest (a time axis). */
@@ -155,7 +157,7 @@ export function axisRange(series: readonly ArrayLike<number>[], options: RangeOp
         : magnitude === 0
           ? ZERO_SPAN
           : ABSOLUTE_RESOLUTION;
-  const minHalf = Math.max(floor / 2, (RELATIVE_RESOLUTION / 2) * magnitude);
+  const minHalf = Math.max(floor / 2, ((options.relativeSpan ?? RELATIVE_RESOLUTION) / 2) * magnitude);
   let middle = lo / 2 + hi / 2;
   let half = hi / 2 - lo / 2;
   if (half < minHalf) {
@@ -189,6 +191,11 @@ export interface PlotData<P = ParamValues> {
 const MAX_EVENT_POINTS = 30000;
 /** Room around an event scatter's points, as a fraction of their span (Plotly's own padding for markers). */
 const POINT_PAD = 0.05;
+/**
+ * An event scatter spans at least 2 % of its points' magnitude: a periodic orbit's Poincaré points
+ * agree to the integration's accuracy, and magnified they would look like a cloud (chaos).
+ */
+const POINT_RELATIVE_SPAN = 0.02;
 /** Room above and below a line, as a fraction of its span, so it does not run along the frame. */
 const LINE_PAD = 0.04;
 /** The smallest span of a time axis, in seconds (a run's first frames are shown over its first second). */
@@ -252,7 +259,9 @@ export class PlotPanel {
       container.append(figure);
       this.elements.set(spec.id, element);
       if (spec.kind === 'events') {
-        const store = new PointStore(MAX_EVENT_POINTS, (values) => axisRange([values], { pad: POINT_PAD }));
+        const store = new PointStore(MAX_EVENT_POINTS, (values) =>
+          axisRange([values], { pad: POINT_PAD, relativeSpan: POINT_RELATIVE_SPAN }),
+        );
         this.clouds.set(spec.id, { store, layer: new PointLayer(element, store, theme.series[0]!), drawn: null });
       }
     }

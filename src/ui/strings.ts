@@ -11,6 +11,36 @@ export const strings = {
     title: 'Every parameter, the solver and the speed back to the defaults, and start again from t = 0',
   },
 
+  /** The sweep panel: a statistic of an observable against a parameter, over a pool of workers. */
+  sweep: {
+    run: 'Run sweep',
+    cancel: 'Cancel sweep',
+    cancelled: 'Sweep cancelled.',
+    hint: 'Runs the current settings at evenly spaced values of the parameter, spread over the workers, and takes the statistic of the observable over every sample of the second half of each run: the mean, the root mean square, the largest or the smallest value.',
+    vary: 'vary',
+    statistic: 'statistic',
+    of: 'of',
+    values: 'values',
+    runLength: 'run length',
+    workers: 'workers',
+    from: (name: string) => `${name} from`,
+    upTo: (name: string) => `${name} up to`,
+    summary: (quantity: string, parameter: string) => `Sweep: ${quantity} against ${parameter}, in parallel`,
+    title: (quantity: string, parameter: string) => `Sweep: ${quantity} against ${parameter}`,
+    emptyRange: (name: string) => `${name} up to must be above ${name} from`,
+    tooFewSamples: (stat: string, tEnd: number, every: number, samples: number) =>
+      `The ${stat} over the second half of a ${tEnd} s run, sampled every ${every} s, holds ${samples} sample${samples === 1 ? '' : 's'}: it needs at least 2. Make the run length at least ${4 * every} s.`,
+    progress: (done: number, total: number) => `${done} of ${total} runs…`,
+    finished: (count: number, tEnd: number, workers: number, seconds: number) =>
+      `${count} runs of t = ${tEnd} s on ${workers} worker${workers > 1 ? 's' : ''}: ${seconds.toFixed(2)} s.`,
+    failed: (reason: string) => `The sweep failed: ${reason}`,
+    trouble: (runs: number, of: number, kind: string, parameter: string, value: string, message: string | null) =>
+      `${runs} of ${of} runs ${kind}; the first, ${parameter} = ${value}: ${message}`,
+    noSample: 'no sample in the window',
+    emptyPlot: 'Open “Sweep” above the plots<br>and run it',
+    haltedEarly: 'halted early (part of the window)',
+  },
+
   /** Layout, presentation mode, themes, fullscreen. */
   presentation: {},
 

@@ -13,6 +13,7 @@ import { formatNumber, h } from './dom';
 import type { Lab } from './lab';
 import type { PlotSpec } from './plots';
 import type { Theme } from './theme';
+import { strings } from './strings';
 
 /** A model's settings for the sweep panel: what it varies and measures by default, and what it adds to the result. */
 export interface SweepHook<P = ParamValues> {
@@ -79,7 +80,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
   const status = h('p', { class: 'sweep-status', 'data-testid': 'sweep-status', role: 'status' });
   const error = h('p', { class: 'sweep-error', role: 'alert', 'data-testid': 'sweep-error', hidden: true });
   const progress = h('progress', { 'data-testid': 'sweep-progress', max: 1, value: 0 });
-  const start = h('button', { 'data-testid': 'sweep-run', text: 'Run sweep' });
+  const start = h('button', { 'data-testid': 'sweep-run', text: strings.sweep.run });
   const summary = h('summary');
   const controlsBox = h('div', { class: 'sweep-controls' });
   const showError = (message: string) => {
@@ -102,13 +103,13 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     return [
       {
         name: `${spec.name}_min`,
-        label: `${spec.name} from`,
+        label: strings.sweep.from(spec.name),
         default: (isDefault ? hook.from : undefined) ?? spec.min ?? 0,
         ...range,
       },
       {
         name: `${spec.name}_max`,
-        label: `${spec.name} up to`,
+        label: strings.sweep.upTo(spec.name),
         default: (isDefault ? hook.to : undefined) ?? spec.max ?? 1,
         ...range,
       },
@@ -117,7 +118,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
   const fixedSpecs: ParamSpec[] = [
     {
       name: 'parameter',
-      label: 'vary',
+      label: strings.sweep.vary,
       unit: '',
       kind: 'choice',
       choices: varied.map((spec) => spec.name),
@@ -125,7 +126,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     },
     {
       name: 'stat',
-      label: 'statistic',
+      label: strings.sweep.statistic,
       unit: '',
       kind: 'choice',
       choices: SWEEP_STATS,
@@ -133,23 +134,31 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     },
     {
       name: 'observable',
-      label: 'of',
+      label: strings.sweep.of,
       unit: '',
       kind: 'choice',
       choices: sweepQuantities(model),
       default: hook.observable,
     },
-    { name: 'count', label: 'values', unit: '', kind: 'integer', min: 2, max: 200, default: hook.count ?? 20 },
+    {
+      name: 'count',
+      label: strings.sweep.values,
+      unit: '',
+      kind: 'integer',
+      min: 2,
+      max: 200,
+      default: hook.count ?? 20,
+    },
     {
       name: 't_end',
-      label: 'run length',
+      label: strings.sweep.runLength,
       unit: 's',
       kind: 'number',
       min: 1,
       max: 10000,
       default: hook.tEnd ?? model.defaults.tEnd,
     },
-    { name: 'workers', label: 'workers', unit: '', kind: 'integer', min: 1, max: cores, default: cores },
+    { name: 'workers', label: strings.sweep.workers, unit: '', kind: 'integer', min: 1, max: cores, default: cores },
   ];
   const settings: ParamValues = {};
   const chosenStat = () => settings.stat as SweepStat;
@@ -163,7 +172,10 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     controlsBox.replaceChildren(
       ...specs.map((spec) => new ParamControl(spec, settings[spec.name]!, sink, 'sweep').element),
     );
-    summary.textContent = `Sweep: ${statLabel(chosenStat(), String(settings.observable))} against ${parameterSpec().name}, in parallel`;
+    summary.textContent = strings.sweep.summary(
+      statLabel(chosenStat(), String(settings.observable)),
+      parameterSpec().name,
+    );
   }
   layOut();
 
@@ -176,14 +188,14 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
   const finish = (text: string) => {
     pool?.cancel();
     pool = null;
-    start.textContent = 'Run sweep';
+    start.textContent = strings.sweep.run;
     status.textContent = text;
   };
   lab.listen(start, 'click', () => {
-    if (pool) return finish('Sweep cancelled.');
+    if (pool) return finish(strings.sweep.cancelled);
     const spec = parameterSpec();
     const [from, to] = rangeOf(spec).map(Number) as [number, number];
-    if (!(to > from)) return showError(`${spec.name} up to must be above ${spec.name} from`);
+    if (!(to > from)) return showError(strings.sweep.emptyRange(spec.name));
     const count = Number(settings.count);
     const tEnd = Number(settings.t_end);
     const workers = Number(settings.workers);
@@ -191,10 +203,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     const stat = chosenStat();
     const every = hook.every ?? model.defaults.every;
     const samples = samplesInWindow(tEnd / 2, tEnd, every);
-    if (samples < 2)
-      return showError(
-        `The ${stat} over the second half of a ${tEnd} s run, sampled every ${every} s, holds ${samples} sample${samples === 1 ? '' : 's'}: it needs at least 2. Make the run length at least ${4 * every} s.`,
-      );
+    if (samples < 2) return showError(strings.sweep.tooFewSamples(stat, tEnd, every, samples));
     const params = lab.params;
     const values = Array.from({ length: count }, (_, i) => {
       const value = from + ((to - from) * i) / (count - 1);
@@ -215,32 +224,30 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     const started = performance.now();
     const running = new SweepPool(workers, browserSweepWorker);
     pool = running;
-    start.textContent = 'Cancel sweep';
+    start.textContent = strings.sweep.cancel;
     progress.value = 0;
     error.hidden = true;
-    status.textContent = `0 of ${count} runs…`;
+    status.textContent = strings.sweep.progress(0, count);
     lab.invalidatePlots();
     running
       .run(jobs, ({ done, total, outcomes }) => {
         run.outcomes = outcomes;
         progress.value = done / total;
-        status.textContent = `${done} of ${total} runs…`;
+        status.textContent = strings.sweep.progress(done, total);
         reportTrouble(run);
         lab.invalidatePlots();
       })
       .then(() => {
         if (pool !== running) return;
         const seconds = (performance.now() - started) / 1000;
-        finish(
-          `${count} runs of t = ${tEnd} s on ${workers} worker${workers > 1 ? 's' : ''}: ${seconds.toFixed(2)} s.`,
-        );
+        finish(strings.sweep.finished(count, tEnd, workers, seconds));
         status.dataset.seconds = String(seconds);
         reportTrouble(run);
       })
       .catch((failure: unknown) => {
         if (pool !== running) return;
         finish('');
-        showError(`The sweep failed: ${failure instanceof Error ? failure.message : String(failure)}`);
+        showError(strings.sweep.failed(failure instanceof Error ? failure.message : String(failure)));
       });
   });
 
@@ -254,7 +261,14 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
       if (indices.length === 0) return [];
       const i = indices[0]!;
       return [
-        `${indices.length} of ${run.values.length} runs ${kind}; the first, ${run.parameter} = ${formatNumber(run.values[i]!, 4)}: ${run.outcomes[i]!.message}`,
+        strings.sweep.trouble(
+          indices.length,
+          run.values.length,
+          kind,
+          run.parameter,
+          formatNumber(run.values[i]!, 4),
+          run.outcomes[i]!.message,
+        ),
       ];
     });
     if (parts.length > 0) showError(parts.join(' '));
@@ -266,7 +280,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     summary,
     h('p', {
       class: 'hint',
-      text: 'Runs the current settings at evenly spaced values of the parameter, spread over the workers, and takes the statistic of the observable over every sample of the second half of each run: the mean, the root mean square, the largest or the smallest value.',
+      text: strings.sweep.hint,
     }),
     controlsBox,
     h('div', { class: 'sweep-actions' }, start, progress, status),
@@ -283,7 +297,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
   const plot: PlotSpec = {
     kind: 'custom',
     get title() {
-      return `Sweep: ${shownLabel()} against ${result?.parameter ?? parameterSpec().name}`;
+      return strings.sweep.title(shownLabel(), result?.parameter ?? parameterSpec().name);
     },
     get xLabel() {
       return axisName(result?.parameter ?? parameterSpec().name);
@@ -322,7 +336,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
           text: '✕',
           showarrow: false,
           font: { color: lab.theme.danger, size: 14 },
-          hovertext: `${outcome.status}: ${outcome.message ?? 'no sample in the window'}`,
+          hovertext: `${outcome.status}: ${outcome.message ?? strings.sweep.noSample}`,
         })),
         ...hook.layout?.(result, lab.theme),
       };
@@ -336,7 +350,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
             mode: 'text',
             x: [(from + to) / 2],
             y: [0.5],
-            text: ['Open “Sweep” above the plots<br>and run it'],
+            text: [strings.sweep.emptyPlot],
             textfont: { size: 16, color: lab.theme.muted },
             hoverinfo: 'skip',
             showlegend: false,
@@ -377,7 +391,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
               {
                 type: 'scatter',
                 mode: 'markers',
-                name: 'halted early (part of the window)',
+                name: strings.sweep.haltedEarly,
                 ...points(partial),
                 text: partial.map(([, outcome]) => outcome.message ?? ''),
                 marker: { color: accent, size: 9, symbol: 'circle-open', line: { width: 2 } },

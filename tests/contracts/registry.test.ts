@@ -92,6 +92,11 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
     expect(() => checkParamNames(model)).not.toThrow();
   });
 
+  it('opens, if it names one, with a preset it has', () => {
+    if (model.defaults.opening !== undefined)
+      expect(model.presets.map((preset) => preset.name)).toContain(model.defaults.opening);
+  });
+
   it('has defaults and presets that pass validation and checkParams', () => {
     for (const preset of model.presets)
       for (const name of Object.keys(preset.values))

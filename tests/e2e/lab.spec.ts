@@ -26,7 +26,7 @@ test('the canvas animates while playing', async ({ page }) => {
 });
 
 test('a slider changes the simulation and the URL, and a reload restores it', async ({ page }) => {
-  await page.goto('./?model=pulley-chaos');
+  await page.goto('./?model=pulley-chaos&speed=1');
   await waitForTime(page, 1);
   const field = page.getByTestId('param-omega');
   await field.fill('2.5');

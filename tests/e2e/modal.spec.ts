@@ -50,7 +50,7 @@ test('building: the frequency response has the four frequencies and the drive’
 });
 
 test('building: dragging the roof sets x1_0, undoing the drawing’s magnification', async ({ page }) => {
-  await page.goto('./?model=building&play=0');
+  await page.goto('./?model=building&ground=none&play=0');
   await expect(page.getByTestId('stage')).toHaveAttribute('data-world', /scale/);
   await expect.poll(() => page.getByTestId('sim-time').textContent()).not.toBe('');
   // At rest and unshaken, displacements are drawn ×20: the roof slab at height 12 m moved 1 m is 5 cm.

@@ -12,7 +12,8 @@ test('the run and the canvas start before Plotly has loaded; the plots join once
   await waitForTime(page, 0.5);
   await expect(page.locator('.js-plotly-plot')).toHaveCount(0);
   release();
-  await expect(page.getByTestId('plot-angle').locator('.main-svg').first()).toBeVisible();
+  // Plotly's parse is the page's one long task: slow on a loaded machine.
+  await expect(page.getByTestId('plot-angle').locator('.main-svg').first()).toBeVisible({ timeout: 30_000 });
   expect(await simTime(page)).toBeGreaterThan(0.5);
 });
 

@@ -97,7 +97,7 @@ describe('URL state', () => {
       "speed is given 2 times ('2', '4'): give it once; the default is used",
     ]);
     expect(state!.params).toMatchObject({ omega: 1, x1: 1 });
-    expect(state!.speed).toBe(1);
+    expect(state!.speed).toBe(initialLabState(pulleyChaos).speed);
   });
 
   it('refuses a repeated model, naming both, and shows the gallery', () => {
@@ -135,6 +135,18 @@ describe('URL state', () => {
     expect(parseQuery('?model=pendulum&preset=damped&preset=wild', findModel).errors).toEqual([
       expect.stringContaining("preset is given 2 times ('damped', 'wild')"),
     ]);
+  });
+
+  it('opens with the model’s opening preset when the link names no parameter and no preset', () => {
+    const building = findModel('building')!;
+    const opening = building.presets.find((preset) => preset.name === building.defaults.opening)!;
+    expect(parseQuery('?model=building&speed=1', findModel).state!.params).toMatchObject(opening.values);
+    // A link that names any parameter, or another preset, is taken as it is.
+    expect(parseQuery('?model=building&zeta=0', findModel).state!.params.ground).toBe('none');
+    expect(parseQuery('?model=building&preset=roof-pulled', findModel).state!.params).toMatchObject({
+      ground: 'none',
+      x1_0: 0.05,
+    });
   });
 
   it('shows the gallery without a model', () => {

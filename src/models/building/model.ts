@@ -139,7 +139,8 @@ export const building: OdeModel<BuildingParams, BuildingAnalysis> = {
   eventNames: [],
   // 40 s: a sweep's window (its second half) then starts after the start-up transient has died
   // down (e^{−ζω₁t} ≈ 0.01 at ζ = 2 %), so the largest x1 there is the steady amplitude.
-  defaults: { tEnd: 40, every: 0.01, speed: 0.25 },
+  // At rest by default: the page opens with the ground shaking at the first resonance.
+  defaults: { tEnd: 40, every: 0.01, speed: 0.25, opening: 'resonance-1' },
   solverDefaults: { method: 'dop853', rtol: 1e-11, atol: 1e-12, dt: 0.0005 },
   create(p) {
     const { M, B, K } = buildingSystem(p);

@@ -138,7 +138,8 @@ export const kuramoto: OdeModel<KuramotoParams, KuramotoAnalysis> = {
   observableNames: ['r', 'psi'],
   invariants: [],
   eventNames: [],
-  defaults: { tEnd: 100, every: 0.1, speed: 5 },
+  // The defaults sit at Kc, where r only fluctuates: the page opens above it, where a cluster locks.
+  defaults: { tEnd: 100, every: 0.1, speed: 5, opening: 'locking' },
   solverDefaults: { method: 'rk4', rtol: 1e-6, atol: 1e-8, dt: 0.05 },
   checkParams(p) {
     const { N: n, k_neighbors: k } = p;

@@ -98,7 +98,8 @@ export const powerGrid: OdeModel<GridParams, GridAnalysis> = {
     { observable: 'E', conservedWhen: (p) => p.D1 === 0 && p.D2 === 0 && (!hasFault(p) || p.fault_factor === 1) },
   ],
   eventNames: ['fault', 'clear'],
-  defaults: { tEnd: 30, every: 0.02 },
+  // The fault is at 5 s: at 2× it comes within 2.5 s of opening, and a swing takes about 3 s to watch.
+  defaults: { tEnd: 30, every: 0.02, speed: 2 },
   solverDefaults: { method: 'dop853', rtol: 1e-10, atol: 1e-12, dt: 0.001 },
   checkParams(p) {
     const { n } = p;

@@ -65,7 +65,8 @@ export const pulleyChaos: OdeModel<PulleyParams, PulleyAnalysis> = {
   observableNames: ['H'],
   invariants: [{ observable: 'H' }],
   eventNames: ['poincare'],
-  defaults: { tEnd: 100, every: 0.05 },
+  // A Poincaré point comes about every 3 s of simulated time: at 5× the map fills within seconds.
+  defaults: { tEnd: 100, every: 0.05, speed: 5 },
   solverDefaults: { method: 'dop853', rtol: 1e-11, atol: 1e-12, dt: 0.001 },
   create(p) {
     const omega2 = p.omega ** 2;
