@@ -1,11 +1,12 @@
 import { h } from './dom';
 import type { Lab } from './lab';
+import { strings } from './strings';
 
 /** The lab's messages for the reader (a refused value, a failed worker), dismissable. */
 export function alertPanel(lab: Lab): HTMLElement {
   const alert = h('div', { role: 'alert', 'data-testid': 'error', class: 'alert', hidden: true });
   const text = h('div', { class: 'messages' });
-  const dismiss = h('button', { class: 'dismiss', 'aria-label': 'Dismiss message', text: '×' });
+  const dismiss = h('button', { class: 'dismiss', 'aria-label': strings.dismissMessage, text: '×' });
   alert.append(text, dismiss);
   lab.listen(dismiss, 'click', () => (alert.hidden = true));
   lab.on('messages', (messages) => {

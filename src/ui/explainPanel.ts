@@ -2,6 +2,7 @@ import katex from 'katex';
 import { h } from './dom';
 import type { Lab } from './lab';
 import type { ModelView } from './modelView';
+import { strings } from './strings';
 
 /** The markup a view's notes may use; any other element is dropped and its text kept. */
 const NOTE_TAGS = new Set(['h3', 'p', 'ul', 'li', 'b', 'i', 'sub', 'sup', 'br']);
@@ -27,7 +28,7 @@ export function explainPanel(lab: Lab, view: ModelView): HTMLElement {
   };
   write();
   lab.on('restart', write);
-  return h('section', { class: 'explain' }, h('h2', { text: 'Equations' }), equations, notes);
+  return h('section', { class: 'explain' }, h('h2', { text: strings.equations }), equations, notes);
 }
 
 /**

@@ -88,6 +88,6 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
 
   // The run and the canvas start at once; each plot joins once Plotly has loaded, one per idle task.
   lab.start();
-  void plots.ready.catch(() => lab.report(['the plots could not load; the simulation runs without them']));
+  void plots.ready.catch(() => lab.report([strings.plotsUnavailable]));
   return lab;
 }

@@ -3,6 +3,7 @@ import { solverSettingApplies, solverSpecs } from '../core/solverSettings';
 import { ParamControl } from './controls';
 import { h } from './dom';
 import type { Lab } from './lab';
+import { strings } from './strings';
 
 /** Method and tolerances, for models solved by the shared steppers; null for models with their own. */
 export function solverPanel(lab: Lab): HTMLElement | null {
@@ -28,7 +29,7 @@ export function solverPanel(lab: Lab): HTMLElement | null {
   return h(
     'fieldset',
     { class: 'group solver' },
-    h('legend', { text: 'Solver' }),
+    h('legend', { text: strings.solver }),
     ...controls.map(([, control]) => control.element),
   );
 }

@@ -6,6 +6,10 @@
 export const strings = {
   brand: 'SimLab',
   shareLink: 'Link to this run',
+  dismissMessage: 'Dismiss message',
+  equations: 'Equations',
+  solver: 'Solver',
+  plotsUnavailable: 'the plots could not load; the simulation runs without them',
   resetAll: {
     label: 'Reset all',
     title: 'Every parameter, the solver and the speed back to the defaults, and start again from t = 0',
