@@ -96,9 +96,9 @@ describe('axisRange', () => {
   });
 
   it('spans at least the share of the values asked for: a periodic orbit’s Poincaré points stay one dot', () => {
-    // Points that agree to 1e-9 (the integration's accuracy), around 1.3: shown over 2 % of 1.3.
+    // Points that agree to 1e-9 (the integration's accuracy), around 1.3: shown over 2 % of the largest.
     const [lo, hi] = axisRange([[1.3, 1.3 + 1e-9, 1.3 - 1e-9]], { relativeSpan: 0.02 });
-    expect(hi - lo).toBeCloseTo(0.026, 12);
+    expect(hi - lo).toBeCloseTo(0.02 * (1.3 + 1e-9), 14);
     expect(lo).toBeLessThan(1.3 - 1e-9);
     // A spread wider than that is shown as it is.
     expect(axisRange([[1, 2]], { relativeSpan: 0.02 })).toEqual([1, 2]);
