@@ -3,6 +3,7 @@ import { solverSettingApplies, solverSpecs } from '../core/solverSettings';
 import { ParamControl } from './controls';
 import { h } from './dom';
 import type { Lab } from './lab';
+import { strings } from './strings';
 
 /** Method and tolerances, for models solved by the shared steppers; null for models with their own. */
 export function solverPanel(lab: Lab): HTMLElement | null {
@@ -15,6 +16,10 @@ export function solverPanel(lab: Lab): HTMLElement | null {
   const controls = solverSpecs.map(
     (spec) => [spec.name, new ParamControl(spec, initial[spec.name as keyof SolverSettings], sink, 'solver')] as const,
   );
+  // A reset drops what was typed and not entered, and shows the settings the run goes on with.
+  lab.on('reset', (state) => {
+    for (const [name, control] of controls) control.show(state.solver![name as keyof SolverSettings]);
+  });
   // Settings the chosen method does not use are greyed out, as the method table says.
   lab.watch((state) => {
     const method = state.solver?.method;
@@ -24,7 +29,7 @@ export function solverPanel(lab: Lab): HTMLElement | null {
   return h(
     'fieldset',
     { class: 'group solver' },
-    h('legend', { text: 'Solver' }),
+    h('legend', { text: strings.solver }),
     ...controls.map(([, control]) => control.element),
   );
 }
