@@ -54,7 +54,12 @@ export default defineConfig({
   base: './',
   plugins: [contentSecurityPolicy()],
   worker: { format: 'es' },
-  build: { target: 'es2022', chunkSizeWarningLimit: 5000 },
+  build: {
+    target: 'es2022',
+    chunkSizeWarningLimit: 5000,
+    // The example slide deck (docs/embedding.md) is a second page of the site: docs/deck/index.html.
+    rolldownOptions: { input: { main: 'index.html', deck: 'docs/deck/index.html' } },
+  },
   // The preview serves the policy as a header too, the form that also covers the workers' scripts.
   preview: {
     host: '127.0.0.1',

@@ -12,6 +12,11 @@ import type { Theme } from './theme';
 export const FRAME_BUDGET_MS = 10;
 const HISTORY_ROWS = 20000;
 /**
+ * Wall time of one frame while the lab runs to a start time (t= in the link): longer than a frame
+ * of play, since nothing is drawn on the way, so that little of the seek goes to messages.
+ */
+const SEEK_BUDGET_MS = 50;
+/**
  * Events kept for the views (a fault and its clearing): the Poincaré maps keep their own points, so
  * a few thousand are enough. Trimmed back once twice that, so the copy is rare, not every frame.
  */
@@ -38,6 +43,8 @@ export interface LabEvents {
   invalidate: void;
   /** The share of the chosen speed the physics kept up with over the last second while playing (1: all of it). */
   pace: number;
+  /** A run to a start time (`seek`) ended, paused, at this time: it got there, the run stopped, or the reader took over. */
+  seeked: number;
 }
 
 type Listeners = { [K in keyof LabEvents]: Set<(value: LabEvents[K]) => void> };
@@ -71,6 +78,7 @@ export class Lab {
     tick: new Set(),
     invalidate: new Set(),
     pace: new Set(),
+    seeked: new Set(),
   };
   private readonly teardowns: (() => void)[] = [];
   private companionStart = 0;
@@ -81,14 +89,20 @@ export class Lab {
   /** Simulated time that frames actually advanced in the current pace window. */
   private pacedSim = 0;
   private disposed = false;
+  /** The time the lab is running to, paused, as fast as the worker can (`seek`); null when it is not. */
+  private seekTarget: number | null = null;
+  /** What the messages panel shows now, so that a part can add to it (`addMessages`). */
+  private shownMessages: readonly string[] = [];
+  /** Query parameters the page keeps in its link besides the lab's state (embed=1, origin=, show=). */
+  private readonly extras: Record<string, string>;
 
   constructor(
     readonly entry: ModelEntry,
     state: LabState,
     readonly theme: Theme,
-    /** Query parameters the page keeps in its link besides the lab's state (embed=1). */
-    readonly linkExtras: Readonly<Record<string, string>> = {},
+    linkExtras: Readonly<Record<string, string>> = {},
   ) {
+    this.extras = { ...linkExtras };
     this.model = entry.model;
     this.store = new Store<LabState>(state);
     this.history = new SampleHistory(this.model.stateNames, 1);
@@ -125,6 +139,21 @@ export class Lab {
     return this.store.get().playing;
   }
 
+  /** Query parameters the page keeps in its link besides the lab's state (embed=1, origin=, show=). */
+  get linkExtras(): Readonly<Record<string, string>> {
+    return this.extras;
+  }
+
+  /** Keeps `key=value` in the page's link from the next change of state on (a part's own key, such as origin=). */
+  keepInLink(key: string, value: string): void {
+    this.extras[key] = value;
+  }
+
+  /** Whether the lab is running to a start time (`seek`). */
+  get seeking(): boolean {
+    return this.seekTarget !== null;
+  }
+
   /** Why the run cannot go on (it failed, halted or never started), or null while it can. */
   get stopReason(): string | null {
     if (this.failure) return this.failure;
@@ -140,6 +169,21 @@ export class Lab {
   /** The model's analysis of the current parameters (critical values, grid spacings). */
   analysis(): Record<string, unknown> {
     return this.model.analysis?.(this.params) ?? {};
+  }
+
+  /**
+   * The newest frame's values of the run's own columns by name, but t: the state (where the columns
+   * hold it), the observables and h_step, the numbers of a row of `simlab run` at that time.
+   */
+  currentValues(): Record<string, number> {
+    const values: Record<string, number> = {};
+    const latest = this.latest;
+    if (!latest) return values;
+    const columns = this.history.columns;
+    const stateColumns = this.companionStart - 1 - latest.observables.length;
+    for (let i = 0; i < stateColumns; i++) values[columns[1 + i]!] = latest.state[i]!;
+    latest.observables.forEach((value, i) => (values[columns[1 + stateColumns + i]!] = value));
+    return values;
   }
 
   /** The companion's values at the newest sample, if the model runs one beside the main run. */
@@ -194,6 +238,7 @@ export class Lab {
 
   /** Starts the run again from t = 0 with the store's parameters and solver. */
   restart(): void {
+    this.endSeek();
     const state = this.store.get();
     this.initial = new Map();
     this.events = [];
@@ -253,8 +298,29 @@ export class Lab {
     this.store.set({ speed });
   }
 
+  /**
+   * Runs, paused, to the simulated time `t` as fast as the worker can (no frame is drawn on the way
+   * but the newest at each animation frame), then stays paused there; `seeked` tells where it ended.
+   * The run does not depend on how time is sliced, so the state at `t` is the command line's
+   * `simlab run --t-end t`. Play, Step or a restart end the seek where it is.
+   */
+  seek(t: number): void {
+    this.seekTarget = t;
+    this.store.set({ playing: false });
+    this.client.requestFrame(t, SEEK_BUDGET_MS);
+  }
+
+  /** Ends a seek where it is, paused (its time was up, or the reader took over). */
+  endSeek(): void {
+    if (this.seekTarget === null) return;
+    this.seekTarget = null;
+    this.clock = this.latest?.t ?? 0;
+    this.emit('seeked', this.clock);
+  }
+
   /** A run that has stopped stays paused. A pause needs the worker's answer soon: it must not be stuck. */
   setPlaying(playing: boolean): void {
+    if (playing) this.endSeek();
     if (playing && this.stopReason !== null) return;
     if (!playing) this.client.needAnswer();
     this.store.set({ playing });
@@ -266,6 +332,7 @@ export class Lab {
 
   /** Pauses and advances one frame's worth of simulated time. */
   step(): void {
+    this.endSeek();
     this.setPlaying(false);
     const latest = this.latest;
     if (!latest || latest.status !== 'running') return;
@@ -281,7 +348,13 @@ export class Lab {
   }
 
   report(messages: readonly string[]): void {
+    this.shownMessages = messages;
     this.emit('messages', messages);
+  }
+
+  /** Adds messages to those shown, instead of replacing them (a part's own link keys, read after the page's). */
+  addMessages(messages: readonly string[]): void {
+    if (messages.length > 0) this.report([...this.shownMessages, ...messages]);
   }
 
   dispose(): void {
@@ -313,6 +386,16 @@ export class Lab {
     if (stopped) this.setPlaying(false);
     this.emit('frame', frame);
     if (stopped) this.emit('stopped', this.stopReason!);
+    if (this.seekTarget !== null) this.continueSeek(frame);
+  }
+
+  /** The next frame of a seek, at once rather than at the next animation frame; or its end. */
+  private continueSeek(frame: Frame): void {
+    const target = this.seekTarget!;
+    // A field model's steps may end short of the target: a complete frame is as near as its steps come.
+    const arrived = frame.status !== 'running' || (!frame.cutShort && frame.target === target) || frame.t >= target;
+    if (arrived) this.endSeek();
+    else this.client.requestFrame(target, SEEK_BUDGET_MS);
   }
 
   private readonly tick = (now: number): void => {

@@ -3,6 +3,7 @@ import type { LabState } from '../store/urlState';
 import { alertPanel } from './alertPanel';
 import { controlsPanel } from './controlsPanel';
 import { h } from './dom';
+import { copyEmbedButton } from './embedCode';
 import { explainPanel } from './explainPanel';
 import { bindKeys } from './keys';
 import { Lab } from './lab';
@@ -10,8 +11,10 @@ import type { ViewContext } from './modelView';
 import { closedFormPlots } from './plots';
 import { plotsPanel } from './plotsPanel';
 import { readoutsPanel } from './readouts';
+import { slideApi } from './slideApi';
 import { solverPanel } from './solverPanel';
 import { stagePanel } from './stagePanel';
+import { startTime } from './startTime';
 import { strings } from './strings';
 import { sweepPanel } from './sweepPanel';
 import type { Theme } from './theme';
@@ -52,6 +55,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   const share = h('a', { class: 'share', href: '#', 'data-testid': 'share', text: strings.shareLink });
   // The page's own buttons (share, export, present, fullscreen, theme), each part adding its own.
   const actions = h('div', { class: 'page-actions', role: 'toolbar', 'aria-label': 'Page' }, share);
+  actions.append(copyEmbedButton(lab));
 
   root.replaceChildren(
     h(
@@ -81,6 +85,10 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   document.body.classList.toggle('embed', options.embed);
   lab.own(() => document.body.classList.remove('embed'));
   lab.report(options.errors);
+  // Slides: the deck API (origin= stays in the link, so before syncUrl) and the start time t=, after the page's messages.
+  const query = new URLSearchParams(window.location.search);
+  slideApi(lab, query);
+  startTime(lab, query);
   syncUrl(lab, share);
   bindKeys(lab);
 
