@@ -97,7 +97,7 @@ describe('URL state', () => {
       "speed is given 2 times ('2', '4'): give it once; the default is used",
     ]);
     expect(state!.params).toMatchObject({ omega: 1, x1: 1 });
-    expect(state!.speed).toBe(1);
+    expect(state!.speed).toBe(initialLabState(pulleyChaos).speed);
   });
 
   it('refuses a repeated model, naming both, and shows the gallery', () => {
@@ -116,6 +116,37 @@ describe('URL state', () => {
       expect(error.length).toBeLessThan(300);
     }
     expect(parseQuery(`?model=${huge}`, findModel).errors[0]!.length).toBeLessThan(300);
+  });
+
+  it('starts from a preset, with the link’s own values over it', () => {
+    const { state, errors } = parseQuery('?model=pendulum&preset=resonance&A=0.3', findModel);
+    expect(errors).toEqual([]);
+    expect(state!.params).toMatchObject({ alpha: 0.2, Omega: 3.1, theta0: 0, A: 0.3 });
+    // What the preset leaves alone keeps its default.
+    expect(state!.params.L).toBe(parseQuery('?model=pendulum', findModel).state!.params.L);
+  });
+
+  it('refuses an unknown preset, naming the ones there are, and keeps the defaults', () => {
+    const { state, errors } = parseQuery('?model=pendulum&preset=wild&theta0=1', findModel);
+    expect(errors).toEqual([
+      expect.stringMatching(/^unknown preset 'wild' for pendulum \(ignored\): presets are small-swing, large-swing, /),
+    ]);
+    expect(state!.params.theta0).toBe(1);
+    expect(parseQuery('?model=pendulum&preset=damped&preset=wild', findModel).errors).toEqual([
+      expect.stringContaining("preset is given 2 times ('damped', 'wild')"),
+    ]);
+  });
+
+  it('opens with the model’s opening preset when the link names no parameter and no preset', () => {
+    const building = findModel('building')!;
+    const opening = building.presets.find((preset) => preset.name === building.defaults.opening)!;
+    expect(parseQuery('?model=building&speed=1', findModel).state!.params).toMatchObject(opening.values);
+    // A link that names any parameter, or another preset, is taken as it is.
+    expect(parseQuery('?model=building&zeta=0', findModel).state!.params.ground).toBe('none');
+    expect(parseQuery('?model=building&preset=roof-pulled', findModel).state!.params).toMatchObject({
+      ground: 'none',
+      x1_0: 0.05,
+    });
   });
 
   it('shows the gallery without a model', () => {
