@@ -32,14 +32,15 @@ function contentSecurityPolicy(): Plugin {
   return {
     name: 'simlab-content-security-policy',
     apply: 'build',
-    transformIndexHtml: () => [
+    transformIndexHtml: (_html, { path }) => [
       {
         tag: 'meta',
         attrs: { 'http-equiv': 'Content-Security-Policy', content: CONTENT_SECURITY_POLICY },
         injectTo: 'head-prepend',
       },
-      // A classic script (public/boot.js), which runs where modules cannot: from a file.
-      { tag: 'script', attrs: { src: './boot.js' }, injectTo: 'body' },
+      // A classic script (public/boot.js), which runs where modules cannot: from a file. The lab's
+      // page only: the example deck (docs/deck/index.html) has no #app for its notice.
+      ...(path === '/index.html' ? [{ tag: 'script', attrs: { src: './boot.js' }, injectTo: 'body' as const }] : []),
     ],
     generateBundle() {
       this.emitFile({

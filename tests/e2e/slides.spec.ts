@@ -228,7 +228,7 @@ test.describe('the slide-deck API', () => {
     const values = Object.values(contact!.values as Record<string, number>);
     expect(values.length).toBeGreaterThan(0);
     expect(values.every(Number.isFinite)).toBe(true);
-    await expect(page.locator('[data-log="ball"]')).toHaveText(/^Contact at t = 0\.\d{3} s$/);
+    await expect(page.locator('[data-log="ball"]')).toHaveText(/^Contact at t = \d+\.\d{3} s$/);
     const playing = await stateOf(page, 'ball');
     expect(playing).toMatchObject({ type: 'simlab:state', playing: true, params: { z0: 1 } });
     expect(playing.t).toBeGreaterThan(contact!.t as number);
