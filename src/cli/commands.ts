@@ -2,6 +2,7 @@ import type { Model, ParamValue, ParamValues, SolverSettings } from '../core/mod
 import { solverSpecs } from '../core/solverSettings';
 import { ParamError, applyPreset, defaultParams, findSpec, parseNumber, parseParam, shortValue } from '../core/params';
 import { type RunBudget, TooLongError, runModel } from '../engine/run';
+import { type OutputFormat, type OutputTable, formatOutput, runWarnings, withWarnings } from '../engine/runOutput';
 import {
   SWEEP_STATS,
   type SweepJob,
@@ -286,31 +287,15 @@ function solverFor(model: Model, options: Map<string, string>): SolverSettings |
   return null;
 }
 
-function formatOf(options: Map<string, string>): 'json' | 'csv' {
+function formatOf(options: Map<string, string>): OutputFormat {
   const format = options.get('--format') ?? 'json';
   if (format !== 'json' && format !== 'csv')
     throw new UsageError(`--format=${shortValue(format)} is not allowed: --format must be json or csv`);
   return format;
 }
 
-/** A CSV cell: a number as JSON writes it (a non-finite one empty, as JSON's null), text quoted when it must be. */
-function csvCell(value: number | string | null): string {
-  if (value === null) return '';
-  if (typeof value === 'number') return Number.isFinite(value) ? String(value) : '';
-  return /[",\n\r]/.test(value) ? `"${value.replaceAll('"', '""')}"` : value;
-}
-
-function output(
-  format: 'json' | 'csv',
-  result: { columns: readonly string[]; rows: readonly (readonly (number | string | null)[])[] },
-  stderr: string,
-  code: number,
-): CommandResult {
-  if (format === 'csv') {
-    const lines = [result.columns.join(','), ...result.rows.map((row) => row.map(csvCell).join(','))];
-    return { stdout: `${lines.join('\n')}\n`, stderr, code };
-  }
-  return { stdout: `${JSON.stringify(result)}\n`, stderr, code };
+function output(format: OutputFormat, result: OutputTable, stderr: string, code: number): CommandResult {
+  return { stdout: formatOutput(format, result), stderr, code };
 }
 
 /** A number in a message: a few digits, in exponent form when large or small. */
@@ -400,7 +385,7 @@ function run(args: readonly string[], io: CommandIo): CommandResult {
     throw new UsageError(
       `--t-end=${tEnd} with --every=${every} and ${width} columns gives more than ${MAX_CELLS} values: raise --every, lower --t-end or drop --state`,
     );
-  const warnings = model.warnings?.(params, solver) ?? [];
+  const warnings = runWarnings(model, params, solver);
   const now = io.now ?? (() => performance.now());
   const line = new ProgressLine(parsed.options.has('--quiet') ? undefined : io.progress, now);
   const budget: RunBudget = {
@@ -430,7 +415,7 @@ function run(args: readonly string[], io: CommandIo): CommandResult {
   } finally {
     line.clear();
   }
-  const result = { ...ran, ...(warnings.length > 0 ? { warnings } : {}) };
+  const result = withWarnings(ran, warnings);
   // A failure the parameters were warned about says why, on the same one line.
   const reason = result.status === 'failed' && warnings.length > 0 ? ` (${warnings[0]})` : '';
   const note = result.message
