@@ -1,4 +1,12 @@
-import type { EventRecord, Model, ParamValues, SampleSink, SimulationRun, SolverSettings } from '../core/model';
+import type {
+  EventRecord,
+  Interaction,
+  Model,
+  ParamValues,
+  SampleSink,
+  SimulationRun,
+  SolverSettings,
+} from '../core/model';
 import { createRun } from './createRun';
 
 export interface RunOptions {
@@ -12,6 +20,8 @@ export interface RunOptions {
   readonly fullState?: boolean;
   /** A limit on wall time; none: the run goes to tEnd whatever it costs. */
   readonly budget?: RunBudget;
+  /** Pointer actions (painting), each applied once the run reaches its time, in order: a page's run made again. */
+  readonly interactions?: readonly { readonly t: number; readonly action: Interaction }[];
 }
 
 /** How long a run may take, in the wall time of `now`, and who hears how it goes. */
@@ -149,16 +159,18 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
   });
   const rows: number[][] = [];
   let lastSample = Number.NEGATIVE_INFINITY;
-  const inTime = advanceWithin(
-    run,
-    options.tEnd,
-    options.every,
-    (t, state, observables) => {
-      rows.push([t, ...state, ...observables]);
-      lastSample = t;
-    },
-    options.budget,
-  );
+  const sink: SampleSink = (t, state, observables) => {
+    rows.push([t, ...state, ...observables]);
+    lastSample = t;
+  };
+  let inTime = true;
+  for (const { t, action } of options.interactions ?? []) {
+    if (t > options.tEnd || run.status !== 'running') break;
+    inTime = advanceWithin(run, t, options.every, sink, options.budget);
+    if (!inTime) break;
+    run.interact?.(action);
+  }
+  if (inTime) inTime = advanceWithin(run, options.tEnd, options.every, sink, options.budget);
   // The last row is the final state, whether the run reached tEnd or halted before it.
   // Rows hold the state only when the columns do (not a field, not a compact state).
   const stateInRows = run.columns.length > 1 + run.observables.length;

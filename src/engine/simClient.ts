@@ -137,6 +137,14 @@ export class SimClient {
     if (!entry.queued) this.send({ kind: 'interact', run: this.run, action });
   }
 
+  /**
+   * The current run's pointer actions, each with the simulated time the worker applied it (null
+   * until the frame that tells it arrives): what an export replays to make the run on screen again.
+   */
+  interactionLog(): readonly { readonly action: Interaction; readonly t: number | null }[] {
+    return this.interactions;
+  }
+
   load(modelId: string, params: ParamValues, solver: SolverSettings | null, every: number): void {
     this.run++;
     this.recipe = { kind: 'load', run: this.run, modelId, params, solver, every };

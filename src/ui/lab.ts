@@ -280,6 +280,11 @@ export class Lab {
     if (!this.playing && this.latest) this.client.requestFrame(this.latest.t, FRAME_BUDGET_MS);
   }
 
+  /** Hook for the export panel: the pointer actions that changed the current run, and when (see SimClient). */
+  interactionLog(): ReturnType<SimClient['interactionLog']> {
+    return this.client.interactionLog();
+  }
+
   report(messages: readonly string[]): void {
     this.emit('messages', messages);
   }
