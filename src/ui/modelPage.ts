@@ -4,6 +4,7 @@ import { alertPanel } from './alertPanel';
 import { controlsPanel } from './controlsPanel';
 import { h } from './dom';
 import { explainPanel } from './explainPanel';
+import { exportPanel } from './exportPanel';
 import { bindKeys } from './keys';
 import { Lab } from './lab';
 import type { ViewContext } from './modelView';
@@ -52,6 +53,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   const share = h('a', { class: 'share', href: '#', 'data-testid': 'share', text: strings.shareLink });
   // The page's own buttons (share, export, present, fullscreen, theme), each part adding its own.
   const actions = h('div', { class: 'page-actions', role: 'toolbar', 'aria-label': 'Page' }, share);
+  actions.append(exportPanel(lab));
 
   root.replaceChildren(
     h(

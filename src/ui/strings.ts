@@ -14,7 +14,36 @@ export const strings = {
   slides: {},
 
   /** Export of the run: files, images, links, command lines. */
-  exporting: {},
+  exporting: {
+    menu: 'Export and share',
+    data: 'Data of the run from t = 0 to now',
+    csv: 'CSV',
+    json: 'JSON',
+    copyCommand: 'Copy command line',
+    images: 'Images',
+    canvasPng: 'Canvas PNG',
+    plot: 'Plot',
+    plotPng: 'PNG',
+    plotSvg: 'SVG',
+    share: 'Share',
+    copyLink: 'Copy link',
+    qr: 'QR code',
+    qrTitle: 'Scan to open this run',
+    close: 'Close',
+    noRun: 'There is no run to export yet: wait for its first frame.',
+    preparing: (format: string, t: string, tEnd: string) => `Preparing the ${format}: t = ${t} of ${tEnd} s…`,
+    saved: (file: string) => `Saved ${file}.`,
+    failed: (what: string, why: string) => `Could not export the ${what}: ${why}`,
+    copied: (what: string) => `${what} copied to the clipboard.`,
+    clipboardRefused: (what: string) =>
+      `The browser refused the clipboard: the ${what} is selected below; copy it with Ctrl+C (⌘C).`,
+    reproducible: 'The link and the command line reproduce this run, and the files are what they print.',
+    painted: (count: number) =>
+      `Painted ${count} time${count === 1 ? '' : 's'}: the link and the command line start this run without the painting, so they do not reproduce it. The files replay it and say so.`,
+    commandWithoutPainting:
+      'Command line copied: it runs the link’s settings without the painting, so it does not reproduce this run.',
+    imageFailed: (why: string) => `Could not make the image: ${why}`,
+  },
 
   /** Scripts that reproduce a run in Python and MATLAB/Octave. */
   scripts: {},

@@ -1,0 +1,270 @@
+import { spawnSync } from 'node:child_process';
+import { readFile } from 'node:fs/promises';
+import type { Page } from '@playwright/test';
+import jsQR from 'jsqr';
+import { entries } from '../../src/models/registry';
+import { expect, simTime, test, waitForTime } from './fixtures';
+
+// The export menu: the run's files from t = 0 to now, byte for byte what the copied command line
+// prints, the canvas and the plots as images, the link and its QR code.
+
+test.beforeEach(async ({ context }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+});
+
+async function openMenu(page: Page): Promise<void> {
+  const summary = page.getByTestId('export-menu');
+  if ((await summary.locator('xpath=..').getAttribute('open')) === null) await summary.click();
+  await expect(page.getByTestId('export-csv')).toBeVisible();
+}
+
+/** Clicks `testid` in the menu and reads the file it downloads. */
+async function downloaded(page: Page, testid: string): Promise<{ name: string; bytes: Buffer }> {
+  await openMenu(page);
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: 60_000 }),
+    page.getByTestId(testid).click(),
+  ]);
+  return { name: download.suggestedFilename(), bytes: await readFile(await download.path()) };
+}
+
+const clipboard = (page: Page) => page.evaluate(() => navigator.clipboard.readText());
+
+/** Runs a copied command line in a shell, in the project, as a reader would paste it. */
+function shell(command: string): string {
+  const result = spawnSync('bash', ['-c', command], { encoding: 'utf8', maxBuffer: 1 << 28 });
+  expect(result.status, result.stderr).toBe(0);
+  return result.stdout;
+}
+
+/**
+ * Chromium's JavaScript engine rounds Math.sin, Math.exp, Math.pow and the other transcendental
+ * functions differently from Node's in the last bit, for a few percent of arguments (ECMAScript
+ * leaves their rounding to the engine), so the same code on the same link can print numbers that
+ * differ there. Every byte but such numbers must be the same; those must agree to this share of
+ * their column's largest value, which a short run keeps far above the round-off it has grown.
+ */
+const ENGINE_ROUNDING = 1e-9;
+/** An invariant's drift is round-off itself, relative to the invariant: it must agree to this, absolutely. */
+const DRIFT_ROUNDING = 1e-12;
+
+const isNumber = (cell: string) => cell !== '' && Number.isFinite(Number(cell));
+
+/** Compares the command's CSV with the page's: the same header, rows, times; numbers as ENGINE_ROUNDING allows. */
+function compareCsv(printed: string, exported: string): { numbers: number; differing: number } {
+  const expected = printed.split('\n').map((line) => line.split(','));
+  const actual = exported.split('\n').map((line) => line.split(','));
+  expect(actual.length).toBe(expected.length);
+  expect(actual[0]).toEqual(expected[0]);
+  const scales = expected[0]!.map((_, column) =>
+    Math.max(...expected.slice(1).map((row) => (isNumber(row[column] ?? '') ? Math.abs(Number(row[column])) : 0))),
+  );
+  let numbers = 0;
+  let differing = 0;
+  expected.forEach((row, line) => {
+    expect(actual[line]!.length).toBe(row.length);
+    row.forEach((cell, column) => {
+      const other = actual[line]![column]!;
+      if (line > 0 && isNumber(cell)) numbers++;
+      if (other === cell) return;
+      // The time column is sums of the sampling interval: no Math function touches it.
+      expect(line > 0 && column > 0 && isNumber(cell) && isNumber(other), `row ${line}, column ${column}`).toBe(true);
+      expect(Math.abs(Number(other) - Number(cell)), `row ${line}, column ${column}`).toBeLessThanOrEqual(
+        ENGINE_ROUNDING * scales[column]!,
+      );
+      differing++;
+    });
+  });
+  return { numbers, differing };
+}
+
+/** Compares the command's JSON with the page's, key by key in order, numbers as `compareCsv` does. */
+function compareJson(printed: string, exported: string): void {
+  const walk = (expected: unknown, actual: unknown, path: string): void => {
+    if (typeof expected === 'number' && typeof actual === 'number') {
+      const scale = Math.max(Math.abs(expected), Math.abs(actual));
+      const drift = /invariants\.\w+\.(drift|largest)$/.test(path);
+      expect(Math.abs(actual - expected), path).toBeLessThanOrEqual(
+        drift ? DRIFT_ROUNDING : ENGINE_ROUNDING * Math.max(scale, 1e-300),
+      );
+      return;
+    }
+    if (expected === null || typeof expected !== 'object') return expect(actual, path).toBe(expected);
+    expect(actual !== null && typeof actual === 'object', path).toBe(true);
+    const keys = Object.keys(expected);
+    expect(Object.keys(actual as object), path).toEqual(keys);
+    for (const key of keys)
+      walk((expected as Record<string, unknown>)[key], (actual as Record<string, unknown>)[key], `${path}.${key}`);
+  };
+  const expected = JSON.parse(printed) as { columns: string[]; rows: number[][] };
+  const actual = JSON.parse(exported) as typeof expected;
+  // The rows are held to their columns' scales, as in the CSV; the rest key by key.
+  compareCsv(
+    [expected.columns, ...expected.rows].map((row) => row.join(',')).join('\n'),
+    [actual.columns, ...actual.rows].map((row) => row.join(',')).join('\n'),
+  );
+  walk({ ...expected, rows: [] }, { ...actual, rows: [] }, 'json');
+  expect(exported.endsWith('}\n')).toBe(true);
+}
+
+/** Lets the run go past `t`, then pauses it there: the export is of the run up to the page's time. */
+async function runThenPause(page: Page, url: string, t: number): Promise<void> {
+  await page.goto(url);
+  await waitForTime(page, t);
+  await page.getByTestId('play').click();
+  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
+}
+
+for (const { model } of entries)
+  test(`${model.id}: the CSV and JSON are what the copied command line prints, byte for byte`, async ({ page }) => {
+    test.setTimeout(120_000);
+    // The first preset's values change parameters from their defaults, so the command carries --set.
+    const values = Object.entries(model.presets[0]?.values ?? {}).map(([name, value]) => [name, String(value)]);
+    await runThenPause(page, `./?${new URLSearchParams([['model', model.id], ...values]).toString()}`, 0.05);
+    const t = await simTime(page);
+    const csv = await downloaded(page, 'export-csv');
+    const json = await downloaded(page, 'export-json');
+    expect(csv.name).toMatch(new RegExp(`^${model.id}-t[0-9.e+-]+\\.csv$`));
+    await page.getByTestId('copy-command').click();
+    await expect(page.getByTestId('export-status')).toContainText('copied');
+    const command = await clipboard(page);
+    expect(command).toMatch(new RegExp(`^npx simlab run ${model.id} .*--t-end \\S+ --every \\S+ --format csv$`));
+    // The end time is the page's time now (its readout shows three decimals).
+    expect(Number(/--t-end (\S+)/.exec(command)![1])).toBeCloseTo(t, 2);
+    const printed = shell(command);
+    const { numbers, differing } = compareCsv(printed, csv.bytes.toString('utf8'));
+    compareJson(shell(command.replace(/--format csv$/, '--format json')), json.bytes.toString('utf8'));
+    expect(printed.split('\n').length).toBeGreaterThan(3);
+    test.info().annotations.push({
+      type: 'bytes',
+      description:
+        differing === 0
+          ? 'byte for byte the command line’s output'
+          : `${differing} of ${numbers} numbers differ in their last digits (the engines' Math rounding)`,
+    });
+  });
+
+test('a parameter and solver setting from the controls reach the command line, quoted for the shell', async ({
+  page,
+}) => {
+  await runThenPause(page, './?model=pendulum&theta0=2.5&ode.method=rk4&ode.dt=0.002', 0.3);
+  await openMenu(page);
+  await page.getByTestId('copy-command').click();
+  await expect(page.getByTestId('export-status')).toContainText('copied');
+  const command = await clipboard(page);
+  expect(command).toContain('--set theta0=2.5');
+  expect(command).toContain('--method rk4 --dt 0.002');
+  const csv = await downloaded(page, 'export-csv');
+  compareCsv(shell(command), csv.bytes.toString('utf8'));
+  expect(csv.bytes.toString('utf8')).not.toBe(shell(command.replace(/ --set theta0=2\.5| --method rk4/g, '')));
+});
+
+test('a painted heat plate says its link does not reproduce it, and its JSON warns', async ({ page }) => {
+  await page.goto('./?model=heat-plate&T_bottom=0&play=0');
+  await expect(page.getByTestId('observable-T_max')).toHaveText('0', { timeout: 20_000 });
+  await openMenu(page);
+  await expect(page.getByTestId('export-note')).toContainText('reproduce this run');
+  await page.getByTestId('export-menu').click();
+  await page.getByTestId('paint-mode').selectOption('paint-temperature');
+  const box = (await page.getByTestId('stage').boundingBox())!;
+  await page.mouse.move(box.x + box.width * 0.35, box.y + box.height * 0.5);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.38, box.y + box.height * 0.52, { steps: 4 });
+  await page.mouse.up();
+  await expect.poll(async () => Number(await page.getByTestId('observable-T_max').textContent())).toBeGreaterThan(100);
+  await page.getByTestId('step').click();
+  await openMenu(page);
+  await expect(page.getByTestId('export-note')).toContainText('do not reproduce it');
+  const json = JSON.parse((await downloaded(page, 'export-json')).bytes.toString('utf8')) as {
+    warnings?: string[];
+    rows: number[][];
+    columns: string[];
+  };
+  expect(json.warnings?.join(' ')).toMatch(/painting.*do not reproduce it/);
+  // The file is the painted run, as the page shows it: its hottest point is the paint's, not 0.
+  const hottest = json.columns.indexOf('T_max');
+  expect(json.rows.at(-1)![hottest]).toBeGreaterThan(100);
+  await page.getByTestId('copy-command').click();
+  await expect(page.getByTestId('export-status')).toContainText('does not reproduce this run');
+});
+
+test('copy link and its QR code give the page’s link; a refused clipboard shows the link to copy by hand', async ({
+  page,
+}) => {
+  await page.goto('./?model=pulley-chaos&omega=1.2');
+  await waitForTime(page, 0.1);
+  await openMenu(page);
+  await page.getByTestId('copy-link').click();
+  await expect(page.getByTestId('export-status')).toContainText('Link copied');
+  expect(await clipboard(page)).toBe(page.url());
+  expect(page.url()).toContain('omega=1.2');
+
+  await page.getByTestId('show-qr').click();
+  const dialog = page.getByTestId('qr-dialog');
+  await expect(dialog).toBeVisible();
+  const code = page.getByTestId('qr-code');
+  // Large on the screen, for the back of a lecture room.
+  expect((await code.boundingBox())!.width).toBeGreaterThan(500);
+  const image = await code.evaluate((canvas: HTMLCanvasElement) => {
+    const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
+    return { width: data.width, height: data.height, pixels: Array.from(data.data) };
+  });
+  const decoded = jsQR(Uint8ClampedArray.from(image.pixels), image.width, image.height);
+  expect(decoded?.data).toBe(page.url());
+  await page.keyboard.press('Escape');
+  await expect(dialog).toHaveCount(0);
+
+  // A browser that refuses the clipboard: the link is shown, selected, to copy with Ctrl+C.
+  await page.evaluate(() => {
+    Object.defineProperty(navigator.clipboard, 'writeText', {
+      value: () => Promise.reject(new DOMException('refused', 'NotAllowedError')),
+    });
+  });
+  await openMenu(page);
+  await page.getByTestId('copy-link').click();
+  await expect(page.getByTestId('export-status')).toContainText('refused the clipboard');
+  const fallback = page.getByTestId('copy-fallback');
+  await expect(fallback).toBeVisible();
+  await expect(fallback).toHaveValue(page.url());
+  await expect(fallback).toBeFocused();
+  expect(await fallback.evaluate((area: HTMLTextAreaElement) => area.selectionEnd - area.selectionStart)).toBe(
+    page.url().length,
+  );
+});
+
+const PNG_SIGNATURE = Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+const pngSize = (bytes: Buffer) => ({ width: bytes.readUInt32BE(16), height: bytes.readUInt32BE(20) });
+
+test('the canvas as a PNG, and each plot as a PNG and an SVG with its event points', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto('./?model=pulley-chaos&speed=max');
+  const map = page.getByTestId('plot-poincare');
+  await expect
+    .poll(() => map.locator('canvas').getAttribute('data-points').then(Number), { timeout: 60_000 })
+    .toBeGreaterThan(100);
+  await page.getByTestId('play').click();
+
+  const canvas = await downloaded(page, 'export-png');
+  expect(canvas.name).toMatch(/^pulley-chaos-t.*\.png$/);
+  expect(canvas.bytes.subarray(0, 8)).toEqual(PNG_SIGNATURE);
+  const stage = await page
+    .getByTestId('stage')
+    .evaluate((element: HTMLCanvasElement) => [element.width, element.height]);
+  expect(pngSize(canvas.bytes)).toEqual({ width: stage[0], height: stage[1] });
+
+  await openMenu(page);
+  await page.getByTestId('export-plot').selectOption('plot-poincare');
+  const png = await downloaded(page, 'export-plot-png');
+  expect(png.name).toMatch(/^pulley-chaos-poincare-t.*\.png$/);
+  expect(png.bytes.subarray(0, 8)).toEqual(PNG_SIGNATURE);
+  const plotBox = (await map.boundingBox())!;
+  expect(pngSize(png.bytes).width).toBe(2 * Math.round(plotBox.width));
+  const svg = (await downloaded(page, 'export-plot-svg')).bytes.toString('utf8');
+  expect(svg).toMatch(/^<svg/);
+  // The points the page paints over the axes are in the file, as an image at their place.
+  expect(svg).toMatch(/<image [^>]*href="data:image\/png;base64,/);
+  // A plot without event points is Plotly's figure alone.
+  await page.getByTestId('export-plot').selectOption({ index: 0 });
+  const first = (await downloaded(page, 'export-plot-svg')).bytes.toString('utf8');
+  expect(first).toMatch(/^<svg/);
+});
