@@ -45,8 +45,13 @@ function shell(command: string): string {
  * their column's largest value, which a short run keeps far above the round-off it has grown.
  */
 const ENGINE_ROUNDING = 1e-9;
-/** An invariant's drift is round-off itself, relative to the invariant: it must agree to this, absolutely. */
-const DRIFT_ROUNDING = 1e-12;
+/**
+ * An adaptive step size comes from an error estimate, a difference of nearly equal values, which
+ * magnifies that last-bit difference: h_step must agree to this share of itself.
+ */
+const STEP_ROUNDING = 1e-6;
+/** A number that is round-off itself (a relative drift, a crossing's zero) must agree to this, absolutely. */
+const ROUND_OFF = 1e-12;
 
 const isNumber = (cell: string) => cell !== '' && Number.isFinite(Number(cell));
 
@@ -69,8 +74,9 @@ function compareCsv(printed: string, exported: string): { numbers: number; diffe
       if (other === cell) return;
       // The time column is sums of the sampling interval: no Math function touches it.
       expect(line > 0 && column > 0 && isNumber(cell) && isNumber(other), `row ${line}, column ${column}`).toBe(true);
+      const stepSize = expected[0]![column] === 'h_step';
       expect(Math.abs(Number(other) - Number(cell)), `row ${line}, column ${column}`).toBeLessThanOrEqual(
-        ENGINE_ROUNDING * scales[column]!,
+        stepSize ? STEP_ROUNDING * Math.abs(Number(cell)) : ENGINE_ROUNDING * scales[column]!,
       );
       differing++;
     });
@@ -83,10 +89,7 @@ function compareJson(printed: string, exported: string): void {
   const walk = (expected: unknown, actual: unknown, path: string): void => {
     if (typeof expected === 'number' && typeof actual === 'number') {
       const scale = Math.max(Math.abs(expected), Math.abs(actual));
-      const drift = /invariants\.\w+\.(drift|largest)$/.test(path);
-      expect(Math.abs(actual - expected), path).toBeLessThanOrEqual(
-        drift ? DRIFT_ROUNDING : ENGINE_ROUNDING * Math.max(scale, 1e-300),
-      );
+      expect(Math.abs(actual - expected), path).toBeLessThanOrEqual(ENGINE_ROUNDING * scale + ROUND_OFF);
       return;
     }
     if (expected === null || typeof expected !== 'object') return expect(actual, path).toBe(expected);
@@ -107,12 +110,21 @@ function compareJson(printed: string, exported: string): void {
   expect(exported.endsWith('}\n')).toBe(true);
 }
 
-/** Lets the run go past `t`, then pauses it there: the export is of the run up to the page's time. */
-async function runThenPause(page: Page, url: string, t: number): Promise<void> {
-  await page.goto(url);
-  await waitForTime(page, t);
-  await page.getByTestId('play').click();
-  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
+/**
+ * Opens the link paused and steps the run past `t` (a frame a step): the export is of the run up to
+ * the page's time, reached the same way however busy the machine is.
+ */
+async function stepTo(page: Page, url: string, t: number): Promise<void> {
+  await page.goto(`${url}&play=0`);
+  await expect
+    .poll(
+      async () => {
+        await page.getByTestId('step').click();
+        return simTime(page);
+      },
+      { timeout: 30_000 },
+    )
+    .toBeGreaterThan(t);
 }
 
 for (const { model } of entries)
@@ -120,7 +132,7 @@ for (const { model } of entries)
     test.setTimeout(120_000);
     // The first preset's values change parameters from their defaults, so the command carries --set.
     const values = Object.entries(model.presets[0]?.values ?? {}).map(([name, value]) => [name, String(value)]);
-    await runThenPause(page, `./?${new URLSearchParams([['model', model.id], ...values]).toString()}`, 0.05);
+    await stepTo(page, `./?${new URLSearchParams([['model', model.id], ...values]).toString()}`, 0.05);
     const t = await simTime(page);
     const csv = await downloaded(page, 'export-csv');
     const json = await downloaded(page, 'export-json');
@@ -147,7 +159,7 @@ for (const { model } of entries)
 test('a parameter and solver setting from the controls reach the command line, quoted for the shell', async ({
   page,
 }) => {
-  await runThenPause(page, './?model=pendulum&theta0=2.5&ode.method=rk4&ode.dt=0.002', 0.3);
+  await stepTo(page, './?model=pendulum&theta0=2.5&ode.method=rk4&ode.dt=0.002', 0.2);
   await openMenu(page);
   await page.getByTestId('copy-command').click();
   await expect(page.getByTestId('export-status')).toContainText('copied');
