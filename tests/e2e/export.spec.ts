@@ -3,7 +3,7 @@ import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
 import jsQR from 'jsqr';
 import { entries } from '../../src/models/registry';
-import { expect, simTime, test, waitForTime } from './fixtures';
+import { expect, simTime, test } from './fixtures';
 
 // The export menu: the run's files from t = 0 to now, byte for byte what the copied command line
 // prints, the canvas and the plots as images, the link and its QR code.
@@ -127,13 +127,19 @@ async function stepTo(page: Page, url: string, t: number): Promise<void> {
     .toBeGreaterThan(t);
 }
 
-for (const { model } of entries)
+/**
+ * In the browser, a model with events (the ball's impacts), the field model and a chaotic one: each
+ * page costs about a minute on a busy machine. tests/engine/exportRecipe.test.ts holds every model
+ * of the registry's export to the command's output byte for byte, both on one engine.
+ */
+const BROWSER_MODELS = ['parabola-ball', 'heat-plate', 'pulley-chaos'];
+
+for (const { model } of entries.filter((entry) => BROWSER_MODELS.includes(entry.model.id)))
   test(`${model.id}: the CSV and JSON are what the copied command line prints, byte for byte`, async ({ page }) => {
     test.setTimeout(120_000);
     // The first preset's values change parameters from their defaults, so the command carries --set.
     const values = Object.entries(model.presets[0]?.values ?? {}).map(([name, value]) => [name, String(value)]);
     await stepTo(page, `./?${new URLSearchParams([['model', model.id], ...values]).toString()}`, 0.05);
-    const t = await simTime(page);
     const csv = await downloaded(page, 'export-csv');
     const json = await downloaded(page, 'export-json');
     expect(csv.name).toMatch(new RegExp(`^${model.id}-t[0-9.e+-]+\\.csv$`));
@@ -141,8 +147,8 @@ for (const { model } of entries)
     await expect(page.getByTestId('export-status')).toContainText('copied');
     const command = await clipboard(page);
     expect(command).toMatch(new RegExp(`^npx simlab run ${model.id} .*--t-end \\S+ --every \\S+ --format csv$`));
-    // The end time is the page's time now (its readout shows three decimals).
-    expect(Number(/--t-end (\S+)/.exec(command)![1])).toBeCloseTo(t, 2);
+    // The end time is the page's time now (its readout shows three decimals, a few times a second).
+    await expect.poll(() => simTime(page)).toBeCloseTo(Number(/--t-end (\S+)/.exec(command)![1]), 2);
     const printed = shell(command);
     const { numbers, differing } = compareCsv(printed, csv.bytes.toString('utf8'));
     compareJson(shell(command.replace(/--format csv$/, '--format json')), json.bytes.toString('utf8'));
@@ -203,8 +209,8 @@ test('a painted heat plate says its link does not reproduce it, and its JSON war
 test('copy link and its QR code give the page’s link; a refused clipboard shows the link to copy by hand', async ({
   page,
 }) => {
+  test.setTimeout(120_000);
   await page.goto('./?model=pulley-chaos&omega=1.2');
-  await waitForTime(page, 0.1);
   await openMenu(page);
   await page.getByTestId('copy-link').click();
   await expect(page.getByTestId('export-status')).toContainText('Link copied');
