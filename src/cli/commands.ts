@@ -1,6 +1,16 @@
 import type { Model, ParamValue, ParamValues, SolverSettings } from '../core/model';
 import { solverSpecs } from '../core/solverSettings';
-import { ParamError, applyPreset, defaultParams, findSpec, parseNumber, parseParam, shortValue } from '../core/params';
+import {
+  ParamError,
+  applyPreset,
+  decimalCommaAsPoint,
+  defaultParams,
+  findSpec,
+  notationHint,
+  parseNumber,
+  parseParam,
+  shortValue,
+} from '../core/params';
 import { type RunBudget, TooLongError, runModel } from '../engine/run';
 import {
   SWEEP_STATS,
@@ -226,7 +236,7 @@ function positiveNumber(options: Map<string, string>, flag: string, fallback: nu
   const value = parseNumber(raw);
   if (!Number.isFinite(value) || value < 0 || (!allowZero && value === 0))
     throw new UsageError(
-      `${flag}=${shortValue(raw)} is not allowed: ${flag} must be a finite number ${allowZero ? '≥ 0' : '> 0'}, in decimal or scientific notation`,
+      `${flag}=${shortValue(raw)} is not allowed: ${flag} must be a finite number ${allowZero ? '≥ 0' : '> 0'}${decimalCommaAsPoint(raw) === null ? ', in decimal or scientific notation' : notationHint(raw)}`,
     );
   return value;
 }

@@ -58,6 +58,22 @@ function otherNotation(text: string): boolean {
 }
 
 /**
+ * The number written with a decimal comma ("2,5", "-0,01", "1,5e3") as it reads with a point, or
+ * null. Refused, never read: "1,000" is a thousand to some readers and one to others.
+ */
+export function decimalCommaAsPoint(text: string): string | null {
+  const withPoint = text.trim().replace(',', '.');
+  return withPoint !== text.trim() && DECIMAL.test(withPoint) ? withPoint : null;
+}
+
+/** What a refusal adds on how to write a number: nothing, a word on notation, or the same number with a point. */
+export function notationHint(text: string): string {
+  const withPoint = decimalCommaAsPoint(text);
+  if (withPoint !== null) return `, written with a decimal point (use ${shortValue(withPoint)})`;
+  return otherNotation(text) ? ', written in decimal or scientific notation' : '';
+}
+
+/**
  * The one place where a parameter value from any boundary (URL, slider, text field, command line)
  * is checked. Strings are parsed; numbers are range-checked. Throws ParamError.
  */
@@ -69,8 +85,8 @@ export function parseParam(spec: ParamSpec, raw: string | number): ParamValue {
       const value = typeof raw === 'number' ? raw : parseNumber(raw);
       const min = spec.min ?? -Infinity;
       const max = spec.max ?? Infinity;
-      if (typeof raw === 'string' && otherNotation(raw))
-        throw new ParamError(spec.name, shown, `${describeAllowed(spec)}, written in decimal or scientific notation`);
+      const hint = typeof raw === 'string' ? notationHint(raw) : '';
+      if (hint) throw new ParamError(spec.name, shown, `${describeAllowed(spec)}${hint}`);
       if (!Number.isFinite(value) || value < min || value > max)
         throw new ParamError(spec.name, shown, describeAllowed(spec));
       if (spec.kind === 'integer' && !Number.isInteger(value))

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { ParamSpec } from '../../src/core/model';
-import { ParamError, parseNumber, parseParam, shortValue } from '../../src/core/params';
+import { ParamError, decimalCommaAsPoint, parseNumber, parseParam, shortValue } from '../../src/core/params';
 
 describe('parseNumber: the one reading of a typed number', () => {
   it.each([
@@ -55,4 +55,27 @@ describe('parseParam', () => {
       `omega=${'1'.repeat(40)}… (100000 characters) is not allowed`,
     );
   });
+});
+
+describe('a decimal comma', () => {
+  const spec: ParamSpec = { name: 'L', label: 'L', unit: 'm', kind: 'number', min: 0.1, max: 5, default: 1 };
+
+  it.each([
+    ['2,5', '2.5'],
+    [' -0,01 ', '-0.01'],
+    ['1,5e3', '1.5e3'],
+    [',5', '.5'],
+  ])('is refused with the number as it reads with a point: %j', (raw, withPoint) => {
+    expect(decimalCommaAsPoint(raw)).toBe(withPoint);
+    expect(() => parseParam(spec, raw)).toThrow(
+      new ParamError('L', raw, `a number from 0.1 to 5 m, written with a decimal point (use ${withPoint})`),
+    );
+  });
+
+  it.each(['1,000,5', 'a,b', '2.5', '2,5,'])('gives no comma hint where a point would not help: %j', (raw) =>
+    expect(decimalCommaAsPoint(raw)).toBeNull(),
+  );
+
+  it('is refused even when the number it means is out of range, with the point-form hint', () =>
+    expect(() => parseParam(spec, '7,5')).toThrow('L must be a number from 0.1 to 5 m, written with a decimal point (use 7.5)'));
 });
