@@ -1,6 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import type { ParamSpec } from '../../src/core/model';
 import { ParamError, decimalCommaAsPoint, parseNumber, parseParam, shortValue } from '../../src/core/params';
+import { runCommand } from '../../src/cli/commands';
+import { findModel } from '../../src/models/registry';
+import { parseQuery } from '../../src/store/urlState';
 
 describe('parseNumber: the one reading of a typed number', () => {
   it.each([
@@ -77,5 +80,28 @@ describe('a decimal comma', () => {
   );
 
   it('is refused even when the number it means is out of range, with the point-form hint', () =>
-    expect(() => parseParam(spec, '7,5')).toThrow('L must be a number from 0.1 to 5 m, written with a decimal point (use 7.5)'));
+    expect(() => parseParam(spec, '7,5')).toThrow(
+      'L must be a number from 0.1 to 5 m, written with a decimal point (use 7.5)',
+    ));
+});
+
+describe('a decimal comma at the boundaries that stay strict', () => {
+  it('is refused in the URL with the hint, and the default stands', () => {
+    const { state, errors } = parseQuery('?model=pendulum&L=2%2C5', findModel);
+    expect(state!.params.L).toBe(1);
+    expect(errors).toEqual([
+      'L=2,5 is not allowed: L must be a number from 0.1 to 5 m, written with a decimal point (use 2.5)',
+    ]);
+  });
+
+  it('is refused on the command line, in --set and in a number flag, with the hint', () => {
+    const set = runCommand(['run', 'pendulum', '--set', 'L=2,5']);
+    expect(set.code).toBe(2);
+    expect(set.stderr).toContain('written with a decimal point (use 2.5)');
+    const flag = runCommand(['run', 'pendulum', '--t-end', '2,5']);
+    expect(flag.code).toBe(2);
+    expect(flag.stderr).toContain(
+      '--t-end=2,5 is not allowed: --t-end must be a finite number ≥ 0, written with a decimal point (use 2.5)',
+    );
+  });
 });
