@@ -22,7 +22,19 @@ export interface ParamSpec {
   readonly min?: number;
   readonly max?: number;
   readonly choices?: readonly string[];
+  /**
+   * How the page's slider spreads the range: 'linear', or 'log' (three significant digits in every
+   * decade, each decade the same length of track), for a range that spans decades. A log range that
+   * holds 0 (a step whose 0 means "automatic", a flux of either sign) needs `logFloor`.
+   */
   readonly scale?: 'linear' | 'log';
+  /**
+   * For a log slider whose range holds 0: the smallest magnitude it reaches besides 0 itself, which
+   * has a position of its own; a range that goes below 0 mirrors the magnitudes there.
+   */
+  readonly logFloor?: number;
+  /** false: a number field alone, where a slider means nothing (a random seed). Default true. */
+  readonly slider?: boolean;
   /** The page groups controls: physical parameters, initial conditions, numerics, boundaries. */
   readonly group?: ParamGroup;
   /**

@@ -21,6 +21,8 @@ interface Ranged extends Described {
   readonly max: number;
   readonly default: number;
   readonly scale?: 'linear' | 'log';
+  readonly logFloor?: number;
+  readonly slider?: boolean;
 }
 
 export function num(spec: Ranged): ParamBuilder<number> {

@@ -1,14 +1,13 @@
 import type { ParamSpec, ParamValue } from '../core/model';
 import { ParamError, parseParam } from '../core/params';
 import { h } from './dom';
+import { type SliderScale, sliderScale } from './sliderScale';
 
 /** Where a control sends a value that passed validation, and where it reports one that did not. */
 export interface ControlSink {
   change(name: string, value: ParamValue): void;
   reject(message: string): void;
 }
-
-const SLIDER_STEPS = 1000;
 
 /**
  * One row per parameter: a slider and a numeric field for numbers (log-spaced where the spec says
@@ -19,6 +18,8 @@ export class ParamControl {
   readonly element: HTMLElement;
   private readonly field: HTMLInputElement | HTMLSelectElement;
   private readonly slider: HTMLInputElement | null = null;
+  /** How the slider's positions map to values (log, log with zero, linear); null for a field alone. */
+  private readonly scale: SliderScale | null;
   private value: ParamValue;
   private readonly labelText = document.createTextNode('');
   private readonly unitText = h('span', { class: 'unit' });
@@ -30,6 +31,7 @@ export class ParamControl {
     testPrefix = 'param',
   ) {
     this.value = initial;
+    this.scale = sliderScale(spec);
     const id = `${testPrefix}-${spec.name}`;
     const label = h('label', { for: id, class: 'param-label' }, this.labelText, this.unitText);
     this.relabel(spec.label, spec.unit);
@@ -64,22 +66,23 @@ export class ParamControl {
       class: 'range',
       text: `${shownBound(spec.min)} … ${shownBound(spec.max)}`,
     });
-    if (spec.kind === 'text') {
-      this.element = h('div', { class: 'param' }, label, field);
+    if (!this.scale) {
+      this.element = h('div', { class: 'param' }, label, field, spec.kind === 'text' ? null : range);
       return;
     }
+    const scale = this.scale;
     const slider = h('input', {
       type: 'range',
       min: 0,
-      max: SLIDER_STEPS,
+      max: scale.positions,
       step: 1,
       'data-testid': `slider-${spec.name}`,
       'aria-label': `${spec.label} slider`,
       class: 'param-slider',
     });
-    slider.value = String(this.toSlider(Number(initial)));
+    slider.value = String(scale.toPosition(Number(initial)));
     slider.addEventListener('input', () => {
-      const value = this.fromSlider(Number(slider.value));
+      const value = scale.fromPosition(Number(slider.value));
       field.value = String(value);
       this.commit(String(value));
     });
@@ -98,7 +101,7 @@ export class ParamControl {
   show(value: ParamValue): void {
     this.value = value;
     this.field.value = String(value);
-    if (this.slider) this.slider.value = String(this.toSlider(Number(value)));
+    if (this.slider && this.scale) this.slider.value = String(this.scale.toPosition(Number(value)));
   }
 
   private commit(raw: string): void {
@@ -115,39 +118,6 @@ export class ParamControl {
       this.show(this.value);
       this.sink.reject(error.message);
     }
-  }
-
-  /**
-   * The low end of a log slider: the range's minimum, or, where the minimum is 0 (a time step
-   * whose 0 means "automatic"), twelve decades below the maximum, with the first position kept for 0.
-   */
-  private logFloor(): number {
-    const { min = 0, max = 1 } = this.spec;
-    return min > 0 ? min : max * 1e-12;
-  }
-
-  private toSlider(value: number): number {
-    const { min = 0, max = 1 } = this.spec;
-    if (this.spec.scale === 'log') {
-      if (value <= 0) return 0;
-      const floor = this.logFloor();
-      const fraction = Math.log(value / floor) / Math.log(max / floor);
-      const position = Math.round(Math.min(1, Math.max(0, fraction)) * SLIDER_STEPS);
-      return min > 0 ? position : Math.max(1, position);
-    }
-    return Math.round(Math.min(1, Math.max(0, (value - min) / (max - min))) * SLIDER_STEPS);
-  }
-
-  /** Slider position to a value rounded to a few significant digits, so the URL stays readable. */
-  private fromSlider(position: number): number {
-    const { min = 0, max = 1 } = this.spec;
-    const fraction = position / SLIDER_STEPS;
-    if (this.spec.scale === 'log' && min <= 0 && position === 0) return min;
-    const floor = this.logFloor();
-    return tidyValue(
-      this.spec,
-      this.spec.scale === 'log' ? floor * (max / floor) ** fraction : min + (max - min) * fraction,
-    );
   }
 }
 

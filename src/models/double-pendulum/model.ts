@@ -36,7 +36,9 @@ export const doublePendulumParams = defineParams({
     min: 0,
     max: 1e-3,
     default: 1e-9,
+    // 0 (the twin is the pendulum) has its own position; then from 1e-15 rad, a few ulps of θ₂, up.
     scale: 'log',
+    logFloor: 1e-15,
     group: 'initial',
   }),
 });

@@ -40,6 +40,9 @@ function edgeParams<E extends EdgeName>(edge: E): EdgeControls<E> {
       min: -1e6,
       max: 1e6,
       default: 0,
+      // From 1 W/m² to a megawatt either way, through 0 (insulated).
+      scale: 'log',
+      logFloor: 1,
       group: 'boundary',
     }),
     [`h_${edge}`]: num({
@@ -48,6 +51,9 @@ function edgeParams<E extends EdgeName>(edge: E): EdgeControls<E> {
       min: 0,
       max: 1e5,
       default: 10,
+      // From still air (0.1 to 10) to boiling water (10⁴ and more), and 0, an insulated edge.
+      scale: 'log',
+      logFloor: 0.1,
       group: 'boundary',
     }),
     [`Tinf_${edge}`]: num({
@@ -119,7 +125,9 @@ export const plateParams = defineParams(
       min: 0,
       max: 1e6,
       default: 0,
+      // 0 has its own position; then from 1 µs (the explicit limit of a fine grid of copper) up.
       scale: 'log',
+      logFloor: 1e-6,
       group: 'numerics',
     }),
     solver: choice(['jacobi', 'gauss-seidel', 'sor', 'cg', 'multigrid'] as const, {

@@ -37,7 +37,8 @@ export const kuramotoParams = defineParams(
       default: 'random',
       group: 'initial',
     }),
-    seed: int({ label: 'random seed', min: 1, max: 2147483647, default: 1, group: 'initial' }),
+    // A seed names a sequence; a slider over 2³¹ of them means nothing: a number field alone.
+    seed: int({ label: 'random seed', min: 1, max: 2147483647, default: 1, slider: false, group: 'initial' }),
   },
   { k_neighbors: isRing },
 );

@@ -14,6 +14,8 @@ import { lineEnergy, linePower, networkOf, operatingPoint } from './network';
 /** The one mode: 1 while the fault is on. */
 const FAULT = 0;
 
+const FAULT_TIME_SLIDER = { scale: 'log', logFloor: 0.01, group: 'initial' } as const;
+
 const twoMachines = (p: { readonly n: number }) => p.n === 2;
 const gridOnly = (p: { readonly n: number }) => p.n !== 2;
 
@@ -35,8 +37,10 @@ export const gridParams = defineParams(
     P2: num({ label: 'power P₂ (loads)', unit: 'p.u.', min: -5, max: 5, default: -0.5, group: 'physical' }),
     a12: num({ label: 'line capacity a₁₂', unit: 'p.u.', min: 0, max: 10, default: 1, group: 'physical' }),
     a: num({ label: 'line capacity a', unit: 'p.u.', min: 0, max: 10, default: 1, group: 'physical' }),
-    t_fault: num({ label: 'fault at', unit: 's', min: 0, max: 10000, default: 5, group: 'initial' }),
-    t_clear: num({ label: 'cleared at', unit: 's', min: 0, max: 10000, default: 5.2, group: 'initial' }),
+    // Log sliders from 10 ms: the clearing exercise needs hundredths of a second near 1 s, and
+    // 10,000 s (a fault that never comes) stays one drag away.
+    t_fault: num({ label: 'fault at', unit: 's', min: 0, max: 10000, default: 5, ...FAULT_TIME_SLIDER }),
+    t_clear: num({ label: 'cleared at', unit: 's', min: 0, max: 10000, default: 5.2, ...FAULT_TIME_SLIDER }),
     fault_factor: num({ label: 'lines during the fault ×', min: 0, max: 1, default: 0, group: 'initial' }),
   },
   { topology: gridOnly, a12: twoMachines, a: gridOnly },
