@@ -1,16 +1,11 @@
-import type { ParamGroup } from '../core/model';
+import type { ParamGroup, ParamValues } from '../core/model';
+import { applyPreset, sameParams } from '../core/params';
 import type { LabState } from '../store/urlState';
 import { ParamControl } from './controls';
 import { h } from './dom';
 import type { Lab } from './lab';
 import type { ModelView } from './modelView';
-
-const GROUP_TITLES: Record<ParamGroup, string> = {
-  physical: 'Parameters',
-  initial: 'Initial conditions',
-  numerics: 'Numerics',
-  boundary: 'Boundaries',
-};
+import { strings } from './strings';
 
 /**
  * The preset menu and one control a parameter, in fieldsets by group; controls that do not apply
@@ -20,17 +15,28 @@ export function controlsPanel(lab: Lab, view: ModelView): HTMLElement[] {
   const { model } = lab;
   const presetSelect = h(
     'select',
-    { 'data-testid': 'preset', 'aria-label': 'Preset' },
-    h('option', { value: '', text: 'Choose a preset…' }),
+    { 'data-testid': 'preset', 'aria-label': strings.controls.preset },
+    h('option', { value: '', text: strings.controls.choosePreset }),
   );
   for (const preset of model.presets) presetSelect.append(h('option', { value: preset.name, text: preset.label }));
-  lab.listen(presetSelect, 'change', () => lab.applyPreset(presetSelect.value));
+  // The menu names the preset the parameters equal, however they got there (a link, a reset, a
+  // slider moved back), and the placeholder once they differ from every preset.
+  const presetValues = model.presets.map((preset) => ({
+    name: preset.name,
+    params: applyPreset(model.params, preset),
+  }));
+  const matchingPreset = (params: ParamValues) =>
+    presetValues.find((preset) => sameParams(preset.params, params))?.name ?? '';
+  lab.listen(presetSelect, 'change', () => {
+    lab.applyPreset(presetSelect.value);
+    // Picking the placeholder changes nothing: the menu goes back to what the parameters are.
+    presetSelect.value = matchingPreset(lab.params);
+  });
 
   const controls = new Map<string, ParamControl>();
   const sink = {
     change: (name: string, value: number | string) => {
-      if (lab.setParam(name, value)) presetSelect.value = '';
-      else controls.get(name)?.show(lab.params[name]!);
+      if (!lab.setParam(name, value)) controls.get(name)?.show(lab.params[name]!);
     },
     reject: (message: string) => lab.report([message]),
   };
@@ -40,7 +46,7 @@ export function controlsPanel(lab: Lab, view: ModelView): HTMLElement[] {
     controls.set(spec.name, control);
     const group = spec.group ?? 'physical';
     if (!groups.has(group))
-      groups.set(group, h('fieldset', { class: 'group' }, h('legend', { text: GROUP_TITLES[group] })));
+      groups.set(group, h('fieldset', { class: 'group' }, h('legend', { text: strings.controls.groups[group] })));
     groups.get(group)!.append(control.element);
   }
   // A preset may change any value, a reset drops what was typed and not entered. Other restarts
@@ -51,6 +57,7 @@ export function controlsPanel(lab: Lab, view: ModelView): HTMLElement[] {
   lab.on('reset', showAll);
   lab.listen(presetSelect, 'change', () => showAll(lab.store.get()));
   lab.watch((state, previous) => {
+    if (!previous || previous.params !== state.params) presetSelect.value = matchingPreset(state.params);
     const labels = view.paramLabels?.(state.params) ?? {};
     for (const spec of model.params) {
       const control = controls.get(spec.name)!;
@@ -62,5 +69,5 @@ export function controlsPanel(lab: Lab, view: ModelView): HTMLElement[] {
       if (previous && previous.params[spec.name] !== value) control.show(value);
     }
   });
-  return [h('label', { class: 'preset' }, 'Preset ', presetSelect), ...groups.values()];
+  return [h('label', { class: 'preset' }, `${strings.controls.preset} `, presetSelect), ...groups.values()];
 }
