@@ -59,6 +59,24 @@ export interface Preset<P = ParamValues> {
   readonly values: Partial<P>;
 }
 
+/** How the page names an observable: in the readouts, and where plots name it. */
+export interface ObservableInfo {
+  /** What it is, in words with its symbol, as the readout shows it ('angle δ₁₂ between machines 1 and 2'). */
+  readonly label: string;
+  /** Its symbol alone, for the drift readout and legends ('δ₁₂'). */
+  readonly symbol: string;
+  /**
+   * Its unit as printed ('rad', 'J/kg', '°C'); '1' for a dimensionless number (a ratio, a count),
+   * declared so, so that a unit is never missing by oversight.
+   */
+  readonly unit: string;
+}
+
+/** The unit as printed after a number: none for a dimensionless '1'. */
+export function shownUnit(unit: string): string {
+  return unit === '1' ? '' : unit;
+}
+
 /** An observable that should stay constant, possibly only for some parameter values. */
 export interface Invariant<P = ParamValues> {
   readonly observable: string;
@@ -182,6 +200,10 @@ export interface ModelInfo<P = ParamValues, A extends object = Analysis> {
    */
   readonly compactColumns?: boolean;
   readonly observableNames: readonly string[];
+  /** The label, symbol and unit of every observable, by name (as the model's README gives them). */
+  readonly observableInfo: Readonly<Record<string, ObservableInfo>>;
+  /** The observables' names for these parameter values, where they change (an analogy renames them). */
+  observableInfoFor?(params: P): Readonly<Record<string, ObservableInfo>>;
   readonly invariants: readonly Invariant<P>[];
   readonly eventNames: readonly string[];
   readonly defaults: RunDefaults;

@@ -69,6 +69,8 @@ export interface LoadedMessage {
 
 export interface DriftReading {
   readonly name: string;
+  /** The invariant's value it drifts from (at t = 0, or where a change on purpose rebased it). */
+  readonly initial: number;
   readonly current: number;
   readonly largest: number;
   readonly conserved: boolean;

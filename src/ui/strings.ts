@@ -21,4 +21,26 @@ export const strings = {
 
   /** Accessibility: descriptions, keyboard help, slider values. */
   access: {},
+
+  /** Parameter controls, presets and the readouts of the run. */
+  controls: {
+    preset: 'Preset',
+    choosePreset: 'Choose a preset…',
+    groups: {
+      physical: 'Parameters',
+      initial: 'Initial conditions',
+      numerics: 'Numerics',
+      boundary: 'Boundaries',
+    },
+    now: 'Now',
+    invariants: 'Invariants',
+    /** An observable's readout label: its words and symbol, and its unit unless dimensionless. */
+    observableLabel: (label: string, unit: string) => (unit ? `${label} (${unit})` : label),
+    relativeDrift: (symbol: string) => `Δ${symbol}/|${symbol}₀| (relative)`,
+    /** The drift of an invariant that started at (or near) 0, where a relative drift means nothing. */
+    absoluteDrift: (symbol: string, unit: string, initial: string) =>
+      `Δ${symbol}${unit ? ` (${unit})` : ''}, absolute: ${symbol}₀ = ${initial}`,
+    largestDrift: (largest: string) => ` (max ${largest})`,
+    notConserved: ' (not conserved here)',
+  },
 } as const;

@@ -27,6 +27,7 @@ function decayModel(observableNames: readonly string[] = ['total', 'scaled', 'la
     presets: [],
     stateNames: [],
     observableNames,
+    observableInfo: Object.fromEntries(observableNames.map((name) => [name, { label: name, symbol: name, unit: '1' }])),
     invariants: [{ observable: 'scaled' }],
     eventNames: [],
     defaults: { tEnd: 1, every: 0.1 },

@@ -13,6 +13,7 @@ export function oscillatorModel(events: (p: ParamValues) => CrossingEvent[], ext
     presets: [],
     stateNames: ['x', 'v'],
     observableNames: ['E'],
+    observableInfo: { E: { label: 'energy E', symbol: 'E', unit: 'J' } },
     invariants: [{ observable: 'E' }],
     eventNames: [],
     defaults: { tEnd: 10, every: 0.1 },

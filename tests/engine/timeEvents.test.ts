@@ -20,6 +20,7 @@ function relaxation(
     presets: [],
     stateNames: ['y'],
     observableNames: ['y', 'u'],
+    observableInfo: { y: { label: 'y', symbol: 'y', unit: '1' }, u: { label: 'input u', symbol: 'u', unit: '1' } },
     invariants: [],
     eventNames: [],
     defaults: { tEnd: 5, every: 0.1 },

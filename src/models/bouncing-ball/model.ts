@@ -117,6 +117,10 @@ export const bouncingBall: OdeModel<BouncingBallParams, BouncingBallAnalysis> = 
   ],
   stateNames: STATE,
   observableNames: ['E', 'w'],
+  observableInfo: {
+    E: { label: 'energy E (with the contact’s elastic energy)', symbol: 'E', unit: 'J' },
+    w: { label: 'overlap w (compression of the contact)', symbol: 'w', unit: 'm' },
+  },
   invariants: [{ observable: 'E', conservedWhen: (p) => p.damping === 0 }],
   eventNames: ['contact', 'release'],
   defaults: { tEnd: 10, every: 0.002 },

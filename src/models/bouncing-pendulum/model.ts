@@ -138,6 +138,10 @@ export const bouncingPendulum: OdeModel<BouncingPendulumParams, BouncingPendulum
   ],
   stateNames: STATE,
   observableNames: ['E', 'w'],
+  observableInfo: {
+    E: { label: 'energy E (with the wall’s elastic energy)', symbol: 'E', unit: 'J' },
+    w: { label: 'overlap w (compression at the wall)', symbol: 'w', unit: 'm' },
+  },
   invariants: [{ observable: 'E', conservedWhen: (p) => p.alpha === 0 && p.A === 0 }],
   eventNames: ['contact', 'release', 'drive'],
   defaults: { tEnd: 30, every: 0.005 },

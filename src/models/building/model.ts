@@ -135,6 +135,14 @@ export const building: OdeModel<BuildingParams, BuildingAnalysis> = {
   ],
   stateNames: STATE,
   observableNames: buildingObservables,
+  observableInfo: {
+    E: { label: 'energy E of the relative motion', symbol: 'E', unit: 'J' },
+    base_shear: { label: 'base shear (the foundation’s load)', symbol: 'V_b', unit: 'N' },
+    drift_1: { label: 'drift of storey 1 (roof), x₁ − x₂', symbol: 'd₁', unit: 'm' },
+    drift_2: { label: 'drift of storey 2, x₂ − x₃', symbol: 'd₂', unit: 'm' },
+    drift_3: { label: 'drift of storey 3, x₃ − x₄', symbol: 'd₃', unit: 'm' },
+    drift_4: { label: 'drift of storey 4 (first floor), x₄', symbol: 'd₄', unit: 'm' },
+  },
   invariants: [{ observable: 'E', conservedWhen: (p) => p.zeta === 0 && (p.ground === 'none' || p.ag === 0) }],
   eventNames: [],
   // 40 s: a sweep's window (its second half) then starts after the start-up transient has died

@@ -140,6 +140,13 @@ export const dcMotor: OdeModel<MotorParams, MotorAnalysis> = {
   ],
   stateNames: STATE,
   observableNames: OBSERVABLES,
+  observableInfo: {
+    torque: { label: 'motor torque kt·i', symbol: 'τ', unit: 'N·m' },
+    back_emf: { label: 'back emf kv·ω', symbol: 'e', unit: 'V' },
+    angle: { label: 'rotor angle φ', symbol: 'φ', unit: 'rad' },
+    omega_exact: { label: 'speed ω, exact', symbol: 'ω_exact', unit: 'rad/s' },
+    i_exact: { label: 'current i, exact', symbol: 'i_exact', unit: 'A' },
+  },
   invariants: [],
   eventNames: [],
   defaults: { tEnd: 5, every: 0.01 },

@@ -378,6 +378,12 @@ export const doublePendulum: OdeModel<DoublePendulumParams, DoublePendulumAnalys
   ],
   stateNames: STATE,
   observableNames: ['E', 'twin_E', 'sep'],
+  observableInfo: {
+    E: { label: 'energy E', symbol: 'E', unit: 'J' },
+    twin_E: { label: 'twin’s energy E′', symbol: 'E′', unit: 'J' },
+    // A distance in (θ₁, θ₂, ω₁, ω₂): radians and radians per second taken as plain numbers.
+    sep: { label: 'separation of the twins in (θ, ω)', symbol: 'sep', unit: '1' },
+  },
   invariants: [{ observable: 'E' }, { observable: 'twin_E' }],
   eventNames: [],
   defaults: { tEnd: 40, every: 0.02 },

@@ -249,6 +249,13 @@ export const heatPlate: FieldModel<PlateParams, PlateAnalysis> = {
   ],
   stateNames: [],
   observableNames: ['T_center', 'T_mean', 'T_max', 'iterations', 'residual'],
+  observableInfo: {
+    T_center: { label: 'centre temperature', symbol: 'T_centre', unit: '°C' },
+    T_mean: { label: 'mean temperature', symbol: 'T_mean', unit: '°C' },
+    T_max: { label: 'hottest node', symbol: 'T_max', unit: '°C' },
+    iterations: { label: 'solver iterations (last step)', symbol: 'iterations', unit: '1' },
+    residual: { label: 'relative residual (last step)', symbol: 'residual', unit: '1' },
+  },
   invariants: [
     {
       observable: 'T_mean',

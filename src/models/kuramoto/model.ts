@@ -137,6 +137,10 @@ export const kuramoto: OdeModel<KuramotoParams, KuramotoAnalysis> = {
   stateNamesFor: (p) => kuramotoState(p).names,
   compactColumns: true,
   observableNames: ['r', 'psi'],
+  observableInfo: {
+    r: { label: 'order parameter r', symbol: 'r', unit: '1' },
+    psi: { label: 'mean phase ψ', symbol: 'ψ', unit: 'rad' },
+  },
   invariants: [],
   eventNames: [],
   defaults: { tEnd: 100, every: 0.1, speed: 5 },

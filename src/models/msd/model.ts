@@ -1,7 +1,7 @@
-import type { OdeModel } from '../../core/model';
+import type { ObservableInfo, OdeModel } from '../../core/model';
 import { type ParamsOf, choice, defineParams, num } from '../../core/paramBuilders';
 import { stateLayout } from '../../core/stateLayout';
-import { ANALOGIES } from './analogies';
+import { ANALOGIES, analogies } from './analogies';
 import { eigenvalues2 } from '../../core/exponentialDifferences';
 import { linearOscillator } from '../../core/linearOscillator';
 
@@ -42,6 +42,22 @@ const { z: Z, v: V } = msdState;
 
 const OBSERVABLES = ['E', 'F', 'z_exact'] as const;
 export const msdObservables = stateLayout(OBSERVABLES);
+
+/** The observables in the analogy's names and units: the drive is a voltage in a series circuit, z a charge. */
+function msdObservableInfo(p: {
+  readonly analogy: (typeof ANALOGIES)[number];
+}): Record<(typeof OBSERVABLES)[number], ObservableInfo> {
+  const { drive, coordinate } = analogies[p.analogy];
+  return {
+    E: { label: 'energy E', symbol: 'E', unit: 'J' },
+    F: { label: `${drive.name} ${drive.symbol}(t)`, symbol: drive.symbol, unit: drive.unit },
+    z_exact: {
+      label: `${coordinate.name} ${coordinate.symbol}, exact`,
+      symbol: `${coordinate.symbol}_exact`,
+      unit: coordinate.unit,
+    },
+  };
+}
 
 export type Regime = 'undamped' | 'underdamped' | 'critical' | 'overdamped';
 
@@ -164,6 +180,8 @@ export const msd: OdeModel<MsdParams, MsdAnalysis> = {
   ],
   stateNames: STATE,
   observableNames: OBSERVABLES,
+  observableInfo: msdObservableInfo(msdParams.defaults),
+  observableInfoFor: msdObservableInfo,
   invariants: [
     {
       observable: 'E',

@@ -137,6 +137,10 @@ export const parabolaBall: OdeModel<BallParams, BallAnalysis> = {
   ],
   stateNames: STATE,
   observableNames: ['E', 'K'],
+  observableInfo: {
+    E: { label: 'energy per unit mass E', symbol: 'E', unit: 'J/kg' },
+    K: { label: 'second integral K', symbol: 'K', unit: 'm³/s²' },
+  },
   invariants: [
     { observable: 'E', conservedWhen: (p) => p.e === 1 },
     { observable: 'K', conservedWhen: (p) => p.e === 1 },

@@ -176,6 +176,10 @@ export const pendulum: OdeModel<PendulumParams, PendulumAnalysis> = {
   ],
   stateNames: STATE,
   observableNames: ['E', 'theta_exact'],
+  observableInfo: {
+    E: { label: 'energy per unit mass E', symbol: 'E', unit: 'J/kg' },
+    theta_exact: { label: 'small-angle θ, exact', symbol: 'θ_lin', unit: 'rad' },
+  },
   invariants: [{ observable: 'E', conservedWhen: (p) => p.alpha === 0 && p.A === 0 }],
   eventNames: ['turn', 'strobe'],
   defaults: { tEnd: 60, every: 0.02 },

@@ -98,6 +98,10 @@ export const powerGrid: OdeModel<GridParams, GridAnalysis> = {
   stateNames: gridState(gridParams.defaults).names,
   stateNamesFor: (p) => gridState(p).names,
   observableNames: ['delta12', 'E'],
+  observableInfo: {
+    delta12: { label: 'angle δ₁₂ = δ₁ − δ₂', symbol: 'δ₁₂', unit: 'rad' },
+    E: { label: 'energy E (per unit)', symbol: 'E', unit: 'p.u.' },
+  },
   invariants: [
     { observable: 'E', conservedWhen: (p) => p.D1 === 0 && p.D2 === 0 && (!hasFault(p) || p.fault_factor === 1) },
   ],

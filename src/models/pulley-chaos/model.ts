@@ -63,6 +63,10 @@ export const pulleyChaos: OdeModel<PulleyParams, PulleyAnalysis> = {
   ],
   stateNames: STATE,
   observableNames: ['H'],
+  observableInfo: {
+    // Lengths in c and the mass factored out: the energy is m c² H.
+    H: { label: 'energy H, in units of m c²', symbol: 'H', unit: '1/s²' },
+  },
   invariants: [{ observable: 'H' }],
   eventNames: ['poincare'],
   defaults: { tEnd: 100, every: 0.05 },

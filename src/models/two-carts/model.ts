@@ -93,6 +93,11 @@ export const twoCarts: OdeModel<TwoCartsParams, TwoCartsAnalysis> = {
   ],
   stateNames: STATE,
   observableNames: ['E', 'x1_exact', 'x2_exact'],
+  observableInfo: {
+    E: { label: 'energy E', symbol: 'E', unit: 'J' },
+    x1_exact: { label: 'x₁, exact', symbol: 'x₁_exact', unit: 'm' },
+    x2_exact: { label: 'x₂, exact', symbol: 'x₂_exact', unit: 'm' },
+  },
   invariants: [{ observable: 'E', conservedWhen: (p) => p.b1 === 0 && p.b2 === 0 && p.b3 === 0 }],
   eventNames: [],
   defaults: { tEnd: 30, every: 0.02 },
