@@ -80,6 +80,11 @@ export function shownUnit(unit: string): string {
 /** An observable that should stay constant, possibly only for some parameter values. */
 export interface Invariant<P = ParamValues> {
   readonly observable: string;
+  /**
+   * 'absolute': the page shows its drift as I − I0, with its unit, never divided by I0. A quantity
+   * whose zero is a convention (a temperature in °C) has no meaningful relative drift.
+   */
+  readonly drift?: 'absolute';
   conservedWhen?(params: P): boolean;
 }
 

@@ -1,5 +1,5 @@
 import { shownUnit } from '../core/model';
-import type { Frame } from '../engine/protocol';
+import type { DriftReading, Frame } from '../engine/protocol';
 import { formatNumber, h } from './dom';
 import type { Lab } from './lab';
 import { strings } from './strings';
@@ -31,12 +31,31 @@ export function setText(element: HTMLElement, text: string): void {
 
 /**
  * Below this fraction of the invariant's scale (the largest |I| seen in the run), I0 counts as 0:
- * a relative drift would divide by round-off (a plate starting at 0 °C whose mean rises to 24 °C).
+ * a relative drift would divide by it or by round-off (a pendulum started at rest, E0 = 0, then driven).
  */
 const NEAR_ZERO = 1e-6;
 
 /** Whether the engine's drift is relative: it divides by |I0| unless I0 is 0 or too small to divide by (InvariantTracker). */
 const engineDivides = (initial: number) => initial !== 0 && Number.isFinite(1 / initial);
+
+/** An invariant's drift as the readout shows it: relative, or absolute (I − I0, in the invariant's unit). */
+export interface ShownDrift {
+  readonly absolute: boolean;
+  readonly current: number;
+  readonly largest: number;
+}
+
+/**
+ * The drift to show from the engine's reading: absolute where the model says so (a temperature in
+ * °C) or where I0 is 0 or near it against `scale`, the largest |I| seen in the run; else relative.
+ */
+export function shownDrift(entry: DriftReading, scale: number, alwaysAbsolute: boolean): ShownDrift {
+  const initial = Math.abs(entry.initial);
+  const absolute = alwaysAbsolute || initial <= NEAR_ZERO * scale;
+  // The engine's figures made absolute where it divided, so that the readout shows I − I0 itself.
+  const factor = absolute && engineDivides(entry.initial) ? initial : 1;
+  return { absolute, current: entry.current * factor, largest: entry.largest * factor };
+}
 
 /** The "Now" block: the observables with their labels and units, the invariants' drift and the solver's counters. */
 export function readoutsPanel(lab: Lab): HTMLElement {
@@ -61,7 +80,16 @@ export function readoutsPanel(lab: Lab): HTMLElement {
     driftList.append(term, cell);
     const index = model.observableNames.indexOf(invariant.observable);
     // The largest |I| seen in this run: what "near 0" is measured against.
-    return { name: invariant.observable, index, term, value, note, cell, scale: 0 };
+    return {
+      name: invariant.observable,
+      alwaysAbsolute: invariant.drift === 'absolute',
+      index,
+      term,
+      value,
+      note,
+      cell,
+      scale: 0,
+    };
   });
   lab.watch((state, previous) => {
     if (previous && previous.params === state.params) return;
@@ -80,22 +108,16 @@ export function readoutsPanel(lab: Lab): HTMLElement {
       const row = driftRows[i];
       if (!row) return;
       const { symbol, unit } = info[row.name]!;
-      const initial = Math.abs(entry.initial);
-      row.scale = Math.max(row.scale, initial, Math.abs(frame.observables[row.index]!));
-      const absolute = initial <= NEAR_ZERO * row.scale;
-      // The engine's figures made absolute where it divided, so that a near-0 I0 shows I − I0 itself.
-      const factor = absolute && engineDivides(entry.initial) ? initial : 1;
+      row.scale = Math.max(row.scale, Math.abs(entry.initial), Math.abs(frame.observables[row.index]!));
+      const drift = shownDrift(entry, row.scale, row.alwaysAbsolute);
       setText(
         row.term,
-        absolute
+        drift.absolute
           ? text.absoluteDrift(symbol, shownUnit(unit), formatNumber(entry.initial, 3))
           : text.relativeDrift(symbol),
       );
-      setText(row.value, formatNumber(entry.current * factor, 3));
-      setText(
-        row.note,
-        entry.conserved ? text.largestDrift(formatNumber(entry.largest * factor, 2)) : text.notConserved,
-      );
+      setText(row.value, formatNumber(drift.current, 3));
+      setText(row.note, entry.conserved ? text.largestDrift(formatNumber(drift.largest, 2)) : text.notConserved);
       row.cell.classList.toggle('muted', !entry.conserved);
     });
     setText(

@@ -259,6 +259,8 @@ export const heatPlate: FieldModel<PlateParams, PlateAnalysis> = {
   invariants: [
     {
       observable: 'T_mean',
+      // Degrees Celsius put 0 where water freezes: a drift relative to T_mean₀ would depend on that.
+      drift: 'absolute',
       conservedWhen: (p) => EDGES.every((edge) => p[`bc_${edge}`] === 'neumann' && p[`q_${edge}`] === 0),
     },
   ],
