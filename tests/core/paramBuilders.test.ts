@@ -68,6 +68,7 @@ const KURAMOTO_SPECS = [
     min: 1,
     max: 2147483647,
     default: 1,
+    slider: false,
     group: 'initial',
   },
 ];
