@@ -10,6 +10,7 @@ import type { ViewContext } from './modelView';
 import { closedFormPlots } from './plots';
 import { plotsPanel } from './plotsPanel';
 import { readoutsPanel } from './readouts';
+import { resetAllButton } from './resetAll';
 import { solverPanel } from './solverPanel';
 import { stagePanel } from './stagePanel';
 import { strings } from './strings';
@@ -70,6 +71,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
       h(
         'aside',
         { class: 'controls', 'aria-label': 'Controls' },
+        resetAllButton(lab),
         ...controlsPanel(lab, view),
         solverPanel(lab),
         readoutsPanel(lab),
@@ -84,8 +86,8 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   syncUrl(lab, share);
   bindKeys(lab);
 
-  // Start once Plotly is parsed, so that its one long task falls before the run, not during it.
-  await plots.ready.catch(() => lab.report(['the plots could not load; the simulation runs without them']));
+  // The run and the canvas start at once; each plot joins once Plotly has loaded, one per idle task.
   lab.start();
+  void plots.ready.catch(() => lab.report([strings.plotsUnavailable]));
   return lab;
 }
