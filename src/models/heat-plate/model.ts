@@ -40,6 +40,9 @@ function edgeParams<E extends EdgeName>(edge: E): EdgeControls<E> {
       min: -1e6,
       max: 1e6,
       default: 0,
+      // From 1 W/m² to a megawatt either way, through 0 (insulated).
+      scale: 'log',
+      logFloor: 1,
       group: 'boundary',
     }),
     [`h_${edge}`]: num({
@@ -48,6 +51,9 @@ function edgeParams<E extends EdgeName>(edge: E): EdgeControls<E> {
       min: 0,
       max: 1e5,
       default: 10,
+      // From still air (0.1 to 10) to boiling water (10⁴ and more), and 0, an insulated edge.
+      scale: 'log',
+      logFloor: 0.1,
       group: 'boundary',
     }),
     [`Tinf_${edge}`]: num({
@@ -119,7 +125,9 @@ export const plateParams = defineParams(
       min: 0,
       max: 1e6,
       default: 0,
+      // 0 has its own position; then from 1 µs (the explicit limit of a fine grid of copper) up.
       scale: 'log',
+      logFloor: 1e-6,
       group: 'numerics',
     }),
     solver: choice(['jacobi', 'gauss-seidel', 'sor', 'cg', 'multigrid'] as const, {
@@ -241,9 +249,18 @@ export const heatPlate: FieldModel<PlateParams, PlateAnalysis> = {
   ],
   stateNames: [],
   observableNames: ['T_center', 'T_mean', 'T_max', 'iterations', 'residual'],
+  observableInfo: {
+    T_center: { label: 'centre temperature', symbol: 'T_centre', unit: '°C' },
+    T_mean: { label: 'mean temperature', symbol: 'T_mean', unit: '°C' },
+    T_max: { label: 'hottest node', symbol: 'T_max', unit: '°C' },
+    iterations: { label: 'solver iterations (last step)', symbol: 'iterations', unit: '1' },
+    residual: { label: 'relative residual (last step)', symbol: 'residual', unit: '1' },
+  },
   invariants: [
     {
       observable: 'T_mean',
+      // Degrees Celsius put 0 where water freezes: a drift relative to T_mean₀ would depend on that.
+      drift: 'absolute',
       conservedWhen: (p) => EDGES.every((edge) => p[`bc_${edge}`] === 'neumann' && p[`q_${edge}`] === 0),
     },
   ],
