@@ -22,7 +22,19 @@ export interface ParamSpec {
   readonly min?: number;
   readonly max?: number;
   readonly choices?: readonly string[];
+  /**
+   * How the page's slider spreads the range: 'linear', or 'log' (three significant digits in every
+   * decade, each decade the same length of track), for a range that spans decades. A log range that
+   * holds 0 (a step whose 0 means "automatic", a flux of either sign) needs `logFloor`.
+   */
   readonly scale?: 'linear' | 'log';
+  /**
+   * For a log slider whose range holds 0: the smallest magnitude it reaches besides 0 itself, which
+   * has a position of its own; a range that goes below 0 mirrors the magnitudes there.
+   */
+  readonly logFloor?: number;
+  /** false: a number field alone, where a slider means nothing (a random seed). Default true. */
+  readonly slider?: boolean;
   /** The page groups controls: physical parameters, initial conditions, numerics, boundaries. */
   readonly group?: ParamGroup;
   /**
@@ -47,9 +59,32 @@ export interface Preset<P = ParamValues> {
   readonly values: Partial<P>;
 }
 
+/** How the page names an observable: in the readouts, and where plots name it. */
+export interface ObservableInfo {
+  /** What it is, in words with its symbol, as the readout shows it ('angle δ₁₂ between machines 1 and 2'). */
+  readonly label: string;
+  /** Its symbol alone, for the drift readout and legends ('δ₁₂'). */
+  readonly symbol: string;
+  /**
+   * Its unit as printed ('rad', 'J/kg', '°C'); '1' for a dimensionless number (a ratio, a count),
+   * declared so, so that a unit is never missing by oversight.
+   */
+  readonly unit: string;
+}
+
+/** The unit as printed after a number: none for a dimensionless '1'. */
+export function shownUnit(unit: string): string {
+  return unit === '1' ? '' : unit;
+}
+
 /** An observable that should stay constant, possibly only for some parameter values. */
 export interface Invariant<P = ParamValues> {
   readonly observable: string;
+  /**
+   * 'absolute': the page shows its drift as I − I0, with its unit, never divided by I0. A quantity
+   * whose zero is a convention (a temperature in °C) has no meaningful relative drift.
+   */
+  readonly drift?: 'absolute';
   conservedWhen?(params: P): boolean;
 }
 
@@ -176,6 +211,10 @@ export interface ModelInfo<P = ParamValues, A extends object = Analysis> {
    */
   readonly compactColumns?: boolean;
   readonly observableNames: readonly string[];
+  /** The label, symbol and unit of every observable, by name (as the model's README gives them). */
+  readonly observableInfo: Readonly<Record<string, ObservableInfo>>;
+  /** The observables' names for these parameter values, where they change (an analogy renames them). */
+  observableInfoFor?(params: P): Readonly<Record<string, ObservableInfo>>;
   readonly invariants: readonly Invariant<P>[];
   readonly eventNames: readonly string[];
   readonly defaults: RunDefaults;

@@ -1,3 +1,6 @@
+import { shortValue } from '../core/params';
+import { formatNumber } from './dom';
+
 /**
  * Every string the page's own parts show (buttons, labels, hints, messages), in one catalogue: a
  * translation of the lab is a copy of this file. A string with values in it is a function of them.
@@ -49,10 +52,71 @@ export const strings = {
   presentation: {},
 
   /** The slide-deck API and embedding. */
-  slides: {},
+  slides: {
+    startTime: 'start time',
+    startTooFar: (raw: string, limitSeconds: number, fits: number, takes: string, pausedAt: number) =>
+      `t=${shortValue(raw)} is not allowed: t must be a start time this machine reaches within ${limitSeconds} s, ` +
+      `about ${formatNumber(fits, 3)} s here (t = ${shortValue(raw)} s would take about ${takes}); ` +
+      `the run is paused at t = ${formatNumber(pausedAt, 4)} s`,
+    startBeyondRun: (raw: string, reached: number, reason: string) =>
+      `t=${shortValue(raw)} is beyond this run: it stopped at t = ${formatNumber(reached, 6)} s (${reason})`,
+    badOrigin: (entry: string, meant: string | null) =>
+      `origin=${shortValue(entry)} is not allowed: origin must be a comma-separated list of origins, each http or https, ` +
+      `a host and an optional port, with no path, such as https://slides.example.org` +
+      (meant !== null ? ` (this one is written ${shortValue(meant)})` : ''),
+    apiNotAnObject: (text: string) =>
+      `the message '${shortValue(text)}' is text: a command is an object, such as { type: 'simlab:play' }`,
+    apiUnknownType: (type: string, types: readonly string[]) =>
+      `unknown message type '${shortValue(type)}': the commands are ${types.join(', ')}`,
+    apiSetNeedsParams: (example: string) =>
+      `simlab:set needs params, an object of parameter values, such as { type: 'simlab:set', params: { ${example}: 1 } }`,
+    apiUnknownParam: (name: string, model: string, names: readonly string[]) =>
+      `unknown parameter '${name}' for ${model}: parameters are ${names.join(', ')}`,
+    apiUnknownPreset: (shown: string, model: string, names: readonly string[]) =>
+      `unknown preset ${shortValue(shown)} for ${model}: presets are ${names.length > 0 ? names.join(', ') : 'none'}`,
+    copyEmbed: 'Copy embed code',
+    copyEmbedTitle: (width: number, height: number) =>
+      `Copy the HTML of an iframe (${width}×${height}) that shows this run in a slide, as it is now`,
+    embedCopied: 'Embed code copied: paste it into your slide',
+    embedCopiedFromStart: (limit: number) =>
+      `Embed code copied; it starts at t = 0, since a start time (t=) may be at most ${limit} s for this model`,
+    embedCodeLabel: 'Embed code',
+    copyRefused: 'The browser did not allow copying: the code is selected here, press Ctrl+C (⌘C on a Mac)',
+    apiStopped: (reason: string) =>
+      `simlab:play is refused: the run has stopped (${reason}); send simlab:reset or set a parameter`,
+  },
 
   /** Export of the run: files, images, links, command lines. */
-  exporting: {},
+  exporting: {
+    menu: 'Export and share',
+    data: 'Data of the run from t = 0 to now',
+    csv: 'CSV',
+    json: 'JSON',
+    copyCommand: 'Copy command line',
+    images: 'Images',
+    canvasPng: 'Canvas PNG',
+    plot: 'Plot',
+    plotPng: 'PNG',
+    plotSvg: 'SVG',
+    share: 'Share',
+    copyLink: 'Copy link',
+    qr: 'QR code',
+    qrTitle: 'Scan to open this run',
+    close: 'Close',
+    noRun: 'There is no run to export yet: wait for its first frame.',
+    preparing: (format: string, t: string, tEnd: string) => `Preparing the ${format}: t = ${t} of ${tEnd} s…`,
+    saved: (file: string) => `Saved ${file}.`,
+    failed: (what: string, why: string) => `Could not export the ${what}: ${why}`,
+    copied: (what: string) => `${what} copied to the clipboard.`,
+    clipboardRefused: (what: string) =>
+      `The browser refused the clipboard: the ${what} is selected below; copy it with Ctrl+C (⌘C).`,
+    reproducible: 'The link and the command line reproduce this run, and the files are what they print.',
+    painted: (count: number) =>
+      `Painted ${count} time${count === 1 ? '' : 's'}: the link and the command line start this run without the painting, so they do not reproduce it. The files replay it and say so.`,
+    commandWithoutPainting:
+      'Command line copied: it runs the link’s settings without the painting, so it does not reproduce this run.',
+    imageFailed: (why: string) => `Could not make the image: ${why}`,
+  },
 
   /** Scripts that reproduce a run in Python and MATLAB/Octave. */
   scripts: {},
@@ -87,5 +151,27 @@ export const strings = {
       ],
       ['Arrow keys', 'on the stage, move what it holds (Shift: finer steps); Enter sets it, Escape puts it back'],
     ] as readonly (readonly [string, string])[],
+  },
+
+  /** Parameter controls, presets and the readouts of the run. */
+  controls: {
+    preset: 'Preset',
+    choosePreset: 'Choose a preset…',
+    groups: {
+      physical: 'Parameters',
+      initial: 'Initial conditions',
+      numerics: 'Numerics',
+      boundary: 'Boundaries',
+    },
+    now: 'Now',
+    invariants: 'Invariants',
+    /** An observable's readout label: its words and symbol, and its unit unless dimensionless. */
+    observableLabel: (label: string, unit: string) => (unit ? `${label} (${unit})` : label),
+    relativeDrift: (symbol: string) => `Δ${symbol}/|${symbol}₀| (relative)`,
+    /** The drift of an invariant that started at (or near) 0, where a relative drift means nothing. */
+    absoluteDrift: (symbol: string, unit: string, initial: string) =>
+      `Δ${symbol}${unit ? ` (${unit})` : ''}, absolute: ${symbol}₀ = ${initial}`,
+    largestDrift: (largest: string) => ` (max ${largest})`,
+    notConserved: ' (not conserved here)',
   },
 } as const;

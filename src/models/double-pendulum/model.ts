@@ -36,7 +36,9 @@ export const doublePendulumParams = defineParams({
     min: 0,
     max: 1e-3,
     default: 1e-9,
+    // 0 (the twin is the pendulum) has its own position; then from 1e-15 rad, a few ulps of θ₂, up.
     scale: 'log',
+    logFloor: 1e-15,
     group: 'initial',
   }),
 });
@@ -376,6 +378,12 @@ export const doublePendulum: OdeModel<DoublePendulumParams, DoublePendulumAnalys
   ],
   stateNames: STATE,
   observableNames: ['E', 'twin_E', 'sep'],
+  observableInfo: {
+    E: { label: 'energy E', symbol: 'E', unit: 'J' },
+    twin_E: { label: 'twin’s energy E′', symbol: 'E′', unit: 'J' },
+    // A distance in (θ₁, θ₂, ω₁, ω₂): radians and radians per second taken as plain numbers.
+    sep: { label: 'separation of the twins in (θ, ω)', symbol: 'sep', unit: '1' },
+  },
   invariants: [{ observable: 'E' }, { observable: 'twin_E' }],
   eventNames: [],
   defaults: { tEnd: 40, every: 0.02 },

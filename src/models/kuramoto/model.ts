@@ -37,7 +37,8 @@ export const kuramotoParams = defineParams(
       default: 'random',
       group: 'initial',
     }),
-    seed: int({ label: 'random seed', min: 1, max: 2147483647, default: 1, group: 'initial' }),
+    // A seed names a sequence; a slider over 2³¹ of them means nothing: a number field alone.
+    seed: int({ label: 'random seed', min: 1, max: 2147483647, default: 1, slider: false, group: 'initial' }),
   },
   { k_neighbors: isRing },
 );
@@ -136,6 +137,10 @@ export const kuramoto: OdeModel<KuramotoParams, KuramotoAnalysis> = {
   stateNamesFor: (p) => kuramotoState(p).names,
   compactColumns: true,
   observableNames: ['r', 'psi'],
+  observableInfo: {
+    r: { label: 'order parameter r', symbol: 'r', unit: '1' },
+    psi: { label: 'mean phase ψ', symbol: 'ψ', unit: 'rad' },
+  },
   invariants: [],
   eventNames: [],
   // The defaults sit at Kc, where r only fluctuates: the page opens above it, where a cluster locks.
