@@ -4,11 +4,12 @@ import { findEntry, findModel } from './models/registry';
 import { parseQuery } from './store/urlState';
 import { mountGallery } from './ui/gallery';
 import { mountModelPage } from './ui/modelPage';
-import { applyTheme, lightTheme } from './ui/theme';
+import { Presentation } from './ui/presentation';
 
 const root = document.getElementById('app')!;
-const theme = lightTheme;
-applyTheme(document.documentElement, theme);
+const query = new URLSearchParams(window.location.search);
+// The theme first, so that the first paint is already in it.
+const presentation = new Presentation(document.documentElement, query);
 const { state, errors } = parseQuery(window.location.search, findModel);
 const entry = state?.modelId ? findEntry(state.modelId) : undefined;
 if (state && entry) {
@@ -16,10 +17,11 @@ if (state && entry) {
   void mountModelPage(root, {
     entry,
     state,
-    errors,
-    embed: new URLSearchParams(window.location.search).get('embed') === '1',
-    theme,
+    errors: [...errors, ...presentation.errors],
+    embed: query.get('embed') === '1',
+    show: query.getAll('show').length === 1 ? query.get('show') : null,
+    presentation,
   });
 } else {
-  mountGallery(root, errors);
+  mountGallery(root, [...errors, ...presentation.errors], presentation);
 }

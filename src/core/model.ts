@@ -157,6 +157,8 @@ export interface ModelInfo<P = ParamValues, A extends object = Analysis> {
   readonly chapter: string;
   readonly chapterTitle: string;
   readonly summary: string;
+  /** One short line on what to try first, shown on the gallery card and at the top of the page. */
+  readonly tryThis?: string;
   /** From `defineParams(...).specs`: the one list that validation, URL, command line and controls read. */
   readonly params: readonly ParamSpec[];
   readonly presets: readonly Preset<P>[];

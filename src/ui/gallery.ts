@@ -1,11 +1,76 @@
-import { entries } from '../models/registry';
+import type { ParamValues } from '../core/model';
+import { defaultParams } from '../core/params';
+import { type ModelEntry, entries } from '../models/registry';
 import { h } from './dom';
+import type { DrawInput } from './modelView';
+import { type Presentation, presentButton, themeButton } from './presentation';
+import { SampleHistory } from './sampleHistory';
+import { Stage } from './stage';
+import { strings } from './strings';
 
-/** The front page: the models that exist, by chapter, each a link to its page. */
-export function mountGallery(root: HTMLElement, errors: readonly string[]): void {
+/** A model's state at t = 0 from `params`, as its view draws a frame: what a run starts from, with no trail. */
+export function firstFrame(model: ModelEntry['model'], stage: Stage, params: ParamValues): DrawInput {
+  const observables = new Float64Array(model.observableNames.length);
+  let state: Float64Array;
+  if (model.kind === 'ode') {
+    const system = model.create(params);
+    state = system.initialState();
+    system.observe(
+      0,
+      state,
+      observables,
+      Int32Array.from(system.modes ?? [], (mode) => mode.initial),
+    );
+  } else {
+    const system = model.create(params);
+    state = system.state;
+    system.observe(0, observables);
+  }
+  const history = new SampleHistory(['t', ...model.stateNames, ...model.observableNames], 1);
+  return { stage, t: 0, state, observables, companion: null, params, history };
+}
+
+/**
+ * Draws a model's first frame, from its defaults, on a card's small canvas: its view loads when the
+ * card first scrolls into view, and redraws when the canvas is resized or the theme changes.
+ */
+function drawThumbnail(entry: ModelEntry, canvas: HTMLCanvasElement, presentation: Presentation): void {
+  void entry.loadView().then((createView) => {
+    const { model } = entry;
+    const params = defaultParams(model.params);
+    const view = createView({
+      theme: presentation.theme,
+      params: () => params,
+      solver: () => (model.kind === 'ode' ? model.solverDefaults : null),
+      interact: () => {},
+      invalidatePlots: () => {},
+      onDispose: () => {},
+    });
+    const stage = new Stage(canvas, view.world(params));
+    const frame = firstFrame(model, stage, params);
+    let drawn = -1;
+    const draw = (force: boolean) => {
+      if (!force && drawn === stage.version) return;
+      drawn = stage.version;
+      view.draw(frame);
+    };
+    draw(true);
+    // The stage clears its canvas when resized (its own observer runs first): draw again after it.
+    new ResizeObserver(() => draw(false)).observe(canvas);
+    presentation.onChange(() => draw(true));
+    canvas.dataset.drawn = 'true';
+  });
+}
+
+/** The front page: the models that exist, by chapter, each a card with its first frame and what to try. */
+export function mountGallery(root: HTMLElement, errors: readonly string[], presentation: Presentation): void {
   const chapters = new Map<string, { title: string; links: HTMLElement[] }>();
-  for (const { model } of entries) {
+  const thumbnails = new Map<Element, ModelEntry>();
+  for (const entry of entries) {
+    const { model } = entry;
     const chapter = chapters.get(model.chapter) ?? { title: model.chapterTitle, links: [] };
+    const canvas = h('canvas', { class: 'thumbnail', 'aria-hidden': 'true', 'data-testid': `thumbnail-${model.id}` });
+    thumbnails.set(canvas, entry);
     chapter.links.push(
       h(
         'li',
@@ -13,8 +78,10 @@ export function mountGallery(root: HTMLElement, errors: readonly string[]): void
         h(
           'a',
           { href: `?model=${encodeURIComponent(model.id)}`, class: 'card', 'data-testid': `model-${model.id}` },
+          canvas,
           h('strong', { text: model.title }),
           h('span', { text: model.summary }),
+          model.tryThis ? h('span', { class: 'try-this', text: model.tryThis }) : null,
         ),
       ),
     );
@@ -27,29 +94,45 @@ export function mountGallery(root: HTMLElement, errors: readonly string[]): void
     hidden: errors.length === 0,
     text: errors.join(' · '),
   });
+  const none = () => {};
   root.replaceChildren(
     h(
       'header',
       { class: 'topbar' },
-      h('a', { href: './', class: 'brand', text: 'SimLab' }),
-      h('h1', { text: 'Dynamics of engineering systems, live' }),
+      h('a', { href: './', class: 'brand', text: strings.brand }),
+      h('h1', { text: strings.presentation.galleryTitle }),
+      h(
+        'div',
+        { class: 'page-actions', role: 'toolbar', 'aria-label': 'Page' },
+        presentButton(presentation, none),
+        themeButton(presentation, none),
+      ),
     ),
     alert,
     h(
       'main',
       { class: 'gallery' },
-      h('p', {
-        class: 'lede',
-        text: 'Pick a model, drag the sliders, watch. Every model is held to closed-form solutions and conserved quantities.',
-      }),
+      h('p', { class: 'lede', text: strings.presentation.galleryLede }),
       ...[...chapters].map(([chapter, { title, links }]) =>
         h(
           'section',
           { class: 'chapter' },
-          h('h2', { text: `Chapter ${chapter}: ${title}` }),
+          h('h2', { text: strings.presentation.chapter(chapter, title) }),
           h('ul', { class: 'cards' }, ...links),
         ),
       ),
     ),
   );
+  // Each view is its own chunk: a card's loads when it comes near the screen, not all at once.
+  const observer = new IntersectionObserver(
+    (seen) => {
+      for (const { target, isIntersecting } of seen) {
+        if (!isIntersecting) continue;
+        observer.unobserve(target);
+        drawThumbnail(thumbnails.get(target)!, target as HTMLCanvasElement, presentation);
+      }
+    },
+    { rootMargin: '200px' },
+  );
+  for (const canvas of thumbnails.keys()) observer.observe(canvas);
 }

@@ -14,7 +14,8 @@ import { solverPanel } from './solverPanel';
 import { stagePanel } from './stagePanel';
 import { strings } from './strings';
 import { sweepPanel } from './sweepPanel';
-import type { Theme } from './theme';
+import { fullscreenButton, type Presentation, presentButton, themeButton } from './presentation';
+import { applyShowParts, parseShowParts } from './showParts';
 import { transportPanel } from './transport';
 import { syncUrl } from './urlSync';
 
@@ -23,7 +24,10 @@ export interface ModelPageOptions {
   readonly state: LabState;
   readonly errors: readonly string[];
   readonly embed: boolean;
-  readonly theme: Theme;
+  /** The link's `show=` (null: not given): which parts of the page show (see showParts.ts). */
+  readonly show: string | null;
+  /** The page's theme and presentation mode. */
+  readonly presentation: Presentation;
 }
 
 /**
@@ -31,10 +35,15 @@ export interface ModelPageOptions {
  * readouts, plots, equations), laid out by the stylesheet. Returns the lab; its `dispose()` ends it all.
  */
 export async function mountModelPage(root: HTMLElement, options: ModelPageOptions): Promise<Lab> {
-  const { entry, theme } = options;
+  const { entry, presentation } = options;
+  const { theme } = presentation;
   const { model } = entry;
   const createView = await entry.loadView();
-  const lab = new Lab(entry, options.state, theme, options.embed ? { embed: '1' } : {});
+  const lab = new Lab(entry, options.state, theme, {
+    ...(options.embed ? { embed: '1' } : {}),
+    ...(options.show !== null ? { show: options.show } : {}),
+    ...presentation.linkKeys,
+  });
   const context: ViewContext = {
     theme,
     params: () => lab.params,
@@ -47,12 +56,49 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
 
   const alert = alertPanel(lab);
   const { stage, notices } = stagePanel(lab, view);
-  const sweep = view.sweep ? sweepPanel(lab, view.sweep) : null;
-  const plots = plotsPanel(lab, [...view.plots, ...closedFormPlots(model), ...(sweep ? [sweep.plot] : [])]);
+  const viewPlots = [...view.plots, ...closedFormPlots(model)];
+  const { selection, errors: partErrors } = parseShowParts(options.show, options.embed, {
+    model: model.id,
+    params: model.params.map((spec) => spec.name),
+    plots: viewPlots.map((spec) => spec.id),
+    sweep: view.sweep !== undefined,
+    solver: model.kind === 'ode',
+  });
+  const sweep = view.sweep && selection.sweep ? sweepPanel(lab, view.sweep) : null;
+  const plots = plotsPanel(lab, [
+    ...viewPlots.filter((spec) => selection.plots.has(spec.id)),
+    ...(sweep ? [sweep.plot] : []),
+  ]);
   const share = h('a', { class: 'share', href: '#', 'data-testid': 'share', text: strings.shareLink });
   // The page's own buttons (share, export, present, fullscreen, theme), each part adding its own.
   const actions = h('div', { class: 'page-actions', role: 'toolbar', 'aria-label': 'Page' }, share);
+  const own = (teardown: () => void) => lab.own(teardown);
+  // A new theme or mode: the plots and the canvas redraw in it.
+  own(presentation.onChange(() => lab.invalidatePlots()));
 
+  const transport = transportPanel(lab);
+  const [presets, ...groups] = controlsPanel(lab, view);
+  const solver = solverPanel(lab);
+  const readouts = readoutsPanel(lab);
+  const controls = h('aside', { class: 'controls', 'aria-label': 'Controls' }, presets, ...groups, solver, readouts);
+  const explain = explainPanel(lab, view);
+  const page = h(
+    'main',
+    { class: 'model-page' },
+    h('section', { class: 'stage-panel' }, stage, transport, ...notices, sweep?.element),
+    controls,
+    plots.element,
+    explain,
+  );
+  applyShowParts(
+    { page, stage: [stage, ...notices], transport, controls, presets: presets!, solver, readouts, explain },
+    selection,
+  );
+  actions.append(
+    presentButton(presentation, own),
+    fullscreenButton(page, own, (message) => lab.report([message])),
+    themeButton(presentation, own),
+  );
   root.replaceChildren(
     h(
       'header',
@@ -63,24 +109,12 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
       actions,
     ),
     alert,
-    h(
-      'main',
-      { class: 'model-page' },
-      h('section', { class: 'stage-panel' }, stage, transportPanel(lab), ...notices, sweep?.element),
-      h(
-        'aside',
-        { class: 'controls', 'aria-label': 'Controls' },
-        ...controlsPanel(lab, view),
-        solverPanel(lab),
-        readoutsPanel(lab),
-      ),
-      plots.element,
-      explainPanel(lab, view),
-    ),
+    h('p', { class: 'try-this page-try', 'data-testid': 'try-this', text: model.tryThis, hidden: !model.tryThis }),
+    page,
   );
   document.body.classList.toggle('embed', options.embed);
   lab.own(() => document.body.classList.remove('embed'));
-  lab.report(options.errors);
+  lab.report([...options.errors, ...partErrors]);
   syncUrl(lab, share);
   bindKeys(lab);
 

@@ -218,8 +218,8 @@ function plotFrame(element: PlottedElement): PlotFrame | null {
 interface PointCloud {
   readonly store: PointStore;
   readonly layer: PointLayer;
-  /** The points' ranges and the parameters the axes were last drawn for. */
-  drawn: { points: AxisRanges; params: ParamValues } | null;
+  /** The points' ranges, the parameters, the theme (name and text size) and the width the axes were last drawn for. */
+  drawn: { points: AxisRanges; params: ParamValues; look: string; width: number } | null;
 }
 
 /**
@@ -235,6 +235,14 @@ export class PlotPanel {
   private plotly: PlotlyModule | null = null;
   private drawing = false;
   private next = 0;
+  /** The width each plot was laid out for: its title and legend wrap to it, so a new width redraws it. */
+  private readonly laidOutWidths = new Map<string, number>();
+  private readonly widths = new ResizeObserver((resized) => {
+    for (const { target } of resized) {
+      const id = [...this.elements].find(([, element]) => element === target)?.[0];
+      if (id !== undefined && this.laidOutWidths.get(id) !== (target as HTMLElement).clientWidth) this.stale.add(id);
+    }
+  });
 
   constructor(
     container: HTMLElement,
@@ -251,6 +259,7 @@ export class PlotPanel {
       figure.append(element);
       container.append(figure);
       this.elements.set(spec.id, element);
+      this.widths.observe(element);
       if (spec.kind === 'events') {
         const store = new PointStore(MAX_EVENT_POINTS, (values) => axisRange([values], { pad: POINT_PAD }));
         this.clouds.set(spec.id, { store, layer: new PointLayer(element, store, theme.series[0]!), drawn: null });
@@ -319,6 +328,7 @@ export class PlotPanel {
 
   /** Frees every plot's Plotly state; nothing is drawn after this. */
   dispose(): void {
+    this.widths.disconnect();
     this.stale.clear();
     for (const element of this.elements.values()) this.plotly?.purge(element);
     this.plotly = null;
@@ -331,26 +341,45 @@ export class PlotPanel {
       this.drawnRevisions.set(spec.id, revision);
     }
     if (spec.kind === 'events') return this.drawPoints(spec, data.params);
-    const plotTraces = traces(spec, data, this.theme);
+    const plotTraces = scaledStrokes(traces(spec, data, this.theme), this.theme.strokeScale);
     const overrides = spec.layout?.(data.params) ?? {};
     await this.plot(
       spec,
       plotTraces,
-      layout(spec, overrides, this.theme, rangesOf(spec, plotTraces, overrides), plotTraces.length),
+      layout(spec, overrides, this.theme, rangesOf(spec, plotTraces, overrides), plotTraces, this.sizeOf(spec)),
     );
+  }
+
+  /** The size a plot is laid out for (its element's, as Plotly's responsive layout takes it), and remembers its width. */
+  private sizeOf(spec: PlotSpec): FigureSize {
+    const element = this.elements.get(spec.id)!;
+    const size = {
+      width: element.clientWidth || DEFAULT_FIGURE.width,
+      height: element.clientHeight || DEFAULT_FIGURE.height,
+    };
+    this.laidOutWidths.set(spec.id, element.clientWidth);
+    return size;
   }
 
   /** An event scatter: its axes are redrawn only when their ranges change; the new points are painted either way. */
   private async drawPoints(spec: PlotSpec & { kind: 'events' }, params: ParamValues): Promise<void> {
     const cloud = this.clouds.get(spec.id)!;
     const points = cloud.store.ranges();
-    if (cloud.drawn?.points !== points || cloud.drawn.params !== params) {
+    const width = this.elements.get(spec.id)!.clientWidth;
+    const look = `${this.theme.name}:${this.theme.textScale}`;
+    if (
+      cloud.drawn?.points !== points ||
+      cloud.drawn.params !== params ||
+      cloud.drawn.look !== look ||
+      cloud.drawn.width !== width
+    ) {
       const overrides = spec.layout?.(params) ?? {};
       const around = (axis: 'x' | 'y') => axisRange([points[axis], shapeCoordinates(overrides.shapes, axis)]);
       // An empty trace makes the axes a scatter's; the points themselves are the canvas's.
       const empty = { type: 'scatter', mode: 'markers', name: spec.event, x: [], y: [], hoverinfo: 'skip' };
-      await this.plot(spec, [empty], layout(spec, overrides, this.theme, { x: around('x'), y: around('y') }, 1));
-      cloud.drawn = { points, params };
+      const ranges = { x: around('x'), y: around('y') };
+      await this.plot(spec, [empty], layout(spec, overrides, this.theme, ranges, [empty], this.sizeOf(spec)));
+      cloud.drawn = { points, params, look, width };
     }
     cloud.layer.sync(plotFrame(this.elements.get(spec.id)!));
   }
@@ -527,22 +556,138 @@ function shapeCoordinates(shapes: unknown, axis: 'x' | 'y'): number[] {
   return coordinates;
 }
 
+/** A plot's size in CSS pixels. */
+interface FigureSize {
+  readonly width: number;
+  readonly height: number;
+}
+/** The size of a plot not yet on screen (a hidden part): the stylesheet's plot height and a phone's width. */
+const DEFAULT_FIGURE: FigureSize = { width: 360, height: 300 };
+
+/** Font sizes (px) of the plots' text before the theme's `textScale`. */
+const TITLE_SIZE = 17;
+const AXIS_TITLE_SIZE = 15;
+const TICK_SIZE = 14;
+const LEGEND_SIZE = 13;
+/** Room above the title, and between the title, the legend and the data area (px). */
+const TOP_PAD = 6;
+const GAP = 4;
+/** The title's left edge, as a share of the figure's width (Plotly's `title.x`). */
+const TITLE_X = 0.02;
+/** Line heights as multiples of the font size: Plotly's title lines and legend rows. */
+const TITLE_LINE = 1.3;
+const LEGEND_ROW = 1.6;
+/** What a legend entry adds to its text (px): the line sample and the gap before the text (Plotly's textGap of 40), and between entries. */
+const LEGEND_SAMPLE = 40;
+const LEGEND_ITEM_GAP = 5;
+/** Margins that hold the axis titles and tick labels, before the theme's `textScale`. */
+const MARGIN = { l: 78, r: 16, b: 56 };
+/** Measured widths are rounded up by this share: fonts differ a little between a canvas and SVG text. */
+const MEASURE_SLACK = 1.08;
+
+let measuring: CanvasRenderingContext2D | null | undefined;
+/** The width (px) of `text` in the plots' font, measured on a canvas that is never shown (no layout of the page). */
+function textWidth(text: string, px: number, family: string): number {
+  measuring ??= document.createElement('canvas').getContext('2d');
+  // Plotly draws <sub>, <b> and the like as styled text, and <br> as a new line: only the letters count.
+  const letters = text.replace(/<[^>]*>/g, '');
+  if (!measuring) return letters.length * px * 0.62;
+  measuring.font = `${px}px ${family}`;
+  return measuring.measureText(letters).width * MEASURE_SLACK;
+}
+
+/** Words wrapped into lines no wider than `width`; a word wider than the line keeps a line of its own. */
+function wrapWords(text: string, width: number, px: number, family: string): string[] {
+  const lines: string[] = [];
+  for (const word of text.split(' ')) {
+    const last = lines.at(-1);
+    if (last !== undefined && textWidth(`${last} ${word}`, px, family) <= width)
+      lines[lines.length - 1] = `${last} ${word}`;
+    else lines.push(word);
+  }
+  return lines;
+}
+
+/**
+ * The rows a horizontal legend of these names takes in `width`, as Plotly lays it out: one row
+ * when every entry fits side by side; otherwise entries in columns as wide as the widest.
+ */
+function legendRows(names: readonly string[], width: number, px: number, family: string): number {
+  if (names.length === 0) return 0;
+  const entries = names.map((name) => LEGEND_SAMPLE + textWidth(name, px, family));
+  const total = entries.reduce((sum, entry) => sum + entry + LEGEND_ITEM_GAP, 0);
+  if (total < width) return 1;
+  const column = Math.max(...entries) + LEGEND_ITEM_GAP;
+  return Math.ceil(names.length / Math.max(1, Math.floor(width / column)));
+}
+
+/** Traces with their line widths (and marker outlines) multiplied by `scale`: presentation mode's strokes. */
+function scaledStrokes(plotTraces: object[], scale: number): object[] {
+  if (scale === 1) return plotTraces;
+  return plotTraces.map((trace) => {
+    const line = (trace as { line?: { width?: number } }).line;
+    return typeof line?.width === 'number' ? { ...trace, line: { ...line, width: line.width * scale } } : trace;
+  });
+}
+
+/** The names a plot's legend shows: every named trace not kept out of it. */
+function legendNames(plotTraces: readonly object[]): string[] {
+  return plotTraces.flatMap((trace) => {
+    const { name, showlegend } = trace as { name?: unknown; showlegend?: unknown };
+    return typeof name === 'string' && name !== '' && showlegend !== false ? [name] : [];
+  });
+}
+
+/**
+ * A plot's layout. The title and the legend share the top margin and never overlap: the title
+ * wraps onto as many lines as the figure's width needs, the legend goes in rows under it, and the
+ * top margin is made as tall as both, measured for this width. A view's legend placed inside the
+ * data area (`layout().legend.y`) stays where it put it, and takes no room above.
+ */
 function layout(
   spec: PlotSpec,
   overrides: Record<string, unknown>,
   theme: Theme,
   ranges: AxisRanges,
-  traceCount: number,
+  plotTraces: readonly object[],
+  size: FigureSize,
 ): object {
-  const axisFont = { size: 15 };
+  const scale = theme.textScale;
+  const family = theme.font.drawing;
+  const axisFont = { size: Math.round(AXIS_TITLE_SIZE * scale) };
+  const titleSize = Math.round(TITLE_SIZE * scale);
+  const legendSize = Math.round(LEGEND_SIZE * scale);
+  const margin = { l: Math.round(MARGIN.l * scale), r: MARGIN.r, b: Math.round(MARGIN.b * scale) };
   const xTitle = spec.kind === 'series' || spec.kind === 'drift' || spec.kind === 'difference' ? 't (s)' : spec.xLabel;
   const yTitle =
     spec.kind === 'drift' ? 'relative drift' : spec.kind === 'difference' ? 'absolute difference' : spec.yLabel;
+  // A view may retitle a plot from its parameters (layout().title.text): that is the text wrapped.
+  const retitled = (overrides.title as { text?: unknown } | undefined)?.text;
+  const titleText = typeof retitled === 'string' ? retitled : spec.title;
+  const titleLines = wrapWords(titleText, size.width * (1 - 2 * TITLE_X), titleSize, family);
+  const titleHeight = titleLines.length * titleSize * TITLE_LINE;
+  const showLegend = spec.kind === 'custom' ? spec.legend === true : plotTraces.length > 1;
+  const overriddenLegend = overrides.legend as Record<string, unknown> | undefined;
+  // A legend above the data area, under the title: unless the view placed it inside.
+  const legendAbove = showLegend && overriddenLegend?.y === undefined;
+  const rows = legendAbove
+    ? legendRows(legendNames(plotTraces), size.width - margin.l - margin.r, legendSize, family)
+    : 0;
+  const legendTop = TOP_PAD + titleHeight + GAP;
+  const top = Math.ceil(legendTop + rows * legendSize * LEGEND_ROW + GAP);
   const shared = {
-    title: { text: spec.title, font: { size: 17 }, x: 0.02, xanchor: 'left' },
+    title: {
+      font: { size: titleSize },
+      x: TITLE_X,
+      xanchor: 'left',
+      y: 1,
+      yref: 'container',
+      yanchor: 'top',
+      pad: { t: TOP_PAD },
+    },
     // Fixed margins: automatic ones make Plotly measure its text and redraw twice.
-    margin: { l: 78, r: 16, t: 44, b: 56 },
-    font: { family: theme.font.drawing, size: 14, color: theme.ink },
+    margin: { ...margin, t: top },
+    font: { family, size: Math.round(TICK_SIZE * scale), color: theme.ink },
     // Few ticks: each is SVG text to lay out on every redraw, and a projector shows few anyway.
     xaxis: { title: { text: xTitle, font: axisFont }, zeroline: false, nticks: 7, range: [...ranges.x] },
     yaxis: {
@@ -553,8 +698,18 @@ function layout(
       nticks: 7,
       ...(logY(spec) ? { type: 'log', dtick: 1 } : {}),
     },
-    showlegend: spec.kind === 'custom' ? spec.legend === true : traceCount > 1,
-    legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1, yanchor: 'bottom', font: { size: 13 } },
+    showlegend: showLegend,
+    legend: legendAbove
+      ? {
+          orientation: 'h',
+          x: 0,
+          xanchor: 'left',
+          yref: 'container',
+          y: 1 - legendTop / size.height,
+          yanchor: 'top',
+          font: { size: legendSize },
+        }
+      : { font: { size: legendSize } },
     paper_bgcolor: theme.background,
     plot_bgcolor: theme.plotBackground,
     uirevision: spec.id,
@@ -566,5 +721,5 @@ function layout(
       typeof value === 'object' && value !== null && typeof merged[key] === 'object'
         ? { ...(merged[key] as object), ...value }
         : value;
-  return merged;
+  return { ...merged, title: { ...(merged.title as object), text: titleLines.join('<br>') } };
 }

@@ -160,6 +160,8 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
   // Redraw when there is something new to show: a frame, a dragged body, or a resized (cleared) canvas.
   let drawnFrame: unknown = null;
   let drawnVersion = -1;
+  // Something drawn changed outside the run (a new theme): the paused canvas redraws too.
+  lab.on('invalidate', () => (drawnFrame = null));
   lab.on('tick', () => {
     const shown = drag?.preview ?? lab.latest;
     if (!shown || (shown === drawnFrame && stage.version === drawnVersion)) return;

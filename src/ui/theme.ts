@@ -3,7 +3,7 @@
  * and name colours by role, so a projector, high-contrast or dark theme is one more object.
  */
 export interface Theme {
-  readonly name: string;
+  readonly name: ThemeName;
   /** Text, axes and labels. */
   readonly ink: string;
   /** Bodies drawn on the canvas (outlines, arrows, isotherms). */
@@ -55,7 +55,15 @@ export interface Theme {
     /** Canvas and plot text. */
     readonly drawing: string;
   };
+  /** Canvas and plot text sizes are multiplied by this (presentation mode: large type for a projector). */
+  readonly textScale: number;
+  /** Plot line widths are multiplied by this (presentation mode: strokes that show on a projector). */
+  readonly strokeScale: number;
 }
+
+/** The themes a reader may choose, in the order the theme button cycles through them (`theme=` in the link). */
+export const THEME_NAMES = ['light', 'dark', 'contrast'] as const;
+export type ThemeName = (typeof THEME_NAMES)[number];
 
 export const lightTheme: Theme = {
   name: 'light',
@@ -80,7 +88,8 @@ export const lightTheme: Theme = {
   warn: '#b35c00',
   warnBackground: '#fff4e6',
   warnInk: '#5c2b00',
-  focus: '#ffd43b',
+  // A deep violet: at least 3:1 against the background and the panels, and unlike any control's colour.
+  focus: '#7b2cbf',
   series: ['#1f5fbf', '#d9480f', '#2b8a3e', '#862e9c', '#c2255c', '#495057'],
   ordered: [
     '#30123b',
@@ -109,7 +118,103 @@ export const lightTheme: Theme = {
     page: "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif",
     drawing: 'system-ui, sans-serif',
   },
+  textScale: 1,
+  strokeScale: 1,
 };
+
+/** For a dark room or a reader who asks for it (`prefers-color-scheme: dark`): light ink on near black. */
+export const darkTheme: Theme = {
+  ...lightTheme,
+  name: 'dark',
+  ink: '#e9ecef',
+  strong: '#f1f3f5',
+  dark: '#ced4da',
+  muted: '#b4bcc4',
+  faint: '#6c757d',
+  line: '#5c636a',
+  fill: '#2b3036',
+  panel: '#1c1f24',
+  background: '#121417',
+  plotBackground: '#171a1e',
+  accent: '#74a9ff',
+  accentDeep: '#d0e2ff',
+  secondary: '#9fb1ff',
+  secondaryDeep: '#dbe4ff',
+  contrast: '#ff9a4d',
+  good: '#69db7c',
+  mark: '#e599f7',
+  danger: '#ff7b7b',
+  warn: '#ffa94d',
+  warnBackground: '#2e1f0d',
+  warnInk: '#ffe0b8',
+  focus: '#ffd43b',
+  series: ['#74a9ff', '#ff9a4d', '#69db7c', '#e599f7', '#f783ac', '#ced4da'],
+  // The light theme's scale without its darkest stops, which vanish on a dark background.
+  ordered: [
+    '#4675ed',
+    '#39a2fc',
+    '#1bcfd4',
+    '#24b383',
+    '#4aa83a',
+    '#a3b21c',
+    '#e0a021',
+    '#f36315',
+    '#ff4a1c',
+    '#ff8a80',
+  ],
+};
+
+/** For a projector in a lit room: black on white, saturated colours, no light greys. */
+export const contrastTheme: Theme = {
+  ...lightTheme,
+  name: 'contrast',
+  ink: '#000000',
+  strong: '#000000',
+  dark: '#000000',
+  muted: '#2b2b2b',
+  faint: '#595959',
+  line: '#3d3d3d',
+  fill: '#d9d9d9',
+  panel: '#ffffff',
+  background: '#ffffff',
+  plotBackground: '#ffffff',
+  accent: '#0038b8',
+  accentDeep: '#000000',
+  secondary: '#3a2bd6',
+  secondaryDeep: '#000000',
+  contrast: '#c22a00',
+  good: '#006e1a',
+  mark: '#7a0099',
+  danger: '#c00000',
+  warn: '#8a4200',
+  warnBackground: '#fff1dc',
+  warnInk: '#000000',
+  focus: '#c2006b',
+  series: ['#0038b8', '#c22a00', '#006e1a', '#7a0099', '#b0005a', '#000000'],
+};
+
+const THEMES: Record<ThemeName, Theme> = { light: lightTheme, dark: darkTheme, contrast: contrastTheme };
+
+/** Presentation mode's sizes: type and lines about half again as large, readable from the back of a lecture hall. */
+const PRESENT_TEXT_SCALE = 1.35;
+const PRESENT_STROKE_SCALE = 1.6;
+
+/** The named theme, with presentation mode's larger type and strokes when `present` is set. */
+export function themeOf(name: ThemeName, present: boolean): Theme {
+  return {
+    ...THEMES[name],
+    textScale: present ? PRESENT_TEXT_SCALE : 1,
+    strokeScale: present ? PRESENT_STROKE_SCALE : 1,
+  };
+}
+
+/**
+ * Changes a page's theme in place. Views, plots and panels hold the one theme object they were
+ * given and read its colours as they draw, so after this (and a redraw) everything shows the new one.
+ */
+export function replaceTheme(target: Theme, source: Theme): void {
+  Object.assign(target, source);
+}
 
 /** A theme's colour (#rrggbb) at an opacity, for fills over a plot or a canvas. */
 export function translucent(colour: string, alpha: number): string {
@@ -119,7 +224,7 @@ export function translucent(colour: string, alpha: number): string {
 
 /** A canvas font string in the theme's drawing face. */
 export function canvasFont(theme: Theme, weight: number, px: number): string {
-  return `${weight} ${px}px ${theme.font.drawing}`;
+  return `${weight} ${Math.round(px * theme.textScale)}px ${theme.font.drawing}`;
 }
 
 /** The page's stylesheet reads its colours from these custom properties. */
@@ -141,4 +246,6 @@ export function applyTheme(element: HTMLElement, theme: Theme): void {
   };
   for (const [name, value] of Object.entries(properties)) element.style.setProperty(name, value);
   element.dataset.theme = theme.name;
+  // Form controls, scrollbars and the canvas's default colours follow the theme's lightness.
+  element.style.colorScheme = theme.name === 'dark' ? 'dark' : 'light';
 }

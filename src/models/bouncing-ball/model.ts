@@ -101,6 +101,7 @@ export const bouncingBall: OdeModel<BouncingBallParams, BouncingBallAnalysis> = 
   title: 'Bouncing ball with Hertzian contact',
   chapter: '2',
   chapterTitle: 'Structural systems',
+  tryThis: 'Try “Soft foam ball”: contact lasts longer and the step size collapses less at each bounce.',
   summary:
     'A ball bouncing on a floor through Hertz’s contact law: a millisecond of contact, located to the ulp, crossed by a step that collapses and grows again.',
   params: bouncingBallParams.specs,

@@ -118,6 +118,7 @@ export const bouncingPendulum: OdeModel<BouncingPendulumParams, BouncingPendulum
   title: 'Pendulum bouncing off a wall',
   chapter: '2',
   chapterTitle: 'Structural systems',
+  tryThis: 'Try “Stiff wall”, then move the wall with x_w and watch the bounce change.',
   summary:
     'A pendulum whose bob strikes a wall through Hertz’s contact law: located contacts, energy kept through every impact, and a drive that can make it chatter.',
   params: bouncingPendulumParams.specs,

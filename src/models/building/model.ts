@@ -106,6 +106,7 @@ export const building: OdeModel<BuildingParams, BuildingAnalysis> = {
   title: '4-storey shear building',
   chapter: '2',
   chapterTitle: 'Structural systems',
+  tryThis: 'Try “Started in mode 1”, then shake the ground near 10.85 rad/s and run the sweep.',
   summary:
     'Four floors on shear walls: four natural frequencies and mode shapes, modal damping, and the resonance of the roof under a sinusoidal ground motion.',
   params: buildingParams.specs,

@@ -120,6 +120,7 @@ export const dcMotor: OdeModel<MotorParams, MotorAnalysis> = {
   title: 'DC motor: armature circuit and rotor',
   chapter: '2',
   chapterTitle: 'Structural systems',
+  tryThis: 'Try “Start-up at 24 V”, then “Switched off” to watch the speed coast down.',
   summary:
     'A permanent-magnet DC motor switched onto a voltage: the current surges, the back-emf builds up and the rotor settles to kt V/(BR + kt kv). A linear system of two states, solved exactly by its matrix exponential.',
   params: motorParams.specs,

@@ -345,6 +345,7 @@ export const doublePendulum: OdeModel<DoublePendulumParams, DoublePendulumAnalys
   title: 'Double pendulum and its twin',
   chapter: '2',
   chapterTitle: 'Structural systems',
+  tryThis: 'Drag a bob a little and let go: the twin started δ away parts from it within seconds.',
   summary:
     'Two bobs on rigid rods, and a twin started a billionth of a radian away: the butterfly effect on a log axis, with the fitted Lyapunov exponent.',
   params: doublePendulumParams.specs,

@@ -216,6 +216,7 @@ export const heatPlate: FieldModel<PlateParams, PlateAnalysis> = {
   title: 'Heat conduction in a plate',
   chapter: '7',
   chapterTitle: 'Heat transfer and reaction kinetics',
+  tryThis: 'Paint heat on the plate with the pointer, or make an edge insulated and watch the isotherms bend.',
   summary:
     'A 2-D plate by explicit, implicit and Crank–Nicolson steps, any mix of boundary conditions, and five linear solvers up to multigrid.',
   params: plateParams.specs,

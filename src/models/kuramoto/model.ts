@@ -110,6 +110,7 @@ export const kuramoto: OdeModel<KuramotoParams, KuramotoAnalysis> = {
   title: 'Kuramoto oscillators: synchronisation',
   chapter: '3',
   chapterTitle: 'Kuramoto oscillators and power networks',
+  tryThis: 'Slide K past Kc and watch the cluster lock; then run the sweep of r∞ against K.',
   summary: 'Thousands of phase oscillators with spread natural frequencies lock together once the coupling passes Kc.',
   params: kuramotoParams.specs,
   presets: [

@@ -137,6 +137,7 @@ export const msd: OdeModel<MsdParams, MsdAnalysis> = {
   title: 'Mass, spring and damper',
   chapter: '2',
   chapterTitle: 'Structural systems',
+  tryThis: 'Try the four damping presets in turn, then “Driven at resonance” and “Beats”.',
   summary:
     'The linear oscillator, free, damped or driven: the three damping regimes, the step response, resonance and beats, each with its exact solution; and the same equation as a torsion pendulum and as series and parallel RLC circuits.',
   params: msdParams.specs,

@@ -126,6 +126,7 @@ export const parabolaBall: OdeModel<BallParams, BallAnalysis> = {
   title: 'Elastic ball on a parabola',
   chapter: 'A',
   chapterTitle: 'The Art of Computer Simulation',
+  tryThis: "Try the “Lossy floor” preset, then set e back to 1 and watch the naive method's energy climb.",
   summary:
     'A ball dropped onto a parabola-shaped floor: impacts located exactly, against the naive step-and-reflect method.',
   params: ballParams.specs,

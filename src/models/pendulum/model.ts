@@ -155,6 +155,7 @@ export const pendulum: OdeModel<PendulumParams, PendulumAnalysis> = {
   title: 'Simple, damped and driven pendulum',
   chapter: '2',
   chapterTitle: 'Structural systems',
+  tryThis: 'Try “Large swing near the separatrix”: the period grows far beyond the small-angle one. Drag the bob.',
   summary:
     'A rigid pendulum at any amplitude: the exact period from the elliptic integral, damping, resonance and a chaotic drive with its stroboscopic map.',
   params: pendulumParams.specs,

@@ -67,6 +67,7 @@ export const powerGrid: OdeModel<GridParams, GridAnalysis> = {
   title: 'Power grid: swing equations and transient stability',
   chapter: '3',
   chapterTitle: 'Kuramoto oscillators and power networks',
+  tryThis: 'Compare “cleared before the critical time” with “after”: the second slips out of step.',
   summary: 'Synchronous machines swing against each other; a line fault cleared too late makes them slip out of step.',
   params: gridParams.specs,
   presets: [

@@ -51,6 +51,7 @@ export const pulleyChaos: OdeModel<PulleyParams, PulleyAnalysis> = {
   title: 'Two pulleys and a rubber rope',
   chapter: 'A',
   chapterTitle: 'The Art of Computer Simulation',
+  tryThis: 'Try the “Complex” preset: the Poincaré map fills with a cloud, where the “Linear” ones draw closed curves.',
   summary:
     'A frictionless two-pulley system that is periodic for small motion and chaotic for large, with a live Poincaré map.',
   params: pulleyParams.specs,

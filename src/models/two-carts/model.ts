@@ -76,6 +76,7 @@ export const twoCarts: OdeModel<TwoCartsParams, TwoCartsAnalysis> = {
   title: 'Two carts, three springs, three dampers',
   chapter: '2',
   chapterTitle: 'Structural systems',
+  tryThis: 'Try “Mode 1” and “Mode 2”: each keeps its shape; then “Beats” trades the motion between the carts.',
   summary:
     'Two coupled oscillators between walls: two natural frequencies, two mode shapes, the exact motion as their superposition, and the response to a force on one cart.',
   params: twoCartsParams.specs,
