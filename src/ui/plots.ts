@@ -680,10 +680,11 @@ function layout(
       font: { size: titleSize },
       x: TITLE_X,
       xanchor: 'left',
-      y: 1,
+      // Plotly sets a wrapped title's first line on a 'bottom' anchor and hangs the others under
+      // it: the anchor is the first line's baseline, about one font size under the top.
+      y: 1 - (TOP_PAD + titleSize) / size.height,
       yref: 'container',
-      yanchor: 'top',
-      pad: { t: TOP_PAD },
+      yanchor: 'bottom',
     },
     // Fixed margins: automatic ones make Plotly measure its text and redraw twice.
     margin: { ...margin, t: top },

@@ -114,7 +114,7 @@ for (const entry of entries) {
           const root = document.scrollingElement!;
           const box = (selector: string) => document.querySelector(selector)?.getBoundingClientRect() ?? null;
           const columnOverflow = (selector: string) => {
-            const element = document.querySelector(selector) as HTMLElement | null;
+            const element = document.querySelector<HTMLElement>(selector);
             return element && element.offsetParent !== null ? element.scrollHeight - element.clientHeight : 0;
           };
           return {
@@ -184,7 +184,7 @@ for (const { model } of entries)
       await pageBuilt(page);
       await waitForTime(page, 1);
       const plots = await page.locator('.plot').count();
-      await expect(page.locator('.plot .main-svg')).toHaveCount(plots, { timeout: 20_000 });
+      await expect(page.locator('.plot .svg-container')).toHaveCount(plots, { timeout: 20_000 });
       // Legends fill in as the run's traces arrive: the layout must hold once they have.
       await expect.poll(() => page.evaluate(plotTextProblems), { timeout: 10_000 }).toEqual([]);
     }
