@@ -4,9 +4,14 @@ import { expect, test, waitForTime } from './fixtures';
 
 /** The colour of the stage canvas's corner pixel (where every view fills its background), as [r, g, b]. */
 const stageCorner = (page: Page) =>
-  page
-    .getByTestId('stage')
-    .evaluate((canvas: HTMLCanvasElement) => [...canvas.getContext('2d')!.getImageData(2, 2, 1, 1).data.slice(0, 3)]);
+  page.getByTestId('stage').evaluate((canvas: HTMLCanvasElement) => {
+    // Copied onto a canvas of its own: reading the stage itself again and again makes Chromium warn.
+    const pixel = document.createElement('canvas');
+    pixel.width = pixel.height = 1;
+    const context = pixel.getContext('2d', { willReadFrequently: true })!;
+    context.drawImage(canvas, 2, 2, 1, 1, 0, 0, 1, 1);
+    return [...context.getImageData(0, 0, 1, 1).data.slice(0, 3)];
+  });
 
 /** The background colour Plotly gave the first plot. */
 const plotBackground = (page: Page) =>
@@ -31,7 +36,7 @@ test('the theme button cycles light, dark and high contrast; a paused canvas and
   await expect(button).toHaveText(/dark/);
   await expect.poll(() => stageCorner(page)).toEqual([0x12, 0x14, 0x17]);
   await expect.poll(() => plotBackground(page)).not.toBe(lightPlot);
-  const background = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+  const background = await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
   expect(background).toBe('rgb(18, 20, 23)');
 
   await button.click();
@@ -106,12 +111,14 @@ test('the fullscreen button shows the stage and plots on the whole screen, and i
     .poll(() => page.evaluate(() => document.fullscreenElement?.classList.contains('model-page') ?? false))
     .toBe(true);
   await expect(button).toHaveAttribute('aria-pressed', 'true');
-  await button.click();
+  // Only the stage and plots are on the screen now; Escape (the browser's own way out) leaves.
+  await page.evaluate(() => document.exitFullscreen());
   await expect.poll(() => page.evaluate(() => document.fullscreenElement)).toBeNull();
+  await expect(button).toHaveAttribute('aria-pressed', 'false');
 
-  // An iframe without allow="fullscreen" may not go fullscreen: the button is not offered.
+  // An iframe whose page forbids fullscreen: the button is not offered.
   await page.setContent(
-    `<iframe src="${new URL('./?model=pendulum', baseURL).href}" width="900" height="600"></iframe>`,
+    `<iframe allow="fullscreen 'none'" src="${new URL('./?model=pendulum', baseURL).href}" width="900" height="600"></iframe>`,
   );
   const frame = page.frameLocator('iframe');
   await expect(frame.getByTestId('stage')).toBeVisible({ timeout: 20_000 });
