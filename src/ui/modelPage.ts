@@ -3,6 +3,7 @@ import type { LabState } from '../store/urlState';
 import { alertPanel } from './alertPanel';
 import { controlsPanel } from './controlsPanel';
 import { h } from './dom';
+import { copyEmbedButton } from './embedCode';
 import { explainPanel } from './explainPanel';
 import { exportPanel } from './exportPanel';
 import { bindKeys } from './keys';
@@ -12,8 +13,10 @@ import { closedFormPlots } from './plots';
 import { plotsPanel } from './plotsPanel';
 import { readoutsPanel } from './readouts';
 import { resetAllButton } from './resetAll';
+import { slideApi } from './slideApi';
 import { solverPanel } from './solverPanel';
 import { stagePanel } from './stagePanel';
+import { startTime } from './startTime';
 import { strings } from './strings';
 import { sweepPanel } from './sweepPanel';
 import { fullscreenButton, type Presentation, presentButton, themeButton } from './presentation';
@@ -75,6 +78,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   // The page's own buttons (share, export, present, fullscreen, theme), each part adding its own.
   const actions = h('div', { class: 'page-actions', role: 'toolbar', 'aria-label': 'Page' }, share);
   actions.append(exportPanel(lab));
+  actions.append(copyEmbedButton(lab));
   const own = (teardown: () => void) => lab.own(teardown);
   // A new theme or mode: the plots and the canvas redraw in it.
   own(presentation.onChange(() => lab.invalidatePlots()));
@@ -126,6 +130,10 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   document.body.classList.toggle('embed', options.embed);
   lab.own(() => document.body.classList.remove('embed'));
   lab.report([...options.errors, ...partErrors]);
+  // Slides: the deck API (origin= stays in the link, so before syncUrl) and the start time t=, after the page's messages.
+  const query = new URLSearchParams(window.location.search);
+  slideApi(lab, query);
+  startTime(lab, query);
   syncUrl(lab, share);
   bindKeys(lab);
 

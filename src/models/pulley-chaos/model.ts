@@ -64,6 +64,10 @@ export const pulleyChaos: OdeModel<PulleyParams, PulleyAnalysis> = {
   ],
   stateNames: STATE,
   observableNames: ['H'],
+  observableInfo: {
+    // Lengths in c and the mass factored out: the energy is m c² H.
+    H: { label: 'energy H, in units of m c²', symbol: 'H', unit: '1/s²' },
+  },
   invariants: [{ observable: 'H' }],
   eventNames: ['poincare'],
   // A Poincaré point comes about every 3 s of simulated time: at 5× the map fills within seconds.
