@@ -6,6 +6,7 @@
  */
 
 import type { MethodName } from '../solvers/methods';
+import type { ScriptSystem } from '../scripts/spec';
 
 export type ParamValue = number | string;
 export type ParamValues = Record<string, ParamValue>;
@@ -193,6 +194,8 @@ export interface OdeModel<P = ParamValues, A extends object = Analysis> extends 
   create(params: P): OdeSystem;
   /** Simulations run beside the model for comparison, in this order (the naive method). */
   readonly companions?: readonly Companion<P>[];
+  /** Its equations as a script description, from which the code tab and `simlab script` write Python and Octave. */
+  script?(params: P): ScriptSystem;
 }
 
 /**

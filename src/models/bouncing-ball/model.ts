@@ -14,6 +14,7 @@ import {
   huntCrossleyRestitution,
   startsInContact,
 } from '../../core/hertz';
+import { bouncingBallScript } from './script';
 
 /**
  * A ball of mass m and radius R falling on a rigid floor, its centre at height z. In contact the
@@ -168,4 +169,5 @@ export const bouncingBall: OdeModel<BouncingBallParams, BouncingBallAnalysis> = 
     };
   },
   analysis: bouncingBallAnalysis,
+  script: bouncingBallScript,
 };

@@ -13,6 +13,7 @@ import {
   hertzStiffness,
   startsInContact,
 } from '../../core/hertz';
+import { bouncingPendulumScript } from './script';
 
 /**
  * A pendulum (point bob of mass m and radius R on a massless rod of length L, θ from the downward
@@ -228,4 +229,5 @@ export const bouncingPendulum: OdeModel<BouncingPendulumParams, BouncingPendulum
     };
   },
   analysis: bouncingPendulumAnalysis,
+  script: bouncingPendulumScript,
 };

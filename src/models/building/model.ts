@@ -2,6 +2,7 @@ import { type LinearSystem, modalDamping, naturalModes } from '../../core/modal'
 import type { OdeModel } from '../../core/model';
 import { type ParamsOf, choice, defineParams, num } from '../../core/paramBuilders';
 import { stateLayout } from '../../core/stateLayout';
+import { buildingScript } from './script';
 
 /**
  * A 4-storey shear building: each floor a lumped mass, the walls between floors springs that
@@ -195,4 +196,5 @@ export const building: OdeModel<BuildingParams, BuildingAnalysis> = {
     };
   },
   analysis: buildingAnalysis,
+  script: buildingScript,
 };

@@ -2,6 +2,7 @@ import type { OdeModel } from '../../core/model';
 import { type ParamsOf, defineParams, num } from '../../core/paramBuilders';
 import { stateLayout } from '../../core/stateLayout';
 import { MatrixExponential2 } from '../../core/exponentialDifferences';
+import { motorScript } from './script';
 
 /**
  * A permanent-magnet DC motor: the armature circuit (resistance R, inductance L, back-emf kv ω)
@@ -181,4 +182,5 @@ export const dcMotor: OdeModel<MotorParams, MotorAnalysis> = {
     };
   },
   analysis: motorAnalysis,
+  script: motorScript,
 };

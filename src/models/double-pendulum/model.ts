@@ -4,6 +4,7 @@ import { stateLayout } from '../../core/stateLayout';
 import { ExplicitRungeKutta } from '../../solvers/explicitRungeKutta';
 import { methods } from '../../solvers/methods';
 import { wrapAngle } from '../../core/angles';
+import { doublePendulumScript } from './script';
 
 /**
  * Two point masses m₁, m₂ on massless rods l₁, l₂, the upper hung from a fixed pivot, the lower
@@ -397,4 +398,5 @@ export const doublePendulum: OdeModel<DoublePendulumParams, DoublePendulumAnalys
     };
   },
   analysis: doublePendulumAnalysis,
+  script: doublePendulumScript,
 };

@@ -3,6 +3,7 @@ import { type ParamsOf, choice, defineParams, int, num } from '../../core/paramB
 import { stateBlocks } from '../../core/stateLayout';
 import { Coupling, orderParameter } from './coupling';
 import { criticalCoupling, oscillators } from './frequencies';
+import { kuramotoScript } from './script';
 
 /**
  * N phase oscillators θ̇i = ωi + (K/N) Σj sin(θj − θi), all-to-all through the order parameter
@@ -187,4 +188,5 @@ export const kuramoto: OdeModel<KuramotoParams, KuramotoAnalysis> = {
     };
   },
   analysis: kuramotoAnalysis,
+  script: kuramotoScript,
 };

@@ -4,6 +4,7 @@ import { stateLayout } from '../../core/stateLayout';
 import { ANALOGIES } from './analogies';
 import { eigenvalues2 } from '../../core/exponentialDifferences';
 import { linearOscillator } from '../../core/linearOscillator';
+import { msdScript } from './script';
 
 /**
  * The linear oscillator m z̈ + c ż + k z = F(t): free, damped, or driven by a step F0 (switched on
@@ -215,4 +216,5 @@ export const msd: OdeModel<MsdParams, MsdAnalysis> = {
     };
   },
   analysis: msdAnalysis,
+  script: msdScript,
 };

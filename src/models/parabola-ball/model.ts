@@ -1,6 +1,7 @@
 import type { CompanionRun, OdeModel } from '../../core/model';
 import { type ParamsOf, defineParams, num } from '../../core/paramBuilders';
 import { stateLayout } from '../../core/stateLayout';
+import { ballScript } from './script';
 
 /**
  * A point ball under gravity above the floor y = a x², reflected at each impact.
@@ -199,4 +200,5 @@ export const parabolaBall: OdeModel<BallParams, BallAnalysis> = {
       create: (p) => new NaiveBall(p.a, p.g, p.e, initialState(p)),
     },
   ],
+  script: ballScript,
 };

@@ -3,6 +3,7 @@ import type { OdeModel } from '../../core/model';
 import { wrapAngle } from '../../core/angles';
 import { type ParamsOf, defineParams, num } from '../../core/paramBuilders';
 import { stateLayout } from '../../core/stateLayout';
+import { pendulumScript } from './script';
 
 /**
  * A point mass on a massless rod of length L, swinging about a fixed pivot under gravity, with
@@ -237,4 +238,5 @@ export const pendulum: OdeModel<PendulumParams, PendulumAnalysis> = {
     };
   },
   analysis: pendulumAnalysis,
+  script: pendulumScript,
 };

@@ -3,6 +3,7 @@ import { type ParamsOf, choice, defineParams, int, num } from '../../core/paramB
 import { stateBlocks } from '../../core/stateLayout';
 import { type EqualArea, equalArea } from './equalArea';
 import { lineEnergy, linePower, networkOf, operatingPoint } from './network';
+import { gridScript } from './script';
 
 /**
  * Swing equations of synchronous machines: Mi δ̈i + Di δ̇i = Pi − Σj aij sin(δi − δj), state δi and
@@ -165,4 +166,5 @@ export const powerGrid: OdeModel<GridParams, GridAnalysis> = {
     };
   },
   analysis: gridAnalysis,
+  script: gridScript,
 };

@@ -1,6 +1,7 @@
 import type { OdeModel } from '../../core/model';
 import { type ParamsOf, defineParams, num } from '../../core/paramBuilders';
 import { stateLayout } from '../../core/stateLayout';
+import { pulleyScript } from './script';
 
 /**
  * Two pulleys of mass m run on the parabolic cable y = x² + 1 and handle y = −x² − 1 (lengths in
@@ -109,4 +110,5 @@ export const pulleyChaos: OdeModel<PulleyParams, PulleyAnalysis> = {
     };
   },
   analysis: pulleyAnalysis,
+  script: pulleyScript,
 };

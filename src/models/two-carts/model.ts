@@ -2,6 +2,7 @@ import { FreeResponse, type LinearSystem, naturalModes } from '../../core/modal'
 import type { OdeModel } from '../../core/model';
 import { type ParamsOf, defineParams, num } from '../../core/paramBuilders';
 import { stateLayout } from '../../core/stateLayout';
+import { twoCartsScript } from './script';
 
 /**
  * Two carts on a frictionless track between two walls: wall – (k1, b1) – cart 1 – (k2, b2) –
@@ -137,4 +138,5 @@ export const twoCarts: OdeModel<TwoCartsParams, TwoCartsAnalysis> = {
     };
   },
   analysis: twoCartsAnalysis,
+  script: twoCartsScript,
 };
