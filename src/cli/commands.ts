@@ -16,6 +16,8 @@ import { type SweepPort, SweepPool } from '../engine/sweepPool';
 import { findModel, models } from '../models/registry';
 import { type MethodEntry, methodTable } from '../solvers/methods';
 import { ProgressLine, type ProgressSink, formatDuration } from './progress';
+import { LANGUAGES, type Language, generateScript } from '../scripts';
+import { runCommandLine } from '../scripts/command';
 
 export interface CommandResult {
   stdout: string;
@@ -58,10 +60,13 @@ const USAGE = `usage: simlab list
        simlab sweep <model> --vary name=from:to:count [--observable NAME] [--stat ${SWEEP_STATS.join('|')}] [--from T0] [--workers N]
                   [--set name=value]... [--preset NAME] [--t-end T] [--every DT] [solver options] [--format json|csv]
                   [--max-seconds S] [--quiet]
+       simlab script <model> --lang ${LANGUAGES.join('|')} [--set name=value]... [--preset NAME] [--t-end T] [--every DT]
+                  ${SOLVER_USAGE}
 
 run prints the columns t, the state, the observables and, for an ODE model, h_step: the size (s) of
 the solver step that covers each row's time. sweep takes the statistic (default mean) of the observable
-over the samples from --from (default half of --t-end) to --t-end.`;
+over the samples from --from (default half of --t-end) to --t-end. script prints a Python (scipy's solve_ivp)
+or MATLAB/Octave (ode45) script that reproduces the run and prints its CSV.`;
 
 /** The most rows one run may print; beyond it the output is a mistake more often than a wish. */
 const MAX_ROWS = 5_000_000;
@@ -80,9 +85,10 @@ export function runCommand(argv: readonly string[], io: CommandIo = {}): Command
       return ok(`${JSON.stringify(models.map(describeModel), null, 2)}\n`);
     }
     if (command === 'run') return run(rest, io);
+    if (command === 'script') return script(rest);
     if (command === undefined || command === '--help' || command === '-h' || command === 'help')
       return ok(`${USAGE}\n`);
-    throw new UsageError(`unknown command '${shortValue(command)}': use list, run or sweep`);
+    throw new UsageError(`unknown command '${shortValue(command)}': use list, run, sweep or script`);
   } catch (error) {
     return failure(error);
   }
@@ -438,6 +444,30 @@ function run(args: readonly string[], io: CommandIo): CommandResult {
     : '';
   const outOfTime = result.status === 'halted' && (result.rows.at(-1)?.[0] ?? 0) < tEnd && budget.now() > budget.endsAt;
   return output(format, result, note, result.status === 'failed' ? 1 : outOfTime ? EXIT_TIME_LIMIT : 0);
+}
+
+const SCRIPT_OPTIONS = ['--lang', '--preset', '--t-end', '--every', ...SOLVER_OPTIONS];
+
+/** `simlab script`: the run's equations as a script in one of the course's languages. */
+function script(args: readonly string[]): CommandResult {
+  const parsed = parseArguments('script', args, SCRIPT_OPTIONS, []);
+  const { model, params } = modelAndParams(parsed);
+  const language = parsed.options.get('--lang');
+  if (language === undefined) throw new UsageError(`script needs --lang ${LANGUAGES.join('|')}`);
+  if (!(LANGUAGES as readonly string[]).includes(language))
+    throw new UsageError(`--lang=${shortValue(language)} is not allowed: --lang must be ${LANGUAGES.join(' or ')}`);
+  if (model.kind !== 'ode' || !model.script)
+    throw new UsageError(
+      `${model.id} has no script: it advances with its own stepper, not an ODE solver (scripts exist for ${models
+        .filter((m) => m.kind === 'ode' && m.script)
+        .map((m) => m.id)
+        .join(', ')})`,
+    );
+  const tEnd = positiveNumber(parsed.options, '--t-end', model.defaults.tEnd, true);
+  const every = positiveNumber(parsed.options, '--every', model.defaults.every);
+  const solver = solverFor(model, parsed.options)!;
+  const command = runCommandLine(model, params, solver, tEnd, every);
+  return ok(generateScript({ model, params, solver, tEnd, every, command }, language as Language));
 }
 
 /** --field and --state ask for what only some models have; elsewhere they are refused, not ignored. */

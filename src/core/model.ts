@@ -195,7 +195,7 @@ export interface OdeModel<P = ParamValues, A extends object = Analysis> extends 
   /** Simulations run beside the model for comparison, in this order (the naive method). */
   readonly companions?: readonly Companion<P>[];
   /** Its equations as a script description, from which the code tab and `simlab script` write Python and Octave. */
-  script?(params: P): ScriptSystem;
+  script?(this: void, params: P): ScriptSystem;
 }
 
 /**

@@ -13,3 +13,4 @@ export function generateScript(request: ScriptRequest, language: Language): stri
   const plan = planScript(request, language);
   return language === 'python' ? pythonScript(plan) : octaveScript(plan);
 }
+export { runCommandLine } from './command';

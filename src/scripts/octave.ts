@@ -181,11 +181,11 @@ if times(end) < t_end
   times(end + 1) = t_end;
 end
 rows = zeros(numel(times), ${plan.columns.length});
-k = 1;
+row = 1;
 t = 0;
 while true
   stop = min([pending, t_end]);
-  due = times(k:end);
+  due = times(row:end);
   due = due(due <= stop);
   current = modes;
   t_start = t;
@@ -197,8 +197,8 @@ while true
   [found, where] = ismember(due, tt);
   for j = find(found)
     values = yy(where(j), :)';
-    rows(k, :) = [due(j), ${stateColumns}observe(due(j), values, current)', NaN];
-    k = k + 1;
+    rows(row, :) = [due(j), ${stateColumns}observe(due(j), values, current)', NaN];
+    row = row + 1;
   end
   y = yy(end, :)';
   t = reached;
@@ -232,6 +232,6 @@ while true
 end
 
 printf('%s\\n', '${plan.columns.join(',')}');
-printf([repmat('%.17g,', 1, ${plan.columns.length - 1}), '%.17g\\n'], rows(1:k - 1, :)');
+printf([repmat('%.17g,', 1, ${plan.columns.length - 1}), '%.17g\\n'], rows(1:row - 1, :)');
 `;
 }

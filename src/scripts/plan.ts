@@ -153,9 +153,9 @@ const RESERVED: Readonly<Record<Language, ReadonlySet<string>>> = {
   octave: new Set(
     ['y', 'modes', 'rhs', 'observe', 'events', 'opts', 'sol', 'rows', 'times', 'wrap', 'ringsum', 'pick', 'exact']
       .concat(['rtol', 'atol', 'max_step', 't_end', 'every', 'end', 'if', 'for', 'function', 'sum', 'min', 'max'])
-      .concat(['k', 'j', 'count', 'due', 'stop', 'reached', 'pending', 'pending_names', 'pending_modes', 'current'])
+      .concat(['row', 'j', 'count', 'due', 'stop', 'reached', 'pending', 'pending_names', 'pending_modes', 'current'])
       .concat(['tt', 'yy', 'te', 'ye', 'ie', 'found', 'where', 'values', 'jumped', 'keep', 'jumps', 'jump_modes'])
-      .concat(['event_names', 't_start', 'exact_matrix', 'exact_initial', 'i', 'I']),
+      .concat(['event_names', 't_start', 'exact_matrix', 'exact_initial']),
   ),
 };
 

@@ -4,6 +4,7 @@ import { alertPanel } from './alertPanel';
 import { controlsPanel } from './controlsPanel';
 import { h } from './dom';
 import { explainPanel } from './explainPanel';
+import { codePanel } from './codePanel';
 import { bindKeys } from './keys';
 import { Lab } from './lab';
 import type { ViewContext } from './modelView';
@@ -78,6 +79,8 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
       explainPanel(lab, view),
     ),
   );
+  // The code tab sits with the equations it prints.
+  root.querySelector('.explain')?.append(codePanel(lab));
   document.body.classList.toggle('embed', options.embed);
   lab.own(() => document.body.classList.remove('embed'));
   lab.report(options.errors);
