@@ -115,9 +115,9 @@ export function octaveScript(plan: ScriptPlan): string {
   const stateColumns = plan.printsState ? "values', " : '';
   const eventSetup =
     events.length > 0
-      ? `events = @(t, y, modes) deal( ...
-  ${column(events.map(parkedValue))}, ...
-  [${events.map((e) => (e.jump ? 1 : 0)).join('; ')}], [${events.map((e) => e.direction).join('; ')}]);
+      ? `event_values = @(t, y, modes) ${column(events.map(parkedValue))};
+% ode45's Events: the values, whether each stops the integration (a jump), and its direction.
+events = @(t, y, modes) deal(event_values(t, y, modes), [${events.map((e) => (e.jump ? 1 : 0)).join('; ')}], [${events.map((e) => e.direction).join('; ')}]);
 event_names = {${events.map((e) => `'${e.name}'`).join(', ')}};
 % What each event does: a new state (or [] to record it only), then (mode, new value) rows.
 jumps = {${jumps.join(', ')}};
@@ -143,6 +143,8 @@ rtol = ${solver.rtol};
 atol = ${solver.atol};
 max_step = ${system.maxStep ?? 'Inf'};
 pick = @(v, k) v(k);
+% ode45 warns at each terminal event that it stopped early: that is what the events ask of it.
+warning('off', 'integrate_adaptive:unexpected_termination');
 ${plan.helpers.map((name) => `${HELPERS[name]!.octave}\n`).join('')}${
     exact
       ? `% The exact solution of the linear part: x(t) = expm(A t) x0, x = (${exact.names.join(', ')})
@@ -189,32 +191,75 @@ while true
   due = due(due <= stop);
   current = modes;
   t_start = t;
-  opts = odeset('RelTol', rtol, 'AbsTol', atol, 'MaxStep', max_step);${
-    events.length > 0 ? `\n  opts = odeset(opts, 'Events', @(t, y) events(t, y, current));` : ''
-  }
-  [tt, yy, te, ye, ie] = ode45(@(t, y) rhs(t, y, current), unique([t, due, stop]), y, opts);
+  plain = odeset('RelTol', rtol, 'AbsTol', atol, 'MaxStep', max_step);
+  opts = plain;${events.length > 0 ? `\n  opts = odeset(opts, 'Events', @(t, y) events(t, y, current));` : ''}
+  [tt, yy, te, ye, ie] = ode45(@(t, y) rhs(t, y, current), unique([t, (t + stop) / 2, due, stop]), y, opts);
   reached = tt(end);
-  [found, where] = ismember(due, tt);
-  for j = find(found)
-    values = yy(where(j), :)';
-    rows(row, :) = [due(j), ${stateColumns}observe(due(j), values, current)', NaN];
-    row = row + 1;
-  end
   y = yy(end, :)';
-  t = reached;
-  jumped = false;${
+  fired = 0;${
     events.length > 0
       ? `
-  for j = find(te(:)' > t_start)  % a zero at the segment's start is the last segment's event
-    fprintf(2, 'event %s t=%.17g\\n', event_names{ie(j)}, te(j));
-  end
   if ~isempty(ie) && te(end) == reached && ~isempty(jumps{ie(end)})
-    y = jumps{ie(end)}(t, y, modes);
-    modes(jump_modes{ie(end)}(:, 1)) = jump_modes{ie(end)}(:, 2);
-    jumped = true;
+    fired = ie(end);
+    % Octave's ode45 puts an event on the straight line across its step (MATLAB's finds the root):
+    % the secant method on short integrations from the last output before it puts it on the solution.
+    back = numel(tt) - 1;
+    while true
+      t_before = tt(back);
+      y_before = yy(back, :)';
+      s0 = t_before;
+      g0 = pick(event_values(s0, y_before, current), fired);
+      s1 = reached;
+      for iteration = 1:50
+        [~, path] = ode45(@(t, y) rhs(t, y, current), [t_before, (t_before + s1) / 2, s1], y_before, plain);
+        g1 = pick(event_values(s1, path(end, :)', current), fired);
+        if g1 == 0 || g1 == g0 || (iteration > 1 && abs(s1 - s0) <= 1e-15 * max(1, abs(s1)))
+          break
+        end
+        s2 = s1 - g1 * (s1 - s0) / (g1 - g0);
+        s0 = s1;
+        g0 = g1;
+        s1 = s2;
+      end
+      if s1 > t_before || back == 1
+        break
+      end
+      back = back - 1;
+    end
+    reached = max(s1, t_before);
+    % The samples after the last output before the crossing, and the state there, from the solution itself
+    % (three times or more: given two, ode45 returns its own steps, the last of which may overshoot).
+    late = due(due > t_before & due <= reached);
+    [late_times, late_path] = ode45(@(t, y) rhs(t, y, current), unique([t_before, (t_before + reached) / 2, late, reached]), y_before, plain);
+    y = late_path(end, :)';
+  end
+  for j = find(te(:)' > t_start)  % a zero at the segment's start is the last segment's event
+    fprintf(2, 'event %s t=%.17g\\n', event_names{ie(j)}, te(j) + (fired > 0 && j == numel(te)) * (reached - te(j)));
   end`
       : ''
   }
+  % The samples up to where the segment ended: ode45's outputs, and before a jump the late ones.
+  usable = numel(tt);
+  if fired > 0
+    usable = back;
+  end
+  % A sample at a switch or a jump belongs to the next segment, which starts from the new modes or state.
+  for j = find(due < reached | (due == reached & reached == t_end))
+    where = find(tt(1:usable) == due(j), 1);
+    if isempty(where)
+      values = late_path(find(late_times == due(j), 1), :)';
+    else
+      values = yy(where, :)';
+    end
+    rows(row, :) = [due(j), ${stateColumns}observe(due(j), values, current)', NaN];
+    row = row + 1;
+  end
+  t = reached;
+  jumped = fired > 0;
+  if jumped
+    y = jumps{fired}(t, y, modes);
+    modes(jump_modes{fired}(:, 1)) = jump_modes{fired}(:, 2);
+  end
   if jumped
     continue
   elseif ~isempty(pending) && reached == min(pending)

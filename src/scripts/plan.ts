@@ -87,7 +87,9 @@ export function planScript(request: ScriptRequest, language: Language): ScriptPl
   if (repeated !== undefined && !shadowing.has(repeated))
     throw new Error(`${model.id}'s script names '${repeated}' twice`);
   const reserved = RESERVED[language];
-  const clash = names.find((name) => reserved.has(name));
+  // Octave's functions are anonymous: only the constants keep their names there (the state is y(k), lets are written out).
+  const printedNames = language === 'python' ? names : system.constants.map((c) => c.name);
+  const clash = printedNames.find((name) => reserved.has(name));
   if (clash !== undefined)
     throw new Error(`${model.id}'s script uses '${clash}', which ${language} scripts keep for themselves`);
   const expressions = [
@@ -155,7 +157,29 @@ const RESERVED: Readonly<Record<Language, ReadonlySet<string>>> = {
       .concat(['rtol', 'atol', 'max_step', 't_end', 'every', 'end', 'if', 'for', 'function', 'sum', 'min', 'max'])
       .concat(['row', 'j', 'count', 'due', 'stop', 'reached', 'pending', 'pending_names', 'pending_modes', 'current'])
       .concat(['tt', 'yy', 'te', 'ye', 'ie', 'found', 'where', 'values', 'jumped', 'keep', 'jumps', 'jump_modes'])
-      .concat(['event_names', 't_start', 'exact_matrix', 'exact_initial']),
+      .concat([
+        'event_names',
+        'event_values',
+        't_start',
+        'fired',
+        'back',
+        't_before',
+        'y_before',
+        'path',
+        'late',
+        'late_times',
+        'late_path',
+        's0',
+        's1',
+        's2',
+        'g0',
+        'g1',
+        'iteration',
+        'usable',
+        'plain',
+        'exact_matrix',
+        'exact_initial',
+      ]),
   ),
 };
 

@@ -218,7 +218,8 @@ def simulate():
         if sol.status < 0:
             sys.exit(f'solve_ivp failed after t = {sol.t[-1]}: {sol.message}')
         reached = sol.t[-1]
-        while k < len(times) and times[k] <= reached:
+        # A sample at a switch or a jump belongs to the next segment, which starts from the new modes or state.
+        while k < len(times) and (times[k] < reached or times[k] == reached == t_end):
             values = sol.sol(times[k])
             step = min(max(int(np.searchsorted(sol.t, times[k])), 1), len(sol.t) - 1)
             rows.append([times[k], ${stateColumns}*observe(times[k], values, current), sol.t[step] - sol.t[step - 1]])

@@ -37,3 +37,12 @@ test('the heat plate says it has no script', async ({ page }) => {
   await expect(page.getByTestId('code-none')).toContainText('no short script');
   await expect(page.getByTestId('code-script')).toHaveCount(0);
 });
+
+test('an open code tab scrolls its long lines inside its box on a phone', async ({ page }) => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.goto('./?model=double-pendulum');
+  await page.getByTestId('code-panel').locator('summary').click();
+  await expect(page.getByTestId('code-script')).toContainText('solve_ivp(');
+  const widths = await page.evaluate(() => ({ page: document.documentElement.scrollWidth, view: window.innerWidth }));
+  expect(widths.page).toBeLessThanOrEqual(widths.view);
+});

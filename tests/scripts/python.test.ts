@@ -25,13 +25,13 @@ describe('every ODE model has a script', () => {
 describe.skipIf(!hasScipy)('the Python script reproduces the engine’s run', () => {
   for (const model of odeModels)
     describe(model.id, () => {
-      it.each(casesOf(model).map((c) => [c.label, c] as const))('%s', (_label, { params }) => {
+      it.each(casesOf(model).map((c) => [c.label, c] as const))('%s', (label, { params }) => {
         const agreement = compare(model, params, 'python', (script) => runScript('python3', [], 'run.py', script), {
           factor: TOLERANCE_FACTOR,
           eventTolerance: EVENT_TOLERANCE,
         });
         console.log(
-          `${model.id} ${_label}: worst ${agreement.worst.toExponential(1)} bounds (${agreement.column}), events within ${agreement.eventTime.toExponential(1)} s, python ${agreement.seconds.toFixed(1)} s`,
+          `${model.id} ${label}: worst ${agreement.worst.toExponential(1)} bounds (${agreement.column}), events within ${agreement.eventTime.toExponential(1)} s, python ${agreement.seconds.toFixed(1)} s`,
         );
       });
     });
