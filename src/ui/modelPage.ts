@@ -1,6 +1,7 @@
 import type { ModelEntry } from '../models/registry';
 import type { LabState } from '../store/urlState';
 import { alertPanel } from './alertPanel';
+import { codePanel } from './codePanel';
 import { controlsPanel } from './controlsPanel';
 import { h } from './dom';
 import { copyEmbedButton } from './embedCode';
@@ -127,6 +128,8 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     h('p', { class: 'try-this page-try', 'data-testid': 'try-this', text: model.tryThis, hidden: !model.tryThis }),
     page,
   );
+  // The code tab sits with the equations it prints.
+  explain.append(codePanel(lab));
   document.body.classList.toggle('embed', options.embed);
   lab.own(() => document.body.classList.remove('embed'));
   lab.report([...options.errors, ...partErrors]);
