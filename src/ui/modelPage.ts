@@ -125,7 +125,14 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
       actions,
     ),
     alert,
-    h('p', { class: 'try-this page-try', 'data-testid': 'try-this', text: model.tryThis, hidden: !model.tryThis }),
+    // A landmark of its own, so that a screen reader's list of regions holds all of the page.
+    h('aside', {
+      class: 'try-this page-try',
+      'data-testid': 'try-this',
+      'aria-label': strings.presentation.tryThis,
+      text: model.tryThis,
+      hidden: !model.tryThis,
+    }),
     page,
   );
   // The code tab sits with the equations it prints.

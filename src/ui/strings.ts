@@ -50,6 +50,7 @@ export const strings = {
 
   /** Layout, presentation mode, themes, fullscreen. */
   presentation: {
+    tryThis: 'What to try',
     present: 'Present',
     presentTitle: 'Presentation mode: large type and strokes, high contrast, for a projector',
     leavePresent: 'Leave presentation',

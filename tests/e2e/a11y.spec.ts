@@ -17,15 +17,20 @@ test('axe finds nothing on the gallery', async ({ page }) => {
   expect(await violations(page)).toEqual([]);
 });
 
-/** Every model of the registry, on its page and embedded, running and with its plots drawn. */
+/**
+ * Every model of the registry, on its page with its plots drawn, and embedded as a slide shows it
+ * by default: the stage and the transport alone (show= adds parts).
+ */
 for (const { model } of entries) {
-  for (const link of [`?model=${model.id}`, `?model=${model.id}&embed=1`])
+  for (const embedded of [false, true]) {
+    const link = `?model=${model.id}${embedded ? '&embed=1' : ''}`;
     test(`axe finds nothing on ${link}`, async ({ page }) => {
       // axe reads the whole page, Plotly's plots included: slow on a loaded machine.
       test.setTimeout(180_000);
       await page.goto(`./${link}`);
-      await expect(page.locator('.plot .main-svg').first()).toBeVisible({ timeout: 20_000 });
+      if (!embedded) await expect(page.locator('.plot .main-svg').first()).toBeVisible({ timeout: 20_000 });
       await waitForTime(page, 0);
       expect(await violations(page)).toEqual([]);
     });
+  }
 }
