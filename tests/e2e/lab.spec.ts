@@ -2,6 +2,8 @@ import { models } from '../../src/models/registry';
 import { expect, simTime, test, waitForTime } from './fixtures';
 
 test('the gallery lists each model by chapter and opens its page', async ({ page, problems }) => {
+  // Thirteen page loads, each after the gallery drawing its thumbnails: longer than one page's test.
+  test.setTimeout(240_000);
   await page.goto('./');
   await expect(page.getByRole('heading', { name: /Chapter A/ })).toBeVisible();
   for (const { id, title } of models) {
@@ -88,6 +90,9 @@ test('keyboard: space plays and pauses, the right arrow steps, r resets', async 
   await page.keyboard.press('ArrowRight');
   await expect.poll(() => simTime(page)).toBeGreaterThan(paused);
   await page.getByTestId('step').click();
+  // A click leaves the Step button focused, and Space on a focused button presses it (keyboard.spec):
+  // the page's own keys act once the focus is off the controls.
+  await page.getByTestId('step').blur();
   await page.keyboard.press('r');
   await expect.poll(() => simTime(page)).toBe(0);
   await page.keyboard.press(' ');
