@@ -127,11 +127,20 @@ class Fuzzer {
     this.log.push(step);
   }
 
-  /** The controls the reader can see now, by test id. */
+  /**
+   * The model's controls the reader can see now, by test id. The top bar's own buttons (fullscreen,
+   * present, export, copy) are left out: fullscreen hides every control behind it, and each has a
+   * spec of its own.
+   */
   async visibleControls(): Promise<string[]> {
     return this.page.evaluate(() =>
       [...document.querySelectorAll<HTMLElement>('[data-testid]')]
-        .filter((element) => /^(INPUT|SELECT|BUTTON)$/.test(element.tagName) && element.checkVisibility())
+        .filter(
+          (element) =>
+            /^(INPUT|SELECT|BUTTON)$/.test(element.tagName) &&
+            element.checkVisibility() &&
+            element.closest('.topbar') === null,
+        )
         .map((element) => element.dataset.testid!),
     );
   }
