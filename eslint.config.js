@@ -29,8 +29,37 @@ export default defineConfig([
   },
   // Tableau coefficients are kept digit for digit as published, so they can be checked against the
   // source; the parser rounds each to the nearest double, which is the value meant.
-  // The same for the bench's and the tests' reference values.
-  { files: ['src/solvers/**', 'tests/solvers/**', 'bench/**'], rules: { 'no-loss-of-precision': 'off' } },
+  // The same for the bench's and the tests' reference values, and for fdlibm's constants in libm.ts.
+  {
+    files: ['src/solvers/**', 'src/core/libm.ts', 'tests/solvers/**', 'bench/**'],
+    rules: { 'no-loss-of-precision': 'off' },
+  },
+  // The numbers of a run must be the same bits in every engine (the page's export equals `simlab
+  // run`'s output): ECMAScript leaves Math's transcendental functions and `**` to each engine's
+  // rounding, so the numerics take them from src/core/libm.ts. Views and tests may use Math.
+  {
+    files: ['src/core/**', 'src/engine/**', 'src/solvers/**', 'src/pde/**', 'src/models/**'],
+    ignores: ['src/models/*/view.ts', 'src/**/*.test.ts'],
+    rules: {
+      'no-restricted-properties': [
+        'error',
+        ...['sin', 'cos', 'tan', 'exp', 'expm1', 'log', 'log1p', 'log2', 'log10', 'atan', 'atan2', 'asin', 'acos']
+          .concat(['hypot', 'pow', 'cbrt', 'sinh', 'cosh', 'tanh'])
+          .map((property) => ({
+            object: 'Math',
+            property,
+            message: `Math.${property} rounds differently in each engine: use ${property} from src/core/libm.ts (add it there if missing).`,
+          })),
+      ],
+      'no-restricted-syntax': [
+        'error',
+        {
+          selector: "BinaryExpression[operator='**'], AssignmentExpression[operator='**=']",
+          message: '`**` rounds differently in each engine: multiply, or use pow from src/core/libm.ts.',
+        },
+      ],
+    },
+  },
   // tsc's noUnusedLocals and noUnusedParameters already refuse unused names (`_` marks a deliberate one).
   { rules: { '@typescript-eslint/no-unused-vars': 'off' } },
   {

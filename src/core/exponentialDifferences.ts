@@ -1,3 +1,4 @@
+import { sin, cos, exp, expm1, hypot } from './libm';
 /**
  * Closed forms of linear second-order motion, written so that they stay accurate where the
  * textbook formulas cancel: at critical damping (two roots merge), at resonance (the drive's
@@ -30,7 +31,7 @@ const pair = new Float64Array(4);
  * so no digits are lost when z is small; the division is Smith's, which neither overflows nor underflows.
  */
 function phi1(x: number, y: number, out: Float64Array, at: number): void {
-  if (Math.hypot(x, y) < PHI1_SERIES) {
+  if (hypot(x, y) < PHI1_SERIES) {
     // 1 + z/2 + z²/6 + z³/24
     const x2 = x * x - y * y;
     const y2 = 2 * x * y;
@@ -40,9 +41,9 @@ function phi1(x: number, y: number, out: Float64Array, at: number): void {
     out[at + 1] = y / 2 + y2 / 6 + y3 / 24;
     return;
   }
-  const half = Math.sin(0.5 * y);
-  const re = Math.expm1(x) * Math.cos(y) - 2 * half * half;
-  const im = Math.exp(x) * Math.sin(y);
+  const half = sin(0.5 * y);
+  const re = expm1(x) * cos(y) - 2 * half * half;
+  const im = exp(x) * sin(y);
   divide(re, im, x, y, out, at);
 }
 
@@ -71,9 +72,9 @@ export function expDifference1(ar: number, ai: number, br: number, bi: number, o
   const hr = aHigher ? ar : br;
   const hi = aHigher ? ai : bi;
   phi1((aHigher ? br : ar) - hr, (aHigher ? bi : ai) - hi, out, at);
-  const scale = Math.exp(hr);
-  const cr = scale * Math.cos(hi);
-  const ci = scale * Math.sin(hi);
+  const scale = exp(hr);
+  const cr = scale * cos(hi);
+  const ci = scale * sin(hi);
   const pr = out[at]!;
   const pi = out[at + 1]!;
   out[at] = cr * pr - ci * pi;
@@ -97,9 +98,9 @@ export function expDifference2(
   out: Float64Array,
   at = 0,
 ): void {
-  const ab = Math.hypot(ar - br, ai - bi);
-  const bc = Math.hypot(br - cr, bi - ci);
-  const ac = Math.hypot(ar - cr, ai - ci);
+  const ab = hypot(ar - br, ai - bi);
+  const bc = hypot(br - cr, bi - ci);
+  const ac = hypot(ar - cr, ai - ci);
   if (Math.max(ab, bc, ac) <= CLUSTER) {
     clusterSeries(ar, ai, br, bi, cr, ci, out, at);
     return;
@@ -168,9 +169,9 @@ function clusterSeries(
     sumR += tripleR / factorial;
     sumI += tripleI / factorial;
   }
-  const scale = Math.exp(mr);
-  const er = scale * Math.cos(mi);
-  const ei = scale * Math.sin(mi);
+  const scale = exp(mr);
+  const er = scale * cos(mi);
+  const ei = scale * sin(mi);
   out[at] = er * sumR - ei * sumI;
   out[at + 1] = er * sumI + ei * sumR;
 }
@@ -233,7 +234,7 @@ export class MatrixExponential2 {
     const r2 = this.roots[2]!;
     const i2 = this.roots[3]!;
     // For a complex pair ½(e^{r₁t} + e^{r₂t}) = Re e^{r₁t}; for real roots it is the mean of two exponentials.
-    const cosine = i1 === 0 ? 0.5 * (Math.exp(r1 * t) + Math.exp(r2 * t)) : Math.exp(r1 * t) * Math.cos(i1 * t);
+    const cosine = i1 === 0 ? 0.5 * (exp(r1 * t) + exp(r2 * t)) : exp(r1 * t) * cos(i1 * t);
     expDifference1(r1 * t, i1 * t, r2 * t, i2 * t, this.difference);
     out[0] = cosine;
     out[1] = t * this.difference[0]!;

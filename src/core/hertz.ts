@@ -1,5 +1,6 @@
 import type { CrossingEvent, Modes, SolverSettings } from './model';
 import { findMethod } from '../solvers/methods';
+import { log1p, pow } from './libm';
 
 /**
  * Hertz's law for a sphere of radius R pressed into a rigid flat by w: P = (4/3) E* √R w^{3/2},
@@ -28,7 +29,7 @@ export function hertzEnergy(stiffness: number, w: number): number {
  * so δ = (15 m v²/(16 E* √R))^{2/5} (m).
  */
 export function hertzMaxDeformation(m: number, v: number, Estar: number, R: number): number {
-  return ((15 * m * v * v) / (16 * Estar * Math.sqrt(R))) ** 0.4;
+  return pow((15 * m * v * v) / (16 * Estar * Math.sqrt(R)), 0.4);
 }
 
 /**
@@ -70,7 +71,7 @@ export function huntCrossleyRestitution(c: number, v: number): number {
  * from its series Σ (−1)^k x^k/k, k ≥ 2, whose twelfth term is below round-off for |x| < 0.01.
  */
 function phi(x: number): number {
-  if (Math.abs(x) >= 0.01) return x - Math.log1p(x);
+  if (Math.abs(x) >= 0.01) return x - log1p(x);
   let sum = 0;
   let power = x * x;
   for (let k = 2; k <= 12; k++, power *= -x) sum += power / k;

@@ -1,5 +1,5 @@
-import { eigs } from 'mathjs';
 import { LuFactorization } from '../solvers/linalg';
+import { sin, cos, log2, atan2, hypot, pow } from './libm';
 
 /**
  * Linear analysis of M ẍ + B ẋ + K x = F(t), the structural models' common form: natural
@@ -39,7 +39,7 @@ export function cholesky(A: Matrix): number[][] {
   const L = Array.from({ length: n }, () => new Array<number>(n).fill(0));
   for (let j = 0; j < n; j++) {
     let diagonal = A[j]![j]!;
-    for (let k = 0; k < j; k++) diagonal -= L[j]![k]! ** 2;
+    for (let k = 0; k < j; k++) diagonal -= L[j]![k]! * L[j]![k]!;
     if (!(diagonal > 0))
       throw new RangeError(`cholesky: the matrix is not positive definite (pivot ${j + 1} is ${diagonal})`);
     const root = Math.sqrt(diagonal);
@@ -70,11 +70,73 @@ function triangularSolve(L: Matrix, b: readonly number[], transposed: boolean): 
   return y;
 }
 
+/** Sweeps of the Jacobi method before it is taken as not converging (it needs about 6–10). */
+const MAX_SWEEPS = 60;
+/** Sweeps after which an off-diagonal entry below round-off of both its diagonal entries is dropped. */
+const SWEEPS_BEFORE_DROPPING = 4;
+
+/**
+ * Eigenvalues and orthonormal eigenvectors (columns of `vectors`) of a symmetric matrix, by cyclic
+ * Jacobi rotations. Each rotation's cosine and sine come from Rutishauser's formulas, with square
+ * roots only: the same bits in every engine. (mathjs's `eigs` takes its angles from Math.atan,
+ * cos and sin, which round differently in each engine, and the modes feed the building's damping
+ * matrix and the two carts' free response, so the exported runs would differ.)
+ */
+export function symmetricEigen(A: Matrix): { values: number[]; vectors: number[][] } {
+  const n = A.length;
+  const a = A.map((row) => [...row]);
+  const vectors = Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => (i === j ? 1 : 0)));
+  const rotate = (m: number[][], i: number, j: number, k: number, l: number, s: number, tau: number) => {
+    const g = m[i]![j]!;
+    const h = m[k]![l]!;
+    m[i]![j] = g - s * (h + g * tau);
+    m[k]![l] = h + s * (g - h * tau);
+  };
+  for (let sweep = 0; ; sweep++) {
+    let off = 0;
+    for (let p = 0; p < n; p++) for (let q = p + 1; q < n; q++) off += Math.abs(a[p]![q]!);
+    if (off === 0) break;
+    if (sweep === MAX_SWEEPS) throw new RangeError(`symmetricEigen: no convergence in ${MAX_SWEEPS} sweeps`);
+    for (let p = 0; p < n; p++)
+      for (let q = p + 1; q < n; q++) {
+        const apq = a[p]![q]!;
+        const app = a[p]![p]!;
+        const aqq = a[q]![q]!;
+        if (sweep >= SWEEPS_BEFORE_DROPPING && app + 100 * apq === app && aqq + 100 * apq === aqq) {
+          a[p]![q] = a[q]![p] = 0;
+          continue;
+        }
+        if (apq === 0) continue;
+        // tan of the rotation angle, the smaller root of t² + 2θt − 1 = 0 (θ² would overflow past 1e154)
+        const theta = (aqq - app) / (2 * apq);
+        const t =
+          Math.abs(theta) > 1e150
+            ? 0.5 / theta
+            : (theta < 0 ? -1 : 1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
+        const c = 1 / Math.sqrt(t * t + 1);
+        const s = t * c;
+        const tau = s / (1 + c);
+        a[p]![p] = app - t * apq;
+        a[q]![q] = aqq + t * apq;
+        a[p]![q] = a[q]![p] = 0;
+        for (let r = 0; r < n; r++) {
+          if (r !== p && r !== q) {
+            rotate(a, r, p, r, q, s, tau);
+            a[p]![r] = a[r]![p]!;
+            a[q]![r] = a[r]![q]!;
+          }
+          rotate(vectors, r, p, r, q, s, tau);
+        }
+      }
+  }
+  return { values: a.map((row, i) => row[i]!), vectors };
+}
+
 /**
  * ω and the mass-normalised modes of (K − ω²M) v = 0. With M = L Lᵀ (Cholesky) the problem is the
  * symmetric standard one A y = ω² y, A = L⁻¹ K L⁻ᵀ, v = L⁻ᵀ y; then vᵀMv = yᵀy = 1, and the
  * symmetric eigensolver's orthonormal y give VᵀMV = I and VᵀKV = diag(ω²), also for repeated
- * frequencies. A is symmetrised against round-off so that mathjs takes its symmetric (Jacobi) path.
+ * frequencies. A is symmetrised against round-off.
  */
 export function naturalModes(M: Matrix, K: Matrix): NaturalModes {
   const n = M.length;
@@ -95,21 +157,22 @@ export function naturalModes(M: Matrix, K: Matrix): NaturalModes {
     ),
   );
   const symmetric = A.map((row, i) => row.map((value, j) => 0.5 * (value + A[j]![i]!)));
-  const { eigenvectors } = eigs(symmetric);
-  const pairs = eigenvectors
-    .map(({ value, vector }) => ({ value: Number(value), shape: triangularSolve(L, toNumbers(vector), true) }))
+  const { values, vectors } = symmetricEigen(symmetric);
+  const pairs = values
+    .map((value, k) => ({
+      value,
+      shape: triangularSolve(
+        L,
+        vectors.map((row) => row[k]!),
+        true,
+      ),
+    }))
     .sort((a, b) => a.value - b.value);
   return {
     // A stiffness matrix is semidefinite: a negative ω² is round-off around a rigid-body mode.
     omega: pairs.map(({ value }) => Math.sqrt(Math.max(0, value))),
     modes: pairs.map(({ shape }) => normaliseSign(massNormalise(M, shape))),
   };
-}
-
-/** mathjs returns a vector as an array or a Matrix, of numbers for a real symmetric input. */
-function toNumbers(vector: unknown): number[] {
-  const values = Array.isArray(vector) ? vector : (vector as { toArray(): unknown[] }).toArray();
-  return values.map(Number);
 }
 
 /** v scaled to vᵀMv = 1 (already so up to round-off; done again so the figure is exact to it). */
@@ -206,12 +269,12 @@ export class FrequencyResponse {
 
   /** |X_j| at Ω: Infinity where there is no steady state (undamped resonance). */
   amplitude(Omega: number, force: ArrayLike<number>, j: number): number {
-    return this.solve(Omega, force) ? Math.hypot(this.re[j]!, this.im[j]!) : Number.POSITIVE_INFINITY;
+    return this.solve(Omega, force) ? hypot(this.re[j]!, this.im[j]!) : Number.POSITIVE_INFINITY;
   }
 
   /** The phase of X_j against the force (rad, in (−π, π]): lag is negative. NaN without a steady state. */
   phase(Omega: number, force: ArrayLike<number>, j: number): number {
-    return this.solve(Omega, force) ? Math.atan2(this.im[j]!, this.re[j]!) : Number.NaN;
+    return this.solve(Omega, force) ? atan2(this.im[j]!, this.re[j]!) : Number.NaN;
   }
 }
 
@@ -283,8 +346,8 @@ export class FreeResponse {
     out.fill(0, 0, 2 * n);
     for (let k = 0; k < n; k++) {
       const w = omega[k]!;
-      const c = Math.cos(w * t);
-      const s = Math.sin(w * t);
+      const c = cos(w * t);
+      const s = sin(w * t);
       const a = positionWeights[k]!;
       const b = velocityWeights[k]!;
       const position = w > 0 ? a * c + (b * s) / w : a + b * t;
@@ -305,8 +368,8 @@ export class FreeResponse {
       for (let i = 0; i < size; i++) column += Math.abs(stateMatrix[i * size + j]!);
       norm = Math.max(norm, column * Math.abs(t));
     }
-    const squarings = norm > SCALED_NORM ? Math.ceil(Math.log2(norm / SCALED_NORM)) : 0;
-    const scale = t / 2 ** squarings;
+    const squarings = norm > SCALED_NORM ? Math.ceil(log2(norm / SCALED_NORM)) : 0;
+    const scale = t / pow(2, squarings);
     // Horner: e^X ≈ I + X(I + X/2 (I + X/3 (… (I + X/12)))), X = A·scale.
     sum.fill(0);
     for (let i = 0; i < size; i++) sum[i * size + i] = 1;

@@ -1,5 +1,6 @@
 import { type Boundaries, GridOperator } from './gridOperator';
 import { type SolveResult, SolverWorkspace, conjugateGradient, expired } from './linearSolvers';
+import { log } from '../core/libm';
 
 interface Level {
   readonly op: GridOperator;
@@ -118,7 +119,7 @@ export class Multigrid {
       for (let k = 0; k < batch && sweeps < maxSweeps; k++, sweeps++) fine.sweepRedBlack(x, b, omega);
       residual = fine.residual(x, b, this.fineResidual) / scale;
       if (residual <= tol || sweeps >= maxSweeps || (aborted = expired(abortAt, 0))) break;
-      batch = Math.max(1, Math.ceil(Math.log(tol / residual) / Math.log(contraction)));
+      batch = Math.max(1, Math.ceil(log(tol / residual) / log(contraction)));
     }
     this.lastSweeps = sweeps;
     return { iterations: sweeps, residual, converged: residual <= tol, aborted };

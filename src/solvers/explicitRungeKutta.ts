@@ -1,3 +1,4 @@
+import { pow } from '../core/libm';
 import type { Stepper } from './stepper';
 import { type ExtraStages, type Tableau, extraStagesOf } from './tableau';
 
@@ -178,7 +179,7 @@ export class ExplicitRungeKutta implements Stepper {
       if (error <= 1) {
         this.lastError = error;
         let factor =
-          error === 0 ? this.maxFactor : this.safety * error ** -this.alpha * this.errorPrevious ** this.beta;
+          error === 0 ? this.maxFactor : this.safety * pow(error, -this.alpha) * pow(this.errorPrevious, this.beta);
         factor = Math.min(rejectedBefore ? 1 : this.maxFactor, Math.max(this.minFactor, factor));
         this.errorPrevious = Math.max(error, 1e-4);
         this.accept(h, landing ? tBound : this.t + h);
@@ -188,7 +189,7 @@ export class ExplicitRungeKutta implements Stepper {
       this.rejected++;
       rejectedBefore = true;
       const factor = Number.isFinite(error)
-        ? Math.max(this.minFactor, this.safety * error ** -this.alpha)
+        ? Math.max(this.minFactor, this.safety * pow(error, -this.alpha))
         : this.minFactor;
       this.hNext = h * factor;
     }
@@ -343,8 +344,10 @@ export class ExplicitRungeKutta implements Stepper {
         estimate3 += e3[s]! * ks;
       }
       const scale = atol + rtol * Math.max(Math.abs(y[i]!), Math.abs(yNew[i]!));
-      sum5 += (estimate5 / scale) ** 2;
-      sum3 += (estimate3 / scale) ** 2;
+      const scaled5 = estimate5 / scale;
+      const scaled3 = estimate3 / scale;
+      sum5 += scaled5 * scaled5;
+      sum3 += scaled3 * scaled3;
     }
     if (sum5 === 0 && sum3 === 0) return 0;
     const norm = (Math.abs(h) * sum5) / Math.sqrt((sum5 + 0.01 * sum3) * n);
@@ -415,8 +418,10 @@ export class ExplicitRungeKutta implements Stepper {
     let d1 = 0;
     for (let i = 0; i < n; i++) {
       const scale = options.atol + Math.abs(y[i]!) * options.rtol;
-      d0 += (y[i]! / scale) ** 2;
-      d1 += (f0[i]! / scale) ** 2;
+      const scaledY = y[i]! / scale;
+      const scaledF = f0[i]! / scale;
+      d0 += scaledY * scaledY;
+      d1 += scaledF * scaledF;
     }
     d0 = Math.sqrt(d0 / n);
     d1 = Math.sqrt(d1 / n);
@@ -427,12 +432,13 @@ export class ExplicitRungeKutta implements Stepper {
     let d2 = 0;
     for (let i = 0; i < n; i++) {
       const scale = options.atol + Math.abs(y[i]!) * options.rtol;
-      d2 += ((derivative[i]! - f0[i]!) / scale) ** 2;
+      const scaledChange = (derivative[i]! - f0[i]!) / scale;
+      d2 += scaledChange * scaledChange;
     }
     d2 = Math.sqrt(d2 / n) / h0;
     const order = this.tableau.error!.errorOrder;
     const largest = Math.max(d1, d2);
-    const h1 = largest <= 1e-15 ? Math.max(1e-6, h0 * 1e-3) : (0.01 / largest) ** (1 / (order + 1));
+    const h1 = largest <= 1e-15 ? Math.max(1e-6, h0 * 1e-3) : pow(0.01 / largest, 1 / (order + 1));
     const h = Math.min(100 * h0, h1);
     return options.maxStep !== undefined ? Math.min(h, options.maxStep) : h;
   }

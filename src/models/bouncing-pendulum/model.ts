@@ -14,6 +14,7 @@ import {
   startsInContact,
 } from '../../core/hertz';
 import { bouncingPendulumScript } from './script';
+import { sin, cos, asin } from '../../core/libm';
 
 /**
  * A pendulum (point bob of mass m and radius R on a massless rod of length L, θ from the downward
@@ -60,7 +61,7 @@ const DRIVE = 1;
 
 /** The gap between the bob's surface and the wall, L sin θ − xw − R (m); negative when they overlap. */
 export function wallGap(p: BouncingPendulumParams, theta: number): number {
-  return p.L * Math.sin(theta) - p.xw - p.R;
+  return p.L * sin(theta) - p.xw - p.R;
 }
 
 /**
@@ -68,7 +69,7 @@ export function wallGap(p: BouncingPendulumParams, theta: number): number {
  * which keeps its digits at small angles.
  */
 function energy(m: number, g: number, L: number, stiffness: number, theta: number, omega: number, w: number): number {
-  const s = Math.sin(0.5 * theta);
+  const s = sin(0.5 * theta);
   return 0.5 * m * L * L * omega * omega + 2 * m * g * L * s * s + hertzEnergy(stiffness, w);
 }
 
@@ -81,12 +82,12 @@ export function wallSpeed(p: BouncingPendulumParams): number {
   const reach = (xw + R) / L;
   // The wall is touched at sin θ = (xw + R)/L, on the lower half of the circle first.
   if (!(reach > -1 && reach < 1)) return 0;
-  const thetaWall = Math.asin(reach);
-  const s0 = Math.sin(0.5 * theta0);
-  const sw = Math.sin(0.5 * thetaWall);
+  const thetaWall = asin(reach);
+  const s0 = sin(0.5 * theta0);
+  const sw = sin(0.5 * thetaWall);
   const omegaSquared = omega0 * omega0 + (4 * g * (s0 * s0 - sw * sw)) / L;
   if (!(omegaSquared > 0)) return 0;
-  return L * Math.cos(thetaWall) * Math.sqrt(omegaSquared);
+  return L * cos(thetaWall) * Math.sqrt(omegaSquared);
 }
 
 export function bouncingPendulumAnalysis(p: BouncingPendulumParams) {
@@ -151,7 +152,7 @@ export const bouncingPendulum: OdeModel<BouncingPendulumParams, BouncingPendulum
   checkParams(p) {
     const gap = wallGap(p, p.theta0);
     if (gap >= 0) return null;
-    const x = p.L * Math.sin(p.theta0);
+    const x = p.L * sin(p.theta0);
     return `theta0=${p.theta0} puts the bob inside the wall at xw=${p.xw} m: its centre L·sin(theta0) = ${Number(x.toPrecision(4))} m (L=${p.L} m) must be at least xw + R = ${Number((p.xw + p.R).toPrecision(4))} m (R=${p.R} m)`;
   },
   warnings: (p, solver) => fixedStepWarnings(solver, bouncingPendulumAnalysis(p).contact_time),
@@ -160,17 +161,17 @@ export const bouncingPendulum: OdeModel<BouncingPendulumParams, BouncingPendulum
     const gOverL = g / L;
     const stiffness = hertzStiffness(Estar, R);
     const torquePerInertia = stiffness / (m * L);
-    const overlap = (theta: number) => Math.max(0, R - (L * Math.sin(theta) - xw));
+    const overlap = (theta: number) => Math.max(0, R - (L * sin(theta) - xw));
     /** θ̈ without the wall, for the modes in force. */
     const freeAcceleration = (t: number, theta: number, omega: number, driven: boolean) =>
-      -gOverL * Math.sin(theta) - alpha * omega + (driven ? A * Math.cos(Omega * t) : 0);
+      -gOverL * sin(theta) - alpha * omega + (driven ? A * cos(Omega * t) : 0);
     /** The gap's second derivative in free motion: d²/dt²(L sin θ) = L(cos θ θ̈ − sin θ ω²). */
     const gapAcceleration = (t: number, theta: number, omega: number, driven: boolean) =>
-      L * (Math.cos(theta) * freeAcceleration(t, theta, omega, driven) - Math.sin(theta) * omega * omega);
+      L * (cos(theta) * freeAcceleration(t, theta, omega, driven) - sin(theta) * omega * omega);
     const drivenFromStart = A > 0 && t_ext <= 0;
     const initialMode = startsInContact(
       wallGap(p, p.theta0),
-      L * Math.cos(p.theta0) * p.omega0,
+      L * cos(p.theta0) * p.omega0,
       gapAcceleration(0, p.theta0, p.omega0, drivenFromStart),
     );
     const driveOn: TimeEvent = {
@@ -202,7 +203,7 @@ export const bouncingPendulum: OdeModel<BouncingPendulumParams, BouncingPendulum
         const free = freeAcceleration(t, theta, omega, modes![DRIVE] === 1);
         // In contact, the wall's torque P L cos θ over m L²; past the release (w = 0) it is zero.
         dydt[OMEGA] =
-          modes![CONTACT] === 1 ? free + torquePerInertia * hertzForce(1, overlap(theta)) * Math.cos(theta) : free;
+          modes![CONTACT] === 1 ? free + torquePerInertia * hertzForce(1, overlap(theta)) * cos(theta) : free;
       },
       observe(_t, y, out) {
         const w = overlap(y[THETA]!);
@@ -216,12 +217,12 @@ export const bouncingPendulum: OdeModel<BouncingPendulumParams, BouncingPendulum
           out[0] = t;
           out[1] = y[OMEGA]!;
           // The normal velocity, d/dt(L sin θ): positive away from the wall.
-          out[2] = L * Math.cos(y[THETA]!) * y[OMEGA]!;
+          out[2] = L * cos(y[THETA]!) * y[OMEGA]!;
         },
         grazing(t, y, modes) {
           const theta = y[THETA]!;
           const omega = y[OMEGA]!;
-          const normalSpeed = L * Math.cos(theta) * omega;
+          const normalSpeed = L * cos(theta) * omega;
           const pullBack = -gapAcceleration(t, theta, omega, modes[DRIVE] === 1);
           return grazes(normalSpeed, pullBack, R)
             ? `the bob leaves the wall at t = ${t.toFixed(6)} s at only ${normalSpeed.toExponential(2)} m/s: a graze this slight cannot be told from the next contact, so the run stops here`

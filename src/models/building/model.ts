@@ -3,6 +3,7 @@ import type { OdeModel } from '../../core/model';
 import { type ParamsOf, choice, defineParams, num } from '../../core/paramBuilders';
 import { stateLayout } from '../../core/stateLayout';
 import { buildingScript } from './script';
+import { sin } from '../../core/libm';
 
 /**
  * A 4-storey shear building: each floor a lumped mass, the walls between floors springs that
@@ -94,9 +95,10 @@ export function buildingAnalysis(p: BuildingParams) {
      * The share of the total mass each mode carries under ground motion, (φᵀM1)²/Σm: they add to 1,
      * and the first mode's is the largest (the code's "effective modal mass").
      */
-    effective_mass_ratio: modes.map(
-      (shape) => shape.reduce((sum, value, i) => sum + value * M[i]![i]!, 0) ** 2 / totalMass,
-    ),
+    effective_mass_ratio: modes.map((shape) => {
+      const participation = shape.reduce((sum, value, i) => sum + value * M[i]![i]!, 0);
+      return (participation * participation) / totalMass;
+    }),
   };
 }
 export type BuildingAnalysis = ReturnType<typeof buildingAnalysis>;
@@ -166,7 +168,7 @@ export const building: OdeModel<BuildingParams, BuildingAnalysis> = {
     return {
       initialState: () => Float64Array.of(p.x1_0, p.x2_0, p.x3_0, p.x4_0, 0, 0, 0, 0),
       derivative(t, y, dydt) {
-        const groundAcceleration = shaking * Math.sin(Omega_g * t);
+        const groundAcceleration = shaking * sin(Omega_g * t);
         for (let i = 0; i < n; i++) {
           let acceleration = -groundAcceleration;
           for (let j = 0; j < n; j++) acceleration -= stiffness[i * n + j]! * y[j]! + damping[i * n + j]! * y[n + j]!;

@@ -5,6 +5,7 @@ import { ExplicitRungeKutta } from '../../solvers/explicitRungeKutta';
 import { methods } from '../../solvers/methods';
 import { wrapAngle } from '../../core/angles';
 import { doublePendulumScript } from './script';
+import { sin, cos, log, log10 } from '../../core/libm';
 
 /**
  * Two point masses m₁, m₂ on massless rods l₁, l₂, the upper hung from a fixed pivot, the lower
@@ -73,12 +74,12 @@ export function pendulumDerivative(p: Physics, y: Float64Array, dydt: Float64Arr
   const theta2 = y[offset + THETA2]!;
   const omega1 = y[offset + OMEGA1]!;
   const omega2 = y[offset + OMEGA2]!;
-  const s = Math.sin(theta1 - theta2);
-  const c = Math.cos(theta1 - theta2);
+  const s = sin(theta1 - theta2);
+  const c = cos(theta1 - theta2);
   // A x = b with A = [[(m₁+m₂)l₁, m₂l₂c], [m₂l₁c, m₂l₂]]: divided by m₂, det = l₁l₂(m₁/m₂ + 1 − c²).
   const total = (m1 + m2) / m2;
-  const b1 = -l2 * omega2 * omega2 * s - total * g * Math.sin(theta1);
-  const b2 = l1 * omega1 * omega1 * s - g * Math.sin(theta2);
+  const b1 = -l2 * omega2 * omega2 * s - total * g * sin(theta1);
+  const b2 = l1 * omega1 * omega1 * s - g * sin(theta2);
   // m₁/m₂ + s² rather than total − c²: no cancellation when m₁ ≪ m₂ and the rods are in line.
   const det = l1 * l2 * (m1 / m2 + s * s);
   dydt[offset + THETA1] = omega1;
@@ -101,9 +102,9 @@ export function pendulumEnergy(p: Physics, y: ArrayLike<number>, offset: number)
   const kinetic =
     0.5 * (m1 + m2) * l1 * l1 * omega1 * omega1 +
     0.5 * m2 * l2 * l2 * omega2 * omega2 +
-    m2 * l1 * l2 * omega1 * omega2 * Math.cos(theta1 - theta2);
-  const half1 = Math.sin(0.5 * theta1);
-  const half2 = Math.sin(0.5 * theta2);
+    m2 * l1 * l2 * omega1 * omega2 * cos(theta1 - theta2);
+  const half1 = sin(0.5 * theta1);
+  const half2 = sin(0.5 * theta2);
   return kinetic + 2 * g * ((m1 + m2) * l1 * half1 * half1 + m2 * l2 * half2 * half2);
 }
 
@@ -219,7 +220,7 @@ function lineFit(values: Float64Array, from: number, to: number): [number, numbe
   let sii = 0;
   let siv = 0;
   for (let i = from; i < to; i++) {
-    sii += (i - meanIndex) ** 2;
+    sii += (i - meanIndex) * (i - meanIndex);
     siv += (i - meanIndex) * (values[i]! - meanValue);
   }
   const slope = sii > 0 ? siv / sii : 0;
@@ -263,7 +264,7 @@ export function lyapunovFit(p: DoublePendulumParams): LyapunovFit {
   // Welford's running mean and variance of the pendulum's state: the motion's size so far.
   const mean = new Float64Array(TWIN);
   const squares = new Float64Array(TWIN);
-  const decades = (saturation: number) => Math.log10(saturation / p.delta);
+  const decades = (saturation: number) => log10(saturation / p.delta);
   let saturation = Number.NaN;
   let saturated = false;
   let end = 0;
@@ -285,7 +286,7 @@ export function lyapunovFit(p: DoublePendulumParams): LyapunovFit {
     }
     times[i] = t;
     // A separation that shrank below the smallest double (a δ of 1e-300) counts as that, not as −∞.
-    logSep[i] = Math.log(Math.max(twinSeparation(sample), Number.MIN_VALUE));
+    logSep[i] = log(Math.max(twinSeparation(sample), Number.MIN_VALUE));
     let variance = 0;
     for (let k = 0; k < TWIN; k++) {
       const d = sample[k]! - mean[k]!;
@@ -296,13 +297,13 @@ export function lyapunovFit(p: DoublePendulumParams): LyapunovFit {
     saturation = SATURATION_FRACTION * Math.sqrt(variance);
     end = i + 1;
     // Stop at saturation, once a slow period has shown the size of the motion.
-    saturated = t >= period && decades(saturation) >= MIN_DECADES && logSep[i]! >= Math.log(saturation);
+    saturated = t >= period && decades(saturation) >= MIN_DECADES && logSep[i]! >= log(saturation);
     if (saturated) break;
   }
   const tooClose = !(decades(saturation) >= MIN_DECADES);
   let start = 0;
   if (saturated) {
-    const level = Math.log(p.delta) + TRANSIENT_SHARE * (Math.log(saturation) - Math.log(p.delta));
+    const level = log(p.delta) + TRANSIENT_SHARE * (log(saturation) - log(p.delta));
     while (start < end - 1 && logSep[start]! < level) start++;
   }
   const exponential = saturated && end - start >= 3;

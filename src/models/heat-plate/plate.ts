@@ -9,6 +9,7 @@ import {
   successiveOverRelaxation,
 } from '../../pde/linearSolvers';
 import { Multigrid } from '../../pde/multigrid';
+import { sin, hypot } from '../../core/libm';
 
 export type Scheme = 'explicit' | 'implicit' | 'crank-nicolson';
 export type InitialShape = 'uniform' | 'sine' | 'hot-spot';
@@ -183,7 +184,7 @@ export class HeatPlate implements FieldSystem {
     for (let j = 0; j < ny; j++) {
       for (let i = 0; i < nx; i++) {
         const p = j * nx + i;
-        if (fixed[p] || Math.hypot(i * dx - action.x, j * dy - action.y) > action.radius) continue;
+        if (fixed[p] || hypot(i * dx - action.x, j * dy - action.y) > action.radius) continue;
         target[p] = action.value;
       }
     }
@@ -212,8 +213,8 @@ export class HeatPlate implements FieldSystem {
         const y = j * dy;
         if (op.fixed[p]) this.state[p] = op.dirichletValue(i, j);
         else if (initial === 'uniform') this.state[p] = T0;
-        else if (initial === 'sine') this.state[p] = T0 * Math.sin((Math.PI * x) / Lx) * Math.sin((Math.PI * y) / Ly);
-        else this.state[p] = Math.hypot(x - Lx / 2, y - Ly / 2) <= radius ? T0 : 0;
+        else if (initial === 'sine') this.state[p] = T0 * sin((Math.PI * x) / Lx) * sin((Math.PI * y) / Ly);
+        else this.state[p] = hypot(x - Lx / 2, y - Ly / 2) <= radius ? T0 : 0;
       }
     }
   }

@@ -1,3 +1,4 @@
+import { sin, cos, atan2, hypot } from '../../core/libm';
 /**
  * The coupling term of oscillator i, ci = (K/n_links) Σ_j sin(θj − θi), computed in O(N) either way:
  * sin(θj − θi) = sin θj cos θi − cos θj sin θi, so the sum over j needs only the sums of cos θj and
@@ -8,8 +9,8 @@
 export type CouplingKind = 'all' | 'ring';
 
 export class Coupling {
-  private readonly cos: Float64Array;
-  private readonly sin: Float64Array;
+  private readonly cosines: Float64Array;
+  private readonly sines: Float64Array;
 
   /**
    * @param n oscillators
@@ -22,20 +23,20 @@ export class Coupling {
     readonly strength: number,
     readonly neighbours: number,
   ) {
-    this.cos = new Float64Array(n);
-    this.sin = new Float64Array(n);
+    this.cosines = new Float64Array(n);
+    this.sines = new Float64Array(n);
   }
 
   /** Writes ci for the phases theta[0..n) into out[0..n). Allocates nothing. */
   evaluate(theta: Float64Array, out: Float64Array): void {
-    const { n, cos, sin } = this;
+    const { n, cosines, sines } = this;
     let sumCos = 0;
     let sumSin = 0;
     for (let i = 0; i < n; i++) {
-      const c = Math.cos(theta[i]!);
-      const s = Math.sin(theta[i]!);
-      cos[i] = c;
-      sin[i] = s;
+      const c = cos(theta[i]!);
+      const s = sin(theta[i]!);
+      cosines[i] = c;
+      sines[i] = s;
       sumCos += c;
       sumSin += s;
     }
@@ -43,7 +44,7 @@ export class Coupling {
       // K r sin(ψ − θi) with r e^{iψ} = (sumCos + i sumSin)/N.
       const a = (this.strength * sumSin) / n;
       const b = (this.strength * sumCos) / n;
-      for (let i = 0; i < n; i++) out[i] = a * cos[i]! - b * sin[i]!;
+      for (let i = 0; i < n; i++) out[i] = a * cosines[i]! - b * sines[i]!;
       return;
     }
     const k = this.neighbours;
@@ -53,20 +54,20 @@ export class Coupling {
     let windowSin = 0;
     for (let j = -k; j <= k; j++) {
       const index = (j + n) % n;
-      windowCos += cos[index]!;
-      windowSin += sin[index]!;
+      windowCos += cosines[index]!;
+      windowSin += sines[index]!;
     }
     for (let i = 0; i < n; i++) {
-      const c = cos[i]!;
-      const s = sin[i]!;
+      const c = cosines[i]!;
+      const s = sines[i]!;
       out[i] = weight * ((windowSin - s) * c - (windowCos - c) * s);
       // Slide: the oscillator k + 1 ahead enters, the one k behind leaves.
       let entering = i + k + 1;
       if (entering >= n) entering -= n;
       let leaving = i - k;
       if (leaving < 0) leaving += n;
-      windowCos += cos[entering]! - cos[leaving]!;
-      windowSin += sin[entering]! - sin[leaving]!;
+      windowCos += cosines[entering]! - cosines[leaving]!;
+      windowSin += sines[entering]! - sines[leaving]!;
     }
   }
 }
@@ -86,11 +87,11 @@ export function pairwiseCoupling(
   for (let i = 0; i < n; i++) {
     let sum = 0;
     if (kind === 'all') {
-      for (let j = 0; j < n; j++) sum += Math.sin(theta[j]! - theta[i]!);
+      for (let j = 0; j < n; j++) sum += sin(theta[j]! - theta[i]!);
       out[i] = (strength / n) * sum;
     } else {
       for (let d = 1; d <= neighbours; d++)
-        sum += Math.sin(theta[(i + d) % n]! - theta[i]!) + Math.sin(theta[(i - d + n) % n]! - theta[i]!);
+        sum += sin(theta[(i + d) % n]! - theta[i]!) + sin(theta[(i - d + n) % n]! - theta[i]!);
       out[i] = (strength / (2 * neighbours)) * sum;
     }
   }
@@ -101,9 +102,9 @@ export function orderParameter(theta: Float64Array, n: number, out: Float64Array
   let sumCos = 0;
   let sumSin = 0;
   for (let i = 0; i < n; i++) {
-    sumCos += Math.cos(theta[i]!);
-    sumSin += Math.sin(theta[i]!);
+    sumCos += cos(theta[i]!);
+    sumSin += sin(theta[i]!);
   }
-  out[0] = Math.hypot(sumCos, sumSin) / n;
-  out[1] = Math.atan2(sumSin, sumCos);
+  out[0] = hypot(sumCos, sumSin) / n;
+  out[1] = atan2(sumSin, sumCos);
 }

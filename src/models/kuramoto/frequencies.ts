@@ -1,3 +1,4 @@
+import { cos, tan, log } from '../../core/libm';
 /**
  * Natural frequencies and initial phases of the Kuramoto oscillators: three symmetric unimodal
  * distributions of spread γ, drawn at random from a seed or put at evenly spaced quantiles (the
@@ -47,7 +48,7 @@ export function quantile(distribution: Distribution, gamma: number, p: number): 
     case 'normal':
       return gamma * standardNormalQuantile(p);
     case 'lorentzian':
-      return gamma * Math.tan(Math.PI * (p - 0.5));
+      return gamma * tan(Math.PI * (p - 0.5));
   }
 }
 
@@ -77,7 +78,7 @@ function polynomial(coefficients: readonly number[], x: number): number {
 
 export function standardNormalQuantile(p: number): number {
   if (p < TAIL_START) {
-    const q = Math.sqrt(-2 * Math.log(p));
+    const q = Math.sqrt(-2 * log(p));
     return polynomial(TAIL_NUMERATOR, q) / polynomial(TAIL_DENOMINATOR, q);
   }
   if (p > 1 - TAIL_START) return -standardNormalQuantile(1 - p);
@@ -91,7 +92,7 @@ const HALF_STEP = 0.5 / 4294967296;
 
 /** A standard normal variate by Box–Muller (1 − u keeps the logarithm finite). */
 function normalVariate(random: () => number): number {
-  return Math.sqrt(-2 * Math.log(1 - random())) * Math.cos(2 * Math.PI * random());
+  return Math.sqrt(-2 * log(1 - random())) * cos(2 * Math.PI * random());
 }
 
 export interface Oscillators {

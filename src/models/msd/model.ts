@@ -5,6 +5,7 @@ import { ANALOGIES, analogies } from './analogies';
 import { eigenvalues2 } from '../../core/exponentialDifferences';
 import { linearOscillator } from '../../core/linearOscillator';
 import { msdScript } from './script';
+import { sin, atan2, hypot } from '../../core/libm';
 
 /**
  * The linear oscillator m z̈ + c ż + k z = F(t): free, damped, or driven by a step F0 (switched on
@@ -75,12 +76,12 @@ export function regimeOf(zeta: number): Regime {
 export function steadyResponse(p: Pick<MsdParams, 'm' | 'k' | 'c' | 'F0' | 'Omega'>) {
   const { m, k, c, F0, Omega } = p;
   const detuning = k - m * Omega * Omega;
-  return { amplitude: F0 / Math.hypot(detuning, c * Omega), phase: Math.atan2(c * Omega, detuning) };
+  return { amplitude: F0 / hypot(detuning, c * Omega), phase: atan2(c * Omega, detuning) };
 }
 
 /** The frequency response |X/F|(Ω) = 1/√((k − mΩ²)² + (cΩ)²) (m/N), infinite at undamped resonance. */
 export function receptance(m: number, k: number, c: number, Omega: number): number {
-  return 1 / Math.hypot(k - m * Omega * Omega, c * Omega);
+  return 1 / hypot(k - m * Omega * Omega, c * Omega);
 }
 
 export function msdAnalysis(p: MsdParams) {
@@ -204,7 +205,7 @@ export const msd: OdeModel<MsdParams, MsdAnalysis> = {
     return {
       initialState: () => Float64Array.of(p.z0, p.v0),
       derivative(t, y, dydt) {
-        const force = level + swing * Math.sin(Omega * t);
+        const force = level + swing * sin(Omega * t);
         dydt[Z] = y[V]!;
         dydt[V] = (force - c * y[V]! - k * y[Z]!) / m;
       },
@@ -216,7 +217,7 @@ export const msd: OdeModel<MsdParams, MsdAnalysis> = {
       },
       observe(t, y, out) {
         out[0] = msdEnergy(m, k, y[Z]!, y[V]!);
-        out[1] = level + swing * Math.sin(Omega * t);
+        out[1] = level + swing * sin(Omega * t);
         out[2] = exact(t);
       },
       events: [

@@ -2,6 +2,7 @@ import type { CompanionRun, OdeModel } from '../../core/model';
 import { type ParamsOf, defineParams, num } from '../../core/paramBuilders';
 import { stateLayout } from '../../core/stateLayout';
 import { ballScript } from './script';
+import { hypot } from '../../core/libm';
 
 /**
  * A point ball under gravity above the floor y = a x², reflected at each impact.
@@ -46,7 +47,7 @@ function secondIntegral(a: number, g: number, y: Float64Array): number {
 /** v ← v − (1 + e)(v·n) n at a point of the floor with abscissa x. Returns the incoming v·n. */
 export function reflect(a: number, e: number, x: number, velocity: Float64Array, vxIndex: number): number {
   const nx = -2 * a * x;
-  const length = Math.hypot(nx, 1);
+  const length = hypot(nx, 1);
   const ux = nx / length;
   const uy = 1 / length;
   const normalSpeed = velocity[vxIndex]! * ux + velocity[vxIndex + 1]! * uy;
@@ -186,7 +187,7 @@ export const parabolaBall: OdeModel<BallParams, BallAnalysis> = {
           },
           apply(t, y) {
             const incoming = reflect(a, e, y[X]!, y, VX);
-            const speed = Math.hypot(y[VX]!, y[VY]!);
+            const speed = hypot(y[VX]!, y[VY]!);
             // An outgoing normal speed at round-off level means the ball now slides along the floor.
             return e * Math.abs(incoming) <= 1e-9 * Math.max(1, speed)
               ? `the ball stays on the floor at t = ${t.toFixed(6)} s (e = ${e}): this model covers flight and impacts, not sliding`

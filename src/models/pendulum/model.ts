@@ -4,6 +4,7 @@ import { wrapAngle } from '../../core/angles';
 import { type ParamsOf, defineParams, num } from '../../core/paramBuilders';
 import { stateLayout } from '../../core/stateLayout';
 import { pendulumScript } from './script';
+import { sin, cos, asin, hypot } from '../../core/libm';
 
 /**
  * A point mass on a massless rod of length L, swinging about a fixed pivot under gravity, with
@@ -48,7 +49,7 @@ export function ellipticK(m: number): number {
 
 /** Energy per unit mass. 1 − cos θ is written 2 sin²(θ/2), which keeps its digits at small angles. */
 export function pendulumEnergy(g: number, L: number, theta: number, omega: number): number {
-  const s = Math.sin(0.5 * theta);
+  const s = sin(0.5 * theta);
   return 0.5 * L * L * omega * omega + 2 * g * L * s * s;
 }
 
@@ -57,7 +58,7 @@ export function pendulumEnergy(g: number, L: number, theta: number, omega: numbe
  * the free pendulum creeps up to the top. Inside it the pendulum swings, outside it rotates.
  */
 export function separatrixRate(g: number, L: number, theta: number): number {
-  return 2 * Math.sqrt(g / L) * Math.abs(Math.cos(0.5 * theta));
+  return 2 * Math.sqrt(g / L) * Math.abs(cos(0.5 * theta));
 }
 
 /**
@@ -86,15 +87,16 @@ export function freeMotion(gravity: number, L: number, theta0: number, omega0: n
     return {
       motion: 'libration',
       T_exact: 4 * Math.sqrt(L / g) * ellipticK(m),
-      theta_max: 2 * Math.asin(Math.sqrt(m)),
+      theta_max: 2 * asin(Math.sqrt(m)),
       T_small: period,
     };
   }
   // One revolution, ∫₀^{2π} dθ/|θ̇| = 2L√(2/E0)·K(2gL/E0): 2π/|ω0| without gravity. With
   // √(2E0) = hypot(Lω0, 2 sin(θ0/2)√(gL)), that is 4L/√(2E0)·K(4gL/(2E0)), which a tiny E0 does
   // not underflow; a revolution that still takes longer than any double is no motion at all.
-  const rootTwiceEnergy = Math.hypot(L * omega0, 2 * Math.sin(0.5 * theta0) * Math.sqrt(g * L));
-  const revolution = ((4 * L) / rootTwiceEnergy) * ellipticK(((2 * Math.sqrt(g * L)) / rootTwiceEnergy) ** 2);
+  const rootTwiceEnergy = hypot(L * omega0, 2 * sin(0.5 * theta0) * Math.sqrt(g * L));
+  const modulus = (2 * Math.sqrt(g * L)) / rootTwiceEnergy;
+  const revolution = ((4 * L) / rootTwiceEnergy) * ellipticK(modulus * modulus);
   if (!Number.isFinite(revolution)) return { motion: 'rest', ...small };
   return { motion: 'rotation', T_exact: revolution, ...small };
 }
@@ -131,7 +133,7 @@ export function pendulumAnalysis(p: PendulumParams) {
         : alpha < 2 * omega_n
           ? 'underdamped'
           : 'overdamped';
-  const response = Math.hypot(omega_n * omega_n - Omega * Omega, alpha * Omega);
+  const response = hypot(omega_n * omega_n - Omega * Omega, alpha * Omega);
   // Figures that do not exist (no gravity, resonance without damping) or overflow are left out.
   const zeta = alpha / (2 * omega_n);
   const steadyAmplitude = A / response;
@@ -201,12 +203,12 @@ export const pendulum: OdeModel<PendulumParams, PendulumAnalysis> = {
         const theta = y[THETA]!;
         const omega = y[OMEGA]!;
         dydt[THETA] = omega;
-        dydt[OMEGA] = A * Math.cos(Omega * t) - alpha * omega - gOverL * Math.sin(theta);
+        dydt[OMEGA] = A * cos(Omega * t) - alpha * omega - gOverL * sin(theta);
       },
       jacobian(_t, y, jacobian) {
         jacobian[0] = 0;
         jacobian[1] = 1;
-        jacobian[2] = -gOverL * Math.cos(y[THETA]!);
+        jacobian[2] = -gOverL * cos(y[THETA]!);
         jacobian[3] = -alpha;
       },
       observe(t, y, out) {
@@ -231,7 +233,7 @@ export const pendulum: OdeModel<PendulumParams, PendulumAnalysis> = {
           direction: 0,
           action: 'record',
           valueNames: ['theta_wrapped', 'omega'],
-          value: (t) => Math.sin(0.5 * Omega * t),
+          value: (t) => sin(0.5 * Omega * t),
           values(_t, y, out) {
             out[0] = wrapAngle(y[THETA]!);
             out[1] = y[OMEGA]!;

@@ -1,5 +1,6 @@
 import { ExplicitRungeKutta } from '../../solvers/explicitRungeKutta';
 import { methods } from '../../solvers/methods';
+import { sin, cos, asin, acos } from '../../core/libm';
 
 /**
  * The equal-area criterion for two machines without damping. Their angle difference obeys the
@@ -27,15 +28,15 @@ export function equalArea(m1: number, m2: number, p1: number, p2: number, a: num
   // The construction is symmetric in the sign of Peq: work with |Peq| and give the angles its sign.
   const sign = peq < 0 ? -1 : 1;
   const p = Math.abs(peq);
-  const delta0 = Math.asin(p / a);
+  const delta0 = asin(p / a);
   const deltaMax = Math.PI - delta0;
   // Gained minus available area, as a function of the clearing angle, rises monotonically: if it is
   // still ≤ 0 at δmax, the faulted machine never gets that far.
-  const surplusAtMax = p * (deltaMax - delta0) + factor * a * (Math.cos(deltaMax) - Math.cos(delta0));
+  const surplusAtMax = p * (deltaMax - delta0) + factor * a * (cos(deltaMax) - cos(delta0));
   if (surplusAtMax <= 0 || factor >= 1)
     return { meq, peq, delta0: sign * delta0, deltaMax: sign * deltaMax, criticalAngle: null, criticalTime: null };
-  const cosine = ((p / a) * (deltaMax - delta0) + Math.cos(deltaMax) - factor * Math.cos(delta0)) / (1 - factor);
-  const critical = Math.acos(Math.min(1, Math.max(-1, cosine)));
+  const cosine = ((p / a) * (deltaMax - delta0) + cos(deltaMax) - factor * cos(delta0)) / (1 - factor);
+  const critical = acos(Math.min(1, Math.max(-1, cosine)));
   const time =
     factor === 0 ? Math.sqrt((2 * meq * (critical - delta0)) / p) : timeToReach(meq, p, factor * a, delta0, critical);
   if (!Number.isFinite(time))
@@ -56,7 +57,7 @@ function timeToReach(meq: number, p: number, b: number, delta0: number, target: 
     methods.dop853,
     (_t, y, dydt) => {
       dydt[0] = y[1]!;
-      dydt[1] = (p - b * Math.sin(y[0]!)) / meq;
+      dydt[1] = (p - b * sin(y[0]!)) / meq;
     },
     2,
     { rtol: 1e-12, atol: 1e-14, fixedStep: 0 },

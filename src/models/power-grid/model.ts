@@ -169,7 +169,8 @@ export const powerGrid: OdeModel<GridParams, GridAnalysis> = {
       observe(_t, y, out, modes) {
         out[0] = y[DELTA]! - y[DELTA + 1]!;
         let energy = lineEnergy(network, y, lineFactor(modes!));
-        for (let i = 0; i < n; i++) energy += 0.5 * inertia[i]! * y[DOMEGA + i]! ** 2 - power[i]! * y[DELTA + i]!;
+        for (let i = 0; i < n; i++)
+          energy += 0.5 * inertia[i]! * y[DOMEGA + i]! * y[DOMEGA + i]! - power[i]! * y[DELTA + i]!;
         out[1] = energy;
       },
       events: [],

@@ -1,5 +1,6 @@
 import { LuFactorization } from '../../solvers/linalg';
 import type { GridParams } from './model';
+import { sin, cos } from '../../core/libm';
 
 /**
  * The machines and lines of a grid: machine i (1-based) is a generator (M1, D1, P1) when odd and a
@@ -52,7 +53,7 @@ export function linePower(network: Network, delta: Float64Array, factor: number,
   for (let l = 0; l < network.from.length; l++) {
     const i = network.from[l]!;
     const j = network.to[l]!;
-    const flow = factor * network.capacity[l]! * Math.sin(delta[i]! - delta[j]!);
+    const flow = factor * network.capacity[l]! * sin(delta[i]! - delta[j]!);
     out[i]! += flow;
     out[j]! -= flow;
   }
@@ -62,7 +63,7 @@ export function linePower(network: Network, delta: Float64Array, factor: number,
 export function lineEnergy(network: Network, delta: Float64Array, factor: number): number {
   let energy = 0;
   for (let l = 0; l < network.from.length; l++)
-    energy += factor * network.capacity[l]! * (1 - Math.cos(delta[network.from[l]!]! - delta[network.to[l]!]!));
+    energy += factor * network.capacity[l]! * (1 - cos(delta[network.from[l]!]! - delta[network.to[l]!]!));
   return energy;
 }
 
@@ -110,7 +111,7 @@ export function operatingPoint(network: Network): OperatingPoint {
     for (let l = 0; l < network.from.length; l++) {
       const i = network.from[l]!;
       const j = network.to[l]!;
-      const slope = network.capacity[l]! * Math.cos(delta[i]! - delta[j]!);
+      const slope = network.capacity[l]! * cos(delta[i]! - delta[j]!);
       // ∂flow_i/∂δi = +slope, ∂flow_i/∂δj = −slope (and the same for j); row and column 0 are δ1, fixed.
       if (i > 0) jacobian[(i - 1) * (n - 1) + (i - 1)]! += slope;
       if (j > 0) jacobian[(j - 1) * (n - 1) + (j - 1)]! += slope;
@@ -125,7 +126,7 @@ export function operatingPoint(network: Network): OperatingPoint {
   }
   // Only the branch where every line carries less than its capacity at an angle below π/2 is stable.
   for (let l = 0; l < network.from.length && synchronous; l++)
-    if (Math.cos(delta[network.from[l]!]! - delta[network.to[l]!]!) <= 0) synchronous = false;
+    if (cos(delta[network.from[l]!]! - delta[network.to[l]!]!) <= 0) synchronous = false;
   if (!synchronous) delta.fill(0);
   const mean = sum(delta) / n;
   for (let i = 0; i < n; i++) delta[i]! -= mean;

@@ -28,12 +28,14 @@ const { x1: X1, x2: X2, v1: V1, v2: V2 } = pulleyState;
 /** H for the state (x₁, x₂, v₁, v₂): conserved, and with 2H/ω² a bound on how far the pulleys go. */
 export function pulleyEnergy(omega2: number, x1: number, x2: number, v1: number, v2: number): number {
   const s = x1 * x1 + x2 * x2 + 2;
-  return 0.5 * ((1 + 4 * x1 * x1) * v1 * v1 + (1 + 4 * x2 * x2) * v2 * v2) + 0.5 * omega2 * ((x1 - x2) ** 2 + s * s);
+  return (
+    0.5 * ((1 + 4 * x1 * x1) * v1 * v1 + (1 + 4 * x2 * x2) * v2 * v2) + 0.5 * omega2 * ((x1 - x2) * (x1 - x2) + s * s)
+  );
 }
 
 /** The farthest |x| either pulley can reach with these initial values: H ≥ ½ω²(x² + 2)² for each. */
 export function pulleyReach(p: PulleyParams): number {
-  const omega2 = p.omega ** 2;
+  const omega2 = p.omega * p.omega;
   return Math.sqrt(Math.max(0, Math.sqrt((2 * pulleyEnergy(omega2, p.x1, p.x2, p.v1, p.v2)) / omega2) - 2));
 }
 
@@ -75,7 +77,7 @@ export const pulleyChaos: OdeModel<PulleyParams, PulleyAnalysis> = {
   defaults: { tEnd: 100, every: 0.05, speed: 5 },
   solverDefaults: { method: 'dop853', rtol: 1e-11, atol: 1e-12, dt: 0.001 },
   create(p) {
-    const omega2 = p.omega ** 2;
+    const omega2 = p.omega * p.omega;
     return {
       initialState: () => {
         const y = new Float64Array(STATE.length);
