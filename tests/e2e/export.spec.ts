@@ -38,76 +38,15 @@ function shell(command: string): string {
 }
 
 /**
- * Chromium's JavaScript engine rounds Math.sin, Math.exp, Math.pow and the other transcendental
- * functions differently from Node's in the last bit, for a few percent of arguments (ECMAScript
- * leaves their rounding to the engine), so the same code on the same link can print numbers that
- * differ there. Every byte but such numbers must be the same; those must agree to this share of
- * their column's largest value, which a short run keeps far above the round-off it has grown.
+ * The command's CSV and the page's, line by line (so that a difference is shown where it is), then
+ * byte for byte. Chromium's engine and Node's round Math.sin, Math.exp, `**` … differently in the
+ * last bit; the numerics take them from src/core/libm.ts instead, so there is no tolerance to give.
  */
-const ENGINE_ROUNDING = 1e-9;
-/**
- * An adaptive step size comes from an error estimate, a difference of nearly equal values, which
- * magnifies that last-bit difference: h_step must agree to this share of itself.
- */
-const STEP_ROUNDING = 1e-6;
-/** A number that is round-off itself (a relative drift, a crossing's zero) must agree to this, absolutely. */
-const ROUND_OFF = 1e-12;
-
-const isNumber = (cell: string) => cell !== '' && Number.isFinite(Number(cell));
-
-/** Compares the command's CSV with the page's: the same header, rows, times; numbers as ENGINE_ROUNDING allows. */
-function compareCsv(printed: string, exported: string): { numbers: number; differing: number } {
-  const expected = printed.split('\n').map((line) => line.split(','));
-  const actual = exported.split('\n').map((line) => line.split(','));
-  expect(actual.length).toBe(expected.length);
-  expect(actual[0]).toEqual(expected[0]);
-  const scales = expected[0]!.map((_, column) =>
-    Math.max(...expected.slice(1).map((row) => (isNumber(row[column] ?? '') ? Math.abs(Number(row[column])) : 0))),
-  );
-  let numbers = 0;
-  let differing = 0;
-  expected.forEach((row, line) => {
-    expect(actual[line]!.length).toBe(row.length);
-    row.forEach((cell, column) => {
-      const other = actual[line]![column]!;
-      if (line > 0 && isNumber(cell)) numbers++;
-      if (other === cell) return;
-      // The time column is sums of the sampling interval: no Math function touches it.
-      expect(line > 0 && column > 0 && isNumber(cell) && isNumber(other), `row ${line}, column ${column}`).toBe(true);
-      const stepSize = expected[0]![column] === 'h_step';
-      expect(Math.abs(Number(other) - Number(cell)), `row ${line}, column ${column}`).toBeLessThanOrEqual(
-        stepSize ? STEP_ROUNDING * Math.abs(Number(cell)) : ENGINE_ROUNDING * scales[column]!,
-      );
-      differing++;
-    });
-  });
-  return { numbers, differing };
-}
-
-/** Compares the command's JSON with the page's, key by key in order, numbers as `compareCsv` does. */
-function compareJson(printed: string, exported: string): void {
-  const walk = (expected: unknown, actual: unknown, path: string): void => {
-    if (typeof expected === 'number' && typeof actual === 'number') {
-      const scale = Math.max(Math.abs(expected), Math.abs(actual));
-      expect(Math.abs(actual - expected), path).toBeLessThanOrEqual(ENGINE_ROUNDING * scale + ROUND_OFF);
-      return;
-    }
-    if (expected === null || typeof expected !== 'object') return expect(actual, path).toBe(expected);
-    expect(actual !== null && typeof actual === 'object', path).toBe(true);
-    const keys = Object.keys(expected);
-    expect(Object.keys(actual as object), path).toEqual(keys);
-    for (const key of keys)
-      walk((expected as Record<string, unknown>)[key], (actual as Record<string, unknown>)[key], `${path}.${key}`);
-  };
-  const expected = JSON.parse(printed) as { columns: string[]; rows: number[][] };
-  const actual = JSON.parse(exported) as typeof expected;
-  // The rows are held to their columns' scales, as in the CSV; the rest key by key.
-  compareCsv(
-    [expected.columns, ...expected.rows].map((row) => row.join(',')).join('\n'),
-    [actual.columns, ...actual.rows].map((row) => row.join(',')).join('\n'),
-  );
-  walk({ ...expected, rows: [] }, { ...actual, rows: [] }, 'json');
-  expect(exported.endsWith('}\n')).toBe(true);
+function expectSameBytes(printed: string, exported: string): void {
+  const expected = printed.split('\n');
+  const actual = exported.split('\n');
+  expected.forEach((line, row) => expect(actual[row], `row ${row}`).toBe(line));
+  expect(exported).toBe(printed);
 }
 
 /**
@@ -127,14 +66,8 @@ async function stepTo(page: Page, url: string, t: number): Promise<void> {
     .toBeGreaterThan(t);
 }
 
-/**
- * In the browser, a model with events (the ball's impacts), the field model and a chaotic one: each
- * page costs about a minute on a busy machine. tests/engine/exportRecipe.test.ts holds every model
- * of the registry's export to the command's output byte for byte, both on one engine.
- */
-const BROWSER_MODELS = ['parabola-ball', 'heat-plate', 'pulley-chaos'];
-
-for (const { model } of entries.filter((entry) => BROWSER_MODELS.includes(entry.model.id)))
+/** Every model whose run the link reproduces (a painted heat plate does not: see below). */
+for (const { model } of entries)
   test(`${model.id}: the CSV and JSON are what the copied command line prints, byte for byte`, async ({ page }) => {
     test.setTimeout(120_000);
     // The first preset's values change parameters from their defaults, so the command carries --set.
@@ -150,16 +83,9 @@ for (const { model } of entries.filter((entry) => BROWSER_MODELS.includes(entry.
     // The end time is the page's time now (its readout shows three decimals, a few times a second).
     await expect.poll(() => simTime(page)).toBeCloseTo(Number(/--t-end (\S+)/.exec(command)![1]), 2);
     const printed = shell(command);
-    const { numbers, differing } = compareCsv(printed, csv.bytes.toString('utf8'));
-    compareJson(shell(command.replace(/--format csv$/, '--format json')), json.bytes.toString('utf8'));
     expect(printed.split('\n').length).toBeGreaterThan(3);
-    test.info().annotations.push({
-      type: 'bytes',
-      description:
-        differing === 0
-          ? 'byte for byte the command line’s output'
-          : `${differing} of ${numbers} numbers differ in their last digits (the engines' Math rounding)`,
-    });
+    expectSameBytes(printed, csv.bytes.toString('utf8'));
+    expectSameBytes(shell(command.replace(/--format csv$/, '--format json')), json.bytes.toString('utf8'));
   });
 
 test('a parameter and solver setting from the controls reach the command line, quoted for the shell', async ({
@@ -173,7 +99,7 @@ test('a parameter and solver setting from the controls reach the command line, q
   expect(command).toContain('--set theta0=2.5');
   expect(command).toContain('--method rk4 --dt 0.002');
   const csv = await downloaded(page, 'export-csv');
-  compareCsv(shell(command), csv.bytes.toString('utf8'));
+  expectSameBytes(shell(command), csv.bytes.toString('utf8'));
   expect(csv.bytes.toString('utf8')).not.toBe(shell(command.replace(/ --set theta0=2\.5| --method rk4/g, '')));
 });
 
