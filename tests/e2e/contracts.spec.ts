@@ -1,32 +1,69 @@
+import type { Page } from '@playwright/test';
 import { entries } from '../../src/models/registry';
+import type { PlotSpec } from '../../src/ui/plots';
 import { plotSpecsOf } from '../contracts/plotSpecs';
 import { expect, simTime, test } from './fixtures';
+import { axeViolations, heightFor, pageBuilt, plotTextProblems } from './pageChecks';
 
-/** Every model of the registry, on its own page: no console error or failed request (the fixture checks), time runs, plots draw. */
+/** Plotly keeps the traces on its element, and an event scatter's canvas counts its points. */
+const pointsOf = (page: Page, plot: PlotSpec) =>
+  page
+    .getByTestId(`plot-${plot.id}`)
+    .evaluate((element) =>
+      ((element as HTMLElement & { data?: { x?: ArrayLike<unknown> }[] }).data ?? []).reduce(
+        (points, trace) => points + (trace.x?.length ?? 0),
+        Number(element.querySelector('canvas')?.dataset.points ?? 0),
+      ),
+    );
+
+/** Every plot of the page drawn, and their titles and legends clear of each other once the run's traces have come. */
+async function plotsDrawnAndClear(page: Page, plots: readonly PlotSpec[]): Promise<void> {
+  for (const plot of plots) await expect(page.getByTestId(`plot-${plot.id}`)).toBeVisible({ timeout: 20_000 });
+  // The page's own figures too (a sweep's), besides the view's and the closed forms'.
+  const figures = await page.locator('.plot').count();
+  await expect(page.locator('.plot .svg-container')).toHaveCount(figures, { timeout: 20_000 });
+  // Events fill a plot only as they happen (a Poincaré section): allow for a loaded machine.
+  await expect.poll(() => pointsOf(page, plots[0]!), { timeout: 40_000 }).toBeGreaterThan(1);
+  await expect.poll(() => page.evaluate(plotTextProblems), { timeout: 10_000 }).toEqual([]);
+}
+
+/**
+ * Every model of the registry, on its own page, as a laptop and a phone show it. The fixtures fail
+ * a test on any console error or failed request; one page load serves every check of its width.
+ */
 for (const entry of entries) {
   const { model } = entry;
-  test(`contract: the ${model.id} page opens, runs and plots`, async ({ page }) => {
-    // Events fill a plot only as they happen (a Poincaré section): allow for a loaded machine.
-    test.setTimeout(90_000);
+  test(`contract: the ${model.id} page at 1280 px opens, runs, draws every plot with clear titles and legends, and axe finds nothing`, async ({
+    page,
+  }) => {
+    test.setTimeout(120_000);
     const plots = await plotSpecsOf(entry);
+    await page.setViewportSize({ width: 1280, height: heightFor(1280) });
     await page.goto(`./?model=${model.id}`);
     await expect(page.getByRole('heading', { level: 1 })).toHaveText(model.title);
     const start = await simTime(page);
     await expect.poll(() => simTime(page), { timeout: 20_000 }).toBeGreaterThan(start);
-    for (const plot of plots) await expect(page.getByTestId(`plot-${plot.id}`)).toBeVisible();
-    const first = page.getByTestId(`plot-${plots[0]!.id}`);
-    // Plotly keeps the traces on its element, and an event scatter's canvas counts its points: the first plot has points.
-    await expect
-      .poll(
-        () =>
-          first.evaluate((element) =>
-            ((element as HTMLElement & { data?: { x?: ArrayLike<unknown> }[] }).data ?? []).reduce(
-              (points, trace) => points + (trace.x?.length ?? 0),
-              Number(element.querySelector('canvas')?.dataset.points ?? 0),
-            ),
-          ),
-        { timeout: 40_000 },
-      )
-      .toBeGreaterThan(1);
+    await plotsDrawnAndClear(page, plots);
+    expect(await axeViolations(page)).toEqual([]);
+  });
+
+  test(`contract: the ${model.id} page on a phone puts the stage first, then the transport, the controls and the plots, whose text stays clear`, async ({
+    page,
+  }) => {
+    test.setTimeout(90_000);
+    const plots = await plotSpecsOf(entry);
+    await page.setViewportSize({ width: 390, height: heightFor(390) });
+    await page.goto(`./?model=${model.id}`);
+    await pageBuilt(page);
+    const top = async (selector: string) => (await page.locator(selector).first().boundingBox())!.y;
+    const order = [
+      await top('[data-testid="stage"]'),
+      await top('.transport'),
+      await top('.controls'),
+      await top('.plots'),
+    ];
+    expect(order).toEqual([...order].sort((a, b) => a - b));
+    expect(new Set(order).size).toBe(order.length);
+    await plotsDrawnAndClear(page, plots);
   });
 }

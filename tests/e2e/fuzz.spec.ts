@@ -128,7 +128,7 @@ class Fuzzer {
   }
 
   /**
-   * The model's controls the reader can see now, by test id. The top bar's own buttons (fullscreen,
+   * The model's controls the reader can see and use now, by test id. The top bar's own buttons (fullscreen,
    * present, export, copy) are left out: fullscreen hides every control behind it, and each has a
    * spec of its own.
    */
@@ -139,6 +139,7 @@ class Fuzzer {
           (element) =>
             /^(INPUT|SELECT|BUTTON)$/.test(element.tagName) &&
             element.checkVisibility() &&
+            !(element as HTMLInputElement).disabled &&
             element.closest('.topbar') === null,
         )
         .map((element) => element.dataset.testid!),
@@ -302,6 +303,11 @@ class Fuzzer {
     if (roll < 0.16) return this.pointer();
     if (roll < 0.26) {
       const button = this.pick(['play', 'step', 'reset']);
+      // A run that stopped disables Play: a reader cannot press it, and the status must say why.
+      if (!(await this.page.getByTestId(button).isEnabled())) {
+        this.note(`${button} is disabled`);
+        return expect(this.page.getByTestId('status'), `a disabled ${button} is explained`).not.toBeEmpty();
+      }
       this.note(`click ${button}`);
       return this.page.getByTestId(button).click();
     }
@@ -345,6 +351,8 @@ class Fuzzer {
 
 test.describe('fuzzing', () => {
   test.describe.configure({ timeout: (SECONDS + 60) * 1000 });
+  // An action that cannot happen fails within seconds, with the replay and the steps, not at the test's timeout.
+  test.use({ actionTimeout: 10_000 });
   for (const model of models) {
     test(`${model.id} survives random input`, async ({ page, problems }) => {
       const seed = (SEED ^ hash(model.id)) >>> 0;
