@@ -23,3 +23,23 @@ export function formatNumber(value: number, digits = 4): string {
     ? String(Number(value.toPrecision(digits)))
     : value.toExponential(digits - 1);
 }
+
+/**
+ * Copies `text` to the clipboard and says whether it could. Where the browser refuses (no clipboard
+ * API outside a secure context, a permission denied), `fallback` shows the text selected for Ctrl+C,
+ * so the reader still gets it; it hides again after a copy that worked.
+ */
+export async function copyText(text: string, fallback: HTMLTextAreaElement): Promise<boolean> {
+  fallback.value = text;
+  try {
+    if (!navigator.clipboard) throw new Error('no clipboard');
+    await navigator.clipboard.writeText(text);
+    fallback.hidden = true;
+    return true;
+  } catch {
+    fallback.hidden = false;
+    fallback.focus();
+    fallback.select();
+    return false;
+  }
+}

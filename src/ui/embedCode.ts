@@ -1,5 +1,5 @@
 import { toQuery } from '../store/urlState';
-import { h } from './dom';
+import { copyText, h } from './dom';
 import type { Lab } from './lab';
 import { startTimeSpec } from './startTime';
 import { strings } from './strings';
@@ -38,32 +38,6 @@ export function embedLink(lab: Lab, page: string): { url: string; startOmitted: 
   return { url: `${page}${toQuery(lab.store.get(), lab.model, extras)}`, startOmitted: paused && t > limit };
 }
 
-/**
- * Copies `text` to the clipboard and says so in `status`; where the browser refuses (no clipboard
- * API outside a secure context, a permission denied), shows it selected in `field` for Ctrl+C.
- */
-export async function copyText(
-  text: string,
-  status: HTMLElement,
-  field: HTMLTextAreaElement,
-  copied: string,
-): Promise<boolean> {
-  field.value = text;
-  try {
-    if (!navigator.clipboard) throw new Error('no clipboard');
-    await navigator.clipboard.writeText(text);
-    field.hidden = true;
-    status.textContent = copied;
-    return true;
-  } catch {
-    field.hidden = false;
-    field.focus();
-    field.select();
-    status.textContent = strings.slides.copyRefused;
-    return false;
-  }
-}
-
 /** The "copy embed code" button, its confirmation and its fallback field, for the page's toolbar. */
 export function copyEmbedButton(lab: Lab): HTMLElement {
   const button = h('button', {
@@ -89,7 +63,8 @@ export function copyEmbedButton(lab: Lab): HTMLElement {
       ? strings.slides.embedCopiedFromStart(startTimeSpec(lab.model).max!)
       : strings.slides.embedCopied;
     clearTimeout(clear);
-    void copyText(embedSnippet(url, `${strings.brand}: ${lab.model.title}`), status, field, copied).then((done) => {
+    void copyText(embedSnippet(url, `${strings.brand}: ${lab.model.title}`), field).then((done) => {
+      status.textContent = done ? copied : strings.slides.copyRefused;
       // The hint of the fallback stays as long as its field.
       if (done) clear = setTimeout(() => (status.textContent = ''), CONFIRMATION_MS);
     });

@@ -1,6 +1,6 @@
 import { type ExportFiles, type ExportRecipe, commandLine, endTimeOf } from '../engine/exportRecipe';
 import type { ExportAnswer, ExportRequest } from '../engine/export.worker';
-import { h } from './dom';
+import { copyText, h } from './dom';
 import type { Lab } from './lab';
 import { plotImage } from './plotImage';
 import { showQrDialog } from './qr';
@@ -193,22 +193,9 @@ export function exportPanel(lab: Lab): HTMLElement {
     }
   };
 
-  /** Copies `value` to the clipboard; where the browser refuses, it is shown selected for Ctrl+C instead. */
-  const copy = async (value: string, what: string, done = text.copied(what)) => {
-    fallback.hidden = true;
-    try {
-      if (!navigator.clipboard) throw new Error('no clipboard');
-      await navigator.clipboard.writeText(value);
-      fallback.value = value;
-      say(done);
-    } catch {
-      fallback.value = value;
-      fallback.hidden = false;
-      fallback.focus();
-      fallback.select();
-      say(text.clipboardRefused(what.toLowerCase()));
-    }
-  };
+  /** Copies `value` to the clipboard, and says so; where the browser refuses, it is shown selected for Ctrl+C instead. */
+  const copy = async (value: string, what: string, done = text.copied(what)) =>
+    say((await copyText(value, fallback)) ? done : text.clipboardRefused(what.toLowerCase()));
 
   const link = () => window.location.href;
 

@@ -1,34 +1,10 @@
-import type { ParamValues } from '../core/model';
 import { defaultParams } from '../core/params';
 import { type ModelEntry, entries } from '../models/registry';
 import { h } from './dom';
-import type { DrawInput } from './modelView';
+import { firstFrame } from './firstFrame';
 import { type Presentation, presentButton, themeButton } from './presentation';
-import { SampleHistory } from './sampleHistory';
 import { Stage } from './stage';
 import { strings } from './strings';
-
-/** A model's state at t = 0 from `params`, as its view draws a frame: what a run starts from, with no trail. */
-export function firstFrame(model: ModelEntry['model'], stage: Stage, params: ParamValues): DrawInput {
-  const observables = new Float64Array(model.observableNames.length);
-  let state: Float64Array;
-  if (model.kind === 'ode') {
-    const system = model.create(params);
-    state = system.initialState();
-    system.observe(
-      0,
-      state,
-      observables,
-      Int32Array.from(system.modes ?? [], (mode) => mode.initial),
-    );
-  } else {
-    const system = model.create(params);
-    state = system.state;
-    system.observe(0, observables);
-  }
-  const history = new SampleHistory(['t', ...model.stateNames, ...model.observableNames], 1);
-  return { stage, t: 0, state, observables, companion: null, params, history };
-}
 
 /**
  * Draws a model's first frame, from its defaults, on a card's small canvas: its view loads when the

@@ -5,7 +5,7 @@ import { formatNumber, h } from './dom';
 import { keysHelp } from './keys';
 import type { Lab } from './lab';
 import type { DrawInput, Grab, ModelView } from './modelView';
-import { SampleHistory } from './sampleHistory';
+import { firstFrame } from './firstFrame';
 import { Stage, type WorldRect } from './stage';
 import { stageDescription } from './stageDescription';
 import { strings } from './strings';
@@ -97,20 +97,8 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
 
   let drag: Drag | null = null;
   /** The state a run from `params` starts in, drawn at t = 0 with no trail. */
-  const previewOf = (params: ParamValues): DrawInput | null => {
-    if (model.kind !== 'ode') return null;
-    const system = model.create(params);
-    const state = system.initialState();
-    const observables = new Float64Array(model.observableNames.length);
-    system.observe(
-      0,
-      state,
-      observables,
-      Int32Array.from(system.modes ?? [], (mode) => mode.initial),
-    );
-    const history = new SampleHistory(lab.history.columns, 1);
-    return { stage, t: 0, state, observables, companion: null, params, history };
-  };
+  const previewOf = (params: ParamValues): DrawInput | null =>
+    model.kind === 'ode' ? firstFrame(model, stage, params, lab.history.columns) : null;
   /** The state on screen (a held body's start, or the run's latest) and the parameters it is drawn with. */
   const shown = () => ({
     state: drag?.preview?.state ?? lab.latest?.state ?? null,

@@ -149,19 +149,8 @@ export const darkTheme: Theme = {
   warnInk: '#ffe0b8',
   focus: '#ffd43b',
   series: ['#74a9ff', '#ff9a4d', '#69db7c', '#e599f7', '#f783ac', '#ced4da'],
-  // The light theme's scale without its darkest stops, which vanish on a dark background.
-  ordered: [
-    '#4675ed',
-    '#39a2fc',
-    '#1bcfd4',
-    '#24b383',
-    '#4aa83a',
-    '#a3b21c',
-    '#e0a021',
-    '#f36315',
-    '#ff4a1c',
-    '#ff8a80',
-  ],
+  // The light theme's scale without its darkest stops, which vanish on a dark background, and with lighter reds at its top.
+  ordered: [...lightTheme.ordered.slice(2, 10), '#ff4a1c', '#ff8a80'],
 };
 
 /** For a projector in a lit room: black on white, saturated colours, no light greys. */

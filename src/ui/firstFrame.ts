@@ -1,0 +1,35 @@
+import type { ParamValues } from '../core/model';
+import type { ModelEntry } from '../models/registry';
+import type { DrawInput } from './modelView';
+import { SampleHistory } from './sampleHistory';
+import type { Stage } from './stage';
+
+/**
+ * A model's state at t = 0 from `params`, as its view draws a frame: what a run starts from, with no
+ * trail. `columns` names the (empty) history's columns: a page's, where its companion's join in.
+ */
+export function firstFrame(
+  model: ModelEntry['model'],
+  stage: Stage,
+  params: ParamValues,
+  columns: readonly string[] = ['t', ...model.stateNames, ...model.observableNames],
+): DrawInput {
+  const observables = new Float64Array(model.observableNames.length);
+  let state: Float64Array;
+  if (model.kind === 'ode') {
+    const system = model.create(params);
+    state = system.initialState();
+    system.observe(
+      0,
+      state,
+      observables,
+      Int32Array.from(system.modes ?? [], (mode) => mode.initial),
+    );
+  } else {
+    const system = model.create(params);
+    state = system.state;
+    system.observe(0, observables);
+  }
+  const history = new SampleHistory(columns, 1);
+  return { stage, t: 0, state, observables, companion: null, params, history };
+}
