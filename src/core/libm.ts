@@ -227,24 +227,33 @@ const productChunks = new Float64Array(20);
 const productPio2 = new Float64Array(20);
 
 /**
- * x − n·π/2 into `reduced`, returning n (its last three bits for huge x). Up to 2^19·π/2, n·π/2 is
- * subtracted in up to three pieces of π/2, as many as the cancellation needs; beyond, the
- * Payne–Hanek reduction below.
+ * fdlibm's thresholds on |x|'s high word as doubles: "high word < H" is the same test as |x| < (the
+ * double with high word H and low word 0), and comparing doubles saves reading the word.
+ */
+const belowWord = (high: number) => fromWords(high, 0);
+/** |x| ≤ π/4 (fdlibm: high word ≤ 0x3fe921fb): no reduction. */
+const PIO4_BOUND = belowWord(0x3fe921fc);
+/** |x| < 3π/4: n = ±1. */
+const THREE_PIO4_BOUND = belowWord(0x4002d97c);
+/** |x| ≤ 2^19·π/2: the reduction by pieces of π/2. */
+const MEDIUM_BOUND = belowWord(0x413921fc);
+/** |x| shares its high word with n·π/2 for n = 1…32 when NEAR_LOWER[n − 1] ≤ |x| < NEAR_UPPER[n − 1]. */
+const NEAR_LOWER = Float64Array.from(NEAR_MULTIPLES_OF_PIO2, belowWord);
+const NEAR_UPPER = Float64Array.from(NEAR_MULTIPLES_OF_PIO2, (high) => belowWord(high + 1));
+
+/**
+ * x − n·π/2 into `reduced` for π/4 < |x| < ∞, returning n (its last three bits for huge x). Up to
+ * 2^19·π/2, n·π/2 is subtracted in up to three pieces of π/2, as many as the cancellation needs;
+ * beyond, the Payne–Hanek reduction below.
  */
 function reducePio2(x: number): number {
-  const hx = highWord(x);
-  const ix = hx & 0x7fffffff;
-  if (ix <= 0x3fe921fb) {
-    reduced[0] = x;
-    reduced[1] = 0;
-    return 0;
-  }
-  if (ix < 0x4002d97c) {
-    // |x| < 3π/4: n = ±1, and near π/2 itself the second piece of π/2 is needed
-    const sign = hx > 0 ? 1 : -1;
+  const a = Math.abs(x);
+  if (a < THREE_PIO4_BOUND) {
+    // n = ±1, and near π/2 itself (its high word) the second piece of π/2 is needed
+    const sign = x > 0 ? 1 : -1;
     let z = x - sign * PIO2_1;
     let tail = PIO2_1T;
-    if (ix === 0x3ff921fb) {
+    if (a >= NEAR_LOWER[0]! && a < NEAR_UPPER[0]!) {
       z -= sign * PIO2_2;
       tail = PIO2_2T;
     }
@@ -253,15 +262,14 @@ function reducePio2(x: number): number {
     reduced[1] = z - y0 - sign * tail;
     return sign;
   }
-  if (ix <= 0x413921fb) {
-    const t = Math.abs(x);
-    const n = (t * INV_PIO2 + 0.5) | 0;
-    let r = t - n * PIO2_1;
+  if (a < MEDIUM_BOUND) {
+    const n = (a * INV_PIO2 + 0.5) | 0;
+    let r = a - n * PIO2_1;
     let w = n * PIO2_1T; // good to 85 bits
     let y0 = r - w;
-    if (n >= 32 || ix === NEAR_MULTIPLES_OF_PIO2[n - 1]) {
+    if (n >= 32 || (a >= NEAR_LOWER[n - 1]! && a < NEAR_UPPER[n - 1]!)) {
       // x may be near n·π/2: the exponent lost in the subtraction tells whether more of π/2 is needed
-      const exponent = ix >> 20;
+      const exponent = (highWord(a) >> 20) & 0x7ff;
       if (exponent - ((highWord(y0) >> 20) & 0x7ff) > 16) {
         let previous = r;
         w = n * PIO2_2;
@@ -278,7 +286,7 @@ function reducePio2(x: number): number {
       }
     }
     const y1 = r - y0 - w;
-    if (hx < 0) {
+    if (x < 0) {
       reduced[0] = -y0;
       reduced[1] = -y1;
       return -n;
@@ -287,10 +295,7 @@ function reducePio2(x: number): number {
     reduced[1] = y1;
     return n;
   }
-  if (ix >= 0x7ff00000) {
-    reduced[0] = reduced[1] = x - x; // NaN
-    return 0;
-  }
+  const ix = highWord(a);
   // |x| as three 24-bit integers times 2^e0
   const e0 = (ix >> 20) - 1046;
   let z = fromWords(ix - (e0 << 20), lowWord(x));
@@ -302,7 +307,7 @@ function reducePio2(x: number): number {
   let chunks = 3;
   while (xChunks[chunks - 1] === 0) chunks--;
   const n = reduceLarge(e0, chunks);
-  if (hx < 0) {
+  if (x < 0) {
     reduced[0] = -reduced[0]!;
     reduced[1] = -reduced[1]!;
     return -n;
@@ -440,9 +445,15 @@ const S4 = 2.75573137070700676789e-6;
 const S5 = -2.50507602534068634195e-8;
 const S6 = 1.58969099521155010221e-10;
 
+const TWO_M27 = 7.450580596923828125e-9;
+/** 0x3fd33333 00000000, just below 0.3: above it cos takes out x²/4 first. */
+const COS_SPLIT = 2.99999952316284179688e-1;
+/** Above 0x3fe90000 ffffffff (0.78125), qx is 0.28125. */
+const COS_FLAT = fromWords(0x3fe90000, 0xffffffff);
+
 /** sin(x + y) for |x + y| ≤ π/4, y the tail of the reduced argument (`hasTail` false: y = 0). */
 function kernelSin(x: number, y: number, hasTail: boolean): number {
-  if ((highWord(x) & 0x7fffffff) < 0x3e400000) return x; // |x| < 2^-27: sin x = x in double
+  if (Math.abs(x) < TWO_M27) return x; // sin x = x in double
   const z = x * x;
   const v = z * x;
   const r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
@@ -461,14 +472,16 @@ const C6 = -1.13596475577881948265e-11;
 
 /** cos(x + y) for |x + y| ≤ π/4. */
 function kernelCos(x: number, y: number): number {
-  const ix = highWord(x) & 0x7fffffff;
-  if (ix < 0x3e400000) return 1; // |x| < 2^-27
+  const a = Math.abs(x);
+  if (a < TWO_M27) return 1;
   const z = x * x;
   const r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
-  if (ix < 0x3fd33333) return 1 - (0.5 * z - (z * r - x * y)); // |x| < 0.3
-  // Above 0.3, 1 − x²/2 loses bits: take out qx ≈ x²/4 (exact, 21 bits), so that 1 − qx is exact
-  // and x²/2 − qx keeps at least a quarter of x²/2.
-  const qx = ix > 0x3fe90000 ? 0.28125 : fromWords(ix - 0x00200000, 0);
+  if (a < COS_SPLIT) return 1 - (0.5 * z - (z * r - x * y));
+  // Above 0.3, 1 − x²/2 loses bits: take out qx ≈ x²/4, |x|/4 cut to 20 fraction bits (fdlibm: its
+  // high word), so that 1 − qx is exact and x²/2 − qx keeps at least a quarter of x²/2.
+  const quarter = 0.25 * a;
+  const cut = quarter < 0.125 ? TWO24 : 8388608; // 2^(20 − exponent of |x|/4)
+  const qx = a > COS_FLAT ? 0.28125 : Math.floor(quarter * cut) / cut;
   return 1 - qx - (0.5 * z - qx - (z * r - x * y));
 }
 
@@ -487,6 +500,8 @@ const T10 = 7.14072491382608190305e-5;
 const T11 = -1.85586374855275456654e-5;
 const T12 = 2.59073051863633712884e-5;
 const PIO4 = 7.85398163397448278999e-1;
+const TWO_M28 = 3.7252902984619140625e-9;
+const TAN_SPLIT = belowWord(0x3fe59428);
 const PIO4_LO = 3.06161699786838301793e-17;
 
 /** −1/w for w = x + r, to nearly full precision: a is split so that 1 + t·z is exact. */
@@ -503,17 +518,17 @@ function negativeReciprocal(w: number, x: number, r: number): number {
 function kernelTan(x0: number, y0: number, odd: boolean): number {
   let x = x0;
   let y = y0;
-  const hx = highWord(x);
-  const ix = hx & 0x7fffffff;
-  if (ix < 0x3e300000) {
-    // |x| < 2^-28: tan x = x in double
+  const negative = x < 0;
+  const a = Math.abs(x);
+  if (a < TWO_M28) {
+    // tan x = x in double
     if (!odd) return x;
-    if ((ix | lowWord(x)) === 0) return 1 / Math.abs(x);
+    if (x === 0) return 1 / a;
     return negativeReciprocal(x + y, x, y);
   }
-  const upper = ix >= 0x3fe59428; // |x| ≥ 0.6744: tan(π/4 − y) = (1 − tan y)/(1 + tan y)
+  const upper = a >= TAN_SPLIT; // |x| ≥ 0.6744: tan(π/4 − y) = (1 − tan y)/(1 + tan y)
   if (upper) {
-    if (hx < 0) {
+    if (negative) {
       x = -x;
       y = -y;
     }
@@ -530,16 +545,16 @@ function kernelTan(x0: number, y0: number, odd: boolean): number {
   const sum = x + r;
   if (upper) {
     const v = odd ? -1 : 1;
-    return (1 - ((hx >> 30) & 2)) * (v - 2 * (x - ((sum * sum) / (sum + v) - r)));
+    return (negative ? -1 : 1) * (v - 2 * (x - ((sum * sum) / (sum + v) - r)));
   }
   return odd ? negativeReciprocal(sum, x, r) : sum;
 }
 
 /** sin x, within 1 ulp, for every double (NaN for ±∞ and NaN). */
 export function sin(x: number): number {
-  const ix = highWord(x) & 0x7fffffff;
-  if (ix <= 0x3fe921fb) return kernelSin(x, 0, false);
-  if (ix >= 0x7ff00000) return x - x;
+  const a = Math.abs(x);
+  if (a < PIO4_BOUND) return kernelSin(x, 0, false);
+  if (!(a < Infinity)) return x - x; // NaN for ±∞ and NaN
   const n = reducePio2(x);
   const y0 = reduced[0]!;
   const y1 = reduced[1]!;
@@ -557,9 +572,9 @@ export function sin(x: number): number {
 
 /** cos x, within 1 ulp, for every double. */
 export function cos(x: number): number {
-  const ix = highWord(x) & 0x7fffffff;
-  if (ix <= 0x3fe921fb) return kernelCos(x, 0);
-  if (ix >= 0x7ff00000) return x - x;
+  const a = Math.abs(x);
+  if (a < PIO4_BOUND) return kernelCos(x, 0);
+  if (!(a < Infinity)) return x - x; // NaN for ±∞ and NaN
   const n = reducePio2(x);
   const y0 = reduced[0]!;
   const y1 = reduced[1]!;
@@ -577,9 +592,9 @@ export function cos(x: number): number {
 
 /** tan x, within 1 ulp, for every double. */
 export function tan(x: number): number {
-  const ix = highWord(x) & 0x7fffffff;
-  if (ix <= 0x3fe921fb) return kernelTan(x, 0, false);
-  if (ix >= 0x7ff00000) return x - x;
+  const a = Math.abs(x);
+  if (a < PIO4_BOUND) return kernelTan(x, 0, false);
+  if (!(a < Infinity)) return x - x; // NaN for ±∞ and NaN
   const n = reducePio2(x);
   return kernelTan(reduced[0]!, reduced[1]!, (n & 1) !== 0);
 }
