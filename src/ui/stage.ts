@@ -116,15 +116,22 @@ export function strokeCurve(stage: Stage, f: (x: number) => number, x0: number, 
   context.stroke();
 }
 
-export function fillCircle(stage: Stage, x: number, y: number, radiusPx: number, fill: string, stroke?: string): void {
+export function fillCircle(
+  stage: Stage,
+  x: number,
+  y: number,
+  radiusPx: number,
+  fill: string,
+  stroke?: { readonly colour: string; readonly width: number },
+): void {
   const context = stage.context;
   context.beginPath();
   context.arc(stage.screenX(x), stage.screenY(y), radiusPx, 0, 2 * Math.PI);
   context.fillStyle = fill;
   context.fill();
   if (stroke) {
-    context.strokeStyle = stroke;
-    context.lineWidth = 2;
+    context.strokeStyle = stroke.colour;
+    context.lineWidth = stroke.width;
     context.stroke();
   }
 }

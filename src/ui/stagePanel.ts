@@ -9,6 +9,7 @@ import { firstFrame } from './firstFrame';
 import { Stage, type WorldRect } from './stage';
 import { stageDescription } from './stageDescription';
 import { strings } from './strings';
+import { canvasLine } from './theme';
 
 export interface StagePanel {
   /** The canvas in its frame. */
@@ -303,10 +304,10 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
     context.save();
     context.beginPath();
     context.arc(stage.screenX(point.x), stage.screenY(point.y), MARK_RADIUS, 0, 2 * Math.PI);
-    context.lineWidth = 6;
+    context.lineWidth = canvasLine(theme, 6);
     context.strokeStyle = theme.background;
     context.stroke();
-    context.lineWidth = 2.5;
+    context.lineWidth = canvasLine(theme, 2.5);
     context.setLineDash([5, 4]);
     context.strokeStyle = theme.ink;
     context.stroke();

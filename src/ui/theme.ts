@@ -186,7 +186,7 @@ const THEMES: Record<ThemeName, Theme> = { light: lightTheme, dark: darkTheme, c
 
 /** Presentation mode's sizes: type and lines about half again as large, readable from the back of a lecture hall. */
 const PRESENT_TEXT_SCALE = 1.35;
-const PRESENT_STROKE_SCALE = 1.6;
+export const PRESENT_STROKE_SCALE = 1.6;
 
 /** The named theme, with presentation mode's larger type and strokes when `present` is set. */
 export function themeOf(name: ThemeName, present: boolean): Theme {
@@ -214,6 +214,11 @@ export function translucent(colour: string, alpha: number): string {
 /** A canvas font string in the theme's drawing face. */
 export function canvasFont(theme: Theme, weight: number, px: number): string {
   return `${weight} ${Math.round(px * theme.textScale)}px ${theme.font.drawing}`;
+}
+
+/** A stroke `px` CSS pixels wide at the theme's scale: thicker on a projector, as the plots' lines are. */
+export function canvasLine(theme: Theme, px: number): number {
+  return px * theme.strokeScale;
 }
 
 /** The page's stylesheet reads its colours from these custom properties. */

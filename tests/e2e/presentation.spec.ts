@@ -1,5 +1,6 @@
 import type { Page } from '@playwright/test';
 import { entries } from '../../src/models/registry';
+import { PRESENT_STROKE_SCALE } from '../../src/ui/theme';
 import { expect, test, waitForTime } from './fixtures';
 
 /** The colour of the stage canvas's corner pixel (where every view fills its background), as [r, g, b]. */
@@ -67,6 +68,37 @@ test('a refused theme= or present= value is named in a message with what is allo
   await expect(alert).toContainText('present=yes is not allowed: present must be 1 or 0');
   await page.goto('./?theme=purple');
   await expect(page.getByTestId('error')).toContainText('theme=purple is not allowed');
+});
+
+test('in presentation mode every model draws its stage with strokes as much thicker as the plots’ lines', async ({
+  page,
+}) => {
+  // Each line width the page's canvases are given, as the drawing code sets it.
+  await page.addInitScript(() => {
+    const widths: number[] = [];
+    (window as unknown as { lineWidths: number[] }).lineWidths = widths;
+    const property = Object.getOwnPropertyDescriptor(CanvasRenderingContext2D.prototype, 'lineWidth')!;
+    Object.defineProperty(CanvasRenderingContext2D.prototype, 'lineWidth', {
+      ...property,
+      set(value: number) {
+        widths.push(value);
+        property.set!.call(this, value);
+      },
+    });
+  });
+  const drawn = () => page.evaluate(() => (window as unknown as { lineWidths: number[] }).lineWidths.length);
+  /** The widest line of the next drawing: a paused page draws once after a change, wholly by the next two frames. */
+  const widestDrawn = async () => {
+    await expect.poll(drawn).toBeGreaterThan(0);
+    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+    return page.evaluate(() => Math.max(...(window as unknown as { lineWidths: number[] }).lineWidths.splice(0)));
+  };
+  for (const { model } of entries) {
+    await page.goto(`./?model=${model.id}&play=0`);
+    const plain = await widestDrawn();
+    await page.getByTestId('present').click();
+    expect(await widestDrawn(), model.id).toBeCloseTo(plain * PRESENT_STROKE_SCALE, 6);
+  }
 });
 
 test('present=1 and the present button: large type and strokes, the high-contrast theme, and back', async ({

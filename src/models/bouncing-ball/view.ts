@@ -1,7 +1,7 @@
 import { formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import type { Stage } from '../../ui/stage';
-import { type Theme, canvasFont } from '../../ui/theme';
+import { type Theme, canvasFont, canvasLine } from '../../ui/theme';
 import { hertzForce, hertzStiffness } from '../../core/hertz';
 import { type BouncingBallAnalysis, type BouncingBallParams, bouncingBallAnalysis, bouncingBallState } from './model';
 
@@ -52,7 +52,7 @@ function drawRuler(stage: Stage, theme: Theme, top: number): void {
   const x = 64;
   context.strokeStyle = theme.faint;
   context.fillStyle = theme.muted;
-  context.lineWidth = 1;
+  context.lineWidth = canvasLine(theme, 1);
   context.font = canvasFont(theme, 400, 13);
   context.textAlign = 'right';
   context.textBaseline = 'middle';
@@ -91,7 +91,7 @@ export const createView: ViewFactory<BouncingBallParams, BouncingBallAnalysis> =
       context.fillStyle = theme.fill;
       context.fillRect(0, floorY, stage.width, stage.height - floorY);
       context.strokeStyle = theme.dark;
-      context.lineWidth = 3;
+      context.lineWidth = canvasLine(theme, 3);
       context.beginPath();
       context.moveTo(0, floorY);
       context.lineTo(stage.width, floorY);
@@ -103,7 +103,7 @@ export const createView: ViewFactory<BouncingBallParams, BouncingBallAnalysis> =
         // The height the energy allows, E/(mg) in flight: without damping every bounce returns to it.
         context.setLineDash([6, 6]);
         context.strokeStyle = theme.line;
-        context.lineWidth = 1.5;
+        context.lineWidth = canvasLine(theme, 1.5);
         context.beginPath();
         context.moveTo(stage.screenX(-0.4 * top), stage.screenY(top));
         context.lineTo(stage.screenX(0.4 * top), stage.screenY(top));
@@ -128,14 +128,14 @@ export const createView: ViewFactory<BouncingBallParams, BouncingBallAnalysis> =
       context.fillStyle = theme.accent;
       context.fill();
       context.strokeStyle = theme.accentDeep;
-      context.lineWidth = 2;
+      context.lineWidth = canvasLine(theme, 2);
       context.stroke();
       context.restore();
       if (w > 0) {
         // The contact patch: the chord the floor cuts from the drawn ball (Hertz's 2√(R w), magnified).
         const half = Math.sqrt(Math.max(0, radius * radius - (radius - squash) ** 2));
         context.strokeStyle = theme.contrast;
-        context.lineWidth = 4;
+        context.lineWidth = canvasLine(theme, 4);
         context.beginPath();
         context.moveTo(cx - half, floorY);
         context.lineTo(cx + half, floorY);

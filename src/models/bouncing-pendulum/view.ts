@@ -2,7 +2,7 @@ import { fromStraightDown } from '../../ui/stageDescription';
 import { formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle, strokeTrail } from '../../ui/stage';
-import { canvasFont, translucent } from '../../ui/theme';
+import { canvasFont, translucent, canvasLine } from '../../ui/theme';
 import { hertzForce, hertzStiffness } from '../../core/hertz';
 import {
   type BouncingPendulumAnalysis,
@@ -58,7 +58,7 @@ export const createView: ViewFactory<BouncingPendulumParams, BouncingPendulumAna
       context.fillStyle = theme.fill;
       context.fillRect(0, 0, wallX, stage.height);
       context.strokeStyle = theme.faint;
-      context.lineWidth = 1;
+      context.lineWidth = canvasLine(theme, 1);
       context.beginPath();
       for (let y = -wallX; y < stage.height; y += HATCH) {
         context.moveTo(wallX, y);
@@ -66,7 +66,7 @@ export const createView: ViewFactory<BouncingPendulumParams, BouncingPendulumAna
       }
       context.stroke();
       context.strokeStyle = theme.dark;
-      context.lineWidth = 3;
+      context.lineWidth = canvasLine(theme, 3);
       context.beginPath();
       context.moveTo(wallX, 0);
       context.lineTo(wallX, stage.height);
@@ -74,7 +74,7 @@ export const createView: ViewFactory<BouncingPendulumParams, BouncingPendulumAna
 
       // The circle the bob keeps to.
       context.strokeStyle = theme.line;
-      context.lineWidth = 1.5;
+      context.lineWidth = canvasLine(theme, 1.5);
       context.setLineDash([6, 6]);
       context.beginPath();
       context.arc(px, py, L * stage.pixelsPerUnit, 0, 2 * Math.PI);
@@ -83,7 +83,7 @@ export const createView: ViewFactory<BouncingPendulumParams, BouncingPendulumAna
 
       const thetaColumn = history.index('theta');
       context.strokeStyle = trail;
-      context.lineWidth = 3;
+      context.lineWidth = canvasLine(theme, 3);
       strokeTrail(stage, history, t, TRAIL, (row, point) => {
         const angle = history.at(row, thetaColumn);
         point.x = L * Math.sin(angle);
@@ -100,7 +100,7 @@ export const createView: ViewFactory<BouncingPendulumParams, BouncingPendulumAna
       const bobX = w > 0 ? xw + R - shownOverlap : trueX;
       context.strokeStyle = theme.dark;
       context.lineCap = 'round';
-      context.lineWidth = 4;
+      context.lineWidth = canvasLine(theme, 4);
       context.beginPath();
       context.moveTo(px, py);
       context.lineTo(stage.screenX(bobX), stage.screenY(bobY));
@@ -111,13 +111,13 @@ export const createView: ViewFactory<BouncingPendulumParams, BouncingPendulumAna
       context.beginPath();
       context.rect(wallX, 0, stage.width - wallX, stage.height);
       context.clip();
-      fillCircle(stage, bobX, bobY, radius, theme.accent, theme.accentDeep);
+      fillCircle(stage, bobX, bobY, radius, theme.accent, { colour: theme.accentDeep, width: canvasLine(theme, 2) });
       context.restore();
       if (w > 0) {
         const cut = shownOverlap * stage.pixelsPerUnit;
         const half = Math.sqrt(Math.max(0, radius * radius - (radius - cut) ** 2));
         context.strokeStyle = theme.contrast;
-        context.lineWidth = 4;
+        context.lineWidth = canvasLine(theme, 4);
         context.beginPath();
         context.moveTo(wallX, stage.screenY(bobY) - half);
         context.lineTo(wallX, stage.screenY(bobY) + half);

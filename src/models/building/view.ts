@@ -3,7 +3,7 @@ import { formatNumber } from '../../ui/dom';
 import { frequencyResponsePlot, modeShapePlot } from '../../ui/modal';
 import type { ViewFactory } from '../../ui/modelView';
 import type { SweepHook } from '../../ui/sweepPanel';
-import { canvasFont } from '../../ui/theme';
+import { canvasFont, canvasLine } from '../../ui/theme';
 import {
   type BuildingAnalysis,
   type BuildingParams,
@@ -106,7 +106,7 @@ export const createView: ViewFactory<BuildingParams, BuildingAnalysis> = ({ them
       context.fillStyle = theme.fill;
       context.fillRect(0, ground, stage.width, stage.height - ground);
       context.strokeStyle = theme.dark;
-      context.lineWidth = 3;
+      context.lineWidth = canvasLine(theme, 3);
       context.beginPath();
       context.moveTo(0, ground);
       context.lineTo(stage.width, ground);
@@ -114,7 +114,7 @@ export const createView: ViewFactory<BuildingParams, BuildingAnalysis> = ({ them
 
       // Walls: each bends as a column fixed at both slabs, u(s) = u_b + (u_t − u_b)(3s² − 2s³).
       context.strokeStyle = theme.strong;
-      context.lineWidth = 4;
+      context.lineWidth = canvasLine(theme, 4);
       context.lineCap = 'round';
       for (let floor = 1; floor <= FLOORS; floor++) {
         const top = factor * displacement(state, floor);
@@ -137,7 +137,7 @@ export const createView: ViewFactory<BuildingParams, BuildingAnalysis> = ({ them
 
       // The rest position of the floors' centres, so a sway reads against it.
       context.strokeStyle = theme.muted;
-      context.lineWidth = 1.5;
+      context.lineWidth = canvasLine(theme, 1.5);
       context.setLineDash([5, 5]);
       context.beginPath();
       context.moveTo(stage.screenX(0), ground);
@@ -155,7 +155,7 @@ export const createView: ViewFactory<BuildingParams, BuildingAnalysis> = ({ them
         const height = SLAB_THICKNESS * stage.pixelsPerUnit;
         context.fillStyle = floor === 1 ? theme.accent : theme.secondary;
         context.strokeStyle = floor === 1 ? theme.accentDeep : theme.secondaryDeep;
-        context.lineWidth = 2;
+        context.lineWidth = canvasLine(theme, 2);
         context.fillRect(left, top, width, height);
         context.strokeRect(left, top, width, height);
         const metres = displacement(state, floor);

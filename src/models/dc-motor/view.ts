@@ -1,6 +1,6 @@
 import { formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
-import { canvasFont } from '../../ui/theme';
+import { canvasFont, canvasLine } from '../../ui/theme';
 import { inductor, resistor, wire } from '../../ui/circuit';
 import { type MotorAnalysis, type MotorParams, motorObservables, motorState } from './model';
 
@@ -23,7 +23,7 @@ export const createView: ViewFactory<MotorParams, MotorAnalysis> = ({ theme }) =
 
     // The armature loop: source on the left, R and L along the top, the motor on the right.
     context.strokeStyle = theme.dark;
-    context.lineWidth = 2.5;
+    context.lineWidth = canvasLine(theme, 2.5);
     context.lineJoin = 'round';
     context.beginPath();
     wire(stage, left, bottom, left, 2.2);
@@ -38,7 +38,7 @@ export const createView: ViewFactory<MotorParams, MotorAnalysis> = ({ theme }) =
     wire(stage, right, bottom, left, bottom);
     context.stroke();
     // The source: a long (+) and a short plate.
-    context.lineWidth = 3;
+    context.lineWidth = canvasLine(theme, 3);
     context.beginPath();
     wire(stage, left - 0.35, 2.8, left + 0.35, 2.8);
     wire(stage, left - 0.18, 2.2, left + 0.18, 2.2);
@@ -51,7 +51,7 @@ export const createView: ViewFactory<MotorParams, MotorAnalysis> = ({ theme }) =
     context.stroke();
     // The shaft, to the rotor.
     context.strokeStyle = theme.muted;
-    context.lineWidth = 5;
+    context.lineWidth = canvasLine(theme, 5);
     context.beginPath();
     wire(stage, MOTOR.x + MOTOR.radius, MOTOR.y, ROTOR.x - ROTOR.radius, ROTOR.y);
     context.stroke();
@@ -79,7 +79,7 @@ export const createView: ViewFactory<MotorParams, MotorAnalysis> = ({ theme }) =
     const sy = stage.screenY(bottom);
     context.strokeStyle = theme.contrast;
     context.fillStyle = theme.contrast;
-    context.lineWidth = 3;
+    context.lineWidth = canvasLine(theme, 3);
     context.beginPath();
     context.moveTo(stage.screenX(mid - direction * 0.5), sy);
     context.lineTo(stage.screenX(tip), sy);
@@ -100,10 +100,10 @@ export const createView: ViewFactory<MotorParams, MotorAnalysis> = ({ theme }) =
     context.fillStyle = theme.accent;
     context.fill();
     context.strokeStyle = theme.accentDeep;
-    context.lineWidth = 2;
+    context.lineWidth = canvasLine(theme, 2);
     context.stroke();
     context.strokeStyle = theme.background;
-    context.lineWidth = 5;
+    context.lineWidth = canvasLine(theme, 5);
     context.lineCap = 'round';
     context.beginPath();
     context.moveTo(cx, cy);

@@ -4,7 +4,7 @@ import type { ViewFactory } from '../../ui/modelView';
 import type { SampleHistory } from '../../ui/sampleHistory';
 import { type Stage, strokeTrail } from '../../ui/stage';
 import { fillCircle } from '../../ui/stage';
-import { canvasFont, translucent } from '../../ui/theme';
+import { canvasFont, translucent, canvasLine } from '../../ui/theme';
 import { wrapAngle } from '../../core/angles';
 import {
   type DoublePendulumAnalysis,
@@ -114,7 +114,7 @@ export const createView: ViewFactory<DoublePendulumParams, DoublePendulumAnalysi
     const c1 = history.index(`${prefix}theta1`);
     const c2 = history.index(`${prefix}theta2`);
     stage.context.strokeStyle = colour;
-    stage.context.lineWidth = 2.5;
+    stage.context.lineWidth = canvasLine(theme, 2.5);
     strokeTrail(stage, history, t, TRAIL, (row, point) => {
       const { x2, y2 } = bobs(p, history.at(row, c1), history.at(row, c2));
       point.x = x2;
@@ -137,14 +137,20 @@ export const createView: ViewFactory<DoublePendulumParams, DoublePendulumAnalysi
     const reach = p.l1 + p.l2;
     context.strokeStyle = edge;
     context.lineCap = 'round';
-    context.lineWidth = 4 * size;
+    context.lineWidth = canvasLine(theme, 4 * size);
     context.beginPath();
     context.moveTo(stage.screenX(0), stage.screenY(0));
     context.lineTo(stage.screenX(x1), stage.screenY(y1));
     context.lineTo(stage.screenX(x2), stage.screenY(y2));
     context.stroke();
-    fillCircle(stage, x1, y1, size * bobRadius(stage, p.m1, reach), fill, edge);
-    fillCircle(stage, x2, y2, size * bobRadius(stage, p.m2, reach), fill, edge);
+    fillCircle(stage, x1, y1, size * bobRadius(stage, p.m1, reach), fill, {
+      colour: edge,
+      width: canvasLine(theme, 2),
+    });
+    fillCircle(stage, x2, y2, size * bobRadius(stage, p.m2, reach), fill, {
+      colour: edge,
+      width: canvasLine(theme, 2),
+    });
   }
 
   return {
@@ -157,7 +163,7 @@ export const createView: ViewFactory<DoublePendulumParams, DoublePendulumAnalysi
       const context = stage.begin(theme.background);
       // The circle the upper bob keeps to and the farthest the lower one can go.
       context.strokeStyle = theme.line;
-      context.lineWidth = 1.5;
+      context.lineWidth = canvasLine(theme, 1.5);
       context.setLineDash([6, 6]);
       context.beginPath();
       context.arc(stage.screenX(0), stage.screenY(0), params.l1 * stage.pixelsPerUnit, 0, 2 * Math.PI);

@@ -3,7 +3,7 @@ import { EDGES } from '../../pde/gridOperator';
 import { h } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import type { Stage } from '../../ui/stage';
-import { type Theme, canvasFont, translucent } from '../../ui/theme';
+import { type Theme, canvasFont, translucent, canvasLine } from '../../ui/theme';
 import { type PlateAnalysis, type PlateParams, aboveEdgeLimit } from './model';
 
 type Ramp = Theme['fieldRamp'];
@@ -65,6 +65,7 @@ function imageFor(image: FieldImage | null, nx: number, ny: number): FieldImage 
 function drawIsotherms(
   stage: Stage,
   stroke: string,
+  lineWidth: number,
   field: Float64Array,
   nx: number,
   ny: number,
@@ -75,7 +76,7 @@ function drawIsotherms(
   const context = stage.context;
   const stride = Math.max(1, Math.ceil(Math.max(nx, ny) / 128));
   context.strokeStyle = stroke;
-  context.lineWidth = 1.2;
+  context.lineWidth = lineWidth;
   context.beginPath();
   let pending = false;
   let px = 0;
@@ -161,22 +162,22 @@ export const createView: ViewFactory<PlateParams, PlateAnalysis> = (host) => {
       context.imageSmoothingEnabled = true;
       context.drawImage(canvas, x0, y0, plateWidth, plateHeight);
       for (let k = 0; k < LEVELS.length; k++) LEVELS[k] = lo + ((k + 1) * (hi - lo)) / (LEVELS.length + 1);
-      drawIsotherms(stage, isotherm, state, nx, ny, Lx / (nx - 1), Ly / (ny - 1), LEVELS);
+      drawIsotherms(stage, isotherm, canvasLine(theme, 1.2), state, nx, ny, Lx / (nx - 1), Ly / (ny - 1), LEVELS);
       context.strokeStyle = theme.strong;
-      context.lineWidth = 2;
+      context.lineWidth = canvasLine(theme, 2);
       context.strokeRect(x0, y0, plateWidth, plateHeight);
 
       // Probe line.
       const probeY = stage.screenY(probeFraction * Ly);
       context.setLineDash([8, 6]);
       context.strokeStyle = theme.background;
-      context.lineWidth = 3;
+      context.lineWidth = canvasLine(theme, 3);
       context.beginPath();
       context.moveTo(x0, probeY);
       context.lineTo(x0 + plateWidth, probeY);
       context.stroke();
       context.strokeStyle = theme.strong;
-      context.lineWidth = 1.5;
+      context.lineWidth = canvasLine(theme, 1.5);
       context.stroke();
       context.setLineDash([]);
 

@@ -2,7 +2,7 @@ import { formatNumber } from '../../ui/dom';
 import type { ModelView, ViewFactory } from '../../ui/modelView';
 import type { Stage } from '../../ui/stage';
 import type { SweepHook } from '../../ui/sweepPanel';
-import { type Theme, canvasFont, translucent } from '../../ui/theme';
+import { type Theme, canvasFont, translucent, canvasLine } from '../../ui/theme';
 import {
   type KuramotoAnalysis,
   type KuramotoParams,
@@ -89,7 +89,7 @@ function drawPhaseStrip(stage: Stage, theme: Theme, state: Float64Array, n: numb
   context.imageSmoothingEnabled = false;
   context.drawImage(strip.canvas, left, top, width, height);
   context.strokeStyle = theme.muted;
-  context.lineWidth = 1;
+  context.lineWidth = canvasLine(theme, 1);
   context.strokeRect(left - 0.5, top - 0.5, width + 1, height + 1);
   context.fillStyle = theme.ink;
   context.font = canvasFont(theme, 500, 14);
@@ -184,7 +184,7 @@ export const createView: ViewFactory<KuramotoParams, KuramotoAnalysis> = ({
       const cy = stage.screenY(0);
       const radius = RADIUS * stage.pixelsPerUnit;
       context.strokeStyle = theme.faint;
-      context.lineWidth = 2;
+      context.lineWidth = canvasLine(theme, 2);
       context.beginPath();
       context.arc(cx, cy, radius, 0, 2 * Math.PI);
       context.stroke();
@@ -217,7 +217,7 @@ export const createView: ViewFactory<KuramotoParams, KuramotoAnalysis> = ({
       const tipY = cy - r * radius * Math.sin(psi);
       context.strokeStyle = theme.strong;
       context.fillStyle = theme.strong;
-      context.lineWidth = 4;
+      context.lineWidth = canvasLine(theme, 4);
       context.beginPath();
       context.moveTo(cx, cy);
       context.lineTo(tipX, tipY);

@@ -3,7 +3,7 @@ import { frequencyResponsePlot } from '../../ui/modal';
 import type { ViewFactory } from '../../ui/modelView';
 import type { PlotSpec } from '../../ui/plots';
 import type { Stage } from '../../ui/stage';
-import { type Theme, canvasFont } from '../../ui/theme';
+import { type Theme, canvasFont, canvasLine } from '../../ui/theme';
 import { capacitor, inductor, resistor, wire } from '../../ui/circuit';
 import { type Analogy, analogies } from './analogies';
 import { type MsdAnalysis, type MsdParams, msdAnalysis, msdObservables, msdState, steadyResponse } from './model';
@@ -174,14 +174,14 @@ function drawMechanical(stage: Stage, theme: Theme, params: MsdParams, state: Fl
 
   // Wall and floor, hatched.
   context.strokeStyle = theme.dark;
-  context.lineWidth = 3;
+  context.lineWidth = canvasLine(theme, 3);
   context.beginPath();
   context.moveTo(stage.screenX(wall), stage.screenY(floor));
   context.lineTo(stage.screenX(wall), stage.screenY(floor + 1.6 * height));
   context.moveTo(stage.screenX(wall), stage.screenY(floor));
   context.lineTo(stage.screenX(reach + width + arrowLength), stage.screenY(floor));
   context.stroke();
-  context.lineWidth = 1;
+  context.lineWidth = canvasLine(theme, 1);
   context.beginPath();
   for (let i = 0; i < 8; i++) {
     const y = stage.screenY(floor + ((i + 1) / 8) * 1.6 * height);
@@ -193,7 +193,7 @@ function drawMechanical(stage: Stage, theme: Theme, params: MsdParams, state: Fl
   // Equilibrium (and, under the step, the static position) as dashed verticals.
   context.strokeStyle = theme.faint;
   context.setLineDash([5, 5]);
-  context.lineWidth = 1.5;
+  context.lineWidth = canvasLine(theme, 1.5);
   context.beginPath();
   context.moveTo(stage.screenX(0), stage.screenY(floor));
   context.lineTo(stage.screenX(0), stage.screenY(floor + 1.45 * height));
@@ -208,7 +208,7 @@ function drawMechanical(stage: Stage, theme: Theme, params: MsdParams, state: Fl
   const springY = floor + 0.72 * height;
   const damperY = floor + 0.28 * height;
   context.strokeStyle = theme.muted;
-  context.lineWidth = 2;
+  context.lineWidth = canvasLine(theme, 2);
   context.lineJoin = 'round';
   drawSpring(stage, wall, left, springY, 0.09 * height * ppu);
   drawDamper(stage, geometry, left, damperY, 0.09 * height * ppu);
@@ -218,7 +218,7 @@ function drawMechanical(stage: Stage, theme: Theme, params: MsdParams, state: Fl
   const boxY = stage.screenY(floor + height);
   context.fillStyle = theme.accent;
   context.strokeStyle = theme.accentDeep;
-  context.lineWidth = 2;
+  context.lineWidth = canvasLine(theme, 2);
   context.fillRect(boxX, boxY, width * ppu, height * ppu);
   context.strokeRect(boxX, boxY, width * ppu, height * ppu);
 
@@ -240,7 +240,7 @@ function drawMechanical(stage: Stage, theme: Theme, params: MsdParams, state: Fl
     const start = F >= 0 ? right : left;
     const y = stage.screenY(floor + 1.2 * height);
     context.strokeStyle = theme.contrast;
-    context.lineWidth = 3;
+    context.lineWidth = canvasLine(theme, 3);
     if (Math.abs(length) * ppu > 2) arrow(context, stage.screenX(start), y, stage.screenX(start + length), 10);
     context.fillStyle = theme.contrast;
     context.textAlign = 'center';
@@ -282,7 +282,7 @@ function drawCircuit(stage: Stage, theme: Theme, params: MsdParams, state: Float
     context.fillText(text, stage.screenX(wx), stage.screenY(wy));
   };
   context.strokeStyle = theme.dark;
-  context.lineWidth = 2.5;
+  context.lineWidth = canvasLine(theme, 2.5);
   context.lineJoin = 'round';
   context.font = canvasFont(theme, 600, Math.max(12, Math.min(17, 0.6 * size * stage.pixelsPerUnit)));
   context.textBaseline = 'middle';

@@ -1,7 +1,7 @@
 import { formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle, strokeCurve, strokeTrail } from '../../ui/stage';
-import { canvasFont, translucent } from '../../ui/theme';
+import { canvasFont, translucent, canvasLine } from '../../ui/theme';
 import { type BallAnalysis, type BallParams, ballState, ceilingHeight, naiveColumns } from './model';
 
 const TRAIL = 90;
@@ -31,14 +31,14 @@ export const createView: ViewFactory<BallParams, BallAnalysis> = ({ theme }) => 
     context.fillStyle = theme.fill;
     context.fill();
     context.strokeStyle = theme.dark;
-    context.lineWidth = 3;
+    context.lineWidth = canvasLine(theme, 3);
     strokeCurve(stage, (x) => a * x * x, left, right, 400);
 
     // Trail of the located ball.
     const xi = history.index('x');
     const yi = history.index('y');
     context.strokeStyle = translucent(theme.accent, 0.35);
-    context.lineWidth = 2;
+    context.lineWidth = canvasLine(theme, 2);
     strokeTrail(stage, history, t, TRAIL, (row, point) => {
       point.x = history.at(row, xi);
       point.y = history.at(row, yi);
@@ -54,10 +54,13 @@ export const createView: ViewFactory<BallParams, BallAnalysis> = ({ theme }) => 
         2 * Math.PI,
       );
       context.strokeStyle = theme.contrast;
-      context.lineWidth = 3;
+      context.lineWidth = canvasLine(theme, 3);
       context.stroke();
     }
-    fillCircle(stage, state[ballState.x]!, state[ballState.y]!, 10, theme.accent, theme.accentDeep);
+    fillCircle(stage, state[ballState.x]!, state[ballState.y]!, 10, theme.accent, {
+      colour: theme.accentDeep,
+      width: canvasLine(theme, 2),
+    });
 
     context.font = canvasFont(theme, 600, 17);
     context.textBaseline = 'middle';
@@ -70,7 +73,7 @@ export const createView: ViewFactory<BallParams, BallAnalysis> = ({ theme }) => 
     context.beginPath();
     context.arc(22, 50, 8, 0, 2 * Math.PI);
     context.strokeStyle = theme.contrast;
-    context.lineWidth = 3;
+    context.lineWidth = canvasLine(theme, 3);
     context.stroke();
     context.fillText('naive: step, detect penetration, reflect', 38, 50);
   },

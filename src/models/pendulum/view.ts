@@ -3,7 +3,7 @@ import { wrapAngle } from '../../core/angles';
 import { formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle, strokeTrail } from '../../ui/stage';
-import { canvasFont, translucent } from '../../ui/theme';
+import { canvasFont, translucent, canvasLine } from '../../ui/theme';
 import { type PendulumAnalysis, type PendulumParams, pendulumEnergy, pendulumState, separatrixRate } from './model';
 
 /** Bob positions drawn as a trail: this many newest samples. */
@@ -63,7 +63,7 @@ export const createView: ViewFactory<PendulumParams, PendulumAnalysis> = ({ them
 
       // The circle the bob keeps to, and the vertical the angle is measured from.
       context.strokeStyle = theme.line;
-      context.lineWidth = 1.5;
+      context.lineWidth = canvasLine(theme, 1.5);
       context.setLineDash([6, 6]);
       context.beginPath();
       context.arc(px, py, rodPixels, 0, 2 * Math.PI);
@@ -74,7 +74,7 @@ export const createView: ViewFactory<PendulumParams, PendulumAnalysis> = ({ them
 
       const thetaColumn = history.index('theta');
       context.strokeStyle = trail;
-      context.lineWidth = 3;
+      context.lineWidth = canvasLine(theme, 3);
       strokeTrail(stage, history, t, TRAIL, (row, point) => {
         const angle = history.at(row, thetaColumn);
         point.x = L * Math.sin(angle);
@@ -85,7 +85,7 @@ export const createView: ViewFactory<PendulumParams, PendulumAnalysis> = ({ them
       const shown = wrapAngle(theta);
       const arcRadius = Math.min(rodPixels * 0.35, 70);
       context.strokeStyle = theme.contrast;
-      context.lineWidth = 3;
+      context.lineWidth = canvasLine(theme, 3);
       context.beginPath();
       // Canvas angles run clockwise from +x; straight down is π/2, and θ > 0 swings the bob to +x.
       context.arc(px, py, arcRadius, Math.PI / 2, Math.PI / 2 - shown, shown > 0);
@@ -99,13 +99,16 @@ export const createView: ViewFactory<PendulumParams, PendulumAnalysis> = ({ them
 
       context.strokeStyle = theme.dark;
       context.lineCap = 'round';
-      context.lineWidth = 4;
+      context.lineWidth = canvasLine(theme, 4);
       context.beginPath();
       context.moveTo(px, py);
       context.lineTo(stage.screenX(bobX), stage.screenY(bobY));
       context.stroke();
       fillCircle(stage, 0, 0, 6, theme.dark);
-      fillCircle(stage, bobX, bobY, Math.max(10, Math.min(22, rodPixels * 0.09)), theme.accent, theme.accentDeep);
+      fillCircle(stage, bobX, bobY, Math.max(10, Math.min(22, rodPixels * 0.09)), theme.accent, {
+        colour: theme.accentDeep,
+        width: canvasLine(theme, 2),
+      });
 
       if (A > 0) {
         context.textAlign = 'left';

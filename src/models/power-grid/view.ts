@@ -1,6 +1,6 @@
 import { formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
-import { canvasFont, translucent } from '../../ui/theme';
+import { canvasFont, translucent, canvasLine } from '../../ui/theme';
 import type { EqualArea } from './equalArea';
 import { type GridAnalysis, type GridParams, equalAreaOf, gridState } from './model';
 
@@ -50,7 +50,7 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
       const cy = stage.screenY(0);
       const radius = stage.pixelsPerUnit;
       context.strokeStyle = theme.line;
-      context.lineWidth = 2;
+      context.lineWidth = canvasLine(theme, 2);
       context.beginPath();
       context.arc(cx, cy, radius, 0, 2 * Math.PI);
       context.stroke();
@@ -64,7 +64,7 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
         const a1 = state[DELTA]!;
         const a2 = state[DELTA + 1]!;
         context.strokeStyle = theme.good;
-        context.lineWidth = 3;
+        context.lineWidth = canvasLine(theme, 3);
         context.beginPath();
         const span = a1 - a2;
         context.arc(cx, cy, radius * 0.35, -a1, -a1 + (((span % (2 * Math.PI)) + 2 * Math.PI) % (2 * Math.PI)), false);
@@ -78,7 +78,7 @@ export const createView: ViewFactory<GridParams, GridAnalysis> = ({ theme }) => 
         const x = cx + length * Math.cos(angle);
         const y = cy - length * Math.sin(angle);
         context.strokeStyle = generator ? GENERATOR : LOAD;
-        context.lineWidth = n > 10 ? 2.5 : 5;
+        context.lineWidth = canvasLine(theme, n > 10 ? 2.5 : 5);
         context.beginPath();
         context.moveTo(cx, cy);
         context.lineTo(x, y);

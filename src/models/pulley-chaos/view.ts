@@ -1,6 +1,6 @@
 import type { ViewFactory } from '../../ui/modelView';
 import { fillCircle, strokeCurve } from '../../ui/stage';
-import { canvasFont } from '../../ui/theme';
+import { canvasFont, canvasLine } from '../../ui/theme';
 import { type PulleyAnalysis, type PulleyParams, pulleyReach, pulleyState } from './model';
 
 export const createView: ViewFactory<PulleyParams, PulleyAnalysis> = ({ theme }) => ({
@@ -17,19 +17,19 @@ export const createView: ViewFactory<PulleyParams, PulleyAnalysis> = ({ theme })
     const y1 = x1 * x1 + 1;
     const y2 = -x2 * x2 - 1;
     context.lineCap = 'round';
-    context.lineWidth = 5;
+    context.lineWidth = canvasLine(theme, 5);
     context.strokeStyle = theme.dark;
     strokeCurve(stage, (x) => x * x + 1, -5, 5);
     context.strokeStyle = theme.secondary;
     strokeCurve(stage, (x) => -x * x - 1, -5, 5);
     context.strokeStyle = theme.danger;
-    context.lineWidth = 3.5;
+    context.lineWidth = canvasLine(theme, 3.5);
     context.beginPath();
     context.moveTo(stage.screenX(x1), stage.screenY(y1));
     context.lineTo(stage.screenX(x2), stage.screenY(y2));
     context.stroke();
-    fillCircle(stage, x1, y1, 12, theme.line, theme.strong);
-    fillCircle(stage, x2, y2, 12, theme.line, theme.strong);
+    fillCircle(stage, x1, y1, 12, theme.line, { colour: theme.strong, width: canvasLine(theme, 2) });
+    fillCircle(stage, x2, y2, 12, theme.line, { colour: theme.strong, width: canvasLine(theme, 2) });
     context.font = canvasFont(theme, 600, 17);
     context.fillStyle = theme.ink;
     context.textBaseline = 'top';

@@ -2,7 +2,7 @@ import { formatNumber } from '../../ui/dom';
 import { frequencyResponsePlot, modeShapePlot } from '../../ui/modal';
 import type { ViewFactory } from '../../ui/modelView';
 import type { Stage } from '../../ui/stage';
-import { type Theme, canvasFont } from '../../ui/theme';
+import { type Theme, canvasFont, canvasLine } from '../../ui/theme';
 import { type TwoCartsAnalysis, type TwoCartsParams, twoCartsAnalysis, twoCartsState, twoCartsSystem } from './model';
 
 /** The track in world units (m): walls at 0 and 12, the carts at rest at 4 and 8. */
@@ -64,7 +64,7 @@ function drawDamper(stage: Stage, x0: number, x1: number, y: number): void {
 function drawLink(stage: Stage, theme: Theme, x0: number, x1: number, k: number, b: number): void {
   const context = stage.context;
   context.strokeStyle = theme.strong;
-  context.lineWidth = 2;
+  context.lineWidth = canvasLine(theme, 2);
   if (k > 0) drawSpring(stage, x0, x1, b > 0 ? SPRING_HEIGHT : 0.5 * CART_HEIGHT + WHEEL, 7);
   if (b > 0) drawDamper(stage, x0, x1, k > 0 ? DAMPER_HEIGHT : 0.5 * CART_HEIGHT + WHEEL);
 }
@@ -77,7 +77,7 @@ function drawWall(stage: Stage, theme: Theme, x: number, side: -1 | 1): void {
   context.fillStyle = theme.fill;
   context.fillRect(side < 0 ? sx - 14 : sx, top, 14, bottom - top);
   context.strokeStyle = theme.dark;
-  context.lineWidth = 3;
+  context.lineWidth = canvasLine(theme, 3);
   context.beginPath();
   context.moveTo(sx, top);
   context.lineTo(sx, bottom);
@@ -94,7 +94,7 @@ export const createView: ViewFactory<TwoCartsParams, TwoCartsAnalysis> = ({ them
       context.fillStyle = theme.fill;
       context.fillRect(stage.screenX(-0.6), floor, stage.screenX(WALL_RIGHT + 0.6) - stage.screenX(-0.6), 8);
       context.strokeStyle = theme.dark;
-      context.lineWidth = 2;
+      context.lineWidth = canvasLine(theme, 2);
       context.beginPath();
       context.moveTo(stage.screenX(0), floor);
       context.lineTo(stage.screenX(WALL_RIGHT), floor);
@@ -111,7 +111,7 @@ export const createView: ViewFactory<TwoCartsParams, TwoCartsAnalysis> = ({ them
 
       // Rest positions, so a displacement reads as the distance from its tick.
       context.strokeStyle = theme.muted;
-      context.lineWidth = 1.5;
+      context.lineWidth = canvasLine(theme, 1.5);
       context.setLineDash([4, 4]);
       context.beginPath();
       for (const rest of REST) {
@@ -149,7 +149,7 @@ export const createView: ViewFactory<TwoCartsParams, TwoCartsAnalysis> = ({ them
         const height = CART_HEIGHT * stage.pixelsPerUnit;
         context.fillStyle = cart.fill;
         context.strokeStyle = cart.edge;
-        context.lineWidth = 2;
+        context.lineWidth = canvasLine(theme, 2);
         context.fillRect(left, top, width, height);
         context.strokeRect(left, top, width, height);
         context.fillStyle = theme.dark;
