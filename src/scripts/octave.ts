@@ -193,23 +193,29 @@ while true
   t_start = t;
   plain = odeset('RelTol', rtol, 'AbsTol', atol, 'MaxStep', max_step);
   opts = plain;${events.length > 0 ? `\n  opts = odeset(opts, 'Events', @(t, y) events(t, y, current));` : ''}
-  [tt, yy, te, ye, ie] = ode45(@(t, y) rhs(t, y, current), unique([t, (t + stop) / 2, due, stop]), y, opts);
-  reached = tt(end);
-  y = yy(end, :)';
+  y_start = y;
+  reached = stop;
   fired = 0;${
     events.length > 0
       ? `
-  if ~isempty(ie) && te(end) == reached && ~isempty(jumps{ie(end)})
-    fired = ie(end);
+  % Octave's ode45 looks at the events only at its outputs: given the sample times, it would miss a
+  % contact shorter than their spacing. Given the segment's ends alone, its outputs are its own steps.
+  [tt, yy, te, ye, ie] = ode45(@(t, y) rhs(t, y, current), [t, stop], y, opts);
+  reached = tt(end);
+  % The first jump after the segment's start. ode45 stops there, except on its first step, where
+  % (MATLAB's rule, which Octave keeps) it only records it: both cases end the segment here.
+  first = find(te(:)' > t_start & ~cellfun(@isempty, jumps(ie(:)')), 1);
+  if ~isempty(first)
+    fired = ie(first);
     % Octave's ode45 puts an event on the straight line across its step (MATLAB's finds the root):
     % the secant method on short integrations from the last output before it puts it on the solution.
-    back = numel(tt) - 1;
+    back = find(tt < te(first), 1, 'last');
     while true
       t_before = tt(back);
       y_before = yy(back, :)';
       s0 = t_before;
       g0 = pick(event_values(s0, y_before, current), fired);
-      s1 = reached;
+      s1 = te(first);
       for iteration = 1:50
         [~, path] = ode45(@(t, y) rhs(t, y, current), [t_before, (t_before + s1) / 2, s1], y_before, plain);
         g1 = pick(event_values(s1, path(end, :)', current), fired);
@@ -227,30 +233,24 @@ while true
       back = back - 1;
     end
     reached = max(s1, t_before);
-    % The samples after the last output before the crossing, and the state there, from the solution itself
-    % (three times or more: given two, ode45 returns its own steps, the last of which may overshoot).
-    late = due(due > t_before & due <= reached);
-    [late_times, late_path] = ode45(@(t, y) rhs(t, y, current), unique([t_before, (t_before + reached) / 2, late, reached]), y_before, plain);
-    y = late_path(end, :)';
   end
-  for j = find(te(:)' > t_start)  % a zero at the segment's start is the last segment's event
-    fprintf(2, 'event %s t=%.17g\\n', event_names{ie(j)}, te(j) + (fired > 0 && j == numel(te)) * (reached - te(j)));
+  % The events recorded up to the jump (a zero at the segment's start is the last segment's event).
+  recorded = find(te(:)' > t_start);
+  if fired > 0
+    recorded = recorded(recorded <= first);
+  end
+  for j = recorded
+    fprintf(2, 'event %s t=%.17g\\n', event_names{ie(j)}, te(j) + (fired > 0 && j == first) * (reached - te(j)));
   end`
       : ''
   }
-  % The samples up to where the segment ended: ode45's outputs, and before a jump the late ones.
-  usable = numel(tt);
-  if fired > 0
-    usable = back;
-  end
+  % The samples, and the state where the segment ends, on the solution from its start (three times or
+  % more: given two, ode45 returns its own steps, the last of which may overshoot).
+  [sample_times, path] = ode45(@(t, y) rhs(t, y, current), unique([t_start, (t_start + reached) / 2, due(due <= reached), reached]), y_start, plain);
+  y = path(end, :)';
   % A sample at a switch or a jump belongs to the next segment, which starts from the new modes or state.
   for j = find(due < reached | (due == reached & reached == t_end))
-    where = find(tt(1:usable) == due(j), 1);
-    if isempty(where)
-      values = late_path(find(late_times == due(j), 1), :)';
-    else
-      values = yy(where, :)';
-    end
+    values = path(find(sample_times == due(j), 1), :)';
     rows(row, :) = [due(j), ${stateColumns}observe(due(j), values, current)', NaN];
     row = row + 1;
   end
