@@ -50,21 +50,22 @@ function expectSameBytes(printed: string, exported: string): void {
 }
 
 /**
- * Opens the link paused and steps the run past `t` (a frame a step): the export is of the run up to
- * the page's time, reached the same way however busy the machine is.
+ * Opens the link with t=: the page runs to t (a model with fixed steps, the heat plate, to its last
+ * step before t) and pauses, deterministically however busy the machine, and the export is of the
+ * run up to there.
  */
-async function stepTo(page: Page, url: string, t: number): Promise<void> {
-  await page.goto(`${url}&play=0`);
-  await expect
-    .poll(
-      async () => {
-        await page.getByTestId('step').click();
-        return simTime(page);
-      },
-      { timeout: 30_000 },
-    )
-    .toBeGreaterThan(t);
+async function runTo(page: Page, url: string, t: number): Promise<void> {
+  await page.goto(`${url}&t=${t}`);
+  await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
+  await expect.poll(() => simTime(page), { timeout: 60_000 }).toBeGreaterThan(0);
 }
+
+/**
+ * Long enough for engine-dependent rounding to show in every model's file: with Math.sin in place of
+ * libm's in the pendulum's equation, 37 of the 53 rows of its first second differ, and none of its
+ * first 0.06 s.
+ */
+const EXPORT_TIME = 2;
 
 /** Every model whose run the link reproduces (a painted heat plate does not: see below). */
 for (const { model } of entries)
@@ -72,7 +73,7 @@ for (const { model } of entries)
     test.setTimeout(120_000);
     // The first preset's values change parameters from their defaults, so the command carries --set.
     const values = Object.entries(model.presets[0]?.values ?? {}).map(([name, value]) => [name, String(value)]);
-    await stepTo(page, `./?${new URLSearchParams([['model', model.id], ...values]).toString()}`, 0.05);
+    await runTo(page, `./?${new URLSearchParams([['model', model.id], ...values]).toString()}`, EXPORT_TIME);
     const csv = await downloaded(page, 'export-csv');
     const json = await downloaded(page, 'export-json');
     expect(csv.name).toMatch(new RegExp(`^${model.id}-t[0-9.e+-]+\\.csv$`));
@@ -80,8 +81,8 @@ for (const { model } of entries)
     await expect(page.getByTestId('export-status')).toContainText('copied');
     const command = await clipboard(page);
     expect(command).toMatch(new RegExp(`^npx simlab run ${model.id} .*--t-end \\S+ --every \\S+ --format csv$`));
-    // The end time is the page's time now (its readout shows three decimals, a few times a second).
-    await expect.poll(() => simTime(page)).toBeCloseTo(Number(/--t-end (\S+)/.exec(command)![1]), 2);
+    // The end time is the page's time (its readout shows three decimals).
+    expect(Number(/--t-end (\S+)/.exec(command)![1])).toBeCloseTo(await simTime(page), 2);
     const printed = shell(command);
     expect(printed.split('\n').length).toBeGreaterThan(3);
     expectSameBytes(printed, csv.bytes.toString('utf8'));
@@ -91,7 +92,7 @@ for (const { model } of entries)
 test('a parameter and solver setting from the controls reach the command line, quoted for the shell', async ({
   page,
 }) => {
-  await stepTo(page, './?model=pendulum&theta0=2.5&ode.method=rk4&ode.dt=0.002', 0.2);
+  await runTo(page, './?model=pendulum&theta0=2.5&ode.method=rk4&ode.dt=0.002', 0.2);
   await openMenu(page);
   await page.getByTestId('copy-command').click();
   await expect(page.getByTestId('export-status')).toContainText('copied');
