@@ -1,4 +1,5 @@
 import { defineConfig, type Plugin } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 
 /**
  * The built page's Content-Security-Policy: scripts and workers only from the page's own origin,
@@ -38,9 +39,15 @@ function contentSecurityPolicy(): Plugin {
         attrs: { 'http-equiv': 'Content-Security-Policy', content: CONTENT_SECURITY_POLICY },
         injectTo: 'head-prepend',
       },
-      // A classic script (public/boot.js), which runs where modules cannot: from a file. The lab's
-      // page only: the example deck (docs/deck/index.html) has no #app for its notice.
-      ...(path === '/index.html' ? [{ tag: 'script', attrs: { src: './boot.js' }, injectTo: 'body' as const }] : []),
+      // The lab's page only: the example deck (docs/deck/index.html) has no #app for the file notice,
+      // and is no part of the installed app.
+      ...(path === '/index.html'
+        ? [
+            // A classic script (public/boot.js), which runs where modules cannot: from a file.
+            { tag: 'script', attrs: { src: './boot.js' }, injectTo: 'body' as const },
+            { tag: 'link', attrs: { rel: 'manifest', href: `./${MANIFEST_FILE}` }, injectTo: 'head' as const },
+          ]
+        : []),
     ],
     generateBundle() {
       this.emitFile({
@@ -48,14 +55,71 @@ function contentSecurityPolicy(): Plugin {
         fileName: '_headers',
         source: `/*\n  Content-Security-Policy: ${CONTENT_SECURITY_POLICY}\n`,
       });
+      this.emitFile({ type: 'asset', fileName: MANIFEST_FILE, source: JSON.stringify(WEB_APP_MANIFEST, null, 2) });
     },
   };
+}
+
+const MANIFEST_FILE = 'manifest.webmanifest';
+
+/**
+ * What a browser needs to install the lab as an app. Every URL is relative to the manifest, so an
+ * installed lab opens where it was installed from, on any sub-path. The icons are drawn from the
+ * favicon by scripts/icons.mjs.
+ */
+const WEB_APP_MANIFEST = {
+  name: 'SimLab: dynamics of engineering systems',
+  short_name: 'SimLab',
+  description: 'Interactive simulations of the classic models of engineering dynamics, live in the browser.',
+  lang: 'en',
+  start_url: './',
+  scope: './',
+  id: './',
+  display: 'standalone',
+  // The light theme's accent and background (src/ui/theme.ts; offline.spec.ts holds them equal).
+  theme_color: '#1f5fbf',
+  background_color: '#ffffff',
+  icons: [
+    { src: 'icons/icon-192.png', sizes: '192x192', type: 'image/png', purpose: 'any' },
+    { src: 'icons/icon-512.png', sizes: '512x512', type: 'image/png', purpose: 'any' },
+    { src: 'icons/maskable-512.png', sizes: '512x512', type: 'image/png', purpose: 'maskable' },
+  ],
+};
+
+/**
+ * The service worker (Workbox's generateSW): it precaches every file the lab's page can ask for, so
+ * after one visit the gallery and every model page open with no network, models not visited yet
+ * included. It is registered by src/ui/offline.ts, after the page has loaded.
+ */
+function offline(): Plugin[] {
+  return VitePWA({
+    strategies: 'generateSW',
+    // A new version waits until the reader takes it (src/ui/offline.ts), never swapping code under a run.
+    registerType: 'prompt',
+    injectRegister: false,
+    // The manifest is ours (above): the plugin would link one from the deck's page too, where it is not.
+    manifest: false,
+    workbox: {
+      // Fonts: woff2 only. KaTeX's CSS offers woff and ttf after it, for browsers without woff2, and
+      // every browser with a service worker reads woff2.
+      globPatterns: ['**/*.{html,js,css,svg,png,woff2,webmanifest}'],
+      // The example deck (docs/deck/) is an instructor's page, not the lab's.
+      globIgnores: ['docs/**', 'assets/deck-*'],
+      // Plotly's chunk is about 1.2 MB; Workbox would leave out, with only a warning, a file above its limit.
+      maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
+      // A model page is index.html with a query (?model=…&omega=2): every query is the same document.
+      ignoreURLParametersMatching: [/./],
+      navigateFallback: null,
+      // The first visit's page comes under the worker at once, so its later requests are served offline.
+      clientsClaim: true,
+    },
+  });
 }
 
 // Relative base: the built site works from any sub-path of a static host and inside an iframe.
 export default defineConfig({
   base: './',
-  plugins: [contentSecurityPolicy()],
+  plugins: [contentSecurityPolicy(), offline()],
   worker: { format: 'es' },
   build: {
     target: 'es2022',

@@ -4,6 +4,7 @@ import { findEntry, findModel } from './models/registry';
 import { parseQuery } from './store/urlState';
 import { mountGallery } from './ui/gallery';
 import { mountModelPage } from './ui/modelPage';
+import { registerOffline } from './ui/offline';
 import { Presentation } from './ui/presentation';
 
 const root = document.getElementById('app')!;
@@ -25,3 +26,4 @@ if (state && entry) {
 } else {
   mountGallery(root, [...errors, ...presentation.errors], presentation);
 }
+registerOffline(query.get('embed') === '1');

@@ -195,6 +195,15 @@ export const strings = {
     ] as readonly (readonly [string, string])[],
   },
 
+  /** The service worker that keeps the lab working offline (src/ui/offline.ts). */
+  offline: {
+    noticeLabel: 'New version',
+    updateReady:
+      'A new version of SimLab is ready: reload to use it (the link keeps this run), or it starts next time.',
+    reload: 'Reload',
+    dismiss: 'Not now',
+  },
+
   /** Parameter controls, presets and the readouts of the run. */
   controls: {
     preset: 'Preset',

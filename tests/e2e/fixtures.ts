@@ -22,6 +22,9 @@ export const test = base.extend<{ problems: string[] }>({
         void dialog.dismiss();
       });
       page.on('console', (message) => {
+        // Playwright's own word, logged where its `serviceWorkers: 'block'` (playwright.config.ts)
+        // refuses the lab's service worker: the harness speaking, not the page.
+        if (message.text() === 'Service Worker registration blocked by Playwright') return;
         if (message.type() === 'error' || message.type() === 'warning')
           problems.push(`console.${message.type()}: ${message.text()}`);
       });
