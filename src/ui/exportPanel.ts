@@ -26,10 +26,11 @@ class ExportWorker {
     });
   }
 
-  dispose(): void {
+  /** Ends every export under way, each failing with `reason`; the next one starts a fresh worker. */
+  stop(reason: Error): void {
     this.worker?.terminate();
     this.worker = null;
-    for (const pending of this.waiting.values()) pending.reject(new Error('the page was closed'));
+    for (const pending of this.waiting.values()) pending.reject(reason);
     this.waiting.clear();
   }
 
@@ -45,13 +46,9 @@ class ExportWorker {
       else pending.reject(new Error(answer.message));
     };
     worker.onerror = (event) => {
-      // A worker that cannot run fails every export it holds; the next one starts a fresh worker.
+      // A worker that cannot run fails every export it holds.
       event.preventDefault();
-      this.worker = null;
-      worker.terminate();
-      for (const pending of this.waiting.values())
-        pending.reject(new Error(event.message || 'the export worker failed'));
-      this.waiting.clear();
+      this.stop(new Error(event.message || 'the export worker failed'));
     };
     return worker;
   }
@@ -71,6 +68,15 @@ function download(blob: Blob, file: string): void {
 const errorText = (error: unknown) => (error instanceof Error ? error.message : String(error));
 
 /**
+ * The most rows a page exports: the CSV and the JSON of a run are made whole in memory, and past
+ * about this many (100–300 MB of text) a tab runs out of it. The command line streams longer runs.
+ */
+export const EXPORT_MAX_ROWS = 1_000_000;
+
+/** Thrown to end an export the reader cancelled. */
+class Cancelled extends Error {}
+
+/**
  * The page's "Export and share" menu, for the top bar's toolbar: the run's CSV and JSON from t = 0
  * to now (made again in a worker by the command line's own code, so they are byte for byte what
  * the copied command prints), the command line, a PNG of the canvas, PNG and SVG of each plot,
@@ -79,7 +85,7 @@ const errorText = (error: unknown) => (error instanceof Error ? error.message : 
 export function exportPanel(lab: Lab): HTMLElement {
   const { model } = lab;
   const worker = new ExportWorker();
-  lab.own(() => worker.dispose());
+  lab.own(() => worker.stop(new Error('the page was closed')));
 
   const note = h('p', { class: 'export-note', 'data-testid': 'export-note' });
   const status = h('p', { class: 'export-status', role: 'status', 'data-testid': 'export-status' });
@@ -101,13 +107,14 @@ export function exportPanel(lab: Lab): HTMLElement {
   const plotSvgButton = button('export-plot-svg', text.plotSvg);
   const linkButton = button('copy-link', text.copyLink);
   const qrButton = button('show-qr', text.qr);
+  const cancelButton = h('button', { type: 'button', 'data-testid': 'export-cancel', text: text.cancel, hidden: true });
 
   const group = (title: string, ...children: HTMLElement[]) =>
     h('div', { class: 'export-group', role: 'group', 'aria-label': title }, h('span', { text: title }), ...children);
   const panel = h(
     'div',
     { class: 'export-panel' },
-    group(text.data, csvButton, jsonButton, commandButton),
+    group(text.data, csvButton, jsonButton, cancelButton, commandButton),
     group(text.images, pngButton, plotSelect, plotPngButton, plotSvgButton),
     group(text.share, linkButton, qrButton),
     note,
@@ -170,9 +177,12 @@ export function exportPanel(lab: Lab): HTMLElement {
     const wanted = await recipe();
     if (!wanted) return say(text.noRun);
     const { endText, ...run } = wanted;
+    const rows = Math.floor(run.tEnd / run.every) + 1;
+    if (rows > EXPORT_MAX_ROWS) return say(text.tooLong(rows, endText, run.every, EXPORT_MAX_ROWS));
     const key = JSON.stringify(run);
     busy = true;
     csvButton.disabled = jsonButton.disabled = true;
+    cancelButton.hidden = false;
     try {
       say(text.preparing(format.toUpperCase(), '0', endText));
       const files =
@@ -186,10 +196,15 @@ export function exportPanel(lab: Lab): HTMLElement {
       download(new Blob([files[format]], { type: format === 'csv' ? 'text/csv' : 'application/json' }), file);
       say(text.saved(file));
     } catch (error) {
-      say(text.failed(format.toUpperCase(), errorText(error)));
+      say(
+        error instanceof Cancelled
+          ? text.cancelled(format.toUpperCase())
+          : text.failed(format.toUpperCase(), errorText(error)),
+      );
     } finally {
       busy = false;
       csvButton.disabled = jsonButton.disabled = false;
+      cancelButton.hidden = true;
     }
   };
 
@@ -199,6 +214,7 @@ export function exportPanel(lab: Lab): HTMLElement {
 
   const link = () => window.location.href;
 
+  lab.listen(cancelButton, 'click', () => worker.stop(new Cancelled()));
   lab.listen(csvButton, 'click', () => void exportData('csv'));
   lab.listen(jsonButton, 'click', () => void exportData('json'));
   lab.listen(commandButton, 'click', () => {

@@ -145,6 +145,10 @@ export const strings = {
     commandWithoutPainting:
       'Command line copied: it runs the link’s settings without the painting, so it does not reproduce this run.',
     imageFailed: (why: string) => `Could not make the image: ${why}`,
+    cancel: 'Cancel',
+    cancelled: (format: string) => `The ${format} was cancelled.`,
+    tooLong: (rows: number, tEnd: string, every: number, most: number) =>
+      `The run to t = ${tEnd} s has ${rows.toLocaleString('en')} rows at one every ${every} s, more than the ${most.toLocaleString('en')} a page can export: copy the command line and run it in a terminal, or reset and export a shorter run.`,
   },
 
   /** Scripts that reproduce a run in Python and MATLAB/Octave. */
