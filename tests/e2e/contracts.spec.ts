@@ -3,7 +3,7 @@ import { entries } from '../../src/models/registry';
 import type { PlotSpec } from '../../src/ui/plots';
 import { plotSpecsOf } from '../contracts/plotSpecs';
 import { expect, simTime, test } from './fixtures';
-import { axeViolations, heightFor, pageBuilt, plotTextProblems } from './pageChecks';
+import { axeViolations, brokenReadouts, heightFor, pageBuilt, plotTextProblems } from './pageChecks';
 
 /** Plotly keeps the traces on its element, and an event scatter's canvas counts its points. */
 const pointsOf = (page: Page, plot: PlotSpec) =>
@@ -16,7 +16,7 @@ const pointsOf = (page: Page, plot: PlotSpec) =>
       ),
     );
 
-/** Every plot of the page drawn, and their titles and legends clear of each other once the run's traces have come. */
+/** Every plot of the page drawn, their titles and legends clear of each other once the run's traces have come, and the readouts whole. */
 async function plotsDrawnAndClear(page: Page, plots: readonly PlotSpec[]): Promise<void> {
   for (const plot of plots) await expect(page.getByTestId(`plot-${plot.id}`)).toBeVisible({ timeout: 20_000 });
   // The page's own figures too (a sweep's), besides the view's and the closed forms'.
@@ -25,6 +25,7 @@ async function plotsDrawnAndClear(page: Page, plots: readonly PlotSpec[]): Promi
   // Events fill a plot only as they happen (a Poincaré section): allow for a loaded machine.
   await expect.poll(() => pointsOf(page, plots[0]!), { timeout: 40_000 }).toBeGreaterThan(1);
   await expect.poll(() => page.evaluate(plotTextProblems), { timeout: 10_000 }).toEqual([]);
+  expect(await page.evaluate(brokenReadouts)).toEqual([]);
 }
 
 /**

@@ -55,3 +55,15 @@ export function plotTextProblems(): string[] {
     return problems;
   });
 }
+
+/** The readouts ("Now", drift) whose number is broken over lines: a number is read whole. Runs in the page. */
+export function brokenReadouts(): string[] {
+  return [...document.querySelectorAll<HTMLElement>('.readouts .drift dd')].flatMap((cell) => {
+    const number = cell.firstChild?.nodeType === Node.TEXT_NODE ? cell.firstChild : cell.firstElementChild?.firstChild;
+    if (!number?.textContent) return [];
+    const range = document.createRange();
+    range.selectNodeContents(number);
+    const lines = new Set([...range.getClientRects()].map((rect) => Math.round(rect.top)));
+    return lines.size > 1 ? [`${cell.dataset.testid}: "${number.textContent}" on ${lines.size} lines`] : [];
+  });
+}

@@ -2,6 +2,7 @@ import type { Page } from '@playwright/test';
 import { entries } from '../../src/models/registry';
 import { PRESENT_STROKE_SCALE } from '../../src/ui/theme';
 import { expect, test, waitForTime } from './fixtures';
+import { brokenReadouts } from './pageChecks';
 
 /** The colour of the stage canvas's corner pixel (where every view fills its background), as [r, g, b]. */
 const stageCorner = (page: Page) =>
@@ -70,9 +71,10 @@ test('a refused theme= or present= value is named in a message with what is allo
   await expect(page.getByTestId('error')).toContainText('theme=purple is not allowed');
 });
 
-test('in presentation mode every model draws its stage with strokes as much thicker as the plots’ lines', async ({
+test('in presentation mode every model draws its stage with strokes as much thicker as the plots’ lines, and its readouts whole', async ({
   page,
 }) => {
+  await page.setViewportSize({ width: 1920, height: 1080 });
   // Each line width the page's canvases are given, as the drawing code sets it.
   await page.addInitScript(() => {
     const widths: number[] = [];
@@ -98,6 +100,8 @@ test('in presentation mode every model draws its stage with strokes as much thic
     const plain = await widestDrawn();
     await page.getByTestId('present').click();
     expect(await widestDrawn(), model.id).toBeCloseTo(plain * PRESENT_STROKE_SCALE, 6);
+    // Large type must not break a readout's number over lines.
+    expect(await page.evaluate(brokenReadouts), model.id).toEqual([]);
   }
 });
 
