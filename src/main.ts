@@ -5,6 +5,7 @@ import { parseQuery } from './store/urlState';
 import { mountGallery } from './ui/gallery';
 import { mountModelPage } from './ui/modelPage';
 import { registerOffline } from './ui/offline';
+import { strings } from './ui/strings';
 import { Presentation } from './ui/presentation';
 
 const root = document.getElementById('app')!;
@@ -14,7 +15,7 @@ const presentation = new Presentation(document.documentElement, query);
 const { state, errors } = parseQuery(window.location.search, findModel);
 const entry = state?.modelId ? findEntry(state.modelId) : undefined;
 if (state && entry) {
-  document.title = `${entry.model.title} · SimLab`;
+  document.title = strings.page.windowTitle(entry.model.title);
   void mountModelPage(root, {
     entry,
     state,

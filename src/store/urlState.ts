@@ -1,6 +1,7 @@
 import type { Model, ModelInfo, ParamValues, SolverSettings } from '../core/model';
 import { ParamError, applyPreset, defaultParams, findSpec, parseParam, shortValue } from '../core/params';
 import { solverSpecs, speedSpec } from '../core/solverSettings';
+import { strings } from '../ui/strings';
 
 /** The page's slow state; the query string holds all of it, so a link reproduces a run exactly. */
 export interface LabState {
@@ -72,7 +73,7 @@ export function parseQuery(
   if (twice.has('model')) return { state: null, errors: [twice.get('model')!] };
   const modelId = models[0]!;
   const model = findModel(modelId);
-  if (!model) return { state: null, errors: [`unknown model '${shortValue(modelId)}': pick one from the gallery`] };
+  if (!model) return { state: null, errors: [strings.link.unknownModel(shortValue(modelId))] };
   // A key given twice is ambiguous: both values are refused, and the default stands.
   for (const message of twice.values()) errors.push(message);
 
@@ -87,8 +88,12 @@ export function parseQuery(
   if (presetName !== null && !preset)
     errors.push(
       model.presets.length === 0
-        ? `preset=${shortValue(presetName)} does not apply: ${model.id} has no presets`
-        : `unknown preset '${shortValue(presetName)}' for ${model.id} (ignored): presets are ${model.presets.map((p) => p.name).join(', ')}`,
+        ? strings.link.noPresets(shortValue(presetName), model.id)
+        : strings.link.unknownPreset(
+            shortValue(presetName),
+            model.id,
+            model.presets.map((p) => p.name),
+          ),
     );
   const params: ParamValues = preset ? applyPreset(model.params, preset) : { ...base.params };
   const solver: SolverSettings | null = base.solver ? { ...base.solver } : null;
@@ -107,10 +112,13 @@ export function parseQuery(
     if (key.startsWith(SOLVER_PREFIX)) {
       const name = key.slice(SOLVER_PREFIX.length);
       const spec = findSpec(solverSpecs, name);
-      if (!solver) errors.push(`${shortValue(key)} does not apply to ${model.id} (ignored): it has its own stepper`);
+      if (!solver) errors.push(strings.link.ownStepper(shortValue(key), model.id));
       else if (!spec)
         errors.push(
-          `unknown solver setting '${shortValue(key)}' (ignored): settings are ${solverSpecs.map((s) => SOLVER_PREFIX + s.name).join(', ')}`,
+          strings.link.unknownSolverSetting(
+            shortValue(key),
+            solverSpecs.map((s) => SOLVER_PREFIX + s.name),
+          ),
         );
       else attempt(() => setSolver(solver, spec.name, parseParam({ ...spec, name: key }, raw)));
       continue;
@@ -119,7 +127,11 @@ export function parseQuery(
     const spec = findSpec(model.params, key);
     if (!spec) {
       errors.push(
-        `unknown parameter '${shortValue(key)}' for ${model.id} (ignored): parameters are ${model.params.map((p) => p.name).join(', ')}`,
+        strings.link.unknownParameter(
+          shortValue(key),
+          model.id,
+          model.params.map((p) => p.name),
+        ),
       );
       continue;
     }
@@ -131,11 +143,11 @@ export function parseQuery(
   const playRaw = twice.has('play') ? null : query.get('play');
   if (playRaw !== null) {
     if (playRaw === '1' || playRaw === '0') playing = playRaw === '1';
-    else errors.push(`play=${shortValue(playRaw)} is not allowed: play must be 1 or 0`);
+    else errors.push(strings.link.badPlay(shortValue(playRaw)));
   }
   const conflict = model.checkParams?.(params);
   if (conflict) {
-    errors.push(`${conflict}; the defaults are used instead`);
+    errors.push(strings.link.conflict(conflict));
     return { state: { ...base, solver, speed, playing }, errors };
   }
   return { state: { modelId: model.id, params, solver, speed, playing }, errors };

@@ -2,6 +2,7 @@ import type { ParamSpec, ParamValue } from '../core/model';
 import { ParamError, parseParam } from '../core/params';
 import { h } from './dom';
 import { type SliderScale, sliderScale } from './sliderScale';
+import { strings } from './strings';
 
 /** Where a control sends a value that passed validation, and where it reports one that did not. */
 export interface ControlSink {
@@ -78,7 +79,7 @@ export class ParamControl {
       max: scale.positions,
       step: 1,
       'data-testid': `slider-${spec.name}`,
-      'aria-label': `${spec.label} slider`,
+      'aria-label': strings.controls.sliderLabel(spec.label),
       class: 'param-slider',
     });
     slider.value = String(scale.toPosition(Number(initial)));
@@ -97,7 +98,7 @@ export class ParamControl {
     this.labelText.data = label;
     this.unitText.textContent = unit ? ` (${unit})` : '';
     this.unit = unit;
-    this.slider?.setAttribute('aria-label', `${label} slider`);
+    this.slider?.setAttribute('aria-label', strings.controls.sliderLabel(label));
     this.speakValue();
   }
 

@@ -236,11 +236,10 @@ export function exportPanel(lab: Lab): HTMLElement {
   const time = () => endTimeOf(lab.latest?.t ?? 0).text;
   lab.listen(pngButton, 'click', () => {
     const canvas = document.querySelector<HTMLCanvasElement>('[data-testid="stage"]');
-    if (!canvas) return say(text.imageFailed('the page has no canvas'));
+    if (!canvas) return say(text.imageFailed(text.noCanvas));
     const file = `${model.id}-t${time()}.png`;
     canvas.toBlob(
-      (blob) =>
-        blob ? (download(blob, file), say(text.saved(file))) : say(text.imageFailed('the canvas gave no image')),
+      (blob) => (blob ? (download(blob, file), say(text.saved(file))) : say(text.imageFailed(text.noImage))),
       'image/png',
     );
   });
@@ -263,7 +262,7 @@ export function exportPanel(lab: Lab): HTMLElement {
   };
   const exportPlot = async (format: 'png' | 'svg') => {
     const element = plots().find((candidate) => candidate.dataset.testid === plotSelect.value);
-    if (!element) return say(text.imageFailed('choose a plot'));
+    if (!element) return say(text.imageFailed(text.choosePlot));
     const file = `${model.id}-${element.dataset.testid!.slice('plot-'.length)}-t${time()}.${format}`;
     try {
       download(await plotImage(element, format), file);

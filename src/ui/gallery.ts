@@ -79,7 +79,7 @@ export function mountGallery(root: HTMLElement, errors: readonly string[], prese
       h('h1', { text: strings.presentation.galleryTitle }),
       h(
         'div',
-        { class: 'page-actions', role: 'toolbar', 'aria-label': 'Page' },
+        { class: 'page-actions', role: 'toolbar', 'aria-label': strings.page.toolbar },
         presentButton(presentation, none),
         themeButton(presentation, none),
       ),

@@ -6,6 +6,7 @@ import type { ModelEntry } from '../models/registry';
 import { Store } from '../store/store';
 import type { LabState } from '../store/urlState';
 import { SampleHistory } from './sampleHistory';
+import { strings } from './strings';
 import type { Theme } from './theme';
 
 /** Wall time the worker may spend on one frame; the rest of the 16.7 ms frame is the page's. */
@@ -117,8 +118,8 @@ export class Lab {
       frame: (frame) => this.receive(frame),
       error: (message) => {
         this.failure = this.latest
-          ? `the run stopped at t = ${this.latest.t.toFixed(3)} s: ${message}`
-          : `the run could not start: ${message}`;
+          ? strings.run.stoppedAt(this.latest.t.toFixed(3), message)
+          : strings.run.couldNotStart(message);
         this.store.set({ playing: false });
         this.report([this.failure]);
         this.emit('stopped', this.failure);
@@ -158,7 +159,7 @@ export class Lab {
   get stopReason(): string | null {
     if (this.failure) return this.failure;
     const latest = this.latest;
-    return latest && latest.status !== 'running' ? (latest.message ?? `the run ${latest.status}`) : null;
+    return latest && latest.status !== 'running' ? (latest.message ?? strings.run.ended(latest.status)) : null;
   }
 
   /** What the worker is doing that the reader should see (restoring a run, a long frame), or null. */

@@ -1,6 +1,7 @@
 import { FrequencyResponse, type LinearSystem, naturalModes } from '../core/modal';
 import { formatNumber } from './dom';
 import { type PlotData, type PlotSpec, axisRange } from './plots';
+import { strings } from './strings';
 import { type Theme, translucent } from './theme';
 
 /**
@@ -93,7 +94,7 @@ export function frequencyResponsePlot<P>(
     kind: 'custom',
     id: spec.id,
     title: spec.title,
-    xLabel: 'drive frequency Ω (rad/s)',
+    xLabel: strings.plots.driveFrequency,
     yLabel: spec.yLabel,
     legend: true,
     revision: ({ params }) => params,
@@ -263,7 +264,7 @@ export function modeShapePlot<P>(
           showarrow: false,
           text: vertical
             ? `ω${subscript(k + 1)} =<br>${formatNumber(w, 4)}`
-            : `mode ${k + 1}: ω${subscript(k + 1)} = ${formatNumber(w, 4)}`,
+            : strings.plots.modeFrequency(k + 1, `ω${subscript(k + 1)}`, formatNumber(w, 4)),
           font: { size: 13, color: theme.ink },
         })),
       };

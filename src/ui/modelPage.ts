@@ -77,7 +77,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   ]);
   const share = h('a', { class: 'share', href: '#', 'data-testid': 'share', text: strings.shareLink });
   // The page's own buttons (share, export, present, fullscreen, theme), each part adding its own.
-  const actions = h('div', { class: 'page-actions', role: 'toolbar', 'aria-label': 'Page' }, share);
+  const actions = h('div', { class: 'page-actions', role: 'toolbar', 'aria-label': strings.page.toolbar }, share);
   actions.append(exportPanel(lab));
   actions.append(copyEmbedButton(lab));
   const own = (teardown: () => void) => lab.own(teardown);
@@ -90,7 +90,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   const readouts = readoutsPanel(lab);
   const controls = h(
     'aside',
-    { class: 'controls', 'aria-label': 'Controls' },
+    { class: 'controls', 'aria-label': strings.page.controls },
     resetAllButton(lab),
     presets,
     ...groups,
@@ -120,7 +120,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
       'header',
       { class: 'topbar' },
       h('a', { href: './', class: 'brand', text: strings.brand }),
-      h('span', { class: 'crumb', text: `Chapter ${model.chapter} · ${model.chapterTitle}` }),
+      h('span', { class: 'crumb', text: strings.page.crumb(model.chapter, model.chapterTitle) }),
       h('h1', { text: model.title }),
       actions,
     ),

@@ -2,6 +2,7 @@ import { wrapAngle } from '../core/angles';
 import type { EventRecord, ParamValues } from '../core/model';
 import { type PlotFrame, PointLayer, type AxisRanges, PointStore } from './pointCloud';
 import type { SampleHistory } from './sampleHistory';
+import { strings } from './strings';
 import type { Theme } from './theme';
 
 /** What every kind of plot may add: layout settings merged over the shared ones (axis ranges, marked intervals). */
@@ -96,7 +97,7 @@ export function closedFormPlots(model: {
     .map((name) => name.slice(0, -EXACT_SUFFIX.length))
     .filter((name) => numerical.has(name));
   if (columns.length === 0) return [];
-  return [{ kind: 'difference', id: 'closed-form', title: 'Difference from the closed form', columns }];
+  return [{ kind: 'difference', id: 'closed-form', title: strings.plots.closedForm, columns }];
 }
 
 /** How an axis's range is made from its values (see `axisRange`). */
@@ -447,7 +448,7 @@ function traces(spec: Exclude<PlotSpec, { kind: 'events' }>, data: PlotData, the
         const closedForm = {
           type: 'scatter',
           mode: 'lines',
-          name: `${label} exact`,
+          name: strings.plots.exact(label),
           ...line(exact),
           line: { color: colours[(i + spec.columns.length) % colours.length], width: 2, dash: 'dash' },
         };
@@ -656,9 +657,14 @@ function layout(
   const titleSize = Math.round(TITLE_SIZE * scale);
   const legendSize = Math.round(LEGEND_SIZE * scale);
   const margin = { l: Math.round(MARGIN.l * scale), r: MARGIN.r, b: Math.round(MARGIN.b * scale) };
-  const xTitle = spec.kind === 'series' || spec.kind === 'drift' || spec.kind === 'difference' ? 't (s)' : spec.xLabel;
+  const xTitle =
+    spec.kind === 'series' || spec.kind === 'drift' || spec.kind === 'difference' ? strings.plots.time : spec.xLabel;
   const yTitle =
-    spec.kind === 'drift' ? 'relative drift' : spec.kind === 'difference' ? 'absolute difference' : spec.yLabel;
+    spec.kind === 'drift'
+      ? strings.plots.relativeDrift
+      : spec.kind === 'difference'
+        ? strings.plots.absoluteDifference
+        : spec.yLabel;
   // A view may retitle a plot from its parameters (layout().title.text): that is the text wrapped.
   const retitled = (overrides.title as { text?: unknown } | undefined)?.text;
   const titleText = typeof retitled === 'string' ? retitled : spec.title;

@@ -1,6 +1,7 @@
 import { h } from './dom';
 import type { Lab } from './lab';
 import { type PlotData, PlotPanel, type PlotSpec } from './plots';
+import { strings } from './strings';
 
 /** One plot is redrawn at a time, this often, so the plots refresh a few times a second. */
 const PLOT_INTERVAL_MS = 120;
@@ -19,7 +20,7 @@ export interface PlotsPanel {
 
 /** The grid of plots, redrawn one at a time in idle tasks whenever the run, the parameters or a view's state changed. */
 export function plotsPanel(lab: Lab, specs: readonly PlotSpec[]): PlotsPanel {
-  const element = h('section', { class: 'plots', 'aria-label': 'Plots' });
+  const element = h('section', { class: 'plots', 'aria-label': strings.page.plots });
   const plots = new PlotPanel(element, specs, lab.theme);
   lab.own(() => plots.dispose());
   const data = (): PlotData => ({

@@ -120,8 +120,8 @@ function parseSet(params: unknown, model: ModelInfo, current: ParamValues): Pars
 /** A value as a message shows it: cloned data may be anything from a number to a nested object. */
 function shownValue(value: unknown): string {
   if (typeof value === 'string') return `'${value}'`;
-  if (Array.isArray(value)) return 'an array';
-  if (typeof value === 'object' && value !== null) return 'an object';
+  if (Array.isArray(value)) return strings.slides.anArray;
+  if (typeof value === 'object' && value !== null) return strings.slides.anObject;
   return String(value);
 }
 

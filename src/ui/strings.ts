@@ -97,6 +97,9 @@ export const strings = {
       `the message '${shortValue(text)}' is text: a command is an object, such as { type: 'simlab:play' }`,
     apiUnknownType: (type: string, types: readonly string[]) =>
       `unknown message type '${shortValue(type)}': the commands are ${types.join(', ')}`,
+    /** How a message names a value that is not a number or a text. */
+    anArray: 'an array',
+    anObject: 'an object',
     apiSetNeedsParams: (example: string) =>
       `simlab:set needs params, an object of parameter values, such as { type: 'simlab:set', params: { ${example}: 1 } }`,
     apiUnknownParam: (name: string, model: string, names: readonly string[]) =>
@@ -145,6 +148,9 @@ export const strings = {
     commandWithoutPainting:
       'Command line copied: it runs the link’s settings without the painting, so it does not reproduce this run.',
     imageFailed: (why: string) => `Could not make the image: ${why}`,
+    noCanvas: 'the page has no canvas',
+    noImage: 'the canvas gave no image',
+    choosePlot: 'choose a plot',
     cancel: 'Cancel',
     cancelled: (format: string) => `The ${format} was cancelled.`,
     tooLong: (rows: number, tEnd: string, every: number, most: number) =>
@@ -199,6 +205,71 @@ export const strings = {
     ] as readonly (readonly [string, string])[],
   },
 
+  /** The page's frame: its regions, the crumb over a model's title, the window's title. */
+  page: {
+    toolbar: 'Page',
+    controls: 'Controls',
+    plots: 'Plots',
+    crumb: (chapter: string, title: string) => `Chapter ${chapter} · ${title}`,
+    windowTitle: (title: string) => `${title} · SimLab`,
+  },
+
+  /** Play, step, reset, speed and the clock (src/ui/transport.ts). */
+  transport: {
+    play: '▶ Play',
+    pause: '❚❚ Pause',
+    playTitle: 'Play or pause (space)',
+    stoppedTitle: 'The run has stopped: Reset or change a setting',
+    step: 'Step ▸',
+    stepTitle: 'Advance one frame (→)',
+    reset: 'Reset',
+    resetTitle: 'Start again from t = 0 (r)',
+    speed: 'Speed',
+    speedLabel: 'Speed (simulated seconds per second)',
+    /** The speed at which the worker runs as fast as it can. */
+    fastest: 'max',
+    speedOption: (speed: number) => `${speed}×`,
+    /** Around the clock's number: "t = 1.234 s". */
+    timeBefore: 't = ',
+    timeAfter: ' s',
+    stopped: (reason: string) => `Stopped: ${reason}`,
+    slowed: (percent: number) => `slowed: the physics keeps up with ${percent}% of the chosen speed`,
+  },
+
+  /** Why a run cannot go on (src/ui/lab.ts). */
+  run: {
+    stoppedAt: (t: string, message: string) => `the run stopped at t = ${t} s: ${message}`,
+    couldNotStart: (message: string) => `the run could not start: ${message}`,
+    ended: (status: string) => `the run ${status}`,
+  },
+
+  /** The plots' own texts; a model's plots bring their titles and labels. */
+  plots: {
+    closedForm: 'Difference from the closed form',
+    time: 't (s)',
+    relativeDrift: 'relative drift',
+    absoluteDifference: 'absolute difference',
+    exact: (label: string) => `${label} exact`,
+    /** A mode's frequency beside its drawing (the shear building, the two carts). */
+    modeFrequency: (mode: number, symbol: string, value: string) => `mode ${mode}: ${symbol} = ${value}`,
+    driveFrequency: 'drive frequency Ω (rad/s)',
+  },
+
+  /** The link's values the page refuses (src/store/urlState.ts), each named with what is allowed. */
+  link: {
+    unknownModel: (model: string) => `unknown model '${model}': pick one from the gallery`,
+    noPresets: (preset: string, model: string) => `preset=${preset} does not apply: ${model} has no presets`,
+    unknownPreset: (preset: string, model: string, presets: readonly string[]) =>
+      `unknown preset '${preset}' for ${model} (ignored): presets are ${presets.join(', ')}`,
+    ownStepper: (key: string, model: string) => `${key} does not apply to ${model} (ignored): it has its own stepper`,
+    unknownSolverSetting: (key: string, settings: readonly string[]) =>
+      `unknown solver setting '${key}' (ignored): settings are ${settings.join(', ')}`,
+    unknownParameter: (key: string, model: string, params: readonly string[]) =>
+      `unknown parameter '${key}' for ${model} (ignored): parameters are ${params.join(', ')}`,
+    badPlay: (value: string) => `play=${value} is not allowed: play must be 1 or 0`,
+    conflict: (conflict: string) => `${conflict}; the defaults are used instead`,
+  },
+
   /** The service worker that keeps the lab working offline (src/ui/offline.ts). */
   offline: {
     noticeLabel: 'New version',
@@ -222,6 +293,7 @@ export const strings = {
     invariants: 'Invariants',
     /** An observable's readout label: its words and symbol, and its unit unless dimensionless. */
     observableLabel: (label: string, unit: string) => (unit ? `${label} (${unit})` : label),
+    sliderLabel: (label: string) => `${label} slider`,
     relativeDrift: (symbol: string) => `Δ${symbol}/|${symbol}₀| (relative)`,
     /** The drift of an invariant that started at (or near) 0, where a relative drift means nothing. */
     absoluteDrift: (symbol: string, unit: string, initial: string) =>

@@ -2,12 +2,16 @@ import { initialLabState } from '../store/urlState';
 import { h } from './dom';
 import type { Lab } from './lab';
 import { onReadoutTick, setText } from './readouts';
+import { strings } from './strings';
 
 /** Simulated seconds per second; Infinity runs as fast as the worker can. */
 const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 5000, Number.POSITIVE_INFINITY];
 /** Below this share of the chosen speed, the page says the clock has slowed. */
 const SLOWED_PACE = 0.9;
 
+const text = strings.transport;
+
+/** The link's `speed=` value: a number, or `max`. */
 const speedValue = (speed: number) => (speed === Number.POSITIVE_INFINITY ? 'max' : String(speed));
 
 /**
@@ -20,11 +24,11 @@ export function transportPanel(lab: Lab): HTMLElement {
     'data-testid': 'play',
     class: 'primary',
     'aria-pressed': 'false',
-    title: 'Play or pause (space)',
+    title: text.playTitle,
   });
-  const stepButton = h('button', { 'data-testid': 'step', text: 'Step ▸', title: 'Advance one frame (→)' });
-  const resetButton = h('button', { 'data-testid': 'reset', text: 'Reset', title: 'Start again from t = 0 (r)' });
-  const speedSelect = h('select', { 'data-testid': 'speed', 'aria-label': 'Speed (simulated seconds per second)' });
+  const stepButton = h('button', { 'data-testid': 'step', text: text.step, title: text.stepTitle });
+  const resetButton = h('button', { 'data-testid': 'reset', text: text.reset, title: text.resetTitle });
+  const speedSelect = h('select', { 'data-testid': 'speed', 'aria-label': text.speedLabel });
   // Plain text, not an <output> (a live region): a clock read out ten times a second drowns a screen reader.
   const simTime = h('span', { 'data-testid': 'sim-time', text: '0.000' });
   const clockStatus = h('span', { 'data-testid': 'clock-status', class: 'clock' });
@@ -35,7 +39,10 @@ export function transportPanel(lab: Lab): HTMLElement {
   const offered = new Set([...SPEEDS, lab.store.get().speed, initialLabState(lab.model).speed]);
   for (const value of [...offered].sort((a, b) => a - b))
     speedSelect.append(
-      h('option', { value: speedValue(value), text: value === Number.POSITIVE_INFINITY ? 'max' : `${value}×` }),
+      h('option', {
+        value: speedValue(value),
+        text: value === Number.POSITIVE_INFINITY ? text.fastest : text.speedOption(value),
+      }),
     );
   speedSelect.value = speedValue(lab.store.get().speed);
   lab.listen(speedSelect, 'change', () =>
@@ -48,10 +55,10 @@ export function transportPanel(lab: Lab): HTMLElement {
 
   const showPlaying = (playing: boolean) => {
     const stopped = lab.stopReason;
-    playButton.textContent = playing ? '❚❚ Pause' : '▶ Play';
+    playButton.textContent = playing ? text.pause : text.play;
     playButton.setAttribute('aria-pressed', String(playing));
     playButton.disabled = stopped !== null;
-    playButton.title = stopped === null ? 'Play or pause (space)' : 'The run has stopped: Reset or change a setting';
+    playButton.title = stopped === null ? text.playTitle : text.stoppedTitle;
   };
   lab.watch((state) => showPlaying(state.playing));
   lab.on('restart', () => {
@@ -61,18 +68,13 @@ export function transportPanel(lab: Lab): HTMLElement {
     showPlaying(lab.playing);
   });
   lab.on('stopped', (reason) => {
-    setText(status, `Stopped: ${reason}`);
+    setText(status, text.stopped(reason));
     status.classList.add('warn');
     showPlaying(lab.playing);
   });
   lab.on('tick', () => setText(workerStatus, lab.workerCondition() ?? ''));
   onReadoutTick(lab, (frame) => setText(simTime, frame.t.toFixed(3)));
-  lab.on('pace', (pace) =>
-    setText(
-      clockStatus,
-      pace < SLOWED_PACE ? `slowed: the physics keeps up with ${Math.round(100 * pace)}% of the chosen speed` : '',
-    ),
-  );
+  lab.on('pace', (pace) => setText(clockStatus, pace < SLOWED_PACE ? text.slowed(Math.round(100 * pace)) : ''));
 
   return h(
     'div',
@@ -80,8 +82,8 @@ export function transportPanel(lab: Lab): HTMLElement {
     playButton,
     stepButton,
     resetButton,
-    h('label', { class: 'speed' }, 'Speed ', speedSelect),
-    h('span', { class: 'time' }, 't = ', simTime, ' s'),
+    h('label', { class: 'speed' }, text.speed, ' ', speedSelect),
+    h('span', { class: 'time' }, text.timeBefore, simTime, text.timeAfter),
     clockStatus,
     workerStatus,
     status,
