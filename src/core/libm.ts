@@ -590,6 +590,45 @@ export function cos(x: number): number {
   }
 }
 
+/**
+ * sin x into sines[i] and cos x into cosines[i]: the same bits as sin(x) and cos(x), for one
+ * argument reduction instead of two (a phase model needs both of each angle).
+ */
+export function sinCos(x: number, sines: Float64Array, cosines: Float64Array, i: number): void {
+  const a = Math.abs(x);
+  if (a < PIO4_BOUND) {
+    sines[i] = kernelSin(x, 0, false);
+    cosines[i] = kernelCos(x, 0);
+    return;
+  }
+  if (!(a < Infinity)) {
+    sines[i] = cosines[i] = x - x; // NaN for ±∞ and NaN
+    return;
+  }
+  const n = reducePio2(x);
+  const y0 = reduced[0]!;
+  const y1 = reduced[1]!;
+  const s = kernelSin(y0, y1, true);
+  const c = kernelCos(y0, y1);
+  switch (n & 3) {
+    case 0:
+      sines[i] = s;
+      cosines[i] = c;
+      return;
+    case 1:
+      sines[i] = c;
+      cosines[i] = -s;
+      return;
+    case 2:
+      sines[i] = -s;
+      cosines[i] = -c;
+      return;
+    default:
+      sines[i] = -c;
+      cosines[i] = s;
+  }
+}
+
 /** tan x, within 1 ulp, for every double. */
 export function tan(x: number): number {
   const a = Math.abs(x);

@@ -357,6 +357,20 @@ describe('determinism', () => {
     expect(libm.sin(Number.MAX_VALUE)).toBe(0.004961954789184062);
   });
 
+  it('sinCos gives the bits of sin and cos, on their ranges and special values', () => {
+    const { ranges, edges } = UNARY.find((entry) => entry.name === 'sin')!;
+    const draw = generator(4243);
+    const args = ranges.flatMap((range) => Array.from({ length: SAMPLES }, () => range(draw)));
+    args.push(...[...SPECIAL, ...edges].flatMap((x) => [x, -x]));
+    const sines = new Float64Array(1);
+    const cosines = new Float64Array(1);
+    const differing = args.filter((x) => {
+      libm.sinCos(x, sines, cosines, 0);
+      return !Object.is(sines[0], libm.sin(x)) || !Object.is(cosines[0], libm.cos(x));
+    });
+    expect(differing.slice(0, 5)).toEqual([]);
+  });
+
   it('hypot neither overflows nor underflows, and keeps IEEE’s infinities over NaN', () => {
     expect(libm.hypot(3e300, 4e300)).toBe(5e300);
     expect(libm.hypot(3e-320, 4e-320)).toBe(5e-320);

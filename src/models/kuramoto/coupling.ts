@@ -1,4 +1,4 @@
-import { sin, cos, atan2, hypot } from '../../core/libm';
+import { atan2, hypot, sin, sinCos } from '../../core/libm';
 /**
  * The coupling term of oscillator i, ci = (K/n_links) Σ_j sin(θj − θi), computed in O(N) either way:
  * sin(θj − θi) = sin θj cos θi − cos θj sin θi, so the sum over j needs only the sums of cos θj and
@@ -33,12 +33,9 @@ export class Coupling {
     let sumCos = 0;
     let sumSin = 0;
     for (let i = 0; i < n; i++) {
-      const c = cos(theta[i]!);
-      const s = sin(theta[i]!);
-      cosines[i] = c;
-      sines[i] = s;
-      sumCos += c;
-      sumSin += s;
+      sinCos(theta[i]!, sines, cosines, i);
+      sumCos += cosines[i]!;
+      sumSin += sines[i]!;
     }
     if (this.kind === 'all') {
       // K r sin(ψ − θi) with r e^{iψ} = (sumCos + i sumSin)/N.
@@ -97,13 +94,18 @@ export function pairwiseCoupling(
   }
 }
 
+/** Scratch for one angle's sine and cosine. */
+const oneSine = new Float64Array(1);
+const oneCosine = new Float64Array(1);
+
 /** The order parameter r e^{iψ} = (1/N) Σ e^{iθj}: writes r and ψ into out[0], out[1]. */
 export function orderParameter(theta: Float64Array, n: number, out: Float64Array): void {
   let sumCos = 0;
   let sumSin = 0;
   for (let i = 0; i < n; i++) {
-    sumCos += cos(theta[i]!);
-    sumSin += sin(theta[i]!);
+    sinCos(theta[i]!, oneSine, oneCosine, 0);
+    sumCos += oneCosine[0]!;
+    sumSin += oneSine[0]!;
   }
   out[0] = hypot(sumCos, sumSin) / n;
   out[1] = atan2(sumSin, sumCos);
