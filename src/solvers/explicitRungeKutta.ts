@@ -161,7 +161,7 @@ export class ExplicitRungeKutta implements Stepper {
       // Land on tBound rather than leave a sliver step of round-off size after it.
       const landing = h >= remaining || remaining - h < 1e-8 * h;
       if (landing) h = remaining;
-      if (!(h > 16 * Number.EPSILON * Math.max(1, Math.abs(this.t)))) {
+      if (!(h > stepFloor(this.t))) {
         this.failure = `the step size fell to ${h.toExponential(2)} s at t = ${Number(this.t.toPrecision(10))} s: the solution is blowing up or the problem is too stiff for an explicit method`;
         return false;
       }
@@ -439,9 +439,16 @@ export class ExplicitRungeKutta implements Stepper {
     const order = this.tableau.error!.errorOrder;
     const largest = Math.max(d1, d2);
     const h1 = largest <= 1e-15 ? Math.max(1e-6, h0 * 1e-3) : pow(0.01 / largest, 1 / (order + 1));
-    const h = Math.min(100 * h0, h1);
+    // The guess 0.01·|y|/|f| is tiny for a state far below the tolerance with a slope far above it:
+    // at least a thousand times the floor, which the error test then shrinks from if it must.
+    const h = Math.max(Math.min(100 * h0, h1), 1000 * stepFloor(this.t));
     return options.maxStep !== undefined ? Math.min(h, options.maxStep) : h;
   }
+}
+
+/** The smallest step taken at time t: below it t + h barely differs from t, and the run has failed. */
+function stepFloor(t: number): number {
+  return 16 * Number.EPSILON * Math.max(1, Math.abs(t));
 }
 
 /**

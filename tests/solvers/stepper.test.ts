@@ -194,3 +194,30 @@ describe('the method table', () => {
     }
   });
 });
+
+describe('the first step', () => {
+  it('starts a state far below the tolerance whose slope is far above it (Hairer’s guess would be 1e-15 s)', () => {
+    // A pendulum near rest pushed by a small constant torque, linearised: θ' = ω, ω' = A − (g/L)θ,
+    // from θ0 where |θ0|/(atol + rtol|θ0|) sits on the 1e-5 edge of the guess (found by fast-check
+    // in the sweep statistics' property test).
+    const A = 0.0039806572953284694;
+    const stiffness = 9.81;
+    const theta0 = -1.4142135623730955e-17;
+    for (const method of ['dopri5', 'dop853'] as const) {
+      const stepper = new ExplicitRungeKutta(
+        methods[method],
+        (_t, y, dy) => {
+          dy[0] = y[1]!;
+          dy[1] = A - stiffness * y[0]!;
+        },
+        2,
+        { rtol: 1e-11, atol: 1e-12, fixedStep: 0 },
+      );
+      stepper.reset(0, Float64Array.of(theta0, 0));
+      while (stepper.t < 2) expect(stepper.step(2), stepper.failure ?? method).toBe(true);
+      const omega = Math.sqrt(stiffness);
+      const exact = (A / stiffness) * (1 - Math.cos(2 * omega)) + theta0 * Math.cos(2 * omega);
+      expect(Math.abs(stepper.y[0]! - exact)).toBeLessThan(1e-12);
+    }
+  });
+});
