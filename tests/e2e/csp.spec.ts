@@ -4,20 +4,14 @@ import { CSP_VIOLATION, expect, test, waitForTime } from './fixtures';
 // The built page carries its Content-Security-Policy in a <meta>, and the preview serves it as a
 // header too (vite.config.ts). The fixtures fail a test on any violation.
 
-test('the gallery and every model page run under the policy without a violation', async ({ page }) => {
+// Every model page runs under it in its contract test (contracts.spec.ts), whose fixture fails on a violation.
+test('the gallery runs under the policy, given in a <meta> and, by the preview, as a header', async ({ page }) => {
   const response = await page.goto('./');
   const header = response?.headers()['content-security-policy'];
   const meta = await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content');
   expect(meta).toContain("script-src 'self'");
   expect(header).toBe(meta);
   await expect(page.getByTestId(`model-${models[0]!.id}`)).toBeVisible();
-  for (const { id } of models) {
-    await page.goto(`./?model=${id}`);
-    await waitForTime(page, 0.2);
-    // The plots and the equations are drawn, so Plotly's and KaTeX's styles were let through.
-    await expect(page.locator('.js-plotly-plot').first()).toBeVisible();
-    await expect(page.locator('.katex').first()).toBeVisible();
-  }
 });
 
 test('the policy is in force: no eval, no inline script, no worker from a blob', async ({ page, problems }) => {

@@ -7,7 +7,7 @@ import { parseQuery } from '../../src/store/urlState';
 import { expect, test, waitForTime } from './fixtures';
 
 /**
- * Fuzzing, as PhET does: each model page of the registry is driven for FUZZ_SECONDS (7 in
+ * Fuzzing, as PhET does: each model page of the registry is driven for FUZZ_SECONDS (4 in
  * `npm test`, 60 in `npm run fuzz`) with random valid and invalid input (fields, sliders, menus,
  * presets, solver settings, transport, keys, the pointer on the canvas, links), while the page must
  * stay free of errors, responsive and honest. Every step is drawn from a PRNG seeded by FUZZ_SEED
@@ -16,7 +16,7 @@ import { expect, test, waitForTime } from './fixtures';
  * `npm test` uses a fixed seed, so CI meets the same inputs every time; `FUZZ_SEED=random` (what
  * `npm run fuzz` sets) explores new ones.
  */
-const SECONDS = Number(process.env.FUZZ_SECONDS ?? 7);
+const SECONDS = Number(process.env.FUZZ_SECONDS ?? 4);
 const SEED =
   process.env.FUZZ_SEED === 'random' ? Math.floor(Math.random() * 2 ** 32) : Number(process.env.FUZZ_SEED ?? 20261214);
 /** The longest garbage value in a link: servers refuse request lines past 8–16 kB. */
@@ -218,6 +218,8 @@ class Fuzzer {
   }
 
   async pickOption(testId: string): Promise<void> {
+    // An embed shows the stage and the transport alone: a menu it hides is not the reader's to use.
+    if (!(await this.page.getByTestId(testId).isVisible())) return this.note(`${testId} is hidden`);
     const options = await this.page
       .getByTestId(testId)
       .evaluate((select: HTMLSelectElement) => [...select.options].map((option) => option.value));

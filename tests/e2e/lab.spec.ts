@@ -1,18 +1,23 @@
 import { models } from '../../src/models/registry';
 import { expect, simTime, test, waitForTime } from './fixtures';
 
-test('the gallery lists each model by chapter and opens its page', async ({ page, problems }) => {
-  // Thirteen page loads, each after the gallery drawing its thumbnails: longer than one page's test.
-  test.setTimeout(240_000);
+test('the gallery lists each model by chapter, each card links to its page, and a card opens it', async ({
+  page,
+  problems,
+}) => {
   await page.goto('./');
   await expect(page.getByRole('heading', { name: /Chapter A/ })).toBeVisible();
+  // Every page at its link is opened and checked by its contract (contracts.spec.ts); here, one by a click.
   for (const { id, title } of models) {
-    await page.goto('./');
-    await page.getByTestId(`model-${id}`).click();
-    await expect(page.getByRole('heading', { level: 1 })).toHaveText(title);
-    await waitForTime(page, 0.5);
-    await expect(page.locator('.katex').first()).toBeVisible();
+    const card = page.getByTestId(`model-${id}`);
+    await expect(card).toHaveAttribute('href', `?model=${id}`);
+    await expect(card).toContainText(title);
   }
+  const { id, title } = models.at(-1)!;
+  await page.getByTestId(`model-${id}`).click();
+  await expect(page.getByRole('heading', { level: 1 })).toHaveText(title);
+  await waitForTime(page, 0.5);
+  await expect(page.locator('.katex').first()).toBeVisible();
   expect(problems).toEqual([]);
 });
 
