@@ -61,6 +61,23 @@ async function openWarm(browser, query, ready) {
   return page;
 }
 
+/**
+ * Milliseconds from navigation to the first frame that shows the model's default link moving: as a
+ * reader meets it, from the gallery (a tab whose cache holds the lab's shared code), or `cold`, in a
+ * fresh browser profile (a new renderer process, nothing cached).
+ */
+async function firstMovingFrame(browser, id, cold) {
+  const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
+  const page = await context.newPage();
+  if (!cold) await page.goto(BASE);
+  await page.addInitScript(watchFrames);
+  await page.goto(`${BASE}?model=${id}`);
+  await page.waitForFunction(() => window.benchFirstMotion !== null, null, { timeout: 30_000 });
+  const ms = await page.evaluate(() => window.benchFirstMotion);
+  await context.close();
+  return ms;
+}
+
 async function sweepSeconds(page, workers) {
   await page.getByTestId('sweep-workers').fill(String(workers));
   await page.getByTestId('sweep-workers').press('Enter');
@@ -96,7 +113,8 @@ await withBuiltSite(
       );
       await page.close();
     }
-    // Every model of the registry (as the gallery lists it) at speed 1 with its defaults; speed max is the soak's.
+    // Every model of the registry (as the gallery lists it): the first moving frame of its default
+    // link, as a reader meets it, then the frame rate at speed 1 once every plot has been drawn.
     const gallery = await browser.newPage();
     await gallery.goto(BASE);
     const ids = await gallery.$$eval('[data-testid^="model-"]', (links) =>
@@ -105,12 +123,18 @@ await withBuiltSite(
     await gallery.close();
     const wanted = process.env.FRAMES_MODELS?.split(',');
     for (const id of ids.filter((model) => !wanted || wanted.includes(model))) {
+      const firstMotion = await firstMovingFrame(browser, id, false);
+      const coldMotion = await firstMovingFrame(browser, id, true);
       const page = await openWarm(browser, `?model=${id}&speed=1`, null);
-      await page.waitForFunction(() => window.benchFirstMotion !== null, null, { timeout: 30_000 });
-      const firstMotion = await page.evaluate(() => window.benchFirstMotion);
-      const { fps, longTasks, simRate } = await measure(page, 2000);
+      await page.waitForFunction(
+        () => [...document.querySelectorAll('.plot-area')].every((plot) => plot.querySelector('.main-svg')),
+        null,
+        { timeout: 30_000 },
+      );
+      await page.waitForTimeout(1000);
+      const { fps, longTasks, simRate } = await measure(page, 3000);
       console.log(
-        `  ${id}, speed 1: ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle; ${longTasks.length} long tasks; ${simRate.toFixed(2)} simulated s per s; first moving frame ${firstMotion.toFixed(0)} ms = ${(firstMotion / galleryPaint).toFixed(1)}× the gallery's first paint`,
+        `  ${id}: first moving frame ${firstMotion.toFixed(0)} ms from the gallery = ${(firstMotion / galleryPaint).toFixed(1)}× the gallery's first paint (${coldMotion.toFixed(0)} ms in a fresh browser profile); at speed 1 with its plots drawn ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle, ${longTasks.length} long tasks, ${simRate.toFixed(2)} simulated s per s`,
       );
       await page.close();
     }

@@ -14,17 +14,28 @@ const query = new URLSearchParams(window.location.search);
 const presentation = new Presentation(document.documentElement, query);
 const { state, errors } = parseQuery(window.location.search, findModel);
 const entry = state?.modelId ? findEntry(state.modelId) : undefined;
+/** When the page has started: the offline precache waits for it. */
+let settled: Promise<unknown> = new Promise((resolve) => window.addEventListener('load', resolve, { once: true }));
 if (state && entry) {
   document.title = strings.page.windowTitle(entry.model.title);
-  void mountModelPage(root, {
+  settled = mountModelPage(root, {
     entry,
     state,
     errors: [...errors, ...presentation.errors],
     embed: query.get('embed') === '1',
     show: query.getAll('show').length === 1 ? query.get('show') : null,
     presentation,
-  });
+  }).then(
+    (page) => page.plotsLoaded,
+    (error: unknown) => {
+      const reason = error instanceof Error ? error.message : String(error);
+      const message = document.createElement('p');
+      message.setAttribute('role', 'alert');
+      message.textContent = strings.pageUnavailable(entry.model.title, reason);
+      root.replaceChildren(message);
+    },
+  );
 } else {
   mountGallery(root, [...errors, ...presentation.errors], presentation);
 }
-registerOffline(query.get('embed') === '1');
+registerOffline(query.get('embed') === '1', settled);

@@ -1,4 +1,4 @@
-import katex from 'katex';
+import { afterRunShown } from './deferred';
 import { h } from './dom';
 import type { Lab } from './lab';
 import type { ModelView } from './modelView';
@@ -8,11 +8,17 @@ import { strings } from './strings';
 const NOTE_TAGS = new Set(['h3', 'p', 'ul', 'li', 'b', 'i', 'sub', 'sup', 'br']);
 const NOTE_ATTRIBUTES = new Set(['data-testid']);
 
-/** The model's equations (KaTeX) and the view's notes, rewritten for each run's parameters. */
+type Katex = typeof import('katex').default;
+
+/**
+ * The model's equations (KaTeX) and the view's notes, rewritten for each run's parameters. They are
+ * below the stage, so they are written (and KaTeX loads) once the reader has seen the run move.
+ */
 export function explainPanel(lab: Lab, view: ModelView): HTMLElement {
+  let katex: Katex | null = null;
   const equations = h('div', { class: 'equations', 'data-testid': 'equations' });
   let shownEquations: readonly string[] = [];
-  const writeEquations = () => {
+  const writeEquations = (katex: Katex) => {
     const texts = typeof view.equations === 'function' ? view.equations(lab.params) : view.equations;
     if (texts.length === shownEquations.length && texts.every((tex, i) => tex === shownEquations[i])) return;
     shownEquations = texts;
@@ -23,10 +29,19 @@ export function explainPanel(lab: Lab, view: ModelView): HTMLElement {
   };
   const notes = h('div', { class: 'notes', 'data-testid': 'notes' });
   const write = () => {
-    writeEquations();
+    if (!katex) return;
+    writeEquations(katex);
     if (view.notes) notes.replaceChildren(...noteNodes(view.notes(lab.params, lab.analysis())));
   };
-  write();
+  afterRunShown(lab, () => {
+    void import('katex').then(
+      (module) => {
+        katex = module.default;
+        write();
+      },
+      () => lab.report([strings.equationsUnavailable]),
+    );
+  });
   lab.on('restart', write);
   return h('section', { class: 'explain' }, h('h2', { text: strings.equations }), equations, notes);
 }

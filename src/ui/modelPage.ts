@@ -36,20 +36,34 @@ export interface ModelPageOptions {
   readonly presentation: Presentation;
 }
 
+export interface ModelPage {
+  /** The page's lab: its `dispose()` ends it all. */
+  readonly lab: Lab;
+  /** Settles once Plotly has loaded (or could not), after the run has been seen moving. */
+  readonly plotsLoaded: Promise<void>;
+}
+
 /**
  * A model's page: one lab, and the panels that show and drive it (stage, transport, controls,
- * readouts, plots, equations), laid out by the stylesheet. Returns the lab; its `dispose()` ends it all.
+ * readouts, plots, equations), laid out by the stylesheet.
  */
-export async function mountModelPage(root: HTMLElement, options: ModelPageOptions): Promise<Lab> {
+export async function mountModelPage(root: HTMLElement, options: ModelPageOptions): Promise<ModelPage> {
   const { entry, presentation } = options;
   const { theme } = presentation;
   const { model } = entry;
-  const createView = await entry.loadView();
+  // The lab first: its worker starts (fetches, compiles, sets up) while the view's code loads.
   const lab = new Lab(entry, options.state, theme, {
     ...(options.embed ? { embed: '1' } : {}),
     ...(options.show !== null ? { show: options.show } : {}),
     ...presentation.linkKeys,
   });
+  let createView: Awaited<ReturnType<typeof entry.loadView>>;
+  try {
+    createView = await entry.loadView();
+  } catch (error) {
+    lab.dispose();
+    throw error;
+  }
   const context: ViewContext = {
     theme,
     params: () => lab.params,
@@ -149,6 +163,6 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
 
   // The run and the canvas start at once; each plot joins once Plotly has loaded, one per idle task.
   lab.start();
-  void plots.ready.catch(() => lab.report([strings.plotsUnavailable]));
-  return lab;
+  const plotsLoaded = plots.ready.catch(() => lab.report([strings.plotsUnavailable]));
+  return { lab, plotsLoaded };
 }

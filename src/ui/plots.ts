@@ -172,7 +172,7 @@ export function axisRange(series: readonly ArrayLike<number>[], options: RangeOp
 }
 
 let plotlyPromise: Promise<PlotlyModule> | null = null;
-/** Plotly is large: it loads after the first paint, on first use. */
+/** Plotly is large: it loads on first use, and once for the page. */
 function loadPlotly(): Promise<PlotlyModule> {
   plotlyPromise ??= import('plotly.js-basic-dist-min').then((module) => module.default);
   return plotlyPromise;
@@ -276,13 +276,20 @@ export class PlotPanel {
         this.clouds.set(spec.id, { store, layer: new PointLayer(element, store, theme.series[0]!), drawn: null });
       }
     }
-    this.ready = loadPlotly().then((plotly) => {
-      this.plotly = plotly;
-    });
   }
 
-  /** Resolves once Plotly has loaded (its parse is the page's one long task: better before the run). */
-  readonly ready: Promise<void>;
+  private loading: Promise<void> | null = null;
+  /**
+   * Loads Plotly (once), after which the plots are drawn; resolves when it has loaded. Its parse and
+   * set-up are the page's longest main-thread work (about a second here), so the page calls this
+   * once the canvas shows the run, not at construction.
+   */
+  load(): Promise<void> {
+    this.loading ??= loadPlotly().then((plotly) => {
+      this.plotly = plotly;
+    });
+    return this.loading;
+  }
 
   /** Adds a frame's events to the scatters that show them. */
   record(events: readonly EventRecord[]): void {

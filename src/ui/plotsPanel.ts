@@ -1,3 +1,4 @@
+import { afterRunShown, whenIdle } from './deferred';
 import { h } from './dom';
 import type { Lab } from './lab';
 import { type PlotData, PlotPanel, type PlotSpec } from './plots';
@@ -5,12 +6,6 @@ import { strings } from './strings';
 
 /** One plot is redrawn at a time, this often, so the plots refresh a few times a second. */
 const PLOT_INTERVAL_MS = 120;
-
-/** Runs `work` in a task of its own once the browser is idle (Safari has no requestIdleCallback). */
-function whenIdle(work: () => void): void {
-  if (typeof requestIdleCallback === 'function') requestIdleCallback(work, { timeout: 250 });
-  else setTimeout(work, 0);
-}
 
 export interface PlotsPanel {
   readonly element: HTMLElement;
@@ -34,6 +29,11 @@ export function plotsPanel(lab: Lab, specs: readonly PlotSpec[]): PlotsPanel {
   let dirty = true;
   let lastPlot = 0;
   let scheduled = false;
+  // Plotly loads once the reader has seen the run move (see deferred.ts), and not at all for no plot (a slide's canvas).
+  const ready =
+    specs.length === 0
+      ? Promise.resolve()
+      : new Promise<void>((resolve, reject) => afterRunShown(lab, () => void plots.load().then(resolve, reject)));
   const invalidate = () => (dirty = true);
   lab.on('frame', (frame) => {
     plots.record(frame.events);
@@ -58,5 +58,5 @@ export function plotsPanel(lab: Lab, specs: readonly PlotSpec[]): PlotsPanel {
       void plots.drawNext(data());
     });
   });
-  return { element, ready: plots.ready };
+  return { element, ready };
 }

@@ -13,6 +13,9 @@ export const strings = {
   equations: 'Equations',
   solver: 'Solver',
   plotsUnavailable: 'the plots could not load; the simulation runs without them',
+  equationsUnavailable: 'the equations could not load; the simulation runs without them',
+  pageUnavailable: (title: string, reason: string) =>
+    `The ${title} page could not load its code (${reason}). Check the connection and reload the page.`,
   resetAll: {
     label: 'Reset all',
     title: 'Every parameter, the solver and the speed back to the defaults, and start again from t = 0',
