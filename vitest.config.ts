@@ -8,5 +8,8 @@ export default defineConfig({
     // Generous: the heaviest numerics tests (a 20,000-oscillator sweep) take 20 s on an idle machine
     // and several times that on a loaded one; a timeout is a guard against a hang, not a speed test.
     testTimeout: 300_000,
+    // Two files at a time, whatever the core count: many tests wait on a child process (the command
+    // line, python3, octave), so a second file runs while one waits. Vitest's default on two cores is one.
+    maxWorkers: 2,
   },
 });

@@ -82,7 +82,12 @@ await withBuiltSite(`soak: each page at max speed for ${SECONDS} s (SOAK_SECONDS
     });
     await page.addInitScript(watchFrames);
     await page.goto(`${BASE}?model=${id}&speed=max${process.env.SOAK_QUERY ?? ''}`);
-    await page.locator('.plot .main-svg').first().waitFor({ timeout: 30_000 });
+    // The start is measured once every plot has been drawn: before that, Plotly's set-up is the page's start, not its run.
+    await page.waitForFunction(
+      () => [...document.querySelectorAll('.plot-area')].every((plot) => plot.querySelector('.main-svg')),
+      null,
+      { timeout: 30_000 },
+    );
     const cdp = await page.context().newCDPSession(page);
     await page.waitForTimeout(2000);
     const start = await measure(page, cdp);

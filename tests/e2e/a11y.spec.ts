@@ -1,5 +1,6 @@
-import { entries } from '../../src/models/registry';
-import { expect, test, waitForTime } from './fixtures';
+// Every model's page is checked by axe in its contract (contracts.spec.ts), and its default embed
+// (the stage and the transport alone) in its slide test (layout.spec.ts).
+import { expect, test } from './fixtures';
 import { axeViolations } from './pageChecks';
 
 test('axe finds nothing on the gallery', async ({ page }) => {
@@ -7,16 +8,3 @@ test('axe finds nothing on the gallery', async ({ page }) => {
   await expect(page.getByRole('heading', { level: 1 })).toBeVisible();
   expect(await axeViolations(page)).toEqual([]);
 });
-
-/**
- * Every model of the registry embedded as a slide shows it by default: the stage and the transport
- * alone (show= adds parts). Each whole page is checked by its contract (contracts.spec.ts).
- */
-for (const { model } of entries) {
-  const link = `?model=${model.id}&embed=1`;
-  test(`axe finds nothing on ${link}`, async ({ page }) => {
-    await page.goto(`./${link}`);
-    await waitForTime(page, 0);
-    expect(await axeViolations(page)).toEqual([]);
-  });
-}

@@ -1,4 +1,4 @@
-import type { Page } from '@playwright/test';
+import type { CDPSession, Page } from '@playwright/test';
 import { entries } from '../../src/models/registry';
 import type { PlotSpec } from '../../src/ui/plots';
 import { plotSpecsOf } from '../contracts/plotSpecs';
@@ -28,6 +28,28 @@ async function plotsDrawnAndClear(page: Page, plots: readonly PlotSpec[]): Promi
   expect(await page.evaluate(brokenReadouts)).toEqual([]);
 }
 
+/** From the narrowest phone to a 4K screen, by way of a tablet, a laptop and a desktop. */
+const WIDTHS = [320, 390, 768, 1280, 1920, 3840];
+/** Browser zoom: 200 % is a window of half the CSS width at twice the device pixels. */
+const ZOOMS = [1, 2];
+
+/** The page's width beyond its window, in CSS pixels (0: no horizontal scroll). */
+const overflow = (page: Page) =>
+  page.evaluate(() => document.scrollingElement!.scrollWidth - document.documentElement.clientWidth);
+
+/**
+ * The window `width` device-independent pixels wide at `zoom`, as a reader's Ctrl + does it to the
+ * open page: width / zoom CSS pixels at `zoom` device pixels each (Chromium's own emulation).
+ */
+async function zoomWindow(cdp: CDPSession, width: number, zoom: number): Promise<void> {
+  await cdp.send('Emulation.setDeviceMetricsOverride', {
+    width: Math.round(width / zoom),
+    height: Math.round(heightFor(width) / zoom),
+    deviceScaleFactor: zoom,
+    mobile: false,
+  });
+}
+
 /**
  * Every model of the registry, on its own page, as a laptop and a phone show it. The fixtures fail
  * a test on any console error or failed request; one page load serves every check of its width.
@@ -48,7 +70,7 @@ for (const entry of entries) {
     expect(await axeViolations(page)).toEqual([]);
   });
 
-  test(`contract: the ${model.id} page on a phone puts the stage first, then the transport, the controls and the plots, whose text stays clear`, async ({
+  test(`contract: the ${model.id} page on a phone puts the stage first, then the transport, the controls and the plots, whose text stays clear; from 320 to 3840 px wide, at 100 % and 200 % zoom, it never scrolls sideways`, async ({
     page,
   }) => {
     test.setTimeout(90_000);
@@ -66,5 +88,14 @@ for (const entry of entries) {
     expect(order).toEqual([...order].sort((a, b) => a - b));
     expect(new Set(order).size).toBe(order.length);
     await plotsDrawnAndClear(page, plots);
+    const cdp = await page.context().newCDPSession(page);
+    for (const zoom of ZOOMS)
+      for (const width of WIDTHS) {
+        await zoomWindow(cdp, width, zoom);
+        await page.evaluate(
+          () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
+        );
+        expect(await overflow(page), `overflow at a ${width} px window, ${zoom * 100} % zoom`).toBeLessThanOrEqual(0);
+      }
   });
 }

@@ -1,4 +1,4 @@
-import { spawnSync } from 'node:child_process';
+import { spawn } from 'node:child_process';
 import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
 import jsQR from 'jsqr';
@@ -30,11 +30,19 @@ async function downloaded(page: Page, testid: string): Promise<{ name: string; b
 
 const clipboard = (page: Page) => page.evaluate(() => navigator.clipboard.readText());
 
-/** Runs a copied command line in a shell, in the project, as a reader would paste it. */
-function shell(command: string): string {
-  const result = spawnSync('bash', ['-c', command], { encoding: 'utf8', maxBuffer: 1 << 28 });
-  expect(result.status, result.stderr).toBe(0);
-  return result.stdout;
+/** Runs a copied command line in a shell, in the project, as a reader would paste it; resolves with what it printed. */
+function shell(command: string): Promise<string> {
+  return new Promise((resolve, reject) => {
+    const child = spawn('bash', ['-c', command]);
+    const out: Buffer[] = [];
+    const err: Buffer[] = [];
+    child.stdout.on('data', (chunk: Buffer) => out.push(chunk));
+    child.stderr.on('data', (chunk: Buffer) => err.push(chunk));
+    child.on('close', (status) => {
+      if (status === 0) resolve(Buffer.concat(out).toString('utf8'));
+      else reject(new Error(`${command} exited with ${status}:\n${Buffer.concat(err).toString('utf8')}`));
+    });
+  });
 }
 
 /**
@@ -83,10 +91,14 @@ for (const { model } of entries)
     expect(command).toMatch(new RegExp(`^npx simlab run ${model.id} .*--t-end \\S+ --every \\S+ --format csv$`));
     // The end time is the page's time (its readout shows three decimals).
     expect(Number(/--t-end (\S+)/.exec(command)![1])).toBeCloseTo(await simTime(page), 2);
-    const printed = shell(command);
+    // Both formats at once: each command is a process of its own, and the paused page waits.
+    const [printed, printedJson] = await Promise.all([
+      shell(command),
+      shell(command.replace(/--format csv$/, '--format json')),
+    ]);
     expect(printed.split('\n').length).toBeGreaterThan(3);
     expectSameBytes(printed, csv.bytes.toString('utf8'));
-    expectSameBytes(shell(command.replace(/--format csv$/, '--format json')), json.bytes.toString('utf8'));
+    expectSameBytes(printedJson, json.bytes.toString('utf8'));
   });
 
 test('a parameter and solver setting from the controls reach the command line, quoted for the shell', async ({
@@ -100,8 +112,12 @@ test('a parameter and solver setting from the controls reach the command line, q
   expect(command).toContain('--set theta0=2.5');
   expect(command).toContain('--method rk4 --dt 0.002');
   const csv = await downloaded(page, 'export-csv');
-  expectSameBytes(shell(command), csv.bytes.toString('utf8'));
-  expect(csv.bytes.toString('utf8')).not.toBe(shell(command.replace(/ --set theta0=2\.5| --method rk4/g, '')));
+  const [printed, printedDefaults] = await Promise.all([
+    shell(command),
+    shell(command.replace(/ --set theta0=2\.5| --method rk4/g, '')),
+  ]);
+  expectSameBytes(printed, csv.bytes.toString('utf8'));
+  expect(csv.bytes.toString('utf8')).not.toBe(printedDefaults);
 });
 
 test('a painted heat plate says its link does not reproduce it, and its JSON warns', async ({ page }) => {
