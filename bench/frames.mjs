@@ -52,8 +52,12 @@ async function measure(page, ms) {
   };
 }
 
+/**
+ * A page to measure frame rates on. Its service worker is blocked: a first visit's precache download
+ * (4 MB, once per version) would otherwise fall into the measured seconds, which are the page's own.
+ */
 async function openWarm(browser, query, ready) {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 }, serviceWorkers: 'block' });
   await page.addInitScript(watchFrames);
   await page.goto(BASE + query);
   if (ready) await page.getByTestId(`plot-${ready}`).locator('.main-svg').first().waitFor({ timeout: 30_000 });

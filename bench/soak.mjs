@@ -74,7 +74,8 @@ await withBuiltSite(`soak: each page at max speed for ${SECONDS} s (SOAK_SECONDS
   await gallery.close();
   const wanted = process.env.SOAK_MODELS?.split(',');
   for (const id of ids.filter((model) => !wanted || wanted.includes(model))) {
-    const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+    // No service worker: a first visit's precache download would fall into the soak's first window.
+    const page = await browser.newPage({ viewport: { width: 1400, height: 1000 }, serviceWorkers: 'block' });
     const errors = [];
     page.on('pageerror', (error) => errors.push(error.message));
     page.on('console', (message) => {

@@ -8,17 +8,22 @@ const READOUT_INTERVAL_MS = 100;
 
 /**
  * Calls `update` with the newest frame a few times a second while the run plays, and at once when
- * it is paused or has stopped. Readouts are built once and only their text changes: DOM writes every
- * frame would force a layout of the whole page each time Plotly measures it.
+ * it is paused or has stopped, or first moves past t = 0. Readouts are built once and only their
+ * text changes: DOM writes every frame would force a layout of the whole page each time Plotly measures it.
  */
 export function onReadoutTick(lab: Lab, update: (frame: Frame) => void): void {
   let dirty = false;
   let last = 0;
+  /** A frame past t = 0 of this run has been shown (until then the run's start is shown as it comes). */
+  let shownMoving = false;
   lab.on('frame', () => (dirty = true));
+  lab.on('restart', () => (shownMoving = false));
   lab.on('tick', (now) => {
     const latest = lab.latest;
     if (!dirty || !latest) return;
-    if (now - last <= READOUT_INTERVAL_MS && latest.status === 'running' && lab.playing) return;
+    const firstMove = !shownMoving && latest.t > 0;
+    if (!firstMove && now - last <= READOUT_INTERVAL_MS && latest.status === 'running' && lab.playing) return;
+    shownMoving ||= latest.t > 0;
     last = now;
     dirty = false;
     update(latest);
