@@ -82,7 +82,7 @@ class Cancelled extends Error {}
  * the copied command prints), the command line, a PNG of the canvas, PNG and SVG of each plot,
  * the link and its QR code. A run changed by painting says that its link does not reproduce it.
  */
-export function exportPanel(lab: Lab): HTMLElement {
+export function exportPanel(lab: Lab, drawPlotNow: (id: string) => Promise<void>): HTMLElement {
   const { model } = lab;
   const worker = new ExportWorker();
   lab.own(() => worker.stop(new Error('the page was closed')));
@@ -265,6 +265,8 @@ export function exportPanel(lab: Lab): HTMLElement {
     if (!element) return say(text.imageFailed(text.choosePlot));
     const file = `${model.id}-${element.dataset.testid!.slice('plot-'.length)}-t${time()}.${format}`;
     try {
+      // A plot off the screen may be a few seconds behind the run: the image is of the run now.
+      await drawPlotNow(element.dataset.testid!.slice('plot-'.length));
       download(await plotImage(element, format), file);
       say(text.saved(file));
     } catch (error) {

@@ -92,7 +92,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   const share = h('a', { class: 'share', href: '#', 'data-testid': 'share', text: strings.shareLink });
   // The page's own buttons (share, export, present, fullscreen, theme), each part adding its own.
   const actions = h('div', { class: 'page-actions', role: 'toolbar', 'aria-label': strings.page.toolbar }, share);
-  actions.append(exportPanel(lab));
+  actions.append(exportPanel(lab, plots.drawNow));
   actions.append(copyEmbedButton(lab));
   const own = (teardown: () => void) => lab.own(teardown);
   // A new theme or mode: the plots and the canvas redraw in it.

@@ -188,6 +188,10 @@ export interface PlotData<P = ParamValues> {
   readonly params: P;
 }
 
+/** A plot this near the screen counts as on it: it is up to date as it scrolls in. */
+const ON_SCREEN_MARGIN_PX = 150;
+/** A plot off the screen is redrawn at most this often, so that it is never far behind when it comes back. */
+const OFF_SCREEN_INTERVAL_MS = 2000;
 /** Poincaré maps and other event scatters keep this many points; older ones are dropped first. */
 const MAX_EVENT_POINTS = 30000;
 /** Room around an event scatter's points, as a fraction of their span (Plotly's own padding for markers). */
@@ -243,6 +247,20 @@ export class PlotPanel {
   private plotly: PlotlyModule | null = null;
   private drawing = false;
   private next = 0;
+  /** Plots on or near the screen. One scrolled away is redrawn only now and then (see `due`). */
+  private readonly onScreen = new Set<string>();
+  private readonly visibility = new IntersectionObserver(
+    (changes) => {
+      for (const { target, isIntersecting } of changes) {
+        const id = (target as HTMLElement).dataset.plotId!;
+        if (isIntersecting) this.onScreen.add(id);
+        else this.onScreen.delete(id);
+      }
+    },
+    { rootMargin: `${ON_SCREEN_MARGIN_PX}px` },
+  );
+  /** When each plot was last drawn (performance.now()). */
+  private readonly drawnAt = new Map<string, number>();
   /** The width each plot was laid out for: its title and legend wrap to it, so a new width redraws it. */
   private readonly laidOutWidths = new Map<string, number>();
   private readonly widths = new ResizeObserver((resized) => {
@@ -263,12 +281,14 @@ export class PlotPanel {
       const element = document.createElement('div');
       element.className = 'plot-area';
       element.dataset.testid = `plot-${spec.id}`;
+      element.dataset.plotId = spec.id;
       element.setAttribute('role', 'img');
       element.setAttribute('aria-label', spec.title);
       figure.append(element);
       container.append(figure);
       this.elements.set(spec.id, element);
       this.widths.observe(element);
+      this.visibility.observe(element);
       if (spec.kind === 'events') {
         const store = new PointStore(MAX_EVENT_POINTS, (values) =>
           axisRange([values], { pad: POINT_PAD, relativeSpan: POINT_RELATIVE_SPAN }),
@@ -312,18 +332,39 @@ export class PlotPanel {
     for (const spec of this.specs) this.stale.add(spec.id);
   }
 
-  get pending(): boolean {
-    return this.stale.size > 0;
+  /**
+   * Whether a stale plot is due for its redraw: at once on the screen (and for its first drawing),
+   * every few seconds off it. A redraw is the page's heaviest task (about 20 ms on a 2-core laptop,
+   * a dropped frame each), and most of a phone's plots, and a laptop's lower ones, are out of sight.
+   */
+  private due(id: string, now: number): boolean {
+    if (!this.stale.has(id)) return false;
+    const drawn = this.drawnAt.get(id);
+    return drawn === undefined || this.onScreen.has(id) || now - drawn >= OFF_SCREEN_INTERVAL_MS;
   }
 
-  /** Redraws the next stale plot, if Plotly has loaded and no redraw is running. */
+  /** A stale plot is due for its redraw. */
+  get pending(): boolean {
+    const now = performance.now();
+    return this.specs.some((spec) => this.due(spec.id, now));
+  }
+
+  /** Redraws the next plot that is due, if Plotly has loaded and no redraw is running. */
   async drawNext(data: PlotData): Promise<void> {
-    if (!this.plotly || this.drawing || this.stale.size === 0) return;
-    let spec = this.specs[this.next % this.specs.length]!;
-    for (let i = 0; i < this.specs.length && !this.stale.has(spec.id); i++)
-      spec = this.specs[++this.next % this.specs.length]!;
-    this.next++;
-    this.stale.delete(spec.id);
+    const now = performance.now();
+    if (!this.plotly || this.drawing) return;
+    for (let i = 0; i < this.specs.length; i++) {
+      const spec = this.specs[this.next++ % this.specs.length]!;
+      if (this.due(spec.id, now)) return this.drawNow(spec.id, data);
+    }
+  }
+
+  /** Redraws the plot `id` now, whether or not it is due: an image of it must show the run as it is. */
+  async drawNow(id: string, data: PlotData): Promise<void> {
+    const spec = this.specs.find((candidate) => candidate.id === id);
+    if (!spec || !this.plotly) return;
+    this.stale.delete(id);
+    this.drawnAt.set(id, performance.now());
     this.drawing = true;
     try {
       await this.draw(spec, data);
@@ -335,6 +376,7 @@ export class PlotPanel {
   /** Frees every plot's Plotly state; nothing is drawn after this. */
   dispose(): void {
     this.widths.disconnect();
+    this.visibility.disconnect();
     this.stale.clear();
     for (const element of this.elements.values()) this.plotly?.purge(element);
     this.plotly = null;

@@ -11,6 +11,8 @@ export interface PlotsPanel {
   readonly element: HTMLElement;
   /** Resolves once Plotly has loaded: from then on the plots are drawn, the stale ones first; rejects if it cannot load. */
   readonly ready: Promise<void>;
+  /** Redraws the plot `id` with the run as it is now (before an image of it is made). */
+  readonly drawNow: (id: string) => Promise<void>;
 }
 
 /** The grid of plots, redrawn one at a time in idle tasks whenever the run, the parameters or a view's state changed. */
@@ -58,5 +60,5 @@ export function plotsPanel(lab: Lab, specs: readonly PlotSpec[]): PlotsPanel {
       void plots.drawNext(data());
     });
   });
-  return { element, ready };
+  return { element, ready, drawNow: (id) => plots.drawNow(id, data()) };
 }
