@@ -89,6 +89,15 @@ test('keyboard: space plays and pauses, the right arrow steps, r resets', async 
   await page.keyboard.press(' ');
   await expect(play).toHaveAttribute('aria-pressed', 'false');
   await expect(page).toHaveURL(/play=0/);
+  // A frame asked for before the pause may still arrive (behind Plotly's loading, say): the time
+  // settles on it, and then stays.
+  await expect
+    .poll(async () => {
+      const before = await simTime(page);
+      await page.waitForTimeout(150);
+      return (await simTime(page)) - before;
+    })
+    .toBe(0);
   const paused = await simTime(page);
   await page.waitForTimeout(300);
   expect(await simTime(page)).toBe(paused);

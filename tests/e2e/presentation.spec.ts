@@ -152,7 +152,13 @@ test('the fullscreen button shows the stage and plots on the whole screen, and i
   await expect.poll(() => page.evaluate(() => document.fullscreenElement)).toBeNull();
   await expect(button).toHaveAttribute('aria-pressed', 'false');
 
-  // An iframe whose page forbids fullscreen: the button is not offered.
+  // An iframe whose page forbids fullscreen: the button is not offered. The lab's page goes first
+  // (setContent writes over the live document, and its code would go on running in the new one),
+  // for a blank page of the same origin, which may frame the lab (about:blank may not reach it).
+  await page.route('**/blank.html', (route) =>
+    route.fulfill({ contentType: 'text/html', body: '<!doctype html><title>deck</title>' }),
+  );
+  await page.goto('./blank.html');
   await page.setContent(
     `<iframe allow="fullscreen 'none'" src="${new URL('./?model=pendulum', baseURL).href}" width="900" height="600"></iframe>`,
   );
