@@ -188,6 +188,15 @@ export interface PlotData<P = ParamValues> {
   readonly params: P;
 }
 
+/**
+ * Whether a linear axis over `range` labels its ticks with exponents: below 1e-3 and from 1e5 up,
+ * Plotly writes them with a shared multiple of three ("−0.4e−12"), wider than the usual labels.
+ */
+function exponentTicks(spec: PlotSpec, [from, to]: readonly [number, number]): boolean {
+  const magnitude = Math.max(Math.abs(from), Math.abs(to));
+  return !logY(spec) && magnitude > 0 && (magnitude < 1e-3 || magnitude >= 1e5);
+}
+
 /** A plot this near the screen counts as on it: it is up to date as it scrolls in. */
 const ON_SCREEN_MARGIN_PX = 150;
 /** A plot off the screen is redrawn at most this often, so that it is never far behind when it comes back. */
@@ -630,6 +639,8 @@ const LEGEND_SAMPLE = 40;
 const LEGEND_ITEM_GAP = 5;
 /** Margins that hold the axis titles and tick labels, before the theme's `textScale`. */
 const MARGIN = { l: 78, r: 16, b: 56 };
+/** The left margin's extra room for exponent tick labels ("−0.4e−12" against "−2.5"), at the tick size. */
+const EXPONENT_LABEL_ROOM = 18;
 /** Measured widths are rounded up by this share: fonts differ a little between a canvas and SVG text. */
 const MEASURE_SLACK = 1.08;
 
@@ -705,7 +716,9 @@ function layout(
   const axisFont = { size: Math.round(AXIS_TITLE_SIZE * scale) };
   const titleSize = Math.round(TITLE_SIZE * scale);
   const legendSize = Math.round(LEGEND_SIZE * scale);
-  const margin = { l: Math.round(MARGIN.l * scale), r: MARGIN.r, b: Math.round(MARGIN.b * scale) };
+  // Exponent tick labels are wider: without the room they ran into the axis title (the drift plots).
+  const left = MARGIN.l + (exponentTicks(spec, ranges.y) ? EXPONENT_LABEL_ROOM : 0);
+  const margin = { l: Math.round(left * scale), r: MARGIN.r, b: Math.round(MARGIN.b * scale) };
   const xTitle =
     spec.kind === 'series' || spec.kind === 'drift' || spec.kind === 'difference' ? strings.plots.time : spec.xLabel;
   const yTitle =

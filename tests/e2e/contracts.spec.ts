@@ -56,7 +56,7 @@ async function zoomWindow(cdp: CDPSession, width: number, zoom: number): Promise
  */
 for (const entry of entries) {
   const { model } = entry;
-  test(`contract: the ${model.id} page at 1280 px opens, runs, draws every plot with clear titles and legends, and axe finds nothing`, async ({
+  test(`contract: the ${model.id} page at 1280 px opens, runs, draws every plot with clear titles and legends, and axe finds nothing; at 1920 px its plot text stays clear`, async ({
     page,
   }) => {
     test.setTimeout(120_000);
@@ -68,6 +68,9 @@ for (const entry of entries) {
     await expect.poll(() => simTime(page), { timeout: 20_000 }).toBeGreaterThan(start);
     await plotsDrawnAndClear(page, plots);
     expect(await axeViolations(page)).toEqual([]);
+    // A projector's 1920 px: the plots are laid out again for their new widths, their text still clear.
+    await page.setViewportSize({ width: 1920, height: heightFor(1920) });
+    await expect.poll(() => page.evaluate(plotTextProblems), { timeout: 10_000 }).toEqual([]);
   });
 
   test(`contract: the ${model.id} page on a phone puts the stage first, then the transport, the controls and the plots, whose text stays clear; from 320 to 3840 px wide, at 100 % and 200 % zoom, it never scrolls sideways`, async ({

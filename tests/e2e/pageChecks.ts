@@ -24,7 +24,7 @@ export async function axeViolations(page: Page): Promise<string[]> {
 
 /**
  * Where each plot's text went wrong: a legend over the title or over the data, a title outside its
- * figure. Runs in the page.
+ * figure, a tick label over its axis title. Runs in the page.
  */
 export function plotTextProblems(): string[] {
   interface Box {
@@ -52,6 +52,15 @@ export function plotTextProblems(): string[] {
     // A legend above the data area must end before it; one the view placed inside is its own choice.
     if (legend && data && legend.width > 0 && legend.top < data.top && legend.bottom > data.top + 1)
       problems.push(`${id}: the legend above the plot runs into its data area`);
+    // Tick labels wider than the margin run into the axis title beside them (−0.4e−12 over "relative drift").
+    for (const axis of ['x', 'y'] as const) {
+      const axisTitle = figure.querySelector(`.${axis}title`)?.getBoundingClientRect();
+      if (!axisTitle || axisTitle.width === 0) continue;
+      const covered = [...figure.querySelectorAll(`.${axis}tick text`)].find((tick) =>
+        overlap(tick.getBoundingClientRect(), axisTitle),
+      );
+      if (covered) problems.push(`${id}: the ${axis} tick label "${covered.textContent}" covers the axis title`);
+    }
     return problems;
   });
 }
