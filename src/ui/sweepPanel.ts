@@ -317,6 +317,8 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
       const missing = result ? withoutValue(result) : [];
       return {
         xaxis: { range: [from, to! + (to! - from!) * 0.03] },
+        // Before a sweep the plot holds only its hint: no value axis (its span round a placeholder was round-off).
+        ...(result ? {} : { yaxis: { range: [0, 1], showticklabels: false } }),
         shapes: missing.map(([value]) => ({
           type: 'line',
           xref: 'x',
