@@ -2,6 +2,7 @@ import 'katex/dist/katex.min.css';
 import './ui/style.css';
 import { findEntry, findModel } from './models/registry';
 import { parseQuery } from './store/urlState';
+import { h } from './ui/dom';
 import { mountGallery } from './ui/gallery';
 import { mountModelPage } from './ui/modelPage';
 import { registerOffline } from './ui/offline';
@@ -29,10 +30,7 @@ if (state && entry) {
     (page) => page.plotsLoaded,
     (error: unknown) => {
       const reason = error instanceof Error ? error.message : String(error);
-      const message = document.createElement('p');
-      message.setAttribute('role', 'alert');
-      message.textContent = strings.pageUnavailable(entry.model.title, reason);
-      root.replaceChildren(message);
+      root.replaceChildren(h('p', { role: 'alert', text: strings.pageUnavailable(entry.model.title, reason) }));
     },
   );
 } else {

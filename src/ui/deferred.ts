@@ -21,14 +21,13 @@ export function afterRunShown(lab: Lab, work: () => void): void {
   let firstTick: number | null = null;
   /** Animation frames drawn since the run's first frame arrived, or null before it did. */
   let framesShown: number | null = null;
-  let done = false;
-  lab.on('frame', () => (framesShown ??= 0));
-  lab.on('tick', (now) => {
-    if (done) return;
+  const stopFrames = lab.on('frame', () => (framesShown ??= 0));
+  const stopTicks = lab.on('tick', (now) => {
     firstTick ??= now;
     if (framesShown !== null) framesShown++;
     if ((framesShown ?? 0) < FRAMES_FIRST && now - firstTick < AT_LATEST_MS) return;
-    done = true;
+    stopFrames();
+    stopTicks();
     whenIdle(work);
   });
 }

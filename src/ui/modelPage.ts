@@ -9,7 +9,7 @@ import { explainPanel } from './explainPanel';
 import { exportPanel } from './exportPanel';
 import { bindKeys } from './keys';
 import { Lab } from './lab';
-import type { ViewContext } from './modelView';
+import type { ViewContext, ViewFactory } from './modelView';
 import { closedFormPlots } from './plots';
 import { plotsPanel } from './plotsPanel';
 import { readoutsPanel } from './readouts';
@@ -57,7 +57,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     ...(options.show !== null ? { show: options.show } : {}),
     ...presentation.linkKeys,
   });
-  let createView: Awaited<ReturnType<typeof entry.loadView>>;
+  let createView: ViewFactory;
   try {
     createView = await entry.loadView();
   } catch (error) {

@@ -4,12 +4,16 @@ import { whenIdle } from './deferred';
 import { h } from './dom';
 import { strings } from './strings';
 
+/** The precache waits this long after the page settled: its first plot redraws, the gallery's thumbnails. */
+const AFTER_SETTLED_MS = 2000;
+
 /**
  * Registers the service worker that keeps the lab working with no network (vite.config.ts: it
- * precaches every file of the page), a while after `settled` resolves, when the browser is idle. The
- * page says when it has settled (a model page once Plotly has loaded, the gallery at its load event), because fetching and storing the 4 MB
- * precache competes with the page's own start: registered at the load event, it held back a model
- * page opened from the gallery by a quarter of a second.
+ * precaches every file of the page), a while after `settled` resolves, when the browser is idle.
+ * The page says when it has settled (a model page once Plotly has loaded, the gallery at its load
+ * event), because fetching and storing the 4 MB precache competes with the page's own start:
+ * registered at the load event, it held back a model page opened from the gallery by a quarter of
+ * a second.
  *
  * A new version, once deployed, installs in the background and waits: code is never swapped under a
  * running lecture. A page then says so in one polite line, with a button that reloads into it (the
@@ -17,9 +21,6 @@ import { strings } from './strings';
  * been closed. An embed (a slide) shows no line and never reloads: the deck is not interrupted, and
  * takes the new version the next time it is opened.
  */
-/** The precache waits this long after the page settled: its first plot redraws, the gallery's thumbnails. */
-const AFTER_SETTLED_MS = 2000;
-
 export function registerOffline(embed: boolean, settled: Promise<unknown>): void {
   // Without it (a plain-http host other than localhost, a browser that has none) the lab runs as before, only not offline.
   if (!('serviceWorker' in navigator)) return;

@@ -254,7 +254,8 @@ export class PlotPanel {
   private readonly stale = new Set<string>();
   private readonly drawnRevisions = new Map<string, unknown>();
   private plotly: PlotlyModule | null = null;
-  private drawing = false;
+  /** Redraws in progress (an image export's may run beside the round's). */
+  private drawing = 0;
   private next = 0;
   /** Plots on or near the screen. One scrolled away is redrawn only now and then (see `due`). */
   private readonly onScreen = new Set<string>();
@@ -360,8 +361,8 @@ export class PlotPanel {
 
   /** Redraws the next plot that is due, if Plotly has loaded and no redraw is running. */
   async drawNext(data: PlotData): Promise<void> {
+    if (!this.plotly || this.drawing > 0) return;
     const now = performance.now();
-    if (!this.plotly || this.drawing) return;
     for (let i = 0; i < this.specs.length; i++) {
       const spec = this.specs[this.next++ % this.specs.length]!;
       if (this.due(spec.id, now)) return this.drawNow(spec.id, data);
@@ -374,11 +375,11 @@ export class PlotPanel {
     if (!spec || !this.plotly) return;
     this.stale.delete(id);
     this.drawnAt.set(id, performance.now());
-    this.drawing = true;
+    this.drawing++;
     try {
       await this.draw(spec, data);
     } finally {
-      this.drawing = false;
+      this.drawing--;
     }
   }
 

@@ -3,7 +3,7 @@ import { entries } from '../../src/models/registry';
 import type { PlotSpec } from '../../src/ui/plots';
 import { plotSpecsOf } from '../contracts/plotSpecs';
 import { expect, simTime, test } from './fixtures';
-import { axeViolations, brokenReadouts, heightFor, pageBuilt, plotTextProblems } from './pageChecks';
+import { axeViolations, brokenReadouts, heightFor, pageBuilt, plotTextProblems, twoFrames } from './pageChecks';
 
 /** Plotly keeps the traces on its element, and an event scatter's canvas counts its points. */
 const pointsOf = (page: Page, plot: PlotSpec) =>
@@ -95,9 +95,7 @@ for (const entry of entries) {
     for (const zoom of ZOOMS)
       for (const width of WIDTHS) {
         await zoomWindow(cdp, width, zoom);
-        await page.evaluate(
-          () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))),
-        );
+        await twoFrames(page);
         expect(await overflow(page), `overflow at a ${width} px window, ${zoom * 100} % zoom`).toBeLessThanOrEqual(0);
       }
   });

@@ -12,6 +12,11 @@ export async function pageBuilt(page: Page): Promise<void> {
   await waitForTime(page, 0);
 }
 
+/** Resolves after the page's next two animation frames: a change made now has been laid out and drawn. */
+export function twoFrames(page: Page): Promise<unknown> {
+  return page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+}
+
 /** Each axe-core violation as one line a reader can act on: the rule, what it says, and where. */
 export async function axeViolations(page: Page): Promise<string[]> {
   // Legacy mode runs axe in the page itself, where the default opens a blank page of its own per

@@ -2,7 +2,7 @@ import type { Page } from '@playwright/test';
 import { entries } from '../../src/models/registry';
 import { PRESENT_STROKE_SCALE } from '../../src/ui/theme';
 import { expect, test, waitForTime } from './fixtures';
-import { brokenReadouts } from './pageChecks';
+import { brokenReadouts, twoFrames } from './pageChecks';
 
 /** The colour of the stage canvas's corner pixel (where every view fills its background), as [r, g, b]. */
 const stageCorner = (page: Page) =>
@@ -92,7 +92,7 @@ test('in presentation mode every model draws its stage with strokes as much thic
   /** The widest line of the next drawing: a paused page draws once after a change, wholly by the next two frames. */
   const widestDrawn = async () => {
     await expect.poll(drawn).toBeGreaterThan(0);
-    await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+    await twoFrames(page);
     return page.evaluate(() => Math.max(...(window as unknown as { lineWidths: number[] }).lineWidths.splice(0)));
   };
   for (const { model } of entries) {
