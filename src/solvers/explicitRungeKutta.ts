@@ -1,4 +1,5 @@
 import { pow } from '../core/libm';
+import { firstStep, stepFloor } from './stepSize';
 import type { Stepper } from './stepper';
 import { type ExtraStages, type Tableau, extraStagesOf } from './tableau';
 
@@ -410,45 +411,23 @@ export class ExplicitRungeKutta implements Stepper {
   }
 
   private initialStep(): number {
-    const { n, y, options } = this;
-    const f0 = this.k[0]!;
-    const scratch = this.k[1]!;
-    const derivative = this.k[2]!;
-    let d0 = 0;
-    let d1 = 0;
-    for (let i = 0; i < n; i++) {
-      const scale = options.atol + Math.abs(y[i]!) * options.rtol;
-      const scaledY = y[i]! / scale;
-      const scaledF = f0[i]! / scale;
-      d0 += scaledY * scaledY;
-      d1 += scaledF * scaledF;
-    }
-    d0 = Math.sqrt(d0 / n);
-    d1 = Math.sqrt(d1 / n);
-    const h0 = d0 < 1e-5 || d1 < 1e-5 ? 1e-6 : (0.01 * d0) / d1;
-    for (let i = 0; i < n; i++) scratch[i] = y[i]! + h0 * f0[i]!;
-    this.derivative(this.t + h0, scratch, derivative);
+    const { options } = this;
+    const h = firstStep({
+      derivative: this.derivative,
+      n: this.n,
+      t: this.t,
+      y: this.y,
+      f0: this.k[0]!,
+      scratch: this.k[1]!,
+      slope: this.k[2]!,
+      rtol: options.rtol,
+      atol: options.atol,
+      errorOrder: this.tableau.error!.errorOrder,
+      ...(options.maxStep !== undefined ? { maxStep: options.maxStep } : {}),
+    });
     this.evaluations++;
-    let d2 = 0;
-    for (let i = 0; i < n; i++) {
-      const scale = options.atol + Math.abs(y[i]!) * options.rtol;
-      const scaledChange = (derivative[i]! - f0[i]!) / scale;
-      d2 += scaledChange * scaledChange;
-    }
-    d2 = Math.sqrt(d2 / n) / h0;
-    const order = this.tableau.error!.errorOrder;
-    const largest = Math.max(d1, d2);
-    const h1 = largest <= 1e-15 ? Math.max(1e-6, h0 * 1e-3) : pow(0.01 / largest, 1 / (order + 1));
-    // The guess 0.01·|y|/|f| is tiny for a state far below the tolerance with a slope far above it:
-    // at least a thousand times the floor, which the error test then shrinks from if it must.
-    const h = Math.max(Math.min(100 * h0, h1), 1000 * stepFloor(this.t));
-    return options.maxStep !== undefined ? Math.min(h, options.maxStep) : h;
+    return h;
   }
-}
-
-/** The smallest step taken at time t: below it t + h barely differs from t, and the run has failed. */
-function stepFloor(t: number): number {
-  return 16 * Number.EPSILON * Math.max(1, Math.abs(t));
 }
 
 /**

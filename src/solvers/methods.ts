@@ -3,6 +3,8 @@ import { dop853 } from './dop853';
 import { dormandPrince54 } from './dormandPrince54';
 import { ExplicitRungeKutta } from './explicitRungeKutta';
 import { rk4 } from './rk4';
+import { rodas5p } from './rodas5p';
+import { Rosenbrock, type RosenbrockTableau } from './rosenbrock';
 import type { StepperFactory } from './stepper';
 import type { Tableau } from './tableau';
 import { vern7 } from './vern7';
@@ -51,14 +53,34 @@ function explicitRungeKutta<const Name extends string>(
   };
 }
 
-/** Every integration method, in the order they are offered. Registering a method is one line here. */
-export const methodTable = [
+/** A Rosenbrock method: linearly implicit, for stiff systems, with the problem's Jacobian or finite differences. */
+function rosenbrock<const Name extends string>(name: Name, tableau: RosenbrockTableau): MethodEntry<Name> {
+  return {
+    name,
+    label: tableau.title,
+    stepControl: 'adaptive',
+    formulation: 'implicit',
+    settings: adaptiveSettings,
+    create: (problem, settings) =>
+      new Rosenbrock(tableau, problem, {
+        rtol: settings.rtol,
+        atol: settings.atol,
+        ...(problem.maxStep !== undefined ? { maxStep: problem.maxStep } : {}),
+      }),
+  };
+}
+
+/** The explicit Runge–Kutta methods, each with its tableau. */
+const explicitMethods = [
   explicitRungeKutta('rk4', rk4),
   explicitRungeKutta('dopri5', dormandPrince54),
   explicitRungeKutta('dop853', dop853),
   explicitRungeKutta('vern7', vern7),
   explicitRungeKutta('vern9', vern9),
 ] as const;
+
+/** Every integration method, in the order they are offered. Registering a method is one line here. */
+export const methodTable = [...explicitMethods, rosenbrock('rodas5p', rodas5p)] as const;
 
 export type MethodName = (typeof methodTable)[number]['name'];
 
@@ -70,8 +92,8 @@ export function findMethod(name: MethodName): MethodEntry<MethodName> {
   return method;
 }
 
-/** The Butcher tableaux of the table's Runge–Kutta methods, by method name (their tests loop over these). */
-export const methods = Object.fromEntries(methodTable.map((method) => [method.name, method.tableau])) as Record<
-  MethodName,
+/** The Butcher tableaux of the explicit Runge–Kutta methods, by method name (their tests loop over these). */
+export const methods = Object.fromEntries(explicitMethods.map((method) => [method.name, method.tableau])) as Record<
+  (typeof explicitMethods)[number]['name'],
   Tableau
 >;

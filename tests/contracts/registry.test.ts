@@ -183,6 +183,31 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
     }
   });
 
+  it.runIf(model.kind === 'ode')(
+    'agrees with itself under the implicit method: rodas5p ends where dop853 does, through the same events',
+    () => {
+      const params = defaultParams(model.params);
+      const tEnd = shortEnd(model);
+      const finish = (method: 'dop853' | 'rodas5p', rtol: number) => {
+        const run = createRun(model, params, {
+          solver: { method, rtol, atol: rtol * 1e-2, dt: 0.01 },
+          every: model.defaults.every,
+          tEnd,
+        });
+        run.advanceTo(tEnd);
+        return { state: run.state.slice(), events: run.drainEvents().map((event) => event.name), status: run.status };
+      };
+      const reference = finish('dop853', 1e-11);
+      const implicit = finish('rodas5p', 1e-8);
+      expect(implicit.status).toBe(reference.status);
+      expect(implicit.events).toEqual(reference.events);
+      const scale = Math.max(1, ...Array.from(reference.state, Math.abs));
+      reference.state.forEach((value, i) =>
+        expect(Math.abs(implicit.state[i]! - value), `state ${i}`).toBeLessThan(1e-5 * scale),
+      );
+    },
+  );
+
   it('runs through npm run simlab: exit code 0 and JSON on stdout', () => {
     const child = spawnSync(
       'npm',

@@ -159,8 +159,12 @@ describe('dense output', () => {
 describe('the method table', () => {
   it('registers each tableau under its own name, adaptive exactly when it has an error estimate', () => {
     for (const method of methodTable) {
-      expect(method.tableau.name).toBe(method.name);
-      expect(method.stepControl).toBe(method.tableau.error ? 'adaptive' : 'fixed');
+      const { tableau } = method as { tableau?: Tableau };
+      if (method.formulation === 'implicit') expect(method.stepControl).toBe('adaptive');
+      else {
+        expect(tableau!.name).toBe(method.name);
+        expect(method.stepControl).toBe(tableau!.error ? 'adaptive' : 'fixed');
+      }
       expect(method.settings).toEqual(method.stepControl === 'adaptive' ? ['rtol', 'atol'] : ['dt']);
     }
     expect(methodNames).toEqual(methodTable.map((method) => method.name));
@@ -186,10 +190,14 @@ describe('the method table', () => {
       }
       expect(stepper.t).toBeCloseTo(2, 14);
       expect(maxError(stepper.y, oscillator.exact(2))).toBeLessThan(method.stepControl === 'fixed' ? 1e-9 : 1e-8);
+      // An implicit method also counts its Jacobians and LU factorisations.
       expect(stepperStats(stepper)).toEqual({
         steps: stepper.steps,
         rejected: stepper.rejected,
         evaluations: stepper.evaluations,
+        ...(method.formulation === 'implicit'
+          ? { jacobians: stepper.jacobians, factorizations: stepper.factorizations }
+          : {}),
       });
     }
   });
