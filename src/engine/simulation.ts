@@ -31,6 +31,9 @@ export interface SimulationOptions {
 
 const NO_STATE = new Float64Array(0);
 
+/** Steps of a stiff run within one sample interval beyond which an explicit method counts as crawling. */
+export const CRAWL_STEPS = 5000;
+
 /** The last column of every ODE run: the size (s) of the solver step whose dense output gave the sample. */
 export const STEP_SIZE_COLUMN = 'h_step';
 
@@ -99,6 +102,10 @@ export class Simulation implements SimulationRun {
   private readonly tEnd: number;
   private readonly critical = new Float64Array(2);
   private sampleIndex = 0;
+  /** The sample interval being filled, and the stepper's step count when it began (`crawlsStiff`). */
+  private crawlSample = -1;
+  private crawlSteps = 0;
+  private readonly method: string;
   private segmentEnd: number;
   private jumpPending = false;
   private readonly jumpState: Float64Array;
@@ -129,6 +136,7 @@ export class Simulation implements SimulationRun {
       ...(system.maxStep !== undefined ? { maxStep: system.maxStep } : {}),
     };
     this.stepper = findMethod(options.solver.method).create(problem, options.solver);
+    this.method = options.solver.method;
     const timeEvents = [...(system.timeEvents ?? [])].sort((a, b) => a.time - b.time);
     // Switches at or before the start set up the initial modes (and state): nothing to record.
     for (const event of timeEvents) if (event.time <= this.t0) event.apply(this.t0, y0, modes);
@@ -240,6 +248,11 @@ export class Simulation implements SimulationRun {
             this.fail(`${this.stepper.failure ?? 'the solver stopped'}: ${stoppedAt(this.t)}`);
           return true;
         }
+        if (this.crawlsStiff()) {
+          this.report(this.stepper.t);
+          if (this.status === 'running') this.fail(`${this.stiffness()}: ${stoppedAt(this.t)}`);
+          return true;
+        }
         this.segmentEnd = this.stepper.t;
         this.stepSize = this.stepper.hLast;
         if (this.events.length > 0) this.detectEvents();
@@ -281,6 +294,26 @@ export class Simulation implements SimulationRun {
     }
     this.segmentEnd = time;
     this.jumpPending = true;
+  }
+
+  /**
+   * Whether an explicit method crawls on a stiff problem: its step is held at its stability limit
+   * (the stepper's stiffness test) and one sample interval has cost more than CRAWL_STEPS steps.
+   * A mildly stiff system (a motor's electrical time constant) passes: its samples stay cheap.
+   */
+  private crawlsStiff(): boolean {
+    if (this.sampleIndex !== this.crawlSample) {
+      this.crawlSample = this.sampleIndex;
+      this.crawlSteps = this.stepper.steps;
+      return false;
+    }
+    return (this.stepper.stiffAt ?? null) !== null && this.stepper.steps - this.crawlSteps > CRAWL_STEPS;
+  }
+
+  /** Why a crawling stiff run stops, with the method to use instead. */
+  private stiffness(): string {
+    const from = Number(this.stepper.stiffAt!.toPrecision(6));
+    return `the problem is stiff for ${this.method}: from t = ${from} s its step has been held at the method's stability limit, and one sample interval (${formatTime(this.every)} s) took more than ${CRAWL_STEPS} steps; use the implicit method rodas5p, or auto`;
   }
 
   /** Events reported since the last call, in time order. */

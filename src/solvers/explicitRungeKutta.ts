@@ -1,5 +1,6 @@
 import { pow } from '../core/libm';
 import { firstStep, stepFloor } from './stepSize';
+import { StiffnessWatch, realStabilityLimit } from './stiffness';
 import type { Stepper } from './stepper';
 import { type ExtraStages, type Tableau, extraStagesOf } from './tableau';
 
@@ -56,6 +57,8 @@ export class ExplicitRungeKutta implements Stepper {
   failure: string | null = null;
   /** Scaled error norm of the last accepted step (0 for fixed-step methods). */
   lastError = 0;
+  /** Where the problem proved stiff for this method, or null (see `watchStiffness`). */
+  stiffAt: number | null = null;
 
   /** All stages in one array (stage s at s·n), so the hot loops index one buffer. */
   private readonly stageData: Float64Array;
@@ -82,6 +85,13 @@ export class ExplicitRungeKutta implements Stepper {
   private readonly errorRow: SparseRow | null;
   private readonly nodes: Float64Array;
   private readonly adaptive: boolean;
+  /**
+   * The last stage evaluated at t + h (node 1), whose argument is kept: with f(t + h, y_new) it
+   * gives the step's h·|λ| for the stiffness test. −1 when the tableau has no such stage.
+   */
+  private readonly stiffStage: number;
+  private readonly stiffArgument: Float64Array;
+  private readonly stiffness: StiffnessWatch;
 
   constructor(
     readonly tableau: Tableau,
@@ -114,6 +124,9 @@ export class ExplicitRungeKutta implements Stepper {
     this.safety = controller.safety;
     this.minFactor = controller.minFactor;
     this.maxFactor = controller.maxFactor;
+    this.stiffStage = tableau.c.lastIndexOf(1, tableau.stages - 1);
+    this.stiffArgument = new Float64Array(this.stiffStage > 0 ? n : 0);
+    this.stiffness = new StiffnessWatch(stabilityLimitOf(tableau));
   }
 
   /** Starts a new integration at (t0, y0), choosing the first step as Hairer et al. do. */
@@ -123,6 +136,8 @@ export class ExplicitRungeKutta implements Stepper {
     this.evaluations = 0;
     this.failure = null;
     this.errorPrevious = 1e-4;
+    this.stiffAt = null;
+    this.stiffness.reset();
     this.restart(t0, y0);
     this.hNext = this.adaptive ? this.initialStep() : this.options.fixedStep;
   }
@@ -287,6 +302,7 @@ export class ExplicitRungeKutta implements Stepper {
     const t = this.t;
     for (let s = 1; s < stages; s++) {
       combine(argument, y, h, rows[s]!, stageData, n);
+      if (s === this.stiffStage) copy(this.stiffArgument, argument, n);
       this.derivative(t + nodes[s]! * h, argument, k[s]!);
     }
     combine(yNew, y, h, this.bRow, stageData, n);
@@ -299,6 +315,7 @@ export class ExplicitRungeKutta implements Stepper {
    * tBound by an ulp, which would leave a step of 1e-18 s to take and fail on (dc-motor, 0.02 s).
    */
   private accept(h: number, tNew: number): void {
+    this.watchStiffness(h);
     this.t = tNew;
     this.hLast = h;
     copy(this.y, this.yNew, this.n);
@@ -306,6 +323,38 @@ export class ExplicitRungeKutta implements Stepper {
     this.denseReady = false;
     this.hermiteReady = false;
     this.firstStageStale = true;
+  }
+
+  /**
+   * The stiffness test on an accepted step: h·|λ| ≈ h ‖f(t+h, y_new) − f(t+h, g)‖ / ‖y_new − g‖,
+   * g the argument of the last stage at t + h (Hairer's estimate for DOPRI5, from any tableau),
+   * trusted only where y_new − g is above round-off. The stepper only tells (`stiffAt`): whether a
+   * stiff run crawls is the engine's to judge, by how many steps a sample costs.
+   */
+  private watchStiffness(h: number): void {
+    const stage = this.stiffStage;
+    if (stage < 0 || this.stiffAt !== null) return;
+    const { n, yNew, stiffArgument } = this;
+    const end = this.k[this.tableau.stages]!;
+    const inner = this.k[stage]!;
+    let slopes = 0;
+    let states = 0;
+    let size = 0;
+    for (let i = 0; i < n; i++) {
+      const df = end[i]! - inner[i]!;
+      const dy = yNew[i]! - stiffArgument[i]!;
+      slopes += df * df;
+      states += dy * dy;
+      size += yNew[i]! * yNew[i]!;
+    }
+    const roundOff = 1e3 * Number.EPSILON;
+    if (!(states > roundOff * roundOff * size) || !(states > 0)) return;
+    if (this.stiffness.observe(h * Math.sqrt(slopes / states))) this.stiffAt = this.t;
+  }
+
+  /** h·|λ| of the last accepted step, as the stiffness test estimated it, and the method's limit. */
+  get stabilityUse(): { readonly hLambda: number; readonly limit: number } {
+    return { hLambda: this.stiffness.hLambda, limit: this.stiffness.limit };
   }
 
   /** Whether y_new and f(t + h, y_new) are finite (the interpolant uses both). */
@@ -428,6 +477,15 @@ export class ExplicitRungeKutta implements Stepper {
     this.evaluations++;
     return h;
   }
+}
+
+const stabilityLimits = new WeakMap<Tableau, number>();
+
+/** The tableau's real stability limit, computed once. */
+function stabilityLimitOf(tableau: Tableau): number {
+  let limit = stabilityLimits.get(tableau);
+  if (limit === undefined) stabilityLimits.set(tableau, (limit = realStabilityLimit(tableau)));
+  return limit;
 }
 
 /**

@@ -39,6 +39,11 @@ export interface Stepper {
   readonly jacobians?: number;
   /** LU factorisations of the iteration matrix, for the methods that make them. */
   readonly factorizations?: number;
+  /**
+   * For an explicit method: where the problem proved stiff for it (the step held at its stability
+   * limit, step after step), else null.
+   */
+  readonly stiffAt?: number | null;
   /** Starts a new integration at (t0, y0): counters to zero, a fresh first step. */
   reset(t0: number, y0: Float64Array): void;
   /** Continues from a new state (after an impact or a switch of the equations), keeping step size and counters. */
