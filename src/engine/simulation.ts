@@ -31,6 +31,9 @@ export interface SimulationOptions {
 
 const NO_STATE = new Float64Array(0);
 
+/** The event `auto` reports where it takes its implicit method. */
+export const STIFF_EVENT = 'stiff';
+
 /** Steps of a stiff run within one sample interval beyond which an explicit method counts as crawling. */
 export const CRAWL_STEPS = 5000;
 
@@ -106,6 +109,7 @@ export class Simulation implements SimulationRun {
   private crawlSample = -1;
   private crawlSteps = 0;
   private readonly method: string;
+  private switchReported = false;
   private segmentEnd: number;
   private jumpPending = false;
   private readonly jumpState: Float64Array;
@@ -253,6 +257,7 @@ export class Simulation implements SimulationRun {
           if (this.status === 'running') this.fail(`${this.stiffness()}: ${stoppedAt(this.t)}`);
           return true;
         }
+        this.reportSwitch();
         this.segmentEnd = this.stepper.t;
         this.stepSize = this.stepper.hLast;
         if (this.events.length > 0) this.detectEvents();
@@ -308,6 +313,21 @@ export class Simulation implements SimulationRun {
       return false;
     }
     return (this.stepper.stiffAt ?? null) !== null && this.stepper.steps - this.crawlSteps > CRAWL_STEPS;
+  }
+
+  /**
+   * `auto`'s switch to its implicit method, once, as the event `stiff` at the switch (the start of
+   * the step just taken, so before any event inside it), with the explicit step's h·|λ| and limit.
+   */
+  private reportSwitch(): void {
+    const switched = this.stepper.switched ?? null;
+    if (switched === null || this.switchReported) return;
+    this.switchReported = true;
+    this.pending.push({
+      name: STIFF_EVENT,
+      t: switched.t,
+      values: { h_lambda: switched.hLambda, limit: switched.limit },
+    });
   }
 
   /** Why a crawling stiff run stops, with the method to use instead. */

@@ -1,4 +1,5 @@
 import type { SolverSettings } from '../core/model';
+import { AutoSwitching } from './autoSwitch';
 import { dop853 } from './dop853';
 import { dormandPrince54 } from './dormandPrince54';
 import { ExplicitRungeKutta } from './explicitRungeKutta';
@@ -19,7 +20,8 @@ export interface MethodEntry<Name extends string = string> {
   readonly label: string;
   /** Fixed: steps of the `dt` setting; adaptive: steps chosen by an error estimate against rtol and atol. */
   readonly stepControl: 'fixed' | 'adaptive';
-  readonly formulation: 'explicit' | 'implicit';
+  /** `switching`: explicit until the problem proves stiff, then implicit (`auto`). */
+  readonly formulation: 'explicit' | 'implicit' | 'switching';
   /** The settings that change what the method computes. */
   readonly settings: readonly SolverSettingName[];
   readonly create: StepperFactory;
@@ -70,6 +72,33 @@ function rosenbrock<const Name extends string>(name: Name, tableau: RosenbrockTa
   };
 }
 
+/**
+ * `auto`: DOPRI5 while the problem is not stiff, then Rodas5P from where DOPRI5's stiffness test
+ * fires (the engine reports the switch as the event `stiff`).
+ */
+function automatic<const Name extends string>(name: Name): MethodEntry<Name> {
+  return {
+    name,
+    label: 'Automatic (DOPRI5, then Rodas5P once stiff)',
+    stepControl: 'adaptive',
+    formulation: 'switching',
+    settings: adaptiveSettings,
+    create: (problem, settings) => {
+      const { rtol, atol } = settings;
+      const maxStep = problem.maxStep !== undefined ? { maxStep: problem.maxStep } : {};
+      return new AutoSwitching(
+        new ExplicitRungeKutta(dormandPrince54, problem.derivative, problem.n, {
+          rtol,
+          atol,
+          fixedStep: 0,
+          ...maxStep,
+        }),
+        () => new Rosenbrock(rodas5p, problem, { rtol, atol, ...maxStep }),
+      );
+    },
+  };
+}
+
 /** The explicit Runge–Kutta methods, each with its tableau. */
 const explicitMethods = [
   explicitRungeKutta('rk4', rk4),
@@ -80,7 +109,7 @@ const explicitMethods = [
 ] as const;
 
 /** Every integration method, in the order they are offered. Registering a method is one line here. */
-export const methodTable = [...explicitMethods, rosenbrock('rodas5p', rodas5p)] as const;
+export const methodTable = [...explicitMethods, rosenbrock('rodas5p', rodas5p), automatic('auto')] as const;
 
 export type MethodName = (typeof methodTable)[number]['name'];
 

@@ -42,8 +42,12 @@ export interface RosenbrockOptions {
 const SAFETY = 0.9;
 const MIN_FACTOR = 0.2;
 const MAX_FACTOR = 6;
-/** The most states a dense Jacobian is made for: 2000² doubles are 32 MB, and an LU of them about a second. */
-const MAX_DENSE_SIZE = 2000;
+/**
+ * The most states the dense Jacobian and LU are made for: at 500, a step's LU is about 4·10⁷
+ * flops (tens of ms) and a finite-difference Jacobian 500 evaluations of f. Stiff systems of the
+ * course (reaction networks, circuits) have a handful of states.
+ */
+const MAX_DENSE_SIZE = 500;
 /** A singular iteration matrix halves the step this many times before the step is given up. */
 const SINGULAR_RETRIES = 8;
 

@@ -1,4 +1,5 @@
 import type { SolverSettings } from '../core/model';
+import type { MethodSwitch } from './autoSwitch';
 
 /** f(t, y) written into dydt; must not allocate. */
 export type Derivative = (t: number, y: Float64Array, dydt: Float64Array) => void;
@@ -44,6 +45,8 @@ export interface Stepper {
    * limit, step after step), else null.
    */
   readonly stiffAt?: number | null;
+  /** For a method that switches (`auto`): where it took its implicit method, else null. */
+  readonly switched?: MethodSwitch | null;
   /** Starts a new integration at (t0, y0): counters to zero, a fresh first step. */
   reset(t0: number, y0: Float64Array): void;
   /** Continues from a new state (after an impact or a switch of the equations), keeping step size and counters. */

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import type { Model, ParamSpec, ParamValues, SimulationRun, SolverSettings } from '../../src/core/model';
-import { parseParam } from '../../src/core/params';
+import { ParamError, parseParam } from '../../src/core/params';
 import { solverSpecs } from '../../src/core/solverSettings';
 import { createRun } from '../../src/engine/createRun';
 import { formatTime } from '../../src/engine/finite';
@@ -136,7 +136,15 @@ export function exercise(model: Model, draw: Draw): string[] {
     if (typeof warning !== 'string' || warning === '') problems.push(`empty warning`);
   nonFiniteIn(model.analysis?.(params) ?? {}, 'analysis', problems);
 
-  const run: SimulationRun = createRun(model, params, { solver, every: window.every, tEnd: window.tEnd });
+  let run: SimulationRun;
+  try {
+    run = createRun(model, params, { solver, every: window.every, tEnd: window.tEnd });
+  } catch (error) {
+    // A method that cannot take the system (rodas5p's dense Jacobian for 100,000 oscillators) is
+    // refused by name, as a bad value is: the command line exits 2 with it, the page shows it.
+    if (error instanceof ParamError && error.param === 'method') return problems;
+    throw error;
+  }
   const companions = (model.companions ?? []).map((spec) => ({
     name: spec.name,
     run: spec.create(params),

@@ -167,7 +167,7 @@ describe('Rodas5P', () => {
 
   it('refuses, naming the size and the way out, a system too large for a dense Jacobian', () => {
     expect(() => stepper({ n: 5000, derivative: () => undefined }, { rtol: 1e-6, atol: 1e-9 })).toThrow(
-      "method=rodas5p is not allowed: method must be an explicit method for 5000 states: rodas5p's dense Jacobian allows at most 2000",
+      "method=rodas5p is not allowed: method must be an explicit method for 5000 states: rodas5p's dense Jacobian allows at most 500",
     );
   });
 });

@@ -160,7 +160,7 @@ describe('the method table', () => {
   it('registers each tableau under its own name, adaptive exactly when it has an error estimate', () => {
     for (const method of methodTable) {
       const { tableau } = method as { tableau?: Tableau };
-      if (method.formulation === 'implicit') expect(method.stepControl).toBe('adaptive');
+      if (method.formulation !== 'explicit') expect(method.stepControl).toBe('adaptive');
       else {
         expect(tableau!.name).toBe(method.name);
         expect(method.stepControl).toBe(tableau!.error ? 'adaptive' : 'fixed');
@@ -195,7 +195,7 @@ describe('the method table', () => {
         steps: stepper.steps,
         rejected: stepper.rejected,
         evaluations: stepper.evaluations,
-        ...(method.formulation === 'implicit'
+        ...(method.formulation !== 'explicit'
           ? { jacobians: stepper.jacobians, factorizations: stepper.factorizations }
           : {}),
       });

@@ -5,7 +5,7 @@ import { STIFF_STEPS, realStabilityLimit } from '../../src/solvers/stiffness';
 import type { Derivative } from '../../src/solvers/stepper';
 import { kepler } from './problems';
 import { createRun } from '../../src/engine/createRun';
-import { CRAWL_STEPS } from '../../src/engine/simulation';
+import { CRAWL_STEPS, STIFF_EVENT } from '../../src/engine/simulation';
 import { oscillatorModel } from '../engine/fixtures';
 
 const robertson: Derivative = (_t, y, dydt) => {
@@ -50,7 +50,7 @@ describe('stiffness', () => {
 });
 
 /** Robertson's kinetics as a model, for the engine's side of stiffness. */
-const robertsonModel = (method: 'dopri5' | 'rodas5p') =>
+const robertsonModel = (method: 'dopri5' | 'rodas5p' | 'auto') =>
   oscillatorModel(() => [], {
     stateNames: ['a', 'b', 'c'],
     observableNames: [],
@@ -87,5 +87,40 @@ describe('a stiff run on the engine', () => {
     expect(run.status).toBe('running');
     expect(run.t).toBe(model.defaults.tEnd);
     expect(run.stats.steps).toBeLessThan(500);
+  });
+
+  it('switches once under auto, reporting the event stiff, and ends where rodas5p does', () => {
+    const run = (method: 'rodas5p' | 'auto') => {
+      const model = robertsonModel(method);
+      const simulation = createRun(model, {}, { solver: null, every: model.defaults.every });
+      simulation.advanceTo(model.defaults.tEnd);
+      return simulation;
+    };
+    const implicit = run('rodas5p');
+    const auto = run('auto');
+    expect(auto.t).toBe(implicit.t);
+    const events = auto.drainEvents();
+    expect(events.map((event) => event.name)).toEqual([STIFF_EVENT]);
+    expect(events[0]!.t).toBeLessThan(1);
+    expect(events[0]!.values.h_lambda).toBeGreaterThan(0.9 * events[0]!.values.limit!);
+    implicit.state.forEach((value, i) =>
+      expect(Math.abs(auto.state[i]! - value)).toBeLessThan(1e-6 * Math.max(value, 1e-4)),
+    );
+    expect(auto.stats.jacobians).toBeGreaterThan(0);
+    expect(auto.stats.steps!).toBeLessThan(implicit.stats.steps! + 20 * STIFF_STEPS);
+  });
+
+  it('never leaves DOPRI5 under auto on a problem that is not stiff: the same steps and the same numbers', () => {
+    const run = (method: 'dopri5' | 'auto') => {
+      const model = oscillatorModel(() => [], { solverDefaults: { method, rtol: 1e-9, atol: 1e-12, dt: 0.01 } });
+      const simulation = createRun(model, { x0: 1 }, { solver: null, every: 0.1, tEnd: 500 });
+      simulation.advanceTo(500);
+      return simulation;
+    };
+    const explicit = run('dopri5');
+    const auto = run('auto');
+    expect(auto.drainEvents()).toEqual([]);
+    expect(Array.from(auto.state)).toEqual(Array.from(explicit.state));
+    expect(auto.stats).toEqual({ ...explicit.stats, jacobians: 0, factorizations: 0 });
   });
 });
