@@ -14,7 +14,9 @@ import { ARENSTORF_PERIOD, arenstorf } from '../tests/solvers/problems';
 import { heatPlateBench } from './heatPlate';
 import { kuramotoBench, kuramotoSweepBench } from './kuramoto';
 import { modelsBench } from './models';
+import { stiffBench } from './stiff';
 import { throughputBench } from './throughput';
+import { costAt } from './workPrecision';
 
 const results: string[] = [];
 function report(line: string): void {
@@ -85,24 +87,22 @@ throughputBench(report);
   const targets = [1e-4, 1e-6, 1e-8, 1e-9, 1e-10, 1e-11];
   report(`  evaluations for error  ${targets.map((target) => target.toExponential(0).padStart(7)).join('')}`);
   for (const [method, points] of curves) {
-    report(
-      `    ${method.padEnd(20)}${targets.map((target) => count(evaluationsAt(points, target)).padStart(7)).join('')}`,
-    );
+    report(`    ${method.padEnd(20)}${targets.map((target) => count(costAt(points, target)).padStart(7)).join('')}`);
   }
   const floor = (points: [number, number][]) => Math.min(...points.map(([error]) => error)).toExponential(1);
   report(`  smallest error reached: ${[...curves].map(([method, points]) => `${method} ${floor(points)}`).join(', ')}`);
   if (scipy) {
     for (const target of [1e-6, 1e-8]) {
-      const ours = evaluationsAt(curves.get('dop853')!, target);
-      const theirs = evaluationsAt(scipy, target);
+      const ours = costAt(curves.get('dop853')!, target);
+      const theirs = costAt(scipy, target);
       report(
         `  DOP853 against scipy's DOP853 at error ${target.toExponential(0)}: ${ours} / ${theirs} evaluations = ${(ours / theirs).toFixed(2)}× (goal ≤ 1)`,
       );
     }
     for (const method of ['vern7', 'vern9']) {
       for (const target of [1e-10, 1e-11]) {
-        const ours = evaluationsAt(curves.get(method)!, target);
-        const theirs = evaluationsAt(scipy, target);
+        const ours = costAt(curves.get(method)!, target);
+        const theirs = costAt(scipy, target);
         const ratio = Number.isNaN(theirs)
           ? `scipy's DOP853 does not reach it (smallest error ${floor(scipy)})`
           : `${(ours / theirs).toFixed(2)}×`;
@@ -134,9 +134,9 @@ throughputBench(report);
       while (s.t < period) s.step(period);
       return [Math.max(...Array.from(s.y, (v, i) => Math.abs(v - start[i]!))), s.evaluations];
     });
-    const ours = evaluationsAt(points, target);
+    const ours = costAt(points, target);
     const scipy = scipyWorkPrecision('arenstorf', scipyMethod, period, Array.from(start), tolerances);
-    const theirs = scipy ? evaluationsAt(scipy, target) : Number.NaN;
+    const theirs = scipy ? costAt(scipy, target) : Number.NaN;
     report(
       `  ${method}: ${ours} evaluations at ${target.toExponential(1)}` +
         (scipy ? `; scipy ${scipyMethod} ${theirs}: ${(ours / theirs).toFixed(2)}×` : ' (scipy not installed)'),
@@ -156,6 +156,7 @@ throughputBench(report);
 }
 
 modelsBench(report);
+stiffBench(report);
 heatPlateBench(report);
 kuramotoBench(report);
 await kuramotoSweepBench(report);
@@ -163,29 +164,6 @@ await kuramotoSweepBench(report);
 /** An evaluation count, or a dash where the curve never reaches the error. */
 function count(evaluations: number): string {
   return Number.isNaN(evaluations) ? '—' : String(evaluations);
-}
-
-/**
- * Evaluations needed for `target` error, read off the work–precision envelope: points ordered by
- * cost, each holding the best error reached at that cost or less (error is not monotonic in the
- * tolerance), interpolated log–log where the envelope passes the target.
- */
-function evaluationsAt(points: [number, number][], target: number): number {
-  const byCost = [...points].sort((a, b) => a[1] - b[1]);
-  let best = Number.POSITIVE_INFINITY;
-  let previous: [number, number] | null = null;
-  for (const [error, evaluations] of byCost) {
-    if (error >= best) continue;
-    if (error <= target) {
-      if (!previous) return evaluations;
-      const [e0, n0] = previous;
-      const fraction = Math.log(target / e0) / Math.log(error / e0);
-      return Math.round(Math.exp(Math.log(n0) + fraction * (Math.log(evaluations) - Math.log(n0))));
-    }
-    best = error;
-    previous = [error, evaluations];
-  }
-  return Number.NaN;
 }
 
 /** scipy's solver on the same problem (error max |Δy| at tEnd against `truth`), when python3 with scipy is here. */
