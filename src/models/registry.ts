@@ -13,6 +13,7 @@ import { powerGrid } from './power-grid/model';
 import { parabolaBall } from './parabola-ball/model';
 import { pendulum } from './pendulum/model';
 import { pulleyChaos } from './pulley-chaos/model';
+import { tank } from './tank/model';
 import { twoCarts } from './two-carts/model';
 
 export interface ModelEntry {
@@ -46,6 +47,7 @@ export const entries: readonly ModelEntry[] = [
   entry(dcMotor, () => import('./dc-motor/view').then((m) => m.createView)),
   entry(kuramoto, () => import('./kuramoto/view').then((m) => m.createView)),
   entry(powerGrid, () => import('./power-grid/view').then((m) => m.createView)),
+  entry(tank, () => import('./tank/view').then((m) => m.createView)),
   entry(heatPlate, () => import('./heat-plate/view').then((m) => m.createView)),
 ];
 
