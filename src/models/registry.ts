@@ -15,6 +15,7 @@ import { pendulum } from './pendulum/model';
 import { pulleyChaos } from './pulley-chaos/model';
 import { tank } from './tank/model';
 import { twoCarts } from './two-carts/model';
+import { viscoelastic } from './viscoelastic/model';
 
 export interface ModelEntry {
   readonly model: Model;
@@ -48,6 +49,7 @@ export const entries: readonly ModelEntry[] = [
   entry(kuramoto, () => import('./kuramoto/view').then((m) => m.createView)),
   entry(powerGrid, () => import('./power-grid/view').then((m) => m.createView)),
   entry(tank, () => import('./tank/view').then((m) => m.createView)),
+  entry(viscoelastic, () => import('./viscoelastic/view').then((m) => m.createView)),
   entry(heatPlate, () => import('./heat-plate/view').then((m) => m.createView)),
 ];
 

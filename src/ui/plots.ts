@@ -23,6 +23,8 @@ export type PlotSpec<P = ParamValues> = PlotExtras<P> &
         readonly yLabel: string;
         readonly window?: number;
         readonly logY?: boolean;
+        /** Time on a log axis (a relaxation over decades): the samples after t = 0. */
+        readonly logT?: boolean;
       }
     /** One column against another (a path or phase plot), the newest `points` samples. */
     | {
@@ -468,7 +470,11 @@ function rangesOf(spec: PlotSpec, plotTraces: object[], overrides: Record<string
   return {
     x: axisRange(
       coordinates('x'),
-      overTime ? { grow: 'up', minSpan: TIME_RESOLUTION } : { pad: spec.kind === 'path' ? LINE_PAD : 0 },
+      logT(spec)
+        ? { log: true }
+        : overTime
+          ? { grow: 'up', minSpan: TIME_RESOLUTION }
+          : { pad: spec.kind === 'path' ? LINE_PAD : 0 },
     ),
     y: axisRange(coordinates('y'), {
       pad: LINE_PAD,
@@ -568,6 +574,10 @@ function traces(spec: Exclude<PlotSpec, { kind: 'events' }>, data: PlotData, the
 }
 
 /** Whether a plot's y axis is logarithmic. */
+function logT(spec: PlotSpec): boolean {
+  return spec.kind === 'series' && spec.logT === true;
+}
+
 function logY(spec: PlotSpec): boolean {
   return (spec.kind === 'series' && spec.logY === true) || spec.kind === 'difference';
 }
@@ -757,7 +767,13 @@ function layout(
     margin: { ...margin, t: top },
     font: { family, size: Math.round(TICK_SIZE * scale), color: theme.ink },
     // Few ticks: each is SVG text to lay out on every redraw, and a projector shows few anyway.
-    xaxis: { title: { text: xTitle, font: axisFont }, zeroline: false, nticks: 7, range: [...ranges.x] },
+    xaxis: {
+      title: { text: xTitle, font: axisFont },
+      zeroline: false,
+      nticks: 7,
+      range: [...ranges.x],
+      ...(logT(spec) ? { type: 'log', dtick: 1, exponentformat: 'power' } : {}),
+    },
     yaxis: {
       title: { text: yTitle, font: axisFont },
       range: [...ranges.y],
