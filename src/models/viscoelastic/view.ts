@@ -115,13 +115,21 @@ export const createView: ViewFactory<ViscoelasticParams, ViscoelasticAnalysis> =
       { kind: 'series', id: 'strain', title: 'Strain ε(t)', columns: ['eps'], labels: ['ε'], yLabel: 'ε' },
       {
         kind: 'series',
-        id: 'log-time',
-        title: 'Relaxation modulus and compliance against log t',
-        columns: ['Erel', 'J'],
-        labels: ['E_rel = σ/ε₀', 'J = ε/σ₀'],
-        yLabel: 'E_rel (Pa), J (1/Pa)',
+        id: 'relaxation-log',
+        title: 'Relaxation modulus against log t',
+        columns: ['Erel'],
+        labels: ['E_rel = σ/ε₀'],
+        yLabel: 'E_rel (Pa)',
         logT: true,
-        logY: true,
+      },
+      {
+        kind: 'series',
+        id: 'compliance-log',
+        title: 'Creep compliance against log t',
+        columns: ['J'],
+        labels: ['J = ε/σ₀'],
+        yLabel: 'J (1/Pa)',
+        logT: true,
       },
       {
         kind: 'path',
@@ -151,10 +159,10 @@ export const createView: ViewFactory<ViscoelasticParams, ViscoelasticAnalysis> =
       return `<h3>Think before you compute</h3>
         <ul>
           <li><b>One time scale.</b> τ = ${f(analysis.tau)} s: the run shows its decades on the log-t plot.</li>
-          <li><b>Closed forms.</b> Maxwell relaxes as σ0 e^{−t/τ} (σ(τ)/σ0 = e⁻¹ = 0.368); Kelvin–Voigt creeps as
-            (σ0/E1)(1 − e^{−t/τ}); the SLS relaxes to E1 + E2 e^{−t/τ}. Each is dashed beside the run.</li>
+          <li><b>Closed forms.</b> Maxwell relaxes as σ₀ e<sup>−t/τ</sup> (σ(τ)/σ₀ = e<sup>−1</sup> = 0.368); Kelvin–Voigt
+            creeps as (σ₀/E₁)(1 − e<sup>−t/τ</sup>); the SLS relaxes to E₁ + E₂ e<sup>−t/τ</sup>. Each is dashed beside the run.</li>
           <li><b>At ω = ${f(p.omega)} rad/s.</b> E′ = ${f(analysis.E_storage)} Pa, E″ = ${f(analysis.E_loss)} Pa,
-            tan δ = ${f(analysis.tan_delta)}: the loop's area is π E″ ε0², the energy lost a cycle.</li>
+            tan δ = ${f(analysis.tan_delta)}: the loop's area is π E″ ε₀², the energy lost a cycle.</li>
         </ul>`;
     },
     describe({ observables, params }) {
