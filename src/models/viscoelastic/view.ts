@@ -4,6 +4,12 @@ import type { Stage } from '../../ui/stage';
 import { canvasFont, canvasLine } from '../../ui/theme';
 import { type ViscoelasticAnalysis, type ViscoelasticParams, relaxationTime } from './model';
 
+/**
+ * Tick labels of three digits: a quantity the test holds constant (J under relaxation, ε in creep's
+ * loop) is drawn flat, and its ticks would otherwise print round-off's ten digits.
+ */
+const THREE_DIGITS = { yaxis: { tickformat: '.3~g' } };
+
 /** Observables by index, in the model's order. */
 const SIGMA = 0;
 const EPS = 1;
@@ -121,6 +127,7 @@ export const createView: ViewFactory<ViscoelasticParams, ViscoelasticAnalysis> =
         labels: ['E_rel = σ/ε₀'],
         yLabel: 'E_rel (Pa)',
         logT: true,
+        layout: () => THREE_DIGITS,
       },
       {
         kind: 'series',
@@ -130,6 +137,7 @@ export const createView: ViewFactory<ViscoelasticParams, ViscoelasticAnalysis> =
         labels: ['J = ε/σ₀'],
         yLabel: 'J (1/Pa)',
         logT: true,
+        layout: () => THREE_DIGITS,
       },
       {
         kind: 'path',
@@ -140,6 +148,7 @@ export const createView: ViewFactory<ViscoelasticParams, ViscoelasticAnalysis> =
         xLabel: 'ε',
         yLabel: 'σ (Pa)',
         points: 1500,
+        layout: () => ({ xaxis: THREE_DIGITS.yaxis, ...THREE_DIGITS }),
       },
     ],
     equations: (p) => [
