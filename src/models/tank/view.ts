@@ -24,7 +24,9 @@ export const createView: ViewFactory<TankParams, TankAnalysis> = ({ theme }) => 
       const h = Math.min(H, Math.max(0, state[tankState.h]!));
       const x = (value: number) => stage.screenX(value);
       const y = (value: number) => stage.screenY(value);
-      const pipe = (d: number) => Math.max(canvasLine(theme, 2), Math.abs(x(d) - x(0)));
+      // A pipe's stroke grows with its diameter, in pixels rather than to scale: a 5 cm outlet is
+      // invisible on a 10 m tank, and the width scales with the theme's strokes (a projector).
+      const pipe = (d: number) => canvasLine(theme, Math.min(12, 3 + 40 * d));
 
       // The ground the jets land on, a quarter of the height below the tank's floor.
       context.strokeStyle = theme.dark;

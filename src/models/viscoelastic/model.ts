@@ -183,6 +183,9 @@ export function viscoelasticAnalysis(p: ViscoelasticParams) {
 }
 export type ViscoelasticAnalysis = ReturnType<typeof viscoelasticAnalysis>;
 
+/** The page's finest sampling interval (s). */
+const MIN_DISPLAY_EVERY = 1e-4;
+
 export const viscoelastic: OdeModel<ViscoelasticParams, ViscoelasticAnalysis> = {
   kind: 'ode',
   id: 'viscoelastic',
@@ -228,8 +231,14 @@ export const viscoelastic: OdeModel<ViscoelasticParams, ViscoelasticAnalysis> = 
   defaults: { tEnd: 10, every: 0.01 },
   // auto: a stiff solid (τ of microseconds against a run of seconds) takes the implicit method by itself.
   solverDefaults: { method: 'auto', rtol: 1e-10, atol: 1e-16, dt: 0.001 },
+  // Fifty samples a relaxation time and twenty a cycle, but never finer than 1e-4 s: a solid with
+  // τ = 1 µs would otherwise send a page at speed 1 close to a million samples a frame.
   displayEvery: (p) =>
-    Math.min(0.01, relaxationTime(p) / 50, p.test === 'dynamic' ? 0.05 / p.omega : Number.POSITIVE_INFINITY),
+    Math.min(
+      0.01,
+      Math.max(relaxationTime(p) / 50, MIN_DISPLAY_EVERY),
+      p.test === 'dynamic' ? Math.max(0.05 / p.omega, MIN_DISPLAY_EVERY / 2) : Number.POSITIVE_INFINITY,
+    ),
   create(p) {
     const { lambda, kappa, mu, stress, strain } = constitution(p);
     const load = loading(p);
