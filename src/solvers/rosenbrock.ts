@@ -80,6 +80,8 @@ export class Rosenbrock implements Stepper {
   private readonly lu: LuFactorization;
   /** Stage increments k_i, stage i at i·n. */
   private readonly stageData: Float64Array;
+  /** Views of stageData, one a stage, made once: a step allocates nothing. */
+  private readonly stages: Float64Array[];
   private readonly argument: Float64Array;
   private readonly stageSlope: Float64Array;
   private readonly yNew: Float64Array;
@@ -119,6 +121,7 @@ export class Rosenbrock implements Stepper {
     this.iteration = new Float64Array(n * n);
     this.lu = new LuFactorization(n);
     this.stageData = new Float64Array(tableau.stages * n);
+    this.stages = Array.from({ length: tableau.stages }, (_, i) => this.stageData.subarray(i * n, (i + 1) * n));
     this.argument = new Float64Array(n);
     this.stageSlope = new Float64Array(n);
     this.yNew = new Float64Array(n);
@@ -311,7 +314,7 @@ export class Rosenbrock implements Stepper {
     const { n, y, stageData, argument, stageSlope, yNew, timeDerivative, fStart, a, C, lu } = this;
     const { c, d, stages } = this.tableau;
     for (let s = 0; s < stages; s++) {
-      const k = stageData.subarray(s * n, (s + 1) * n);
+      const k = this.stages[s]!;
       if (s === 0) stageSlope.set(fStart);
       else {
         argument.set(y);
