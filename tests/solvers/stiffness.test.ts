@@ -67,16 +67,15 @@ const robertsonModel = (method: 'dopri5' | 'rodas5p' | 'auto') =>
   });
 
 describe('a stiff run on the engine', () => {
-  it('stops an explicit method that crawls, within a second, naming stiffness and the implicit method', () => {
+  it('stops an explicit method that crawls, within a few thousand steps, naming stiffness and the implicit method', () => {
     const model = robertsonModel('dopri5');
     const run = createRun(model, {}, { solver: null, every: model.defaults.every });
-    const started = performance.now();
     run.advanceTo(model.defaults.tEnd);
-    expect(performance.now() - started).toBeLessThan(1000);
     expect(run.status).toBe('failed');
     expect(run.message).toMatch(
       /^the problem is stiff for dopri5: from t = .* s its step has been held at the method's stability limit, and one sample interval \(100 s\) took more than 5000 steps; use the implicit method rodas5p, or auto: /,
     );
+    // Stopped within two sample intervals' steps: milliseconds of work (the bench times runs, tests do not).
     expect(run.stats.steps).toBeLessThan(2 * CRAWL_STEPS);
   });
 
