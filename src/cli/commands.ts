@@ -2,14 +2,16 @@ import type { Model, ParamValue, ParamValues, SolverSettings } from '../core/mod
 import { solverSpecs } from '../core/solverSettings';
 import {
   ParamError,
-  applyPreset,
+  assignParams,
   decimalCommaAsPoint,
-  defaultParams,
   findSpec,
+  modelDefaults,
   notationHint,
   parseNumber,
   parseParam,
+  presetParams,
   shortValue,
+  specsFor,
 } from '../core/params';
 import { type RunBudget, TooLongError, runModel } from '../engine/run';
 import { type OutputFormat, type OutputTable, formatOutput, runWarnings, withWarnings } from '../engine/runOutput';
@@ -140,7 +142,7 @@ function describeModel(model: Model) {
     title: model.title,
     chapter: model.chapter,
     summary: model.summary,
-    params: model.params.map((spec) => ({
+    params: specsFor(model, modelDefaults(model)).map((spec) => ({
       name: spec.name,
       label: spec.label,
       unit: spec.unit,
@@ -150,7 +152,7 @@ function describeModel(model: Model) {
       ...(spec.choices ? { choices: spec.choices } : {}),
       default: spec.default,
     })),
-    state: model.stateNamesFor?.(defaultParams(model.params)) ?? model.stateNames,
+    state: model.stateNamesFor?.(modelDefaults(model)) ?? model.stateNames,
     ...(model.compactColumns ? { compactColumns: 'the state is left out of the columns unless --state is given' } : {}),
     observables: model.observableNames,
     events: model.eventNames,
@@ -263,23 +265,23 @@ function modelAndParams(parsed: RunArguments): { model: Model; params: ParamValu
     throw new UsageError(
       `unknown model '${shortValue(parsed.modelId)}': known models are ${models.map((m) => m.id).join(', ')}`,
     );
-  let params: ParamValues = defaultParams(model.params);
+  let params: ParamValues = modelDefaults(model);
   if (parsed.preset !== undefined) {
     const preset = model.presets.find((p) => p.name === parsed.preset);
     if (!preset)
       throw new UsageError(
         `unknown preset '${shortValue(parsed.preset)}' for ${model.id}: use one of ${model.presets.map((p) => p.name).join(', ')}`,
       );
-    params = applyPreset(model.params, preset);
+    params = presetParams(model, preset);
   }
-  for (const [name, raw] of parsed.sets) {
-    const spec = findSpec(model.params, name);
-    if (!spec)
-      throw new UsageError(
-        `unknown parameter '${shortValue(name)}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`,
-      );
-    params[name] = parseParam(spec, raw);
-  }
+  const assigned = assignParams(model, params, parsed.sets);
+  const [problem] = assigned.problems;
+  if (problem?.kind === 'refused') throw problem.error;
+  if (problem)
+    throw new UsageError(
+      `unknown parameter '${shortValue(problem.name)}' for ${model.id}: parameters are ${problem.known.join(', ')}`,
+    );
+  params = assigned.params;
   const conflict = model.checkParams?.(params);
   if (conflict) throw new UsageError(conflict);
   return { model, params };
@@ -522,10 +524,11 @@ async function sweep(
   const match = /^([^=]+)=([^:]+):([^:]+):([^:]+)$/.exec(vary);
   if (!match) throw new UsageError(`--vary=${shortValue(vary)} is not allowed: --vary takes name=from:to:count`);
   const [, name, rawFrom, rawTo, rawCount] = match as unknown as [string, string, string, string, string];
-  const spec = findSpec(model.params, name);
+  const specs = specsFor(model, params);
+  const spec = findSpec(specs, name);
   if (!spec)
     throw new UsageError(
-      `unknown parameter '${shortValue(name)}' for ${model.id}: parameters are ${model.params.map((p) => p.name).join(', ')}`,
+      `unknown parameter '${shortValue(name)}' for ${model.id}: parameters are ${specs.map((p) => p.name).join(', ')}`,
     );
   if (spec.kind !== 'number' && spec.kind !== 'integer')
     throw new UsageError(`--vary ${name}: only numeric parameters can be swept, and ${name} is a ${spec.kind}`);

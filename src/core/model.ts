@@ -43,6 +43,11 @@ export interface ParamSpec {
    * A function-typed property: a spec is plain data, copied and taken apart, so it must not use `this`.
    */
   readonly relevantWhen?: (params: ParamValues) => boolean;
+  /**
+   * For text: what is wrong with the text (a reaction list's line and column, what was expected),
+   * or null when it reads. Text is parsed, never executed; parseParam refuses what this refuses.
+   */
+  readonly check?: (text: string) => string | null;
 }
 
 export type ParamGroup = 'physical' | 'initial' | 'numerics' | 'boundary';
@@ -203,6 +208,12 @@ export interface ModelInfo<P = ParamValues, A extends object = Analysis> {
   readonly tryThis?: string;
   /** From `defineParams(...).specs`: the one list that validation, URL, command line and controls read. */
   readonly params: readonly ParamSpec[];
+  /**
+   * Every parameter for these values, `params` first, where some exist only for some values of the
+   * others (an initial concentration for each species of a typed network). Read through
+   * `specsFor`, by the link, the command line, the deck's messages and the controls alike.
+   */
+  paramsFor?(params: P): readonly ParamSpec[];
   readonly presets: readonly Preset<P>[];
   /** The state's names; when its size depends on the parameters, `stateNamesFor` gives them instead. */
   readonly stateNames: readonly string[];

@@ -1,13 +1,19 @@
-import type { ParamSpec, ParamValue, ParamValues, Preset } from './model';
+import type { ModelInfo, ParamSpec, ParamValue, ParamValues, Preset } from './model';
 
-/** A rejected input value. The message names the parameter, the value and what is allowed. */
+/**
+ * A rejected input value. The message names the parameter, the value and what is allowed, or,
+ * for text that does not read, why (`because`: the line, the column and what was expected).
+ */
 export class ParamError extends Error {
   constructor(
     readonly param: string,
     readonly rawValue: string,
-    readonly allowed: string,
+    allowed: string,
+    because?: string,
   ) {
-    super(`${shortValue(param)}=${shortValue(rawValue)} is not allowed: ${shortValue(param)} must be ${allowed}`);
+    super(
+      `${shortValue(param)}=${shortValue(rawValue)} is not allowed: ${because ?? `${shortValue(param)} must be ${allowed}`}`,
+    );
     this.name = 'ParamError';
   }
 }
@@ -98,8 +104,12 @@ export function parseParam(spec: ParamSpec, raw: string | number): ParamValue {
       if (!(spec.choices ?? []).includes(value)) throw new ParamError(spec.name, shown, describeAllowed(spec));
       return value;
     }
-    case 'text':
-      return String(raw);
+    case 'text': {
+      const text = String(raw);
+      const problem = spec.check?.(text);
+      if (problem) throw new ParamError(spec.name, shown, describeAllowed(spec), problem);
+      return text;
+    }
   }
 }
 
@@ -107,6 +117,80 @@ export function defaultParams(specs: readonly ParamSpec[]): ParamValues {
   const values: ParamValues = {};
   for (const spec of specs) values[spec.name] = spec.default;
   return values;
+}
+
+/** Every parameter of the model for these values: `params`, and those that exist for these values only. */
+export function specsFor(model: Pick<ModelInfo, 'params' | 'paramsFor'>, values: ParamValues): readonly ParamSpec[] {
+  return model.paramsFor?.(values) ?? model.params;
+}
+
+/**
+ * The values for exactly the parameters these values call for: each kept where its parameter
+ * still exists, its default where it is new (a species just typed into a network), and dropped
+ * where it is gone.
+ */
+export function conformParams(model: Pick<ModelInfo, 'params' | 'paramsFor'>, values: ParamValues): ParamValues {
+  if (!model.paramsFor) return values;
+  const conformed: ParamValues = {};
+  for (const spec of specsFor(model, values)) conformed[spec.name] = values[spec.name] ?? spec.default;
+  return conformed;
+}
+
+/** The model's default values, every parameter of them included. */
+export function modelDefaults(model: Pick<ModelInfo, 'params' | 'paramsFor'>): ParamValues {
+  return conformParams(model, defaultParams(model.params));
+}
+
+/** The preset's values over the defaults, every parameter of them included. */
+export function presetParams<P>(model: Pick<ModelInfo, 'params' | 'paramsFor'>, preset: Preset<P>): ParamValues {
+  return conformParams(model, applyPreset(model.params, preset) as ParamValues);
+}
+
+/** A value refused by parseParam, or a name the model has no parameter by (with the names it has). */
+export type ParamProblem = { readonly at: number } & (
+  | { readonly kind: 'refused'; readonly error: ParamError }
+  | { readonly kind: 'unknown'; readonly name: string; readonly known: readonly string[] }
+);
+
+/**
+ * Values given by name (a link, `--set`, a deck's message) over `base`, each checked by parseParam
+ * (numbers and text only: anything else is refused as a slider would refuse it). A parameter that
+ * exists only for some values of others is looked up once those are set, so a link may give a
+ * network and its species' concentrations in any order. Returns the values conformed to the
+ * parameters they call for, and every problem, `at` the index of its value in `given`.
+ */
+export function assignParams(
+  model: Pick<ModelInfo, 'params' | 'paramsFor'>,
+  base: ParamValues,
+  given: readonly (readonly [string, unknown])[],
+  shown: (raw: unknown) => string = String,
+): { params: ParamValues; problems: ParamProblem[] } {
+  const problems: ParamProblem[] = [];
+  const params: ParamValues = { ...base };
+  const assign = (spec: ParamSpec, raw: unknown, at: number) => {
+    try {
+      if (typeof raw !== 'number' && typeof raw !== 'string')
+        throw new ParamError(spec.name, shown(raw), describeAllowed(spec));
+      params[spec.name] = parseParam(spec, raw);
+    } catch (error) {
+      if (!(error instanceof ParamError)) throw error;
+      problems.push({ at, kind: 'refused', error });
+    }
+  };
+  const later: number[] = [];
+  given.forEach(([name, raw], at) => {
+    const spec = findSpec(model.params, name);
+    if (spec) assign(spec, raw, at);
+    else later.push(at);
+  });
+  const specs = specsFor(model, conformParams(model, params));
+  for (const at of later) {
+    const [name, raw] = given[at]!;
+    const spec = findSpec(specs, name);
+    if (spec) assign(spec, raw, at);
+    else problems.push({ at, kind: 'unknown', name, known: specs.map((candidate) => candidate.name) });
+  }
+  return { params: conformParams(model, params), problems: problems.sort((a, b) => a.at - b.at) };
 }
 
 export function findSpec(specs: readonly ParamSpec[], name: string): ParamSpec | undefined {

@@ -1,5 +1,6 @@
 import type { Interaction, Model, ParamValues, SolverSettings } from '../core/model';
-import { parseNumber } from '../core/params';
+import { parseNumber, specsFor } from '../core/params';
+import { shellQuote } from '../core/shell';
 import { solverSpecs } from '../core/solverSettings';
 import type { RunBudget } from './run';
 import { runModel } from './run';
@@ -46,7 +47,9 @@ export function endTimeOf(t: number): { readonly text: string; readonly value: n
  * list, the solver specs), so the JSON's keys come out in the same order as `simlab run` prints them.
  */
 export function canonicalRecipe(model: Model, recipe: ExportRecipe): ExportRecipe {
-  const params = Object.fromEntries(model.params.map((spec) => [spec.name, recipe.params[spec.name] ?? spec.default]));
+  const params = Object.fromEntries(
+    specsFor(model, recipe.params).map((spec) => [spec.name, recipe.params[spec.name] ?? spec.default]),
+  );
   const given = recipe.solver ?? (model.kind === 'ode' ? model.solverDefaults : null);
   const solver = given
     ? (Object.fromEntries(
@@ -62,7 +65,7 @@ export function canonicalRecipe(model: Model, recipe: ExportRecipe): ExportRecip
  * sampling interval and the format.
  */
 export function commandArguments(model: Model, recipe: ExportRecipe, format: OutputFormat): string[] {
-  const sets = model.params
+  const sets = specsFor(model, recipe.params)
     .filter((spec) => recipe.params[spec.name] !== undefined && recipe.params[spec.name] !== spec.default)
     .flatMap((spec) => ['--set', `${spec.name}=${String(recipe.params[spec.name])}`]);
   const solver =
@@ -87,15 +90,6 @@ export function commandArguments(model: Model, recipe: ExportRecipe, format: Out
     '--format',
     format,
   ];
-}
-
-/** Characters a POSIX shell passes through unquoted, in a word that is not a keyword. */
-const SAFE_WORD = /^[A-Za-z0-9_./:=,+@%-]+$/;
-
-/** One word for a POSIX shell (bash, zsh, sh): as it is when nothing in it is special, else in single quotes. */
-export function shellQuote(word: string): string {
-  if (SAFE_WORD.test(word)) return word;
-  return `'${word.replaceAll("'", `'\\''`)}'`;
 }
 
 /** The command line that reproduces the recipe, quoted for a POSIX shell. */

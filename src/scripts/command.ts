@@ -1,4 +1,6 @@
 import type { OdeModel, ParamValues, SolverSettings } from '../core/model';
+import { specsFor } from '../core/params';
+import { shellQuote } from '../core/shell';
 
 /**
  * The `simlab run` command a script stands for: the parameters that differ from their defaults,
@@ -11,9 +13,9 @@ export function runCommandLine(
   tEnd: number,
   every: number,
 ): string {
-  const sets = model.params
+  const sets = specsFor(model, params)
     .filter((spec) => params[spec.name] !== spec.default)
-    .map((spec) => `--set ${spec.name}=${String(params[spec.name])}`);
+    .map((spec) => `--set ${shellQuote(`${spec.name}=${String(params[spec.name])}`)}`);
   const solverFlags = (Object.keys(solver) as (keyof SolverSettings)[])
     .filter((name) => solver[name] !== model.solverDefaults[name])
     .map((name) => `--${name} ${String(solver[name])}`);

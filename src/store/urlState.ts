@@ -1,5 +1,14 @@
 import type { Model, ModelInfo, ParamValues, SolverSettings } from '../core/model';
-import { ParamError, applyPreset, defaultParams, findSpec, parseParam, shortValue } from '../core/params';
+import {
+  ParamError,
+  assignParams,
+  findSpec,
+  modelDefaults,
+  parseParam,
+  presetParams,
+  shortValue,
+  specsFor,
+} from '../core/params';
 import { solverSpecs, speedSpec } from '../core/solverSettings';
 import { strings } from '../ui/strings';
 
@@ -50,7 +59,7 @@ export function checkParamNames(model: ModelInfo): void {
 export function initialLabState(model: Model): LabState {
   return {
     modelId: model.id,
-    params: defaultParams(model.params),
+    params: modelDefaults(model),
     solver: model.kind === 'ode' ? { ...model.solverDefaults } : null,
     speed: model.defaults.speed ?? 1,
     playing: true,
@@ -95,7 +104,7 @@ export function parseQuery(
             model.presets.map((p) => p.name),
           ),
     );
-  const params: ParamValues = preset ? applyPreset(model.params, preset) : { ...base.params };
+  const start: ParamValues = preset ? presetParams(model, preset) : base.params;
   const solver: SolverSettings | null = base.solver ? { ...base.solver } : null;
   let speed = base.speed;
   let playing = base.playing;
@@ -107,35 +116,37 @@ export function parseQuery(
       else throw error;
     }
   };
+  const isParam = (key: string) => !twice.has(key) && !key.startsWith(SOLVER_PREFIX) && !RESERVED_KEYS.includes(key);
+  const given = [...query].filter(([key]) => isParam(key));
+  const { params, problems } = assignParams(model, start, given);
+  // Each message in the order of the link's keys, parameters and solver settings alike.
+  const messages = new Map(
+    problems.map((problem) => [
+      problem.at,
+      problem.kind === 'refused'
+        ? problem.error.message
+        : strings.link.unknownParameter(shortValue(problem.name), model.id, problem.known),
+    ]),
+  );
+  let paramIndex = 0;
   for (const [key, raw] of query) {
-    if (twice.has(key)) continue;
-    if (key.startsWith(SOLVER_PREFIX)) {
-      const name = key.slice(SOLVER_PREFIX.length);
-      const spec = findSpec(solverSpecs, name);
-      if (!solver) errors.push(strings.link.ownStepper(shortValue(key), model.id));
-      else if (!spec)
-        errors.push(
-          strings.link.unknownSolverSetting(
-            shortValue(key),
-            solverSpecs.map((s) => SOLVER_PREFIX + s.name),
-          ),
-        );
-      else attempt(() => setSolver(solver, spec.name, parseParam({ ...spec, name: key }, raw)));
+    if (isParam(key)) {
+      const message = messages.get(paramIndex++);
+      if (message) errors.push(message);
       continue;
     }
-    if (RESERVED_KEYS.includes(key)) continue;
-    const spec = findSpec(model.params, key);
-    if (!spec) {
+    if (twice.has(key) || !key.startsWith(SOLVER_PREFIX)) continue;
+    const name = key.slice(SOLVER_PREFIX.length);
+    const spec = findSpec(solverSpecs, name);
+    if (!solver) errors.push(strings.link.ownStepper(shortValue(key), model.id));
+    else if (!spec)
       errors.push(
-        strings.link.unknownParameter(
+        strings.link.unknownSolverSetting(
           shortValue(key),
-          model.id,
-          model.params.map((p) => p.name),
+          solverSpecs.map((s) => SOLVER_PREFIX + s.name),
         ),
       );
-      continue;
-    }
-    attempt(() => (params[key] = parseParam(spec, raw)));
+    else attempt(() => setSolver(solver, spec.name, parseParam({ ...spec, name: key }, raw)));
   }
   const speedRaw = twice.has('speed') ? null : query.get('speed');
   if (speedRaw === 'max') speed = Number.POSITIVE_INFINITY;
@@ -175,7 +186,8 @@ function setSolver(solver: SolverSettings, name: string, value: number | string)
 export function toQuery(state: LabState, model: Model, extra: Record<string, string> = {}): string {
   const query = new URLSearchParams();
   query.set('model', model.id);
-  for (const spec of model.params) query.set(spec.name, String(state.params[spec.name] ?? spec.default));
+  for (const spec of specsFor(model, state.params))
+    query.set(spec.name, String(state.params[spec.name] ?? spec.default));
   const solver = state.solver;
   if (solver)
     for (const spec of solverSpecs)

@@ -1,17 +1,20 @@
-import type { ParamGroup, ParamValues } from '../core/model';
-import { applyPreset, sameParams } from '../core/params';
+import type { ParamGroup, ParamSpec, ParamValues } from '../core/model';
+import { presetParams, sameParams, specsFor } from '../core/params';
 import type { LabState } from '../store/urlState';
 import { ParamControl } from './controls';
 import { h } from './dom';
+import { PART_OFF } from './showParts';
 import type { Lab } from './lab';
 import type { ModelView } from './modelView';
 import { strings } from './strings';
 
 /**
  * The preset menu and one control a parameter, in fieldsets by group; controls that do not apply
- * are hidden, and labels follow the view's `paramLabels`.
+ * are hidden, and labels follow the view's `paramLabels`. Where the parameters depend on the
+ * values (a species typed into a network brings its initial concentration), controls come and go
+ * with them; `shows` says whether a new one is part of the page (`show=`).
  */
-export function controlsPanel(lab: Lab, view: ModelView): HTMLElement[] {
+export function controlsPanel(lab: Lab, view: ModelView, shows: (name: string) => boolean = () => true): HTMLElement[] {
   const { model } = lab;
   const presetSelect = h(
     'select',
@@ -23,7 +26,7 @@ export function controlsPanel(lab: Lab, view: ModelView): HTMLElement[] {
   // slider moved back), and the placeholder once they differ from every preset.
   const presetValues = model.presets.map((preset) => ({
     name: preset.name,
-    params: applyPreset(model.params, preset),
+    params: presetParams(model, preset),
   }));
   const matchingPreset = (params: ParamValues) =>
     presetValues.find((preset) => sameParams(preset.params, params))?.name ?? '';
@@ -41,14 +44,35 @@ export function controlsPanel(lab: Lab, view: ModelView): HTMLElement[] {
     reject: (message: string) => lab.report([message]),
   };
   const groups = new Map<ParamGroup, HTMLFieldSetElement>();
-  for (const spec of model.params) {
+  const add = (spec: ParamSpec) => {
     const control = new ParamControl(spec, lab.params[spec.name] ?? spec.default, sink);
     controls.set(spec.name, control);
     const group = spec.group ?? 'physical';
-    if (!groups.has(group))
-      groups.set(group, h('fieldset', { class: 'group' }, h('legend', { text: strings.controls.groups[group] })));
+    if (!groups.has(group)) {
+      const fieldset = h('fieldset', { class: 'group' }, h('legend', { text: strings.controls.groups[group] }));
+      // A group met after the page was built goes after the others.
+      [...groups.values()].at(-1)?.after(fieldset);
+      groups.set(group, fieldset);
+    }
     groups.get(group)!.append(control.element);
-  }
+    return control;
+  };
+  let specs = specsFor(model, lab.params);
+  specs.forEach(add);
+  /** The controls for the parameters these values have: new ones made, gone ones removed. */
+  const follow = (params: ParamValues) => {
+    const now = specsFor(model, params);
+    if (now === specs) return;
+    specs = now;
+    const names = new Set(now.map((spec) => spec.name));
+    for (const [name, control] of controls)
+      if (!names.has(name)) {
+        control.element.remove();
+        controls.delete(name);
+      }
+    for (const spec of now)
+      if (!controls.has(spec.name)) add(spec).element.classList.toggle(PART_OFF, !shows(spec.name));
+  };
   // A preset may change any value, a reset drops what was typed and not entered. Other restarts
   // leave the controls alone: one may be half typed in.
   const showAll = (state: LabState) => {
@@ -58,8 +82,9 @@ export function controlsPanel(lab: Lab, view: ModelView): HTMLElement[] {
   lab.listen(presetSelect, 'change', () => showAll(lab.store.get()));
   lab.watch((state, previous) => {
     if (!previous || previous.params !== state.params) presetSelect.value = matchingPreset(state.params);
+    follow(state.params);
     const labels = view.paramLabels?.(state.params) ?? {};
-    for (const spec of model.params) {
+    for (const spec of specs) {
       const control = controls.get(spec.name)!;
       control.element.hidden = spec.relevantWhen ? !spec.relevantWhen(state.params) : false;
       const { label = spec.label, unit = spec.unit } = labels[spec.name] ?? {};

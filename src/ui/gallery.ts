@@ -1,4 +1,4 @@
-import { defaultParams } from '../core/params';
+import { modelDefaults } from '../core/params';
 import { type ModelEntry, entries } from '../models/registry';
 import { h } from './dom';
 import { firstFrame } from './firstFrame';
@@ -13,7 +13,7 @@ import { strings } from './strings';
 function drawThumbnail(entry: ModelEntry, canvas: HTMLCanvasElement, presentation: Presentation): void {
   void entry.loadView().then((createView) => {
     const { model } = entry;
-    const params = defaultParams(model.params);
+    const params = modelDefaults(model);
     const view = createView({
       theme: presentation.theme,
       params: () => params,

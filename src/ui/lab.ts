@@ -1,5 +1,5 @@
 import type { EventRecord, Interaction, ParamValue, ParamValues, SolverSettings } from '../core/model';
-import { applyPreset } from '../core/params';
+import { conformParams, presetParams } from '../core/params';
 import type { Frame } from '../engine/protocol';
 import { SimClient } from '../engine/simClient';
 import type { ModelEntry } from '../models/registry';
@@ -269,7 +269,7 @@ export class Lab {
 
   /** Sets several parameters at once (a dragged body's position) and restarts; refused as `setParam` is. */
   setParams(values: Readonly<ParamValues>): boolean {
-    const params = { ...this.params, ...values };
+    const params = conformParams(this.model, { ...this.params, ...values });
     const conflict = this.model.checkParams?.(params);
     if (conflict) {
       this.report([conflict]);
@@ -285,7 +285,7 @@ export class Lab {
     const preset = this.model.presets.find((p) => p.name === name);
     if (!preset) return;
     this.report([]);
-    this.store.set({ params: applyPreset(this.model.params, preset) });
+    this.store.set({ params: presetParams(this.model, preset) });
     this.restart();
   }
 

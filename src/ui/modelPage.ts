@@ -1,3 +1,4 @@
+import { specsFor } from '../core/params';
 import type { ModelEntry } from '../models/registry';
 import type { LabState } from '../store/urlState';
 import { alertPanel } from './alertPanel';
@@ -79,7 +80,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   const viewPlots = [...view.plots, ...closedFormPlots(model)];
   const { selection, errors: partErrors } = parseShowParts(options.show, options.embed, {
     model: model.id,
-    params: model.params.map((spec) => spec.name),
+    params: specsFor(model, lab.params).map((spec) => spec.name),
     plots: viewPlots.map((spec) => spec.id),
     sweep: view.sweep !== undefined,
     solver: model.kind === 'ode',
@@ -99,7 +100,11 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
   own(presentation.onChange(() => lab.invalidatePlots()));
 
   const transport = transportPanel(lab);
-  const [presets, ...groups] = controlsPanel(lab, view);
+  const [presets, ...groups] = controlsPanel(
+    lab,
+    view,
+    (name) => selection.allControls || selection.controls.has(name),
+  );
   const solver = solverPanel(lab);
   const readouts = readoutsPanel(lab);
   const controls = h(

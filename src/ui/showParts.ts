@@ -52,6 +52,8 @@ export interface PartSelection {
   readonly explain: boolean;
   /** Parameters whose controls show. */
   readonly controls: ReadonlySet<string>;
+  /** Whether every control shows, those of parameters that come with later values (a species typed in) included. */
+  readonly allControls: boolean;
   /** Plots that are drawn (the others are not even created); the sweep's shows with `sweep`. */
   readonly plots: ReadonlySet<string>;
 }
@@ -74,6 +76,7 @@ function selectionOf(parts: ReadonlySet<PartName>, catalogue: PartCatalogue): Pa
     sweep: parts.has('sweep') && catalogue.sweep,
     explain: parts.has('explain'),
     controls: new Set(parts.has('controls') ? catalogue.params : []),
+    allControls: parts.has('controls'),
     plots: new Set(parts.has('plots') ? catalogue.plots : []),
   };
 }
@@ -179,7 +182,7 @@ export function applyShowParts(parts: PageParts, selection: PartSelection): void
     let any = false;
     for (const field of group.querySelectorAll('[data-testid^="param-"]')) {
       const name = field.getAttribute('data-testid')!.slice('param-'.length);
-      const shown = selection.controls.has(name);
+      const shown = selection.allControls || selection.controls.has(name);
       off(field.closest('.param'), shown);
       any ||= shown;
     }

@@ -1,5 +1,5 @@
 import type { EventRecord, ModelInfo, ParamValues } from '../core/model';
-import { ParamError, describeAllowed, findSpec, parseParam, shortValue } from '../core/params';
+import { assignParams, shortValue } from '../core/params';
 import type { Lab } from './lab';
 import { strings } from './strings';
 
@@ -87,33 +87,18 @@ export function parseMessage(data: unknown, model: ModelInfo, current: ParamValu
 function parseSet(params: unknown, model: ModelInfo, current: ParamValues): ParsedMessage {
   if (typeof params !== 'object' || params === null || Array.isArray(params) || Object.keys(params).length === 0)
     return { errors: [strings.slides.apiSetNeedsParams(model.params[0]?.name ?? 'name')] };
-  const values: ParamValues = {};
-  const errors: string[] = [];
-  for (const [name, raw] of Object.entries(params as Record<string, unknown>)) {
-    const spec = findSpec(model.params, name);
-    if (!spec) {
-      errors.push(
-        strings.slides.apiUnknownParam(
-          shortValue(name),
-          model.id,
-          model.params.map((p) => p.name),
-        ),
-      );
-      continue;
-    }
-    try {
-      // Numbers and text are what a slider and the URL give; anything else is refused as they would refuse it.
-      if (typeof raw !== 'number' && typeof raw !== 'string')
-        throw new ParamError(spec.name, shownValue(raw), describeAllowed(spec));
-      values[name] = parseParam(spec, raw);
-    } catch (error) {
-      if (!(error instanceof ParamError)) throw error;
-      errors.push(error.message);
-    }
-  }
+  // Numbers and text are what a slider and the URL give; anything else is refused as they would refuse it.
+  const given = Object.entries(params as Record<string, unknown>);
+  const assigned = assignParams(model, current, given, shownValue);
+  const errors = assigned.problems.map((problem) =>
+    problem.kind === 'refused'
+      ? problem.error.message
+      : strings.slides.apiUnknownParam(shortValue(problem.name), model.id, problem.known),
+  );
   if (errors.length > 0) return { errors };
-  const conflict = model.checkParams?.({ ...current, ...values });
+  const conflict = model.checkParams?.(assigned.params);
   if (conflict) return { errors: [conflict] };
+  const values = Object.fromEntries(given.map(([name]) => [name, assigned.params[name]!]));
   return { command: { type: 'simlab:set', params: values } };
 }
 

@@ -1,6 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import type { ParamSpec } from '../../src/core/model';
-import { ParamError, decimalCommaAsPoint, parseNumber, parseParam, shortValue } from '../../src/core/params';
+import {
+  ParamError,
+  assignParams,
+  conformParams,
+  decimalCommaAsPoint,
+  modelDefaults,
+  parseNumber,
+  parseParam,
+  shortValue,
+} from '../../src/core/params';
 import { runCommand } from '../../src/cli/commands';
 import { findModel } from '../../src/models/registry';
 import { parseQuery } from '../../src/store/urlState';
@@ -104,4 +113,60 @@ describe('a decimal comma at the boundaries that stay strict', () => {
       '--t-end=2,5 is not allowed: --t-end must be a finite number ≥ 0, written with a decimal point (use 2.5)',
     );
   });
+});
+
+describe('parameters that exist for some values of others (paramsFor)', () => {
+  // A toy network: `species` lists names, and each brings a concentration c0_<name>.
+  const speciesSpec = (name: string, first: boolean): ParamSpec => ({
+    name: `c0_${name}`,
+    label: `c0 of ${name}`,
+    unit: 'mol/m³',
+    kind: 'number',
+    min: 0,
+    max: 10,
+    default: first ? 1 : 0,
+  });
+  const listSpec: ParamSpec = {
+    name: 'species',
+    label: 'species',
+    unit: '',
+    kind: 'text',
+    default: 'A B',
+    check: (text) => (/^[A-Z]( [A-Z])*$/.test(text) ? null : 'column 1: expected capital letters, one space apart'),
+  };
+  const model = {
+    params: [listSpec],
+    paramsFor: (values: Record<string, unknown>) => [
+      listSpec,
+      ...String(values.species)
+        .split(' ')
+        .map((name, i) => speciesSpec(name, i === 0)),
+    ],
+  };
+
+  it('gives the defaults of every parameter the values call for', () =>
+    expect(modelDefaults(model)).toEqual({ species: 'A B', c0_A: 1, c0_B: 0 }));
+
+  it('reads the dependent values after the ones they depend on, whatever their order, and reports in the given order', () => {
+    const { params, problems } = assignParams(model, modelDefaults(model), [
+      ['c0_C', '2'],
+      ['c0_Q', '1'],
+      ['species', 'A C'],
+      ['c0_A', '11'],
+    ]);
+    expect(params).toEqual({ species: 'A C', c0_A: 1, c0_C: 2 });
+    expect(problems.map((problem) => [problem.at, problem.kind])).toEqual([
+      [1, 'unknown'],
+      [3, 'refused'],
+    ]);
+    expect(problems[0]).toMatchObject({ name: 'c0_Q', known: ['species', 'c0_A', 'c0_C'] });
+  });
+
+  it('keeps what persists, gives new names their default and drops what is gone', () =>
+    expect(conformParams(model, { species: 'B C', c0_A: 3, c0_B: 4 })).toEqual({ species: 'B C', c0_B: 4, c0_C: 0 }));
+
+  it('refuses text its check refuses, with the reason instead of a range', () =>
+    expect(() => parseParam(listSpec, 'a b')).toThrow(
+      new ParamError('species', 'a b', 'text', 'column 1: expected capital letters, one space apart'),
+    ));
 });

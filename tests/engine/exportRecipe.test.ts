@@ -11,8 +11,8 @@ import {
   commandLine,
   endTimeOf,
   exportRun,
-  shellQuote,
 } from '../../src/engine/exportRecipe';
+import { shellQuote } from '../../src/core/shell';
 import { entries, findModel } from '../../src/models/registry';
 
 /** A short run of each model with its first preset (so --set is exercised), ending between two samples. */
