@@ -5,6 +5,8 @@ export default defineConfig({
     include: ['tests/**/*.test.ts', 'src/**/*.test.ts'],
     exclude: ['tests/e2e/**'],
     environment: 'node',
+    // Tests run any model, as the command line does: each model's code is loaded before them.
+    setupFiles: ['tests/loadModels.ts'],
     // Generous: the heaviest numerics tests (a 20,000-oscillator sweep) take 20 s on an idle machine
     // and several times that on a loaded one; a timeout is a guard against a hang, not a speed test.
     testTimeout: 300_000,

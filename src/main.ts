@@ -1,6 +1,6 @@
 import 'katex/dist/katex.min.css';
 import './ui/style.css';
-import { findEntry, findModel } from './models/registry';
+import { findEntry, findModel, loadedModel } from './models/registry';
 import { parseQuery } from './store/urlState';
 import { h } from './ui/dom';
 import { mountGallery } from './ui/gallery';
@@ -13,13 +13,35 @@ const root = document.getElementById('app')!;
 const query = new URLSearchParams(window.location.search);
 // The theme first, so that the first paint is already in it.
 const presentation = new Presentation(document.documentElement, query);
-const { state, errors } = parseQuery(window.location.search, findModel);
-const entry = state?.modelId ? findEntry(state.modelId) : undefined;
-/** When the page has started: the offline precache waits for it. */
-let settled: Promise<unknown> = new Promise((resolve) => window.addEventListener('load', resolve, { once: true }));
-if (state && entry) {
+const unavailable = (title: string, error: unknown) => {
+  const reason = error instanceof Error ? error.message : String(error);
+  root.replaceChildren(h('p', { role: 'alert', text: strings.pageUnavailable(title, reason) }));
+};
+
+/**
+ * Mounts the page the link names, a model's or the gallery; resolves once it has started (the
+ * offline precache waits for that). An async function, not top-level await: a chunk loaded later
+ * (a model's code) may then share this one's modules instead of the bundler splitting them out.
+ */
+async function start(): Promise<unknown> {
+  const loaded = new Promise((resolve) => window.addEventListener('load', resolve, { once: true }));
+  // A model whose code loads apart (ModelInfo.load) has it before its values are read from the link.
+  const named = query.getAll('model');
+  if (named.length === 1)
+    try {
+      await loadedModel(named[0]!);
+    } catch (error) {
+      unavailable(findModel(named[0]!)!.title, error);
+      return loaded;
+    }
+  const { state, errors } = parseQuery(window.location.search, findModel);
+  const entry = state?.modelId ? findEntry(state.modelId) : undefined;
+  if (!state || !entry) {
+    mountGallery(root, [...errors, ...presentation.errors], presentation);
+    return loaded;
+  }
   document.title = strings.page.windowTitle(entry.model.title);
-  settled = mountModelPage(root, {
+  return mountModelPage(root, {
     entry,
     state,
     errors: [...errors, ...presentation.errors],
@@ -28,12 +50,8 @@ if (state && entry) {
     presentation,
   }).then(
     (page) => page.plotsLoaded,
-    (error: unknown) => {
-      const reason = error instanceof Error ? error.message : String(error);
-      root.replaceChildren(h('p', { role: 'alert', text: strings.pageUnavailable(entry.model.title, reason) }));
-    },
+    (error: unknown) => unavailable(entry.model.title, error),
   );
-} else {
-  mountGallery(root, [...errors, ...presentation.errors], presentation);
 }
-registerOffline(query.get('embed') === '1', settled);
+
+registerOffline(query.get('embed') === '1', start());

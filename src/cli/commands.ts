@@ -1,3 +1,4 @@
+import { observableNamesOf, stateNamesOf } from '../core/model';
 import type { Model, ParamValue, ParamValues, SolverSettings } from '../core/model';
 import { solverSpecs } from '../core/solverSettings';
 import {
@@ -152,9 +153,9 @@ function describeModel(model: Model) {
       ...(spec.choices ? { choices: spec.choices } : {}),
       default: spec.default,
     })),
-    state: model.stateNamesFor?.(modelDefaults(model)) ?? model.stateNames,
+    state: stateNamesOf(model, modelDefaults(model)),
     ...(model.compactColumns ? { compactColumns: 'the state is left out of the columns unless --state is given' } : {}),
-    observables: model.observableNames,
+    observables: observableNamesOf(model, modelDefaults(model)),
     events: model.eventNames,
     presets: model.presets.map((preset) => ({ name: preset.name, label: preset.label, values: preset.values })),
     defaults: { ...model.defaults, ...(model.kind === 'ode' ? { solver: model.solverDefaults } : {}) },
@@ -396,8 +397,8 @@ function run(args: readonly string[], io: CommandIo): CommandResult {
   const fullState = extras.delete('state');
   const width =
     1 +
-    (fullState || !model.compactColumns ? (model.stateNamesFor?.(params) ?? model.stateNames).length : 0) +
-    model.observableNames.length +
+    (fullState || !model.compactColumns ? stateNamesOf(model, params).length : 0) +
+    observableNamesOf(model, params).length +
     (model.kind === 'ode' ? 1 : 0); // an ODE run's step size, h_step
   if ((tEnd / every) * width > MAX_CELLS)
     throw new UsageError(

@@ -1,5 +1,6 @@
 import { readFileSync, readlinkSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
+import { loadAllModels } from '../models/registry';
 import { runCommand, runSweepCommand } from './commands';
 import { terminalProgress } from './progress';
 import { threadSweepPort } from './threadSweepPort';
@@ -38,6 +39,7 @@ if (stdoutClosed()) {
   process.exit(1);
 }
 
+await loadAllModels();
 const io = { progress: terminalProgress(process.stderr) };
 const [command, ...rest] = process.argv.slice(2);
 const result =

@@ -78,6 +78,22 @@ export interface ObservableInfo {
   readonly unit: string;
 }
 
+/** The state's names for these values: `stateNamesFor`'s where the model has one. */
+export function stateNamesOf(
+  model: Pick<ModelInfo, 'stateNames' | 'stateNamesFor'>,
+  params: ParamValues,
+): readonly string[] {
+  return model.stateNamesFor?.(params) ?? model.stateNames;
+}
+
+/** The observables' names for these values: `observableNamesFor`'s where the model has one. */
+export function observableNamesOf(
+  model: Pick<ModelInfo, 'observableNames' | 'observableNamesFor'>,
+  params: ParamValues,
+): readonly string[] {
+  return model.observableNamesFor?.(params) ?? model.observableNames;
+}
+
 /** The unit as printed after a number: none for a dimensionless '1'. */
 export function shownUnit(unit: string): string {
   return unit === '1' ? '' : unit;
@@ -225,6 +241,11 @@ export interface ModelInfo<P = ParamValues, A extends object = Analysis> {
    */
   readonly compactColumns?: boolean;
   readonly observableNames: readonly string[];
+  /**
+   * The observables' names for these parameter values, where they depend on them (a closed form per
+   * species): `observableNames` first, which every value has (a sweep may take those).
+   */
+  observableNamesFor?(params: P): readonly string[];
   /** The label, symbol and unit of every observable, by name (as the model's README gives them). */
   readonly observableInfo: Readonly<Record<string, ObservableInfo>>;
   /** The observables' names for these parameter values, where they change (an analogy renames them). */
@@ -232,6 +253,12 @@ export interface ModelInfo<P = ParamValues, A extends object = Analysis> {
   readonly invariants: readonly Invariant<P>[];
   readonly eventNames: readonly string[];
   readonly defaults: RunDefaults;
+  /**
+   * Loads the code the model needs before anything reads its values (the mathjs parser of typed
+   * formulas, too large for the first script of every page). Every runner awaits it through
+   * `loadedModel`: the page, the workers, the command line, the tests' setup.
+   */
+  load?(): Promise<void>;
   /** Figures computed from the parameters alone (critical values, grid spacing), for the page and the command line. */
   analysis?(params: P): A;
   /**
@@ -362,6 +389,12 @@ export interface SimulationRun {
    */
   advanceTo(target: number, sink?: SampleSink, deadline?: number, abortAt?: number): boolean;
   drainEvents(): EventRecord[];
+  /**
+   * What the reader should know about a run that goes on but should not be run this way (a stiff
+   * problem on an explicit method, its step held at the stability limit), or null. The page shows
+   * it where the run cannot keep up with the chosen speed.
+   */
+  readonly advice?: string | null;
   interact?(action: Interaction): void;
   /** Extra data for the command line's JSON (e.g. the final field), by option name. */
   extras?(options: ReadonlySet<string>): Record<string, unknown>;

@@ -41,7 +41,10 @@ export function choice<const C extends readonly string[]>(
   return { kind: 'choice', unit: '', choices, ...spec };
 }
 
-export function text(spec: Described & { readonly default: string }): ParamBuilder<string> {
+/** Free text, with `check` naming what does not read (a line and a column) or null. */
+export function text(
+  spec: Described & { readonly default: string; readonly check?: (text: string) => string | null },
+): ParamBuilder<string> {
   return { kind: 'text', unit: '', ...spec };
 }
 

@@ -1,5 +1,5 @@
 /// <reference lib="webworker" />
-import { findModel } from '../models/registry';
+import { loadedModel } from '../models/registry';
 import { type ExportFiles, type ExportRecipe, exportRun } from './exportRecipe';
 
 /** One export a message: the run is made again from t = 0 here, off the page's thread. */
@@ -19,10 +19,10 @@ const PROGRESS_MS = 200;
 const scope = self as unknown as DedicatedWorkerGlobalScope;
 const post = (answer: ExportAnswer) => scope.postMessage(answer);
 
-scope.onmessage = (event: MessageEvent<ExportRequest>) => {
+scope.onmessage = async (event: MessageEvent<ExportRequest>) => {
   const { request, recipe } = event.data;
   try {
-    const model = findModel(recipe.modelId);
+    const model = await loadedModel(recipe.modelId);
     if (!model) throw new Error(`unknown model ${recipe.modelId}`);
     let posted = performance.now();
     const files = exportRun(model, recipe, (t) => {

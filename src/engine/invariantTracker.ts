@@ -1,4 +1,4 @@
-import type { InvariantDrift, ModelInfo, ParamValues } from '../core/model';
+import { type InvariantDrift, type ModelInfo, type ParamValues, observableNamesOf } from '../core/model';
 
 type Drift = { -readonly [K in keyof InvariantDrift]: InvariantDrift[K] };
 
@@ -13,8 +13,9 @@ export class InvariantTracker {
   /** Where each invariant sits among the observables. */
   private readonly index: Int32Array;
 
-  constructor(model: Pick<ModelInfo, 'invariants' | 'observableNames'>, params: ParamValues) {
-    this.index = Int32Array.from(model.invariants.map((inv) => model.observableNames.indexOf(inv.observable)));
+  constructor(model: Pick<ModelInfo, 'invariants' | 'observableNames' | 'observableNamesFor'>, params: ParamValues) {
+    const names = observableNamesOf(model, params);
+    this.index = Int32Array.from(model.invariants.map((inv) => names.indexOf(inv.observable)));
     this.drifts = model.invariants.map((inv) => ({
       name: inv.observable,
       initial: 0,

@@ -97,6 +97,8 @@ export interface Frame {
   readonly drift: readonly DriftReading[];
   readonly status: RunStatus;
   readonly message: string | null;
+  /** The run's advice (see SimulationRun.advice). */
+  readonly advice: string | null;
   /** Wall time the worker spent on this frame. */
   readonly computeMs: number;
 }

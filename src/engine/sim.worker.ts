@@ -124,14 +124,53 @@ function advance(message: AdvanceMessage): void {
       })),
       status: simulation.status,
       message: simulation.message,
+      advice: simulation.advice ?? null,
       computeMs: performance.now() - started,
     },
     [samples.buffer, state.buffer, observables.buffer],
   );
 }
 
-scope.onmessage = (event: MessageEvent<ToWorker>) => {
-  const message = event.data;
+/** A message that failed: the run is over, and the page is told why. */
+function refuse(message: ToWorker, error: unknown): void {
+  post({
+    kind: 'error',
+    run: message.run,
+    request: message.kind === 'interact' ? null : message.request,
+    message: error instanceof Error ? error.message : String(error),
+  });
+}
+
+/**
+ * Messages that came while a model's code was loading (ModelInfo.load): handled in order once it
+ * has, so an advance never overtakes the load it follows. Null while nothing loads.
+ */
+let waiting: ToWorker[] | null = null;
+
+function receive(message: ToWorker): void {
+  if (waiting) {
+    waiting.push(message);
+    return;
+  }
+  const model = message.kind === 'load' ? findModel(message.modelId) : undefined;
+  if (!model?.load) return handle(message);
+  waiting = [];
+  void model
+    .load()
+    .then(
+      () => handle(message),
+      (error: unknown) => refuse(message, error),
+    )
+    .finally(() => {
+      const queued = waiting ?? [];
+      waiting = null;
+      queued.forEach(receive);
+    });
+}
+
+scope.onmessage = (event: MessageEvent<ToWorker>) => receive(event.data);
+
+function handle(message: ToWorker): void {
   try {
     switch (message.kind) {
       case 'load':
@@ -147,14 +186,9 @@ scope.onmessage = (event: MessageEvent<ToWorker>) => {
         unhandled(message);
     }
   } catch (error) {
-    post({
-      kind: 'error',
-      run: message.run,
-      request: message.kind === 'interact' ? null : message.request,
-      message: error instanceof Error ? error.message : String(error),
-    });
+    refuse(message, error);
   }
-};
+}
 
 /**
  * The worker holds a lock named after itself until it ends; the page waits for the same lock, so

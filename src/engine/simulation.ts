@@ -13,6 +13,7 @@ import type {
   ReportedEvent,
   TimeEvent,
 } from '../core/model';
+import { observableNamesOf, stateNamesOf } from '../core/model';
 import { LastFinite, allFinite, firstNonFinite, formatTime, stoppedAt } from './finite';
 import { InvariantTracker } from './invariantTracker';
 import { crosses, cubicAt, cubicCriticalPoints, locateRoot } from '../solvers/events';
@@ -36,6 +37,13 @@ export const STIFF_EVENT = 'stiff';
 
 /** Steps of a stiff run within one sample interval beyond which an explicit method counts as crawling. */
 export const CRAWL_STEPS = 5000;
+
+/**
+ * Steps still to go to the end time, at the step a stiff run is held to, beyond which an explicit
+ * method counts as crawling however cheap each sample is (Robertson's network to t = 1e5 at its
+ * limit of 3e-4 s: 3e8 steps). A few seconds of steps: a run that needs more stops at once.
+ */
+export const CRAWL_REMAINING = 2_000_000;
 
 /** The last column of every ODE run: the size (s) of the solver step whose dense output gave the sample. */
 export const STEP_SIZE_COLUMN = 'h_step';
@@ -151,14 +159,15 @@ export class Simulation implements SimulationRun {
     this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
     this.probe = new Float64Array(n);
     const stateInColumns = !model.compactColumns || options.fullState === true;
-    const stateNames = stateInColumns ? (model.stateNamesFor?.(params) ?? model.stateNames) : [];
+    const stateNames = stateInColumns ? stateNamesOf(model, params) : [];
+    const observableNames = observableNamesOf(model, params);
     if (stateInColumns && stateNames.length !== n)
       throw new Error(`${model.id}: ${stateNames.length} state names for a state of ${n} values`);
-    this.columns = ['t', ...stateNames, ...model.observableNames, STEP_SIZE_COLUMN];
+    this.columns = ['t', ...stateNames, ...observableNames, STEP_SIZE_COLUMN];
     this.sampleState = stateInColumns ? this.probe : NO_STATE;
     this.state = new Float64Array(n);
     this.jumpState = new Float64Array(n);
-    this.stepSizeIndex = model.observableNames.length;
+    this.stepSizeIndex = observableNames.length;
     this.observables = new Float64Array(this.stepSizeIndex + 1);
     this.modelObservables = this.observables.subarray(0, this.stepSizeIndex);
     this.events = this.system.events;
@@ -312,7 +321,13 @@ export class Simulation implements SimulationRun {
       this.crawlSteps = this.stepper.steps;
       return false;
     }
-    return (this.stepper.stiffAt ?? null) !== null && this.stepper.steps - this.crawlSteps > CRAWL_STEPS;
+    if ((this.stepper.stiffAt ?? null) === null) return false;
+    return this.stepper.steps - this.crawlSteps > CRAWL_STEPS || this.stepsToEnd() > CRAWL_REMAINING;
+  }
+
+  /** The steps still to go to the end time at the last step's size (none without an end: the page). */
+  private stepsToEnd(): number {
+    return Number.isFinite(this.tEnd) ? (this.tEnd - this.stepper.t) / this.stepper.hLast : 0;
   }
 
   /**
@@ -330,10 +345,21 @@ export class Simulation implements SimulationRun {
     });
   }
 
+  /** An explicit method held at its stability limit: the run goes on, but the implicit method is the one to use. */
+  get advice(): string | null {
+    const since = this.stepper.stiffAt ?? null;
+    if (since === null || this.status !== 'running') return null;
+    return `the problem is stiff for ${this.method}: from t = ${Number(since.toPrecision(6))} s its step has been held at the method's stability limit; use the implicit method rodas5p, or auto`;
+  }
+
   /** Why a crawling stiff run stops, with the method to use instead. */
   private stiffness(): string {
     const from = Number(this.stepper.stiffAt!.toPrecision(6));
-    return `the problem is stiff for ${this.method}: from t = ${from} s its step has been held at the method's stability limit, and one sample interval (${formatTime(this.every)} s) took more than ${CRAWL_STEPS} steps; use the implicit method rodas5p, or auto`;
+    const cost =
+      this.stepsToEnd() > CRAWL_REMAINING
+        ? `reaching t = ${formatTime(this.tEnd)} s would take about ${Number(this.stepsToEnd().toPrecision(2))} more steps`
+        : `one sample interval (${formatTime(this.every)} s) took more than ${CRAWL_STEPS} steps`;
+    return `the problem is stiff for ${this.method}: from t = ${from} s its step has been held at the method's stability limit, and ${cost}; use the implicit method rodas5p, or auto`;
   }
 
   /** Events reported since the last call, in time order. */
@@ -406,8 +432,8 @@ export class Simulation implements SimulationRun {
   /** The name of the first non-finite value: a state variable, else an observable. */
   private nonFiniteName(state: Float64Array, observables: Float64Array): string {
     const index = firstNonFinite(state);
-    if (index >= 0) return (this.model.stateNamesFor?.(this.params) ?? this.model.stateNames)[index] ?? `y[${index}]`;
-    return this.model.observableNames[firstNonFinite(observables)] ?? 'an observable';
+    if (index >= 0) return stateNamesOf(this.model, this.params)[index] ?? `y[${index}]`;
+    return observableNamesOf(this.model, this.params)[firstNonFinite(observables)] ?? 'an observable';
   }
 
   private evaluateEvents(t: number, y: Float64Array, out: Float64Array): void {

@@ -1,5 +1,5 @@
 import type { Model, ParamValues, SolverSettings } from '../core/model';
-import { findModel } from '../models/registry';
+import { loadedModel } from '../models/registry';
 import { createRun } from './createRun';
 import { type RunBudget, advanceWithin } from './run';
 
@@ -151,9 +151,9 @@ export function runSweepJob(model: Model, job: SweepJob, budget?: RunBudget): Sw
 }
 
 /** What a sweep worker (a Web Worker or a worker thread) answers to one job. */
-export function answerSweepJob({ id, job }: ToSweepWorker): FromSweepWorker {
+export async function answerSweepJob({ id, job }: ToSweepWorker): Promise<FromSweepWorker> {
   try {
-    const model = findModel(job.modelId);
+    const model = await loadedModel(job.modelId);
     if (!model) throw new Error(`unknown model ${job.modelId}`);
     return { id, kind: 'done', ...runSweepJob(model, job) };
   } catch (error) {

@@ -13,6 +13,7 @@ import { powerGrid } from './power-grid/model';
 import { parabolaBall } from './parabola-ball/model';
 import { pendulum } from './pendulum/model';
 import { pulleyChaos } from './pulley-chaos/model';
+import { reactionKinetics } from './reaction-kinetics/model';
 import { tank } from './tank/model';
 import { twoCarts } from './two-carts/model';
 import { viscoelastic } from './viscoelastic/model';
@@ -51,6 +52,7 @@ export const entries: readonly ModelEntry[] = [
   entry(tank, () => import('./tank/view').then((m) => m.createView)),
   entry(viscoelastic, () => import('./viscoelastic/view').then((m) => m.createView)),
   entry(heatPlate, () => import('./heat-plate/view').then((m) => m.createView)),
+  entry(reactionKinetics, () => import('./reaction-kinetics/view').then((m) => m.createView)),
 ];
 
 export const models: readonly Model[] = entries.map((entry) => entry.model);
@@ -58,6 +60,18 @@ models.forEach(checkParamNames);
 
 export function findModel(id: string): Model | undefined {
   return models.find((model) => model.id === id);
+}
+
+/** The model by id with its code loaded (see ModelInfo.load): how every runner gets hold of one. */
+export async function loadedModel(id: string): Promise<Model | undefined> {
+  const model = findModel(id);
+  await model?.load?.();
+  return model;
+}
+
+/** Every model's code loaded: the command line and the tests, which may run any of them. */
+export async function loadAllModels(): Promise<void> {
+  await Promise.all(models.flatMap((model) => (model.load ? [model.load()] : [])));
 }
 
 export function findEntry(id: string): ModelEntry | undefined {

@@ -125,13 +125,15 @@ jump_modes = {${events.map((e) => switches(e.jump?.modes)).join(', ')}};
 `
       : '';
 
+  // A text parameter may hold line breaks (a network): each line of the command stays a comment.
+  const commented = request.command.replaceAll('\n', '\n%   ');
   return `% ${model.title} (${model.id}), as SimLab runs it, for MATLAB or GNU Octave.
 %
-% Reproduces: ${request.command}
+% Reproduces: ${commented}
 % Run: octave --no-gui --quiet ${model.id}.m > ${model.id}.csv
 % Prints CSV on stdout in the columns of simlab run --format csv, and each event on stderr.
 % ${plan.solverNote}
-% h_step is NaN: ode45 does not say which of its steps gives an output time.${system.note ? `\n% ${system.note}` : ''}
+% h_step is NaN: ${plan.integrator} does not say which of its steps gives an output time.${system.note ? `\n% ${system.note}` : ''}
 
 % Parameters and the values derived from them
 ${constantLines.join('\n')}
@@ -200,7 +202,7 @@ while true
       ? `
   % Octave's ode45 looks at the events only at its outputs: given the sample times, it would miss a
   % contact shorter than their spacing. Given the segment's ends alone, its outputs are its own steps.
-  [tt, yy, te, ye, ie] = ode45(@(t, y) rhs(t, y, current), [t, stop], y, opts);
+  [tt, yy, te, ye, ie] = ${plan.integrator}(@(t, y) rhs(t, y, current), [t, stop], y, opts);
   reached = tt(end);
   % The first jump after the segment's start. ode45 stops there, except on its first step, where
   % (MATLAB's rule, which Octave keeps) it only records it: both cases end the segment here.
@@ -217,7 +219,7 @@ while true
       g0 = pick(event_values(s0, y_before, current), fired);
       s1 = te(first);
       for iteration = 1:50
-        [~, path] = ode45(@(t, y) rhs(t, y, current), [t_before, (t_before + s1) / 2, s1], y_before, plain);
+        [~, path] = ${plan.integrator}(@(t, y) rhs(t, y, current), [t_before, (t_before + s1) / 2, s1], y_before, plain);
         g1 = pick(event_values(s1, path(end, :)', current), fired);
         if g1 == 0 || g1 == g0 || (iteration > 1 && abs(s1 - s0) <= 1e-15 * max(1, abs(s1)))
           break
@@ -246,7 +248,7 @@ while true
   }
   % The samples, and the state where the segment ends, on the solution from its start (three times or
   % more: given two, ode45 returns its own steps, the last of which may overshoot).
-  [sample_times, path] = ode45(@(t, y) rhs(t, y, current), unique([t_start, (t_start + reached) / 2, due(due <= reached), reached]), y_start, plain);
+  [sample_times, path] = ${plan.integrator}(@(t, y) rhs(t, y, current), unique([t_start, (t_start + reached) / 2, due(due <= reached), reached]), y_start, plain);
   y = path(end, :)';
   % A sample at a switch or a jump belongs to the next segment, which starts from the new modes or state.
   for j = find(due < reached | (due == reached & reached == t_end))

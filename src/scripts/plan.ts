@@ -1,4 +1,6 @@
+import { observableNamesOf, stateNamesOf } from '../core/model';
 import type { OdeModel, ParamValues, SolverSettings } from '../core/model';
+import { methodTable } from '../solvers/methods';
 import { HELPERS, type Language, calledFunctions } from './expressions';
 import type { ScriptSystem, ScriptValue } from './spec';
 
@@ -42,12 +44,33 @@ export interface ScriptPlan {
   readonly initialModes: readonly number[];
   /** A line on how the script's solver stands to SimLab's. */
   readonly solverNote: string;
+  /** The script's solver: solve_ivp's method, or the Octave function. */
+  readonly integrator: string;
 }
+
+/**
+ * The script's solver of the same kind as the run's method: in Python, explicit Runge–Kutta for an
+ * explicit method, Radau IIA for rodas5p, and LSODA, which switches as auto does, for auto. Octave
+ * runs ode45 for every method: its ode15s (SUNDIALS IDA) fails at the first step on Robertson's
+ * network at rtol 1e-8, atol 1e-12, and on the viscoelastic solids at their atol of 1e-16.
+ */
+export function scriptIntegrator(solver: SolverSettings, language: Language): string {
+  const formulation = methodTable.find((entry) => entry.name === solver.method)?.formulation ?? 'explicit';
+  if (language === 'octave') return 'ode45';
+  return { explicit: 'DOP853', implicit: 'Radau', switching: 'LSODA' }[formulation];
+}
+
+const INTEGRATOR_NAMES: Readonly<Record<string, string>> = {
+  DOP853: "solve_ivp's DOP853",
+  Radau: "solve_ivp's Radau (implicit Runge–Kutta, order 5)",
+  LSODA: "solve_ivp's LSODA (Adams, switching to BDF when stiff)",
+  ode45: 'ode45 (Dormand–Prince 5(4))',
+};
 
 /** The method in the script's solver, and how it compares with the engine's. */
 export function solverNote(solver: SolverSettings, language: Language): string {
   const tolerances = `rtol = ${solver.rtol}, atol = ${solver.atol}`;
-  const script = language === 'python' ? "solve_ivp's DOP853" : 'ode45 (Dormand–Prince 5(4))';
+  const script = INTEGRATOR_NAMES[scriptIntegrator(solver, language)]!;
   if (solver.method === 'rk4')
     return `SimLab ran fixed-step RK4 (dt = ${solver.dt} s); ${script} has adaptive steps, so it runs at the run's ${tolerances}: it follows the exact solution, which the RK4 run approaches to O(dt^4).`;
   return `SimLab ran ${solver.method} at ${tolerances}; ${script} runs at the same tolerances, so the numbers agree to about them, not digit for digit.`;
@@ -60,7 +83,8 @@ export function planScript(request: ScriptRequest, language: Language): ScriptPl
   const { model, params } = request;
   if (!model.script) throw new Error(`${model.id} has no script description`);
   const system = model.script(params);
-  const stateNames = model.stateNamesFor?.(params) ?? model.stateNames;
+  const stateNames = stateNamesOf(model, params);
+  const observableNames = observableNamesOf(model, params);
   let offset = 0;
   const slots = system.state.map((variable) => {
     const size = variable.size ?? 1;
@@ -70,9 +94,9 @@ export function planScript(request: ScriptRequest, language: Language): ScriptPl
   });
   if (offset !== stateNames.length)
     throw new Error(`${model.id}'s script has ${offset} state values, the model ${stateNames.length}`);
-  if (system.observables.length !== model.observableNames.length)
+  if (system.observables.length !== observableNames.length)
     throw new Error(
-      `${model.id}'s script has ${system.observables.length} observables, the model ${model.observableNames.length}`,
+      `${model.id}'s script has ${system.observables.length} observables, the model ${observableNames.length}`,
     );
   const names = [
     ...system.constants.map((c) => c.name),
@@ -117,7 +141,7 @@ export function planScript(request: ScriptRequest, language: Language): ScriptPl
     system,
     slots,
     stateSize: offset,
-    columns: ['t', ...(printsState ? stateNames : []), ...model.observableNames, 'h_step'],
+    columns: ['t', ...(printsState ? stateNames : []), ...observableNames, 'h_step'],
     printsState,
     helpers: Object.keys(HELPERS).filter((name) => called.has(name)),
     vectors: new Set(
@@ -126,6 +150,7 @@ export function planScript(request: ScriptRequest, language: Language): ScriptPl
     timeEvents: [...(system.timeEvents ?? [])].sort((a, b) => a.time - b.time),
     initialModes: engineModes.map((mode) => mode.initial),
     solverNote: solverNote(request.solver, language),
+    integrator: scriptIntegrator(request.solver, language),
   };
 }
 

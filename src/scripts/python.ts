@@ -125,10 +125,12 @@ export function pythonScript(plan: ScriptPlan): string {
     : `np.array([${initial.join(', ')}], dtype=float)`;
   const stateColumns = plan.printsState ? '*values, ' : '';
 
+  // In the docstring a text parameter's backslashes stay themselves and no """ ends it early.
+  const docstringCommand = request.command.replaceAll('\\', '\\\\').replaceAll('"""', '\\"\\"\\"');
   return `#!/usr/bin/env python3
 """${model.title} (${model.id}), as SimLab runs it.
 
-Reproduces: ${request.command}
+Reproduces: ${docstringCommand}
 Prints CSV on stdout in the columns of \`simlab run --format csv\`, and each event on stderr.
 ${plan.solverNote}
 h_step is the size of this script's own solver step across each sample.${system.note ? `\n${system.note}` : ''}
@@ -213,7 +215,7 @@ def simulate():
         stop = min([time for time, _, _ in pending] + [t_end])
         events = [located(f, d, jump is not None, modes) for _, f, d, jump in EVENTS]
         current = list(modes)
-        sol = solve_ivp(lambda t, y: rhs(t, y, current), (t, stop), state, method='DOP853', rtol=rtol, atol=atol,
+        sol = solve_ivp(lambda t, y: rhs(t, y, current), (t, stop), state, method='${plan.integrator}', rtol=rtol, atol=atol,
                         max_step=max_step, events=events or None, dense_output=True)
         if sol.status < 0:
             sys.exit(f'solve_ivp failed after t = {sol.t[-1]}: {sol.message}')

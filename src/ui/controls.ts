@@ -17,7 +17,9 @@ export interface ControlSink {
  */
 export class ParamControl {
   readonly element: HTMLElement;
-  private readonly field: HTMLInputElement | HTMLSelectElement;
+  private readonly field: HTMLInputElement | HTMLSelectElement | HTMLTextAreaElement;
+  /** Under a text box: why the text typed there was refused (it stays in the box, to be mended). */
+  private readonly problem: HTMLElement | null = null;
   private readonly slider: HTMLInputElement | null = null;
   /** How the slider's positions map to values (log, log with zero, linear); null for a field alone. */
   private readonly scale: SliderScale | null;
@@ -46,6 +48,35 @@ export class ParamControl {
       this.element = h('div', { class: 'param choice' }, label, select);
       return;
     }
+    if (spec.kind === 'text') {
+      const box = h('textarea', {
+        id,
+        'data-testid': id,
+        name: spec.name,
+        class: 'param-field param-text',
+        // As tall as the text, up to a point (it resizes): a slide's column holds it whole.
+        rows: Math.min(8, Math.max(2, String(initial).split('\n').length)),
+        'aria-describedby': `${id}-hint ${id}-problem`,
+        autocomplete: 'off',
+        spellcheck: 'false',
+      });
+      box.value = String(initial);
+      box.addEventListener('change', () => this.commit(box.value));
+      box.addEventListener('keydown', (event) => {
+        if (event.key === 'Enter' && (event.ctrlKey || event.metaKey)) this.commit(box.value);
+      });
+      this.field = box;
+      // Its test id is not `param-…`: that prefix names a parameter's field (see applyShowParts).
+      this.problem = h('p', {
+        id: `${id}-problem`,
+        class: 'param-problem',
+        'data-testid': `problem-${spec.name}`,
+        hidden: true,
+      });
+      const hint = h('span', { id: `${id}-hint`, class: 'range', text: strings.controls.textHint });
+      this.element = h('div', { class: 'param text' }, label, box, hint, this.problem);
+      return;
+    }
     const field = h('input', {
       id,
       'data-testid': id,
@@ -69,7 +100,7 @@ export class ParamControl {
       text: `${shownBound(spec.min)} … ${shownBound(spec.max)}`,
     });
     if (!this.scale) {
-      this.element = h('div', { class: 'param' }, label, field, spec.kind === 'text' ? null : range);
+      this.element = h('div', { class: 'param' }, label, field, range);
       return;
     }
     const scale = this.scale;
@@ -106,8 +137,19 @@ export class ParamControl {
   show(value: ParamValue): void {
     this.value = value;
     this.field.value = String(value);
+    this.explain(null);
     if (this.slider && this.scale) this.slider.value = String(this.scale.toPosition(Number(value)));
     this.speakValue();
+  }
+
+  /**
+   * The value passed its own check but the model refused it with the others (a rate constant
+   * negative at this temperature): a number goes back to `current`, typed text stays with the reason.
+   */
+  refused(current: ParamValue, reason: string): void {
+    if (!this.problem) return this.show(current);
+    this.value = current;
+    this.explain(reason);
   }
 
   /** A screen reader says the slider's value and unit ("2.5 rad/s"), not its position out of 1000. */
@@ -126,9 +168,19 @@ export class ParamControl {
       this.sink.change(this.spec.name, value);
     } catch (error) {
       if (!(error instanceof ParamError)) throw error;
-      this.show(this.value);
+      // A number goes back to the last good one; typed text stays, with what is wrong under it.
+      if (this.problem) this.explain(error.message);
+      else this.show(this.value);
       this.sink.reject(error.message);
     }
+  }
+
+  /** Shows under a text box why its text was refused, or clears that. */
+  private explain(message: string | null): void {
+    if (!this.problem) return;
+    this.problem.textContent = message ?? '';
+    this.problem.hidden = message === null;
+    this.field.toggleAttribute('aria-invalid', message !== null);
   }
 }
 

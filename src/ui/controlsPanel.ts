@@ -39,7 +39,8 @@ export function controlsPanel(lab: Lab, view: ModelView, shows: (name: string) =
   const controls = new Map<string, ParamControl>();
   const sink = {
     change: (name: string, value: number | string) => {
-      if (!lab.setParam(name, value)) controls.get(name)?.show(lab.params[name]!);
+      const conflict = lab.conflict({ [name]: value });
+      if (!lab.setParam(name, value)) controls.get(name)?.refused(lab.params[name]!, conflict ?? '');
     },
     reject: (message: string) => lab.report([message]),
   };

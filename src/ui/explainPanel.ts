@@ -4,9 +4,26 @@ import type { Lab } from './lab';
 import type { ModelView } from './modelView';
 import { strings } from './strings';
 
-/** The markup a view's notes may use; any other element is dropped and its text kept. */
-const NOTE_TAGS = new Set(['h3', 'p', 'ul', 'li', 'b', 'i', 'sub', 'sup', 'br']);
-const NOTE_ATTRIBUTES = new Set(['data-testid']);
+/** The markup a view's notes may use (a table for a matrix); any other element is dropped and its text kept. */
+const NOTE_TAGS = new Set([
+  'h3',
+  'p',
+  'ul',
+  'li',
+  'b',
+  'i',
+  'sub',
+  'sup',
+  'br',
+  'table',
+  'caption',
+  'thead',
+  'tbody',
+  'tr',
+  'th',
+  'td',
+]);
+const NOTE_ATTRIBUTES = new Set(['data-testid', 'scope', 'title', 'class']);
 
 type Katex = typeof import('katex').default;
 

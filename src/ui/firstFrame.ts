@@ -1,4 +1,4 @@
-import type { ParamValues } from '../core/model';
+import { type ParamValues, observableNamesOf, stateNamesOf } from '../core/model';
 import type { ModelEntry } from '../models/registry';
 import type { DrawInput } from './modelView';
 import { SampleHistory } from './sampleHistory';
@@ -12,9 +12,9 @@ export function firstFrame(
   model: ModelEntry['model'],
   stage: Stage,
   params: ParamValues,
-  columns: readonly string[] = ['t', ...model.stateNames, ...model.observableNames],
+  columns: readonly string[] = ['t', ...stateNamesOf(model, params), ...observableNamesOf(model, params)],
 ): DrawInput {
-  const observables = new Float64Array(model.observableNames.length);
+  const observables = new Float64Array(observableNamesOf(model, params).length);
   let state: Float64Array;
   if (model.kind === 'ode') {
     const system = model.create(params);

@@ -11,8 +11,8 @@ import { strings } from './strings';
  * card first scrolls into view, and redraws when the canvas is resized or the theme changes.
  */
 function drawThumbnail(entry: ModelEntry, canvas: HTMLCanvasElement, presentation: Presentation): void {
-  void entry.loadView().then((createView) => {
-    const { model } = entry;
+  const { model } = entry;
+  void Promise.all([entry.loadView(), model.load?.()]).then(([createView]) => {
     const params = modelDefaults(model);
     const view = createView({
       theme: presentation.theme,

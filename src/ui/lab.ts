@@ -66,6 +66,8 @@ export class Lab {
   latest: Frame | null = null;
   /** Why the run ended without a frame that says so (a failed load or step, a worker that could not be restored). */
   private failure: string | null = null;
+  /** Whether this run's advice (a stiff problem on an explicit method) has been shown. */
+  private advised = false;
   /** The simulated time the page asks the worker to reach. */
   private clock = 0;
   private readonly client: SimClient;
@@ -245,6 +247,7 @@ export class Lab {
     this.events = [];
     this.latest = null;
     this.failure = null;
+    this.advised = false;
     this.clock = 0;
     this.emit('restart', state);
     this.client.load(
@@ -267,10 +270,15 @@ export class Lab {
     return this.setParams({ [name]: value });
   }
 
+  /** Why these values may not be set over the current ones (the model's reason), or null. */
+  conflict(values: Readonly<ParamValues>): string | null {
+    return this.model.checkParams?.(conformParams(this.model, { ...this.params, ...values })) ?? null;
+  }
+
   /** Sets several parameters at once (a dragged body's position) and restarts; refused as `setParam` is. */
   setParams(values: Readonly<ParamValues>): boolean {
     const params = conformParams(this.model, { ...this.params, ...values });
-    const conflict = this.model.checkParams?.(params);
+    const conflict = this.conflict(values);
     if (conflict) {
       this.report([conflict]);
       return false;
@@ -388,6 +396,11 @@ export class Lab {
     }
     // The clock slows rather than the physics degrading: a frame cut short by its budget sets it back.
     if (frame.cutShort) this.clock = frame.t;
+    // A stiff problem on an explicit method is slow for a reason the reader can fix: said once a run.
+    if (frame.cutShort && frame.advice && !this.advised) {
+      this.advised = true;
+      this.report([strings.run.advice(frame.advice)]);
+    }
     const stopped = frame.status !== 'running';
     if (stopped) this.setPlaying(false);
     this.emit('frame', frame);

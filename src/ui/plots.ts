@@ -19,6 +19,8 @@ export type PlotSpec<P = ParamValues> = PlotExtras<P> &
         readonly id: string;
         readonly title: string;
         readonly columns: readonly string[];
+        /** The columns for these values, where they depend on them (one per species); labels are then the columns' names. */
+        columnsFor?(params: P): readonly string[];
         readonly labels?: readonly string[];
         readonly yLabel: string;
         readonly window?: number;
@@ -497,25 +499,32 @@ function traces(spec: Exclude<PlotSpec, { kind: 'events' }>, data: PlotData, the
         const column = history.index(name);
         return history.extremes('t', (row) => history.at(row, column), rows, MAX_LINE_POINTS);
       };
-      return spec.columns.flatMap((name, i) => {
-        const label = spec.labels?.[i] ?? name;
+      const columns = spec.columnsFor?.(data.params) ?? spec.columns;
+      // Past three curves the legend names the computed ones only: twice the entries would leave a
+      // small plot no room (Plotly fails to scale its axes), and each closed form is dashed in its curve's group.
+      const crowded = columns.length > 3;
+      return columns.flatMap((name, i) => {
+        const label = (spec.columnsFor ? undefined : spec.labels?.[i]) ?? name;
         const colour = colours[i % colours.length];
         const numerical = {
           type: 'scatter',
           mode: 'lines',
           name: label,
+          legendgroup: name,
           ...line(name),
           line: { color: colour, width: 2.5 },
         };
         const exact = `${name}${EXACT_SUFFIX}`;
-        if (history.index(exact) < 0 || spec.columns.includes(exact)) return [numerical];
+        if (history.index(exact) < 0 || columns.includes(exact)) return [numerical];
         // Drawn over the numerical curve, thinner and dashed, so that where they agree both show.
         const closedForm = {
           type: 'scatter',
           mode: 'lines',
           name: strings.plots.exact(label),
+          legendgroup: name,
+          showlegend: !crowded,
           ...line(exact),
-          line: { color: colours[(i + spec.columns.length) % colours.length], width: 2, dash: 'dash' },
+          line: { color: colours[(i + columns.length) % colours.length], width: 2, dash: 'dash' },
         };
         return [numerical, closedForm];
       });

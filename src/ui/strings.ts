@@ -244,6 +244,8 @@ export const strings = {
     stoppedAt: (t: string, message: string) => `the run stopped at t = ${t} s: ${message}`,
     couldNotStart: (message: string) => `the run could not start: ${message}`,
     ended: (status: string) => `the run ${status}`,
+    /** A run that goes on slowly for a reason the reader can fix. */
+    advice: (advice: string) => `The run cannot keep up: ${advice}.`,
   },
 
   /** The plots' own texts; a model's plots bring their titles and labels. */
@@ -297,6 +299,8 @@ export const strings = {
     /** An observable's readout label: its words and symbol, and its unit unless dimensionless. */
     observableLabel: (label: string, unit: string) => (unit ? `${label} (${unit})` : label),
     sliderLabel: (label: string) => `${label} slider`,
+    /** Under a text parameter's box: how its text takes effect. */
+    textHint: 'Ctrl+Enter, or leaving the box, applies it.',
     relativeDrift: (symbol: string) => `Δ${symbol}/|${symbol}₀| (relative)`,
     /** The drift of an invariant that started at (or near) 0, where a relative drift means nothing. */
     absoluteDrift: (symbol: string, unit: string, initial: string) =>

@@ -478,7 +478,7 @@ describe('simlab sweep', () => {
   const inProcess = (): SweepPort => {
     let reply: (message: FromSweepWorker) => void = () => {};
     return {
-      post: (message) => queueMicrotask(() => reply(answerSweepJob(message))),
+      post: (message) => void answerSweepJob(message).then(reply),
       listen: (answer) => (reply = answer),
       terminate: () => {},
     };

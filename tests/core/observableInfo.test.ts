@@ -1,15 +1,15 @@
 import { describe, expect, it } from 'vitest';
-import type { ObservableInfo, ParamValues } from '../../src/core/model';
-import { applyPreset, defaultParams } from '../../src/core/params';
+import { type ObservableInfo, type ParamValues, observableNamesOf } from '../../src/core/model';
+import { modelDefaults, presetParams } from '../../src/core/params';
 import { entries } from '../../src/models/registry';
 
 const models = entries.map(({ model }) => model);
 
 /** Every set of parameters a model's observables may be named for: the defaults, each preset, each choice. */
 function parameterSets(model: (typeof models)[number]): ParamValues[] {
-  const sets = [defaultParams(model.params), ...model.presets.map((preset) => applyPreset(model.params, preset))];
+  const sets = [modelDefaults(model), ...model.presets.map((preset) => presetParams(model, preset))];
   for (const spec of model.params)
-    for (const choice of spec.choices ?? []) sets.push({ ...defaultParams(model.params), [spec.name]: choice });
+    for (const choice of spec.choices ?? []) sets.push({ ...modelDefaults(model), [spec.name]: choice });
   return sets;
 }
 
@@ -30,12 +30,12 @@ describe('every observable of every model has a label, a symbol and a unit', () 
   it.each(models)('$id', (model) => {
     expectNamed(model.observableNames, model.observableInfo);
     for (const params of parameterSets(model))
-      if (model.observableInfoFor) expectNamed(model.observableNames, model.observableInfoFor(params));
+      if (model.observableInfoFor) expectNamed(observableNamesOf(model, params), model.observableInfoFor(params));
   });
 
   it('the electrical analogies rename the drive and the coordinate, with their units', () => {
     const msd = models.find((model) => model.id === 'msd')!;
-    const series = msd.observableInfoFor!({ ...defaultParams(msd.params), analogy: 'series-rlc' });
+    const series = msd.observableInfoFor!({ ...modelDefaults(msd), analogy: 'series-rlc' });
     expect(series.F!.unit).toBe('V');
     expect(series.z_exact!.unit).toBe('C');
     expect(msd.observableInfo.F!.unit).toBe('N');

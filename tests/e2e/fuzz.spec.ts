@@ -2,7 +2,7 @@ import type { Page } from '@playwright/test';
 import type { Model, ParamSpec } from '../../src/core/model';
 import { parseParam } from '../../src/core/params';
 import { solverSpecs } from '../../src/core/solverSettings';
-import { findModel, models } from '../../src/models/registry';
+import { findModel, loadAllModels, models } from '../../src/models/registry';
 import { parseQuery } from '../../src/store/urlState';
 import { expect, test, waitForTime } from './fixtures';
 
@@ -353,6 +353,8 @@ class Fuzzer {
 
 test.describe('fuzzing', () => {
   test.describe.configure({ timeout: (SECONDS + 60) * 1000 });
+  // The fuzzer reads links here as the page does: every model's code loaded first (ModelInfo.load).
+  test.beforeAll(loadAllModels);
   // An action that cannot happen fails within seconds, with the replay and the steps, not at the test's timeout.
   test.use({ actionTimeout: 10_000 });
   for (const model of models) {

@@ -2,7 +2,7 @@ import { spawnSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';
 import { runCommand } from '../../src/cli/commands';
 import type { Interaction, Model } from '../../src/core/model';
-import { applyPreset, defaultParams } from '../../src/core/params';
+import { modelDefaults, presetParams } from '../../src/core/params';
 import { createRun } from '../../src/engine/createRun';
 import {
   type ExportRecipe,
@@ -18,7 +18,7 @@ import { entries, findModel } from '../../src/models/registry';
 /** A short run of each model with its first preset (so --set is exercised), ending between two samples. */
 function recipeOf(model: Model): ExportRecipe {
   const preset = model.presets[0];
-  const params = preset ? applyPreset(model.params, preset) : defaultParams(model.params);
+  const params = preset ? presetParams(model, preset) : modelDefaults(model);
   const every = model.displayEvery?.(params) ?? model.defaults.every;
   return {
     modelId: model.id,
@@ -79,7 +79,7 @@ describe('the command line is quoted for a shell', () => {
 
   it('names the model, the changed parameters and the output, after the project’s command', () => {
     const model = findModel('pendulum')!;
-    const line = commandLine(model, { ...recipeOf(model), params: { ...defaultParams(model.params), theta0: 2 } });
+    const line = commandLine(model, { ...recipeOf(model), params: { ...modelDefaults(model), theta0: 2 } });
     expect(line.startsWith(`${COMMAND_PREFIX} run pendulum --set theta0=2 --t-end `)).toBe(true);
     expect(line.endsWith('--format csv')).toBe(true);
   });

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import type { Model, ParamSpec, ParamValues, SimulationRun, SolverSettings } from '../../src/core/model';
-import { ParamError, parseParam } from '../../src/core/params';
+import { ParamError, findSpec, parseParam, specsFor } from '../../src/core/params';
 import { solverSpecs } from '../../src/core/solverSettings';
 import { createRun } from '../../src/engine/createRun';
 import { formatTime } from '../../src/engine/finite';
@@ -30,13 +30,21 @@ function logUniform(lo: number, hi: number): fc.Arbitrary<number> {
     .map((x) => Math.min(hi, Math.max(lo, Math.exp(x))));
 }
 
-/** A valid value of a spec: its ends and default often, then uniform (and log-uniform on log scales or wide ranges). */
-function validValue(spec: ParamSpec, narrowedMax?: number): fc.Arbitrary<number | string> {
+/**
+ * A valid value of a spec: its ends and default often, then uniform (and log-uniform on log scales
+ * or wide ranges). Text with a syntax of its own (a reaction network) is one of `examples` (the
+ * default and the presets' values): random text would almost never read.
+ */
+function validValue(
+  spec: ParamSpec,
+  narrowedMax?: number,
+  examples: readonly string[] = [],
+): fc.Arbitrary<number | string> {
   switch (spec.kind) {
     case 'choice':
       return fc.constantFrom(...spec.choices!);
     case 'text':
-      return fc.string({ maxLength: 40 });
+      return spec.check ? fc.constantFrom(String(spec.default), ...examples) : fc.string({ maxLength: 40 });
     case 'number':
     case 'integer': {
       const min = spec.min!;
@@ -61,9 +69,26 @@ function validValue(spec: ParamSpec, narrowedMax?: number): fc.Arbitrary<number 
   }
 }
 
+/** Values for the model's parameters, and then for those that exist for these values only (a species' concentration). */
 function paramsOf(model: Model): fc.Arbitrary<ParamValues> {
   const narrowed = NARROWED[model.id] ?? {};
-  return fc.record(Object.fromEntries(model.params.map((spec) => [spec.name, validValue(spec, narrowed[spec.name])])));
+  const examples = (name: string) =>
+    model.presets.flatMap((preset) => {
+      const value = (preset.values as ParamValues)[name];
+      return typeof value === 'string' ? [value] : [];
+    });
+  const valuesFor = (specs: readonly ParamSpec[]) =>
+    fc.record(
+      Object.fromEntries(specs.map((spec) => [spec.name, validValue(spec, narrowed[spec.name], examples(spec.name))])),
+    );
+  const own = valuesFor(model.params);
+  if (!model.paramsFor) return own;
+  return own.chain((values) =>
+    valuesFor(specsFor(model, values).filter((spec) => !findSpec(model.params, spec.name))).map((more) => ({
+      ...values,
+      ...more,
+    })),
+  );
 }
 
 /** The model's own solver defaults sometimes; otherwise any method with settings anywhere in their ranges. */
@@ -118,7 +143,7 @@ export function exercise(model: Model, draw: Draw): string[] {
   const problems: string[] = [];
   // Each value passes the one validator, as text too (the URL and the command line).
   const params: ParamValues = {};
-  for (const spec of model.params) {
+  for (const spec of specsFor(model, draw.params)) {
     const value = draw.params[spec.name]!;
     params[spec.name] = parseParam(spec, value);
     if (spec.kind === 'number' || spec.kind === 'integer')

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { generateScript } from '../../src/scripts';
+import { scriptIntegrator } from '../../src/scripts/plan';
 import { TOLERANCE_FACTOR, available, casesOf, compare, odeModels, runScript } from './harness';
 
 const hasScipy = available('python3', ['-c', 'import numpy, scipy']);
@@ -17,7 +18,7 @@ describe('every ODE model has a script', () => {
     for (const { params } of casesOf(model)) {
       const request = { model, params, solver: model.solverDefaults, tEnd: 1, every: 0.1, command: 'simlab run' };
       expect(generateScript(request, 'python')).toContain('solve_ivp(');
-      expect(generateScript(request, 'octave')).toContain('ode45(');
+      expect(generateScript(request, 'octave')).toContain(`${scriptIntegrator(request.solver, 'octave')}(`);
     }
   });
 });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { defaultParams } from '../../src/core/params';
+import { modelDefaults } from '../../src/core/params';
 import { entries } from '../../src/models/registry';
 import type { ViewContext } from '../../src/ui/modelView';
 import { lightTheme } from '../../src/ui/theme';
@@ -7,7 +7,7 @@ import { lightTheme } from '../../src/ui/theme';
 /** The defaults' start, as the page shows it before the first step: the state and the observables. */
 function startOf(entry: (typeof entries)[number]) {
   const { model } = entry;
-  const params = defaultParams(model.params);
+  const params = modelDefaults(model);
   const observables = new Float64Array(model.observableNames.length);
   if (model.kind === 'ode') {
     const system = model.create(params);
@@ -26,7 +26,7 @@ function startOf(entry: (typeof entries)[number]) {
 }
 
 async function viewOf(entry: (typeof entries)[number]) {
-  const params = defaultParams(entry.model.params);
+  const params = modelDefaults(entry.model);
   const context: ViewContext = {
     theme: lightTheme,
     params: () => params,

@@ -27,7 +27,7 @@ function column(result: RunResult, name: string): number[] {
 function inProcess(): SweepPort {
   let reply: (message: FromSweepWorker) => void = () => {};
   return {
-    post: (message) => queueMicrotask(() => reply(answerSweepJob(message))),
+    post: (message) => void answerSweepJob(message).then(reply),
     listen: (answer) => (reply = answer),
     terminate: () => {},
   };
