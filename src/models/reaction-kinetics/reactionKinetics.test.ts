@@ -172,6 +172,7 @@ describe('reaction-kinetics: stoichiometry', () => {
       ],
     ],
     ['0 -> A : 1; A -> 0 : 1', 1, []],
+    ['A + B -> 0 : 1', 1, [[1, -1]]],
     [
       'A + B -> C : 1; C -> A + B : 1; A -> D : 1',
       2,

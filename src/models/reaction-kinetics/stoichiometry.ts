@@ -61,7 +61,8 @@ export function rank(matrix: readonly (readonly number[])[]): number {
 /**
  * A basis of the left null space of N (vectors m with mᵀN = 0): the conservation laws mᵀc =
  * const. One vector for each free species of Nᵀ's echelon form, in smallest integers, signed so
- * that most of its entries are positive (a total of moles reads A + B + C, not −A − B − C).
+ * that most of its entries are positive (a total of moles reads A + B + C, not −A − B − C), or on a
+ * tie its first (A − B, not −A + B).
  */
 export function conservationLaws(stoichiometry: readonly (readonly number[])[]): number[][] {
   const species = stoichiometry.length;
@@ -83,7 +84,9 @@ export function conservationLaws(stoichiometry: readonly (readonly number[])[]):
     const simplest = reduced(law);
     const positive = simplest.filter((value) => value > 0).length;
     const negative = simplest.filter((value) => value < 0).length;
-    laws.push(negative > positive ? simplest.map((value) => -value) : simplest);
+    const leading = simplest.find((value) => value !== 0)!;
+    const flip = negative > positive || (negative === positive && leading < 0);
+    laws.push(flip ? simplest.map((value) => -value) : simplest);
   }
   return readable(laws);
 }
@@ -92,9 +95,9 @@ export function conservationLaws(stoichiometry: readonly (readonly number[])[]):
 const MULTIPLES = [1, 2, 3, 4];
 
 /**
- * The same span with laws that read as totals where that is easy: a law with negative entries
- * gets a small multiple of a non-negative one added where that clears them (−H₂ + 2 O₂ becomes
- * 2 O₂ + H₂O beside H₂ + H₂O), then the laws in order of their first species.
+ * The same span with laws that read as totals where that is easy: a law with negative entries,
+ * or its negative, gets a small multiple of a non-negative one added where that clears them
+ * (H₂ − 2 O₂ becomes 2 O₂ + H₂O beside H₂ + H₂O), then the laws in order of their first species.
  */
 function readable(laws: number[][]): number[][] {
   const nonNegative = (law: readonly number[]) => law.every((value) => value >= 0);
@@ -103,7 +106,11 @@ function readable(laws: number[][]): number[][] {
     if (nonNegative(result[i]!)) continue;
     const fixed = result
       .filter((other, k) => k !== i && nonNegative(other))
-      .flatMap((other) => MULTIPLES.map((multiple) => result[i]!.map((value, s) => value + multiple * other[s]!)))
+      .flatMap((other) =>
+        [1, -1].flatMap((sign) =>
+          MULTIPLES.map((multiple) => result[i]!.map((value, s) => sign * value + multiple * other[s]!)),
+        ),
+      )
       .find(nonNegative);
     if (fixed) result[i] = reduced(fixed);
   }
