@@ -719,3 +719,12 @@ export function differentiate(expr: UserExpression | MathNode, variable: string)
 export function formatExpression(node: MathNode): string {
   return node.toString();
 }
+
+/** The formula with its symbols renamed (a species `lambda` printed as `c_lambda` in a Python script); function names stay. */
+export function renameSymbols(node: MathNode, rename: (name: string) => string): MathNode {
+  return node.transform((child, path) =>
+    child.type === 'SymbolNode' && path !== 'fn' && !CONSTANTS.has((child as unknown as { name: string }).name)
+      ? new math.SymbolNode(rename((child as unknown as { name: string }).name))
+      : child,
+  );
+}

@@ -41,9 +41,10 @@ export const CRAWL_STEPS = 5000;
 /**
  * Steps still to go to the end time, at the step a stiff run is held to, beyond which an explicit
  * method counts as crawling however cheap each sample is (Robertson's network to t = 1e5 at its
- * limit of 3e-4 s: 3e8 steps). A few seconds of steps: a run that needs more stops at once.
+ * limit of 3e-4 s: 3e8 steps), and stops at once. Well above what a mildly stiff run takes that
+ * finishes in seconds (the motor at L = 0.01 H to 1e4 s on DOPRI5: 3e6 steps, 2.4 s).
  */
-export const CRAWL_REMAINING = 2_000_000;
+export const CRAWL_REMAINING = 20_000_000;
 
 /** The last column of every ODE run: the size (s) of the solver step whose dense output gave the sample. */
 export const STEP_SIZE_COLUMN = 'h_step';
@@ -312,8 +313,9 @@ export class Simulation implements SimulationRun {
 
   /**
    * Whether an explicit method crawls on a stiff problem: its step is held at its stability limit
-   * (the stepper's stiffness test) and one sample interval has cost more than CRAWL_STEPS steps.
-   * A mildly stiff system (a motor's electrical time constant) passes: its samples stay cheap.
+   * (the stepper's stiffness test) and one sample interval has cost more than CRAWL_STEPS steps, or
+   * the end time is more than CRAWL_REMAINING steps away. A mildly stiff system (a motor's
+   * electrical time constant) passes: its samples stay cheap and its run ends in seconds.
    */
   private crawlsStiff(): boolean {
     if (this.sampleIndex !== this.crawlSample) {

@@ -329,7 +329,7 @@ export class ExplicitRungeKutta implements Stepper {
    * The stiffness test on an accepted step: h·|λ| ≈ h ‖f(t+h, y_new) − f(t+h, g)‖ / ‖y_new − g‖,
    * g the argument of the last stage at t + h (Hairer's estimate for DOPRI5, from any tableau),
    * trusted only where y_new − g is above round-off. The stepper only tells (`stiffAt`): whether a
-   * stiff run crawls is the engine's to judge, by how many steps a sample costs.
+   * stiff run crawls is the engine's to judge, by how many steps a sample costs and how many are left.
    */
   private watchStiffness(h: number): void {
     const stage = this.stiffStage;

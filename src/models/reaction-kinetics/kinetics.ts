@@ -1,8 +1,15 @@
-import { type MathNode, expm, matrix, multiply } from 'mathjs';
+import type { MathNode } from 'mathjs';
+import { MatrixExponential } from '../../core/matrixExponential';
 import type { ObservableInfo, OdeSystem, ParamSpec } from '../../core/model';
-import { compileExpression, differentiate, formatExpression, parseUserExpression } from '../../core/userExpression';
+import {
+  compileExpression,
+  differentiate,
+  formatExpression,
+  parseUserExpression,
+  renameSymbols,
+} from '../../core/userExpression';
 import { GAS_CONSTANT, type ReactionParams, reactionParams } from './model';
-import { type Network, NetworkError, type Reaction, parseNetwork } from './network';
+import { type Network, NetworkError, parseNetwork } from './network';
 import { conservationLaws, lawText, rank, stoichiometricMatrix } from './stoichiometry';
 
 /**
@@ -37,6 +44,9 @@ export function checkNetwork(text: string): string | null {
       return `the network has ${network.species.length} species: at most ${MAX_SPECIES}`;
     const taken = network.species.find((name) => name.endsWith(EXACT) || name.startsWith(LAW_PREFIX));
     if (taken) return `species ${taken}: names ending in ${EXACT} or starting with ${LAW_PREFIX} are the page's own`;
+    const laws = conservationLaws(stoichiometricMatrix(network));
+    if (laws.some((law) => !law.every(Number.isSafeInteger)))
+      return 'its conservation laws have coefficients beyond 2^53, which no number here holds exactly: a smaller network, or smaller coefficients';
     // A constant that does not depend on T is refused here, with the text; the others at each T (checkParams).
     return badCoefficient(network, Number.NaN);
   } catch (error) {
@@ -231,35 +241,53 @@ export function observableInfoFor(p: ReactionParams): Record<string, ObservableI
 }
 
 /** The ODE system of these values: dc/dt = N r(c, T), with the exact Jacobian N ∂r/∂c. */
+type Compiled = (values: Float64Array) => number;
+
+const compiled = new WeakMap<Network, { rates: Compiled[]; partials: { i: number; j: number; slope: Compiled }[] }>();
+
+/**
+ * The rates and each ∂r_j/∂c_i a rate reads, differentiated and compiled once a network (J = N ∂r/∂c):
+ * a restart with other concentrations or another T reuses them, and a long law is differentiated once.
+ */
+function compiledRates(network: Network) {
+  let found = compiled.get(network);
+  if (!found) {
+    found = {
+      rates: network.reactions.map((reaction) => compileExpression(reaction.rate, network.symbols)),
+      partials: network.reactions.flatMap((reaction, j) =>
+        network.species.flatMap((name, i) =>
+          readsSymbol(reaction.rate, name)
+            ? [{ i, j, slope: compileExpression(differentiate(reaction.rate, name), network.symbols) }]
+            : [],
+        ),
+      ),
+    };
+    compiled.set(network, found);
+  }
+  return found;
+}
+
 export function createSystem(p: ReactionParams): OdeSystem {
   const { network, stoichiometry, laws } = networkFacts(p);
   const n = network.species.length;
   const values = symbolValues(network, p.T);
-  const rates = network.reactions.map((reaction) => compileExpression(reaction.rate, network.symbols));
+  const { rates, partials } = compiledRates(network);
   const rate = new Float64Array(rates.length);
   // N is sparse: each species' reactions and coefficients, in flat arrays the hot loop reads without allocating.
   const changes = sparseRows(stoichiometry);
-  // ∂r_j/∂c_i for each species a rate reads, differentiated and compiled once; J = N ∂r/∂c.
-  const partials = network.reactions.flatMap((reaction, j) =>
-    network.species.flatMap((name, i) =>
-      readsSymbol(reaction.rate, name)
-        ? [{ i, j, slope: compileExpression(differentiate(reaction.rate, name), network.symbols) }]
-        : [],
-    ),
-  );
   const byReaction = sparseRows(network.reactions.map((_, j) => stoichiometry.map((row) => row[j]!)));
   const initial = initialConcentrations(p, network);
   const initialTotals = Float64Array.from(laws, (law) => law.reduce((sum, m, i) => sum + m * initial[i]!, 0));
   const scales = Float64Array.from(laws, (law) => law.reduce((sum, m, i) => sum + Math.abs(m) * initial[i]!, 0));
   const totals = new Float64Array(laws.length);
   const K = firstOrderMatrix(p);
-  const exactAt = K
+  // The exact c(t) = e^{Kt} c0 of a first-order network, written into the observables after the laws.
+  const exponential = K ? new MatrixExponential(Float64Array.from(K.flat()), n) : null;
+  const exact = new Float64Array(n);
+  const exactAt = exponential
     ? (t: number, out: Float64Array, offset: number) => {
-        const c = multiply(
-          expm(matrix(K.map((row) => row.map((k) => k * t)))),
-          matrix([...initial]),
-        ).toArray() as number[];
-        for (let i = 0; i < n; i++) out[offset + i] = c[i]!;
+        exponential.apply(t, initial, exact);
+        out.set(exact, offset);
       }
     : null;
   const load = (y: Float64Array) => {
@@ -303,7 +331,15 @@ export function createSystem(p: ReactionParams): OdeSystem {
   };
 }
 
-/** A reaction's net rate as an expression, for the scripts. */
-export function rateText(reaction: Reaction): string {
-  return formatExpression(reaction.rate);
+/**
+ * A network's formula as a script prints it: species as c_X and constants as k_X, so that no
+ * typed name meets one a script keeps for itself (`lambda`, `np`, `in`); T and R as they are.
+ */
+export function scriptFormula(network: Network, node: MathNode): string {
+  const constants = new Set(network.constants.map((constant) => constant.name));
+  return formatExpression(
+    renameSymbols(node, (name) =>
+      name === 'T' || name === 'R' ? name : constants.has(name) ? `k_${name}` : `c_${name}`,
+    ),
+  );
 }

@@ -58,10 +58,21 @@ export interface Network {
   readonly symbols: readonly string[];
 }
 
-/** Names a species may not take: the temperature, the gas constant, the parser's constants and functions. */
-const RESERVED = new Set(['T', 'R', 't', 'pi', 'e', 'E', 'Ea', 'Ar', 'Ear']);
+/**
+ * Names a species may not take: the temperature, the gas constant, time, the Arrhenius keys, the
+ * run's own columns, and the words the formula parser reads as constants or operators.
+ */
+const RESERVED = new Set(
+  ['T', 'R', 't', 'Ea', 'Ar', 'Ear', 'h_step', 'conservation_drift'].concat(
+    ['pi', 'e', 'Infinity', 'NaN', 'true', 'false', 'null', 'undefined'],
+    ['not', 'and', 'or', 'xor', 'mod', 'to', 'in'],
+  ),
+);
 const NAME = /^[A-Za-z][A-Za-z0-9_]*$/;
 const ARROWS = ['<=>', '⇌', '->', '→'] as const;
+/** Functions whose derivative carries two copies of their arguments: nested, the Jacobian grows as 2^depth. */
+const KINKED = new Set(['min', 'max', 'atan2']);
+const MAX_KINKS = 4;
 const ARRHENIUS_KEYS = ['A', 'Ea', 'Ar', 'Ear'] as const;
 
 /** A piece of a line with its 1-based column, so every message points into what was typed. */
@@ -86,8 +97,8 @@ function splitCommas(piece: Piece): Piece[] {
   let start = 0;
   for (let i = 0; i < piece.text.length; i++) {
     const c = piece.text[i];
-    if (c === '(') depth++;
-    else if (c === ')') depth--;
+    if (c === '(' || c === '[' || c === '{') depth++;
+    else if (c === ')' || c === ']' || c === '}') depth--;
     else if (c === ',' && depth === 0) {
       pieces.push(slice(piece, start, i));
       start = i + 1;
@@ -102,7 +113,7 @@ export function parseNetwork(text: string): Network {
   const species: string[] = [];
   const constants: { name: string; expression: UserExpression }[] = [];
   const written: Omit<Reaction, 'rate'>[] = [];
-  const lines = text.split(/\r?\n/);
+  const lines = text.split(/\r\n?|\n/);
   if (text.length > 20000) throw new NetworkError(1, 1, 'the network is longer than 20000 characters');
   lines.forEach((raw, index) => {
     const lineNumber = index + 1;
@@ -173,6 +184,8 @@ function parseReaction(
     for (const chunk of whole.text.split('+')) {
       const term = trimmed(slice(whole, from, from + chunk.length));
       from += chunk.length + 1;
+      if (/^\d*\.\d/.test(term.text))
+        return fail(term.column, `a stoichiometric coefficient must be a whole number from 1 to 20`);
       const match = /^(\d+)?\s*([^\s\d].*)?$/.exec(term.text);
       const name = match?.[2]?.trim();
       if (!match || !name)
@@ -180,7 +193,10 @@ function parseReaction(
       if (!NAME.test(name))
         return fail(term.column, `'${name}' is not a species name: a letter, then letters, digits or _`);
       if (RESERVED.has(name) || constants.some((c) => c.name === name))
-        return fail(term.column, `'${name}' cannot name a species: it is T, R, a constant or a parser name`);
+        return fail(
+          term.column,
+          `'${name}' cannot name a species: it is taken (T, R, t, a constant, a column of the run or a word of the formula parser)`,
+        );
       const coefficient = match[1] === undefined ? 1 : Number(match[1]);
       if (coefficient < 1 || coefficient > 20)
         return fail(term.column, `a stoichiometric coefficient must be a whole number from 1 to 20`);
@@ -204,6 +220,14 @@ function parseReaction(
   const direction = (part: Piece | undefined, which: string): Direction => {
     if (!part || part.text === '') return fail(rateText.column + rateText.text.length, `expected the ${which}rate`);
     const expression = check(part, `the ${which}rate`);
+    const kinks = expression.node.filter(
+      (node) => node.type === 'FunctionNode' && KINKED.has((node as unknown as { fn: { name: string } }).fn.name),
+    ).length;
+    if (kinks > MAX_KINKS)
+      return fail(
+        part.column,
+        `at most ${MAX_KINKS} calls of min, max and atan2 in one rate: each doubles its derivative`,
+      );
     const readsSpecies = species.some((name) => expression.symbols.has(name));
     return readsSpecies ? { kind: 'law', law: part.text } : { kind: 'mass-action', k: part.text };
   };

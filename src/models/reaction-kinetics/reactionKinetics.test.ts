@@ -206,6 +206,10 @@ describe('reaction-kinetics: what is refused, and how', () => {
     ['A <=> B : 1', 1, 12, /reverse rate/],
     ['A -> B : 1, 2', 1, 13, /one rate/],
     ['T -> B : 1', 1, 1, /cannot name a species/],
+    ['A -> h_step : 1', 1, 6, /cannot name a species/],
+    ['A -> B : 1\rInfinity -> B : 1', 2, 1, /cannot name a species/],
+    ['2.5A -> B : 1', 1, 1, /whole number/],
+    ['A -> B : max(A, max(A, max(A, max(A, max(A, 1)))))', 1, 10, /at most 4 calls/],
     ['', 1, 1, /at least one reaction/],
   ])('%j: line %d, column %d', (network, line, column, problem) => {
     let error: unknown = null;

@@ -2,18 +2,19 @@ import type { ScriptSpec } from '../../scripts/spec';
 import { GAS_CONSTANT, type ReactionParams, loaded } from './model';
 
 /**
- * dc/dt = N r(c): one let a reaction (its net rate, as the model compiles it), one state a
- * species, the conservation laws' totals and their drift, and for first-order networks the exact
+ * dc/dt = N r(c): one let a reaction (its net rate, as the model compiles it), one state c_X a
+ * species X, the conservation laws' totals and their drift, and for first-order networks the exact
  * e^{Kt}c0 with K computed here.
  */
 export const reactionScript: ScriptSpec<ReactionParams> = (p) => {
-  const { networkFacts, firstOrderMatrix, rateText } = loaded();
+  const { networkFacts, firstOrderMatrix, scriptFormula } = loaded();
   const { network, stoichiometry, laws } = networkFacts(p);
+  const concentrations = network.species.map((name) => `c_${name}`);
   const initial = network.species.map((name) => p[`c0_${name}`] ?? 0);
   const sum = (terms: string[]) => (terms.length === 0 ? '0' : terms.join(' + ').replaceAll('+ -', '- '));
   const weighted = (coefficients: readonly number[], names: readonly string[]) =>
     sum(coefficients.flatMap((m, i) => (m === 0 ? [] : [m === 1 ? names[i]! : `${m} * ${names[i]!}`])));
-  const totals = laws.map((law) => weighted(law, network.species));
+  const totals = laws.map((law) => weighted(law, concentrations));
   const initialTotals = laws.map((law) => law.reduce((total, m, i) => total + m * initial[i]!, 0));
   const scales = laws.map((law) => law.reduce((total, m, i) => total + Math.abs(m) * initial[i]!, 0));
   const drifts = totals.map((total, l) => `abs(${total} - ${initialTotals[l]}) / ${scales[l]! > 0 ? scales[l] : 1}`);
@@ -24,18 +25,21 @@ export const reactionScript: ScriptSpec<ReactionParams> = (p) => {
     constants: [
       { name: 'T', value: p.T, note: 'the temperature (K)' },
       { name: 'R', value: GAS_CONSTANT, note: 'the gas constant (J/(mol K))' },
-      ...network.constants.map((constant) => ({ name: constant.name, value: constant.expression.text })),
+      ...network.constants.map((constant) => ({
+        name: `k_${constant.name}`,
+        value: scriptFormula(network, constant.expression.node),
+      })),
       ...network.species.map((name, i) => ({ name: `c0_${name}`, value: initial[i]! })),
     ],
     state: network.species.map((name, i) => ({
-      name,
+      name: concentrations[i]!,
       initial: `c0_${name}`,
       rate: weighted(
         stoichiometry[i]!,
         network.reactions.map((_, j) => `r_${j + 1}`),
       ),
     })),
-    let: network.reactions.map((reaction, j) => ({ name: `r_${j + 1}`, expr: rateText(reaction) })),
+    let: network.reactions.map((reaction, j) => ({ name: `r_${j + 1}`, expr: scriptFormula(network, reaction.rate) })),
     observables: [drift, ...totals, ...(K ? exactNames : [])],
     ...(K
       ? {

@@ -2,8 +2,8 @@ import type { Network } from './network';
 
 /**
  * The linear algebra of a network's stoichiometry, exact: the entries are small integers, and the
- * elimination stays in integers (each row divided by its gcd after every step), so the rank and
- * the conservation laws come out exactly, with no tolerance to choose.
+ * elimination stays in (big) integers, each row divided by its gcd after every step, so the rank
+ * and the conservation laws come out exactly, with no tolerance to choose.
  */
 
 /** N[i][j]: the moles of species i that reaction j makes (products minus reactants). */
@@ -16,36 +16,37 @@ export function stoichiometricMatrix(network: Network): number[][] {
   return matrix;
 }
 
-function gcd(a: number, b: number): number {
-  let x = Math.abs(a);
-  let y = Math.abs(b);
-  while (y !== 0) [x, y] = [y, x % y];
+function gcd(a: bigint, b: bigint): bigint {
+  let x = a < 0n ? -a : a;
+  let y = b < 0n ? -b : b;
+  while (y !== 0n) [x, y] = [y, x % y];
   return x;
 }
 
 /** The row divided by the gcd of its entries (a zero row stays zero). */
-function reduced(row: number[]): number[] {
-  const divisor = row.reduce(gcd, 0);
-  return divisor > 1 ? row.map((value) => value / divisor) : row;
+function reduced(row: bigint[]): bigint[] {
+  const divisor = row.reduce(gcd, 0n);
+  return divisor > 1n ? row.map((value) => value / divisor) : row;
 }
 
 /**
  * The integer reduced row echelon form: each pivot the only non-zero entry of its column, rows
- * divided by their gcd. Returns the rows and each pivot's column.
+ * divided by their gcd. In BigInt: the cross-multiplications of a large network outgrow 2^53
+ * before the gcds bring them down, and a float would then lose the exact zeros the rank counts.
  */
-function echelon(matrix: readonly (readonly number[])[]): { rows: number[][]; pivots: number[] } {
-  const rows = matrix.map((row) => [...row]);
+function echelon(matrix: readonly (readonly number[])[]): { rows: bigint[][]; pivots: number[] } {
+  const rows = matrix.map((row) => row.map((value) => BigInt(value)));
   const columns = rows[0]?.length ?? 0;
   const pivots: number[] = [];
   let rank = 0;
   for (let column = 0; column < columns && rank < rows.length; column++) {
-    const pivot = rows.findIndex((row, i) => i >= rank && row[column] !== 0);
+    const pivot = rows.findIndex((row, i) => i >= rank && row[column] !== 0n);
     if (pivot < 0) continue;
     [rows[rank], rows[pivot]] = [rows[pivot]!, rows[rank]!];
     const lead = rows[rank]!;
     for (let i = 0; i < rows.length; i++) {
       const entry = rows[i]![column]!;
-      if (i === rank || entry === 0) continue;
+      if (i === rank || entry === 0n) continue;
       rows[i] = reduced(rows[i]!.map((value, k) => value * lead[column]! - lead[k]! * entry));
     }
     pivots.push(column);
@@ -72,16 +73,16 @@ export function conservationLaws(stoichiometry: readonly (readonly number[])[]):
   const laws: number[][] = [];
   for (let free = 0; free < species; free++) {
     if (pivots.includes(free)) continue;
-    // Scaled so that every pivot divides evenly: the pivots' product over their gcds is enough.
-    const scale = pivots.reduce((product, _, p) => {
-      const lead = Math.abs(rows[p]![pivots[p]!]!);
+    // Scaled so that every pivot divides evenly: the pivots' least common multiple is enough.
+    const scale = pivots.reduce((product, column, p) => {
+      const lead = rows[p]![column]! < 0n ? -rows[p]![column]! : rows[p]![column]!;
       return (product * lead) / gcd(product, lead);
-    }, 1);
-    const law = Array.from({ length: species }, (_, i) => (i === free ? scale : 0));
+    }, 1n);
+    const law = Array.from({ length: species }, (_, i) => (i === free ? scale : 0n));
     pivots.forEach((column, p) => {
       law[column] = (-scale * rows[p]![free]!) / rows[p]![column]!;
     });
-    const simplest = reduced(law);
+    const simplest = reduced(law).map(Number);
     const positive = simplest.filter((value) => value > 0).length;
     const negative = simplest.filter((value) => value < 0).length;
     const leading = simplest.find((value) => value !== 0)!;
@@ -112,7 +113,7 @@ function readable(laws: number[][]): number[][] {
         ),
       )
       .find(nonNegative);
-    if (fixed) result[i] = reduced(fixed);
+    if (fixed) result[i] = reduced(fixed.map((value) => BigInt(value))).map(Number);
   }
   const first = (law: readonly number[]) => law.findIndex((value) => value !== 0);
   // −0 from a negation prints as 0 and compares equal, but JSON and the tests see it: made +0.
