@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { observableNamesOf } from '../../src/core/model';
 import { modelDefaults } from '../../src/core/params';
 import { entries } from '../../src/models/registry';
 import type { ViewContext } from '../../src/ui/modelView';
@@ -8,7 +9,7 @@ import { lightTheme } from '../../src/ui/theme';
 function startOf(entry: (typeof entries)[number]) {
   const { model } = entry;
   const params = modelDefaults(model);
-  const observables = new Float64Array(model.observableNames.length);
+  const observables = new Float64Array(observableNamesOf(model, params).length);
   if (model.kind === 'ode') {
     const system = model.create(params);
     const state = system.initialState();
