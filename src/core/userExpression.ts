@@ -9,7 +9,7 @@ import {
   simplifyCoreDependencies,
   simplifyDependencies,
 } from 'mathjs';
-import { acos, asin, atan, atan2, cos, exp, expm1, log, log10, pow, sin, tan } from './libm';
+import { acos, asin, atan, atan2, cos, cosh, exp, log, log10, pow, sin, sinh, tan, tanh } from './libm';
 
 /**
  * The formulas students type (a rate law `k*A/(1+A)`, a function `sin(x)*exp(x)`), turned into
@@ -400,58 +400,6 @@ function checkSymbols(symbols: readonly string[]): void {
 
 // --- compiling ----------------------------------------------------------------------------------
 
-// fdlibm's sinh, cosh and tanh (s_sinh.c, e_cosh.c, s_tanh.c, as V8 runs them) on libm's exp and
-// expm1, since libm has none of the three. fdlibm compares only the high word of |x| with its
-// thresholds, so these are the doubles where that word starts (0x3fd62e43: just above ln2 / 2,
-// 0x40862e42: just below ln(DBL_MAX)); the overflow branch squares e^(|x|/2), as e^|x| overflows
-// before sinh and cosh do.
-const HALF_LN2_WORD = 0.3465735912322998;
-const LN_MAX_WORD = 709.7822265625;
-/** 2⁻²⁸: below it sinh x and tanh x round to x. */
-const TINY = 3.725290298461914e-9;
-
-function sinh(x: number): number {
-  const a = Math.abs(x);
-  const h = x < 0 ? -0.5 : 0.5;
-  if (a < 22) {
-    if (a < TINY) return x;
-    const t = expm1(a);
-    return a < 1 ? h * (2 * t - (t * t) / (t + 1)) : h * (t + t / (t + 1));
-  }
-  if (a < LN_MAX_WORD) return h * exp(a);
-  const w = exp(0.5 * a);
-  return h * w * w;
-}
-
-function cosh(x: number): number {
-  const a = Math.abs(x);
-  if (a < HALF_LN2_WORD) {
-    // 1 + (eᵃ − 1)² / 2eᵃ keeps the digits near 1
-    const t = expm1(a);
-    const w = 1 + t;
-    return 1 + (t * t) / (w + w);
-  }
-  if (a < 22) {
-    const t = exp(a);
-    return 0.5 * t + 0.5 / t;
-  }
-  if (a < LN_MAX_WORD) return 0.5 * exp(a);
-  const w = exp(0.5 * a);
-  return 0.5 * w * w;
-}
-
-function tanh(x: number): number {
-  if (Number.isNaN(x)) return x;
-  const a = Math.abs(x);
-  if (a < TINY) return x;
-  let z = 1;
-  if (a < 1) {
-    const t = expm1(-2 * a);
-    z = -t / (t + 2);
-  } else if (a < 22) z = 1 - 2 / (expm1(2 * a) + 2);
-  return x < 0 ? -z : z;
-}
-
 /**
  * Every function a compiled tree may call: the user's, and those mathjs's derivative and ours
  * emit (tan′ = sec², tanh′ = sech², abs′ = sign).
@@ -647,7 +595,8 @@ const divide = (a: MathNode, b: MathNode) => new math.OperatorNode('/', 'divide'
 const square = (a: MathNode) => new math.OperatorNode('^', 'pow', [a, new math.ConstantNode(2)]);
 const call = (name: string, ...args: MathNode[]) => new math.FunctionNode(new math.SymbolNode(name), args);
 
-function reads(node: MathNode, variable: string): boolean {
+/** Whether the formula reads the symbol (a rate that depends on a species). */
+export function reads(node: MathNode, variable: string): boolean {
   return node.filter((n) => math.isSymbolNode(n) && n.name === variable).length > 0;
 }
 

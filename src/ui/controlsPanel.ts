@@ -39,8 +39,8 @@ export function controlsPanel(lab: Lab, view: ModelView, shows: (name: string) =
   const controls = new Map<string, ParamControl>();
   const sink = {
     change: (name: string, value: number | string) => {
-      const conflict = lab.conflict({ [name]: value });
-      if (!lab.setParam(name, value)) controls.get(name)?.refused(lab.params[name]!, conflict ?? '');
+      if (!lab.setParam(name, value))
+        controls.get(name)?.refused(lab.params[name]!, lab.conflict({ [name]: value }) ?? '');
     },
     reject: (message: string) => lab.report([message]),
   };

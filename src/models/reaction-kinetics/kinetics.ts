@@ -6,6 +6,7 @@ import {
   differentiate,
   formatExpression,
   parseUserExpression,
+  reads,
   renameSymbols,
 } from '../../core/userExpression';
 import { GAS_CONSTANT, type ReactionParams, reactionParams } from './model';
@@ -81,11 +82,41 @@ function initialSpec(species: string, first: boolean): ParamSpec {
   };
 }
 
+type Compiled = (values: Float64Array) => number;
+
+/** What a network's values are computed from, made once a network (see `made`). */
+interface Made {
+  readonly stoichiometry: number[][];
+  readonly laws: number[][];
+  rates?: Compiled[];
+  /** Each rate coefficient k(T) by its text, and each named constant in order. */
+  coefficients?: Map<string, Compiled>;
+  constants?: Compiled[];
+  /** ∂r_j/∂c_i for each species i that rate j reads (J = N ∂r/∂c). */
+  partials?: { readonly i: number; readonly j: number; readonly slope: Compiled }[];
+}
+
+const madeFor = new WeakMap<Network, Made>();
+
+/**
+ * A network's stoichiometry and laws, made once: the page asks for them with every change of
+ * state, and a restart with other concentrations or another T reuses its compiled rates too.
+ */
+function made(network: Network): Made {
+  let found = madeFor.get(network);
+  if (!found) {
+    const stoichiometry = stoichiometricMatrix(network);
+    found = { stoichiometry, laws: conservationLaws(stoichiometry) };
+    madeFor.set(network, found);
+  }
+  return found;
+}
+
 /** The network of these values, with its stoichiometry and conservation laws. */
 export function networkFacts(p: ReactionParams) {
   const network = networkOf(p.network);
-  const stoichiometry = stoichiometricMatrix(network);
-  return { network, stoichiometry, laws: conservationLaws(stoichiometry) };
+  const { stoichiometry, laws } = made(network);
+  return { network, stoichiometry, laws };
 }
 
 /** The values of the network's constants at T, then a buffer laid out as the rates read it. */
@@ -94,9 +125,9 @@ function symbolValues(network: Network, T: number): Float64Array {
   const n = network.species.length;
   values[n] = T;
   values[n + 1] = GAS_CONSTANT;
-  network.constants.forEach((constant, i) => {
-    values[n + 2 + i] = compileExpression(constant.expression, network.symbols)(values);
-  });
+  const found = made(network);
+  found.constants ??= network.constants.map((constant) => compileExpression(constant.expression, network.symbols));
+  found.constants.forEach((constant, i) => (values[n + 2 + i] = constant(values)));
   return values;
 }
 
@@ -123,9 +154,16 @@ export function firstOrderMatrix(p: ReactionParams): number[][] | null {
   return K;
 }
 
-/** A rate coefficient's value at the temperature and constants in `values`. */
+/** A rate coefficient's value at the temperature and constants in `values`, compiled once. */
 function coefficientAt(k: string, network: Network, values: Float64Array): number {
-  return compileExpression(parseUserExpression(k, network.symbols), network.symbols)(values);
+  const found = made(network);
+  found.coefficients ??= new Map();
+  let coefficient = found.coefficients.get(k);
+  if (!coefficient) {
+    coefficient = compileExpression(parseUserExpression(k, network.symbols), network.symbols);
+    found.coefficients.set(k, coefficient);
+  }
+  return coefficient(values);
 }
 
 /**
@@ -197,13 +235,6 @@ function sparseRows(rows: readonly (readonly number[])[]) {
   return { start, index: Int32Array.from(index), value: Float64Array.from(value) };
 }
 
-function readsSymbol(node: MathNode, name: string): boolean {
-  return (
-    node.filter((child) => child.type === 'SymbolNode' && (child as unknown as { name: string }).name === name).length >
-    0
-  );
-}
-
 /**
  * The largest |mᵀ(c − c0)| over the laws, relative to the size of what each sums (Σ|m_i| c0_i),
  * or absolute where that is 0.
@@ -240,38 +271,36 @@ export function observableInfoFor(p: ReactionParams): Record<string, ObservableI
   return info;
 }
 
-/** The ODE system of these values: dc/dt = N r(c, T), with the exact Jacobian N ∂r/∂c. */
-type Compiled = (values: Float64Array) => number;
-
-const compiled = new WeakMap<Network, { rates: Compiled[]; partials: { i: number; j: number; slope: Compiled }[] }>();
-
-/**
- * The rates and each ∂r_j/∂c_i a rate reads, differentiated and compiled once a network (J = N ∂r/∂c):
- * a restart with other concentrations or another T reuses them, and a long law is differentiated once.
- */
-function compiledRates(network: Network) {
-  let found = compiled.get(network);
-  if (!found) {
-    found = {
-      rates: network.reactions.map((reaction) => compileExpression(reaction.rate, network.symbols)),
-      partials: network.reactions.flatMap((reaction, j) =>
-        network.species.flatMap((name, i) =>
-          readsSymbol(reaction.rate, name)
-            ? [{ i, j, slope: compileExpression(differentiate(reaction.rate, name), network.symbols) }]
-            : [],
-        ),
-      ),
-    };
-    compiled.set(network, found);
-  }
-  return found;
+/** The rates of a network, compiled once. */
+function ratesOf(network: Network): Compiled[] {
+  const found = made(network);
+  found.rates ??= network.reactions.map((reaction) => compileExpression(reaction.rate, network.symbols));
+  return found.rates;
 }
 
+/**
+ * Each ∂r_j/∂c_i a rate reads, differentiated and compiled once a network, when the first Jacobian
+ * is asked for: an explicit run and the page's first frame never pay for a long law's derivative.
+ */
+function partialsOf(network: Network): NonNullable<Made['partials']> {
+  const found = made(network);
+  found.partials ??= network.reactions.flatMap((reaction, j) =>
+    network.species.flatMap((name, i) =>
+      reads(reaction.rate, name)
+        ? [{ i, j, slope: compileExpression(differentiate(reaction.rate, name), network.symbols) }]
+        : [],
+    ),
+  );
+  return found.partials;
+}
+
+/** The ODE system of these values: dc/dt = N r(c, T), with the exact Jacobian N ∂r/∂c. */
 export function createSystem(p: ReactionParams): OdeSystem {
   const { network, stoichiometry, laws } = networkFacts(p);
   const n = network.species.length;
   const values = symbolValues(network, p.T);
-  const { rates, partials } = compiledRates(network);
+  const rates = ratesOf(network);
+  let partials: NonNullable<Made['partials']> | null = null;
   const rate = new Float64Array(rates.length);
   // N is sparse: each species' reactions and coefficients, in flat arrays the hot loop reads without allocating.
   const changes = sparseRows(stoichiometry);
@@ -308,6 +337,7 @@ export function createSystem(p: ReactionParams): OdeSystem {
     jacobian(_t, y, jacobian) {
       load(y);
       jacobian.fill(0);
+      partials ??= partialsOf(network);
       for (let entry = 0; entry < partials.length; entry++) {
         const { i, j, slope } = partials[entry]!;
         const value = slope(values);
