@@ -78,7 +78,8 @@ const USAGE = `usage: simlab list
                   ${SOLVER_USAGE}
 
 run prints the columns t, the state, the observables and, for an ODE model, h_step: the size (s) of
-the solver step that covers each row's time. sweep takes the statistic (default mean) of the observable
+the solver step that covers each row's time; a table model (finite-difference) prints its variable (h) and
+its columns instead, with no --t-end or --every. sweep takes the statistic (default mean) of the observable
 over the samples from --from (default half of --t-end) to --t-end. script prints a Python (scipy's solve_ivp)
 or MATLAB/Octave (ode45) script that reproduces the run and prints its CSV.`;
 
@@ -158,7 +159,9 @@ function describeModel(model: Model) {
     observables: observableNamesOf(model, modelDefaults(model)),
     events: model.eventNames,
     presets: model.presets.map((preset) => ({ name: preset.name, label: preset.label, values: preset.values })),
-    defaults: { ...model.defaults, ...(model.kind === 'ode' ? { solver: model.solverDefaults } : {}) },
+    ...(model.kind === 'table'
+      ? { variable: model.variable }
+      : { defaults: { ...model.defaults, ...(model.kind === 'ode' ? { solver: model.solverDefaults } : {}) } }),
     ...(model.kind === 'ode' ? { methods: methodTable.map(describeMethod) } : {}),
   };
 }
@@ -376,9 +379,20 @@ function tooLongMessage(
   );
 }
 
+/** A table model's rows run over its variable, not time: the flags that set a run's times are refused by name. */
+function refuseTimeFlags(model: Model, options: Map<string, string>, flags: readonly string[]): void {
+  if (model.kind !== 'table') return;
+  const given = flags.find((flag) => options.has(flag));
+  if (given)
+    throw new UsageError(
+      `${given} does not apply to ${model.id}: it is a table over ${model.variable}, not a run in time (parameters: ${model.params.map((p) => p.name).join(', ')})`,
+    );
+}
+
 function run(args: readonly string[], io: CommandIo): CommandResult {
   const parsed = parseArguments('run', args, VALUE_OPTIONS, FLAG_OPTIONS);
   const { model, params } = modelAndParams(parsed);
+  refuseTimeFlags(model, parsed.options, ['--t-end', '--every']);
   const defaults = model.defaults;
   const tEnd = positiveNumber(parsed.options, '--t-end', defaults.tEnd, true);
   const every = positiveNumber(parsed.options, '--every', defaults.every);
@@ -520,6 +534,10 @@ async function sweep(
 ): Promise<CommandResult> {
   const parsed = parseArguments('sweep', args, SWEEP_OPTIONS, ['--quiet']);
   const { model, params } = modelAndParams(parsed);
+  if (model.kind === 'table')
+    throw new UsageError(
+      `sweep does not apply to ${model.id}: a sweep takes a statistic of a run over time, and ${model.id} is a table over ${model.variable}; run it once for each value with simlab run`,
+    );
   const vary = parsed.options.get('--vary');
   if (vary === undefined) throw new UsageError('sweep needs --vary name=from:to:count (e.g. --vary K=0:3:20)');
   const match = /^([^=]+)=([^:]+):([^:]+):([^:]+)$/.exec(vary);

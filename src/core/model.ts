@@ -333,7 +333,23 @@ export interface FieldSystem {
   extras?(options: ReadonlySet<string>): Record<string, unknown>;
 }
 
-export type Model<P = ParamValues, A extends object = Analysis> = OdeModel<P, A> | FieldModel<P, A>;
+/**
+ * A model whose result is a table over a variable other than time (the error of a difference
+ * quotient against its step h), computed whole from the parameters: there is no clock to run. Its
+ * run is complete from the first advance (see TableRun): the command line prints the rows, the
+ * page plots them, and nothing plays. Its `defaults` are 0: no end time, no sampling interval.
+ */
+export interface TableModel<P = ParamValues, A extends object = Analysis> extends ModelInfo<P, A> {
+  readonly kind: 'table';
+  /** The name of the variable the rows run over, the table's first column (the observables follow). */
+  readonly variable: string;
+  /** The rows, each the variable's value then the observables in `observableNames` order. */
+  table(params: P): readonly Float64Array[];
+  /** A table has no run beside it to compare with. */
+  readonly companions?: never;
+}
+
+export type Model<P = ParamValues, A extends object = Analysis> = OdeModel<P, A> | FieldModel<P, A> | TableModel<P, A>;
 
 export type RunStatus = 'running' | 'halted' | 'failed';
 

@@ -648,16 +648,34 @@ function ownDerivative(f: FunctionNode, variable: string): MathNode {
  */
 const REAL_CONTEXT = (math.simplify as typeof math.simplify & { realContext: SimplifyContext }).realContext;
 
+/** mathjs's rule that expands a power of a product, (n1·n2)^n3 → n1^n3·n2^n3, found by its text. */
+const POWER_OF_PRODUCT = '(n1*n2)^n3 -> n1^n3 * n2^n3';
+
+/**
+ * mathjs's simplify rules without the expansion of a power of a product, which is wrong for real
+ * numbers ((−1·−1)^½ is 1, (−1)^½·(−1)^½ is not real) and, with n/n1 → n·n1^−1 and n^−1 → 1/n,
+ * sends simplify round a loop that never ends: (a/b)^(−x), the derivative of any (c/2)^(x − 3),
+ * froze the page. Checked at load: a rule list that no longer holds it is a mathjs upgrade to look at.
+ */
+const SIMPLIFY_RULES = (() => {
+  const rules = math.simplify.rules.filter(
+    (rule) => !(typeof rule === 'object' && 's' in rule && rule.s === POWER_OF_PRODUCT),
+  );
+  if (rules.length !== math.simplify.rules.length - 1)
+    throw new Error(`mathjs's simplify rules no longer hold '${POWER_OF_PRODUCT}' once`);
+  return rules;
+})();
+
 /**
  * ∂expr/∂variable, simplified by mathjs's rules as its derivative does by default, though for real
- * numbers (REAL_CONTEXT), and only by its cheap simplifyCore where the full rules would be slow.
+ * numbers (REAL_CONTEXT, SIMPLIFY_RULES), and only by its cheap simplifyCore where the full rules would be slow.
  * In nodes compileExpression compiles.
  */
 export function differentiate(expr: UserExpression | MathNode, variable: string): MathNode {
   const core = math.simplifyCore(derive(math.isNode(expr) ? expr : expr.node, variable));
   if (core.filter(() => true).length > MAX_SIMPLIFIED) return core;
   try {
-    return math.simplify(core, math.simplify.rules, {}, { context: REAL_CONTEXT });
+    return math.simplify(core, SIMPLIFY_RULES, {}, { context: REAL_CONTEXT });
   } catch {
     // simplify folds a constant such as (-1)^0.5 into a complex number, then cannot write it as a node
     return core;

@@ -1,17 +1,19 @@
 import type { Model, ParamValues, SimulationRun, SolverSettings } from '../core/model';
 import { FieldSimulation } from './fieldSimulation';
 import { Simulation } from './simulation';
+import { TableRun } from './tableRun';
 
 export interface CreateRunOptions {
-  /** For ODE models; field models bring their own steppers. */
+  /** For ODE models; field models bring their own steppers, and a table has none. */
   readonly solver: SolverSettings | null;
   readonly every: number;
   readonly tEnd?: number;
   readonly fullState?: boolean;
 }
 
-/** The running simulation of any model: the shared ODE engine, or the model's own stepper. */
+/** The running simulation of any model: the shared ODE engine, the model's own stepper, or its table. */
 export function createRun(model: Model, params: ParamValues, options: CreateRunOptions): SimulationRun {
+  if (model.kind === 'table') return new TableRun(model, params);
   if (model.kind === 'field')
     return new FieldSimulation(model, params, model.create(params), {
       every: options.every,

@@ -61,8 +61,8 @@ export function canonicalRecipe(model: Model, recipe: ExportRecipe): ExportRecip
 
 /**
  * The `simlab run` arguments that reproduce the recipe: every parameter that differs from its
- * default as `--set`, every solver setting that differs from the model's, the end time, the
- * sampling interval and the format.
+ * default as `--set`, every solver setting that differs from the model's, the end time and the
+ * sampling interval (for a run in time), and the format.
  */
 export function commandArguments(model: Model, recipe: ExportRecipe, format: OutputFormat): string[] {
   const sets = specsFor(model, recipe.params)
@@ -78,18 +78,9 @@ export function commandArguments(model: Model, recipe: ExportRecipe, format: Out
           )
           .flatMap((spec) => [`--${spec.name}`, String(recipe.solver![spec.name as keyof SolverSettings])])
       : [];
-  return [
-    'run',
-    model.id,
-    ...sets,
-    ...solver,
-    '--t-end',
-    String(recipe.tEnd),
-    '--every',
-    String(recipe.every),
-    '--format',
-    format,
-  ];
+  // A table has no times to give: its rows are the whole of it.
+  const times = model.kind === 'table' ? [] : ['--t-end', String(recipe.tEnd), '--every', String(recipe.every)];
+  return ['run', model.id, ...sets, ...solver, ...times, '--format', format];
 }
 
 /** The command line that reproduces the recipe, quoted for a POSIX shell. */

@@ -170,7 +170,9 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
     if (!inTime) break;
     run.interact?.(action);
   }
-  if (inTime) inTime = advanceWithin(run, options.tEnd, options.every, sink, options.budget);
+  // A table is whole at its first advance: it has no end time to pace toward.
+  if (model.kind === 'table') run.advanceTo(0, sink);
+  else if (inTime) inTime = advanceWithin(run, options.tEnd, options.every, sink, options.budget);
   // The last row is the final state, whether the run reached tEnd or halted before it.
   // Rows hold the state only when the columns do (not a field, not a compact state).
   const stateInRows = run.columns.length > 1 + run.observables.length;

@@ -6,6 +6,7 @@ import { bouncingPendulum } from './bouncing-pendulum/model';
 import { building } from './building/model';
 import { dcMotor } from './dc-motor/model';
 import { doublePendulum } from './double-pendulum/model';
+import { finiteDifference } from './finite-difference/model';
 import { heatPlate } from './heat-plate/model';
 import { kuramoto } from './kuramoto/model';
 import { msd } from './msd/model';
@@ -53,6 +54,7 @@ export const entries: readonly ModelEntry[] = [
   entry(viscoelastic, () => import('./viscoelastic/view').then((m) => m.createView)),
   entry(heatPlate, () => import('./heat-plate/view').then((m) => m.createView)),
   entry(reactionKinetics, () => import('./reaction-kinetics/view').then((m) => m.createView)),
+  entry(finiteDifference, () => import('./finite-difference/view').then((m) => m.createView)),
 ];
 
 export const models: readonly Model[] = entries.map((entry) => entry.model);

@@ -62,7 +62,8 @@ export function initialLabState(model: Model): LabState {
     params: modelDefaults(model),
     solver: model.kind === 'ode' ? { ...model.solverDefaults } : null,
     speed: model.defaults.speed ?? 1,
-    playing: true,
+    // A table has no clock to play.
+    playing: model.kind !== 'table',
   };
 }
 
@@ -153,7 +154,7 @@ export function parseQuery(
   else if (speedRaw !== null) attempt(() => (speed = parseParam(speedSpec, speedRaw) as number));
   const playRaw = twice.has('play') ? null : query.get('play');
   if (playRaw !== null) {
-    if (playRaw === '1' || playRaw === '0') playing = playRaw === '1';
+    if (playRaw === '1' || playRaw === '0') playing = playRaw === '1' && model.kind !== 'table';
     else errors.push(strings.link.badPlay(shortValue(playRaw)));
   }
   const conflict = model.checkParams?.(params);
@@ -192,8 +193,10 @@ export function toQuery(state: LabState, model: Model, extra: Record<string, str
   if (solver)
     for (const spec of solverSpecs)
       query.set(`${SOLVER_PREFIX}${spec.name}`, String(solver[spec.name as keyof SolverSettings]));
-  query.set('speed', state.speed === Number.POSITIVE_INFINITY ? 'max' : String(state.speed));
-  query.set('play', state.playing ? '1' : '0');
+  if (model.kind !== 'table') {
+    query.set('speed', state.speed === Number.POSITIVE_INFINITY ? 'max' : String(state.speed));
+    query.set('play', state.playing ? '1' : '0');
+  }
   for (const [key, value] of Object.entries(extra)) query.set(key, value);
   return `?${query.toString()}`;
 }

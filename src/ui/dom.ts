@@ -1,3 +1,8 @@
+/** Text made safe inside HTML, as content or a double-quoted attribute (a reaction holds `<=>`, a formula `&`). */
+export function escapeHtml(text: string): string {
+  return text.replaceAll('&', '&amp;').replaceAll('<', '&lt;').replaceAll('>', '&gt;').replaceAll('"', '&quot;');
+}
+
 /** Creates an element with attributes and children; attributes starting with "data-" or "aria-" are set verbatim. */
 export function h<K extends keyof HTMLElementTagNameMap>(
   tag: K,

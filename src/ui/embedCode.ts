@@ -1,5 +1,5 @@
 import { toQuery } from '../store/urlState';
-import { copyText, h } from './dom';
+import { copyText, escapeHtml, h } from './dom';
 import type { Lab } from './lab';
 import { startTimeSpec } from './startTime';
 import { strings } from './strings';
@@ -10,16 +10,11 @@ export const EMBED_HEIGHT = 540;
 /** How long a confirmation stays. */
 const CONFIRMATION_MS = 4000;
 
-/** What a text is inside a double-quoted HTML attribute. */
-function attribute(text: string): string {
-  return text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
-}
-
 /** The iframe element that embeds `url`, as text for a slide's HTML. */
 export function embedSnippet(url: string, title: string): string {
   return (
-    `<iframe src="${attribute(url)}" width="${EMBED_WIDTH}" height="${EMBED_HEIGHT}" ` +
-    `title="${attribute(title)}" style="border: 0" allow="fullscreen" allowfullscreen></iframe>`
+    `<iframe src="${escapeHtml(url)}" width="${EMBED_WIDTH}" height="${EMBED_HEIGHT}" ` +
+    `title="${escapeHtml(title)}" style="border: 0" allow="fullscreen" allowfullscreen></iframe>`
   );
 }
 

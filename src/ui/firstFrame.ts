@@ -25,10 +25,14 @@ export function firstFrame(
       observables,
       Int32Array.from(system.modes ?? [], (mode) => mode.initial),
     );
-  } else {
+  } else if (model.kind === 'field') {
     const system = model.create(params);
     state = system.state;
     system.observe(0, observables);
+  } else {
+    state = new Float64Array(0);
+    const first = model.table(params)[0];
+    if (first) observables.set(first.subarray(1));
   }
   const history = new SampleHistory(columns, 1);
   return { stage, t: 0, state, observables, companion: null, params, history };

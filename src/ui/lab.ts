@@ -327,10 +327,10 @@ export class Lab {
     this.emit('seeked', this.clock);
   }
 
-  /** A run that has stopped stays paused. A pause needs the worker's answer soon: it must not be stuck. */
+  /** A run that has stopped stays paused, and a table has no clock to play. A pause needs the worker's answer soon: it must not be stuck. */
   setPlaying(playing: boolean): void {
     if (playing) this.endSeek();
-    if (playing && this.stopReason !== null) return;
+    if (playing && (this.stopReason !== null || this.model.kind === 'table')) return;
     if (!playing) this.client.needAnswer();
     this.store.set({ playing });
   }

@@ -84,6 +84,7 @@ export async function mountModelPage(root: HTMLElement, options: ModelPageOption
     plots: viewPlots.map((spec) => spec.id),
     sweep: view.sweep !== undefined,
     solver: model.kind === 'ode',
+    timed: model.kind !== 'table',
   });
   const sweep = view.sweep && selection.sweep ? sweepPanel(lab, view.sweep) : null;
   const plots = plotsPanel(lab, [

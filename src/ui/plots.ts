@@ -79,6 +79,9 @@ export type PlotSpec<P = ParamValues> = PlotExtras<P> &
         readonly legend?: boolean;
         /** Changes only when the traces would (a sweep's progress): an unchanged plot is not redrawn. */
         revision?(data: PlotData<P>): unknown;
+        /** Log axes (an error against a step over decades): only the positive values show. */
+        readonly logX?: boolean;
+        readonly logY?: boolean;
       }
   );
 
@@ -472,7 +475,7 @@ function rangesOf(spec: PlotSpec, plotTraces: object[], overrides: Record<string
   return {
     x: axisRange(
       coordinates('x'),
-      logT(spec)
+      logX(spec)
         ? { log: true }
         : overTime
           ? { grow: 'up', minSpan: TIME_RESOLUTION }
@@ -582,13 +585,14 @@ function traces(spec: Exclude<PlotSpec, { kind: 'events' }>, data: PlotData, the
   }
 }
 
-/** Whether a plot's y axis is logarithmic. */
-function logT(spec: PlotSpec): boolean {
-  return spec.kind === 'series' && spec.logT === true;
+/** Whether a plot's x axis is logarithmic (time, or a custom plot's variable). */
+function logX(spec: PlotSpec): boolean {
+  return (spec.kind === 'series' && spec.logT === true) || (spec.kind === 'custom' && spec.logX === true);
 }
 
+/** Whether a plot's y axis is logarithmic. */
 function logY(spec: PlotSpec): boolean {
-  return (spec.kind === 'series' && spec.logY === true) || spec.kind === 'difference';
+  return ((spec.kind === 'series' || spec.kind === 'custom') && spec.logY === true) || spec.kind === 'difference';
 }
 
 /**
@@ -781,7 +785,7 @@ function layout(
       zeroline: false,
       nticks: 7,
       range: [...ranges.x],
-      ...(logT(spec) ? { type: 'log', dtick: 1, exponentformat: 'power' } : {}),
+      ...(logX(spec) ? { type: 'log', dtick: 1, exponentformat: 'power' } : {}),
     },
     yaxis: {
       title: { text: yTitle, font: axisFont },

@@ -30,6 +30,10 @@ export type PartName = (typeof PART_NAMES)[number];
 
 /** The parts a page shows with no `show=`: all of them, or the canvas and transport in an embed. */
 export const EMBED_PARTS: readonly PartName[] = ['canvas', 'transport'];
+/** An embed of a table, which has no clock: the canvas and its plots. */
+const EMBED_TABLE_PARTS: readonly PartName[] = ['canvas', 'plots'];
+/** The parts that belong to a run in time: a table (no clock, no state) has neither. */
+const TIMED_PARTS: readonly PartName[] = ['transport', 'readouts'];
 
 /** What a model's page has to choose from. */
 export interface PartCatalogue {
@@ -39,6 +43,15 @@ export interface PartCatalogue {
   readonly plots: readonly string[];
   readonly sweep: boolean;
   readonly solver: boolean;
+  /** Whether the model runs in time (false: a table, with no transport and no readouts of a moment). */
+  readonly timed: boolean;
+}
+
+/** Whether the page has this part at all. */
+function exists(part: PartName, catalogue: PartCatalogue): boolean {
+  if (part === 'sweep') return catalogue.sweep;
+  if (part === 'solver') return catalogue.solver;
+  return catalogue.timed || !TIMED_PARTS.includes(part);
 }
 
 /** The parts a page shows. */
@@ -60,20 +73,18 @@ export interface PartSelection {
 
 /** Every part of a page, as `show=` lists them, for messages. */
 function allowedParts(catalogue: PartCatalogue): string {
-  return [...PART_NAMES, 'control:<parameter>', 'plot:<plot id>']
-    .filter((part) => (part === 'sweep' ? catalogue.sweep : part === 'solver' ? catalogue.solver : true))
-    .join(', ');
+  return [...PART_NAMES.filter((part) => exists(part, catalogue)), 'control:<parameter>', 'plot:<plot id>'].join(', ');
 }
 
 /** The selection of a list of whole parts (the defaults), with nothing refused. */
 function selectionOf(parts: ReadonlySet<PartName>, catalogue: PartCatalogue): PartSelection {
   return {
     canvas: parts.has('canvas'),
-    transport: parts.has('transport'),
+    transport: parts.has('transport') && exists('transport', catalogue),
     presets: parts.has('presets') || parts.has('controls'),
-    solver: parts.has('solver') && catalogue.solver,
-    readouts: parts.has('readouts'),
-    sweep: parts.has('sweep') && catalogue.sweep,
+    solver: parts.has('solver') && exists('solver', catalogue),
+    readouts: parts.has('readouts') && exists('readouts', catalogue),
+    sweep: parts.has('sweep') && exists('sweep', catalogue),
     explain: parts.has('explain'),
     controls: new Set(parts.has('controls') ? catalogue.params : []),
     allControls: parts.has('controls'),
@@ -91,7 +102,11 @@ export function parseShowParts(
   embed: boolean,
   catalogue: PartCatalogue,
 ): { selection: PartSelection; errors: string[] } {
-  const defaults = new Set<PartName>(embed ? EMBED_PARTS : PART_NAMES);
+  const defaults = new Set<PartName>(
+    (embed ? (catalogue.timed ? EMBED_PARTS : EMBED_TABLE_PARTS) : PART_NAMES).filter((part) =>
+      exists(part, catalogue),
+    ),
+  );
   if (raw === null) return { selection: selectionOf(defaults, catalogue), errors: [] };
   const errors: string[] = [];
   const whole = new Set<PartName>();
@@ -114,7 +129,7 @@ export function parseShowParts(
       else errors.push(strings.presentation.unknownPlot(shortValue(name), catalogue.model, catalogue.plots));
     } else if (name === null && (PART_NAMES as readonly string[]).includes(kind)) {
       const part = kind as PartName;
-      if ((part === 'sweep' && !catalogue.sweep) || (part === 'solver' && !catalogue.solver))
+      if (!exists(part, catalogue))
         errors.push(
           part === 'sweep'
             ? strings.presentation.noSweep(catalogue.model)

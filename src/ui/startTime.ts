@@ -1,6 +1,6 @@
 import { formatDuration } from '../cli/progress';
-import type { ModelInfo, ParamSpec } from '../core/model';
-import { ParamError, parseParam } from '../core/params';
+import type { Model, ModelInfo, ParamSpec } from '../core/model';
+import { ParamError, parseParam, shortValue } from '../core/params';
 import type { Lab } from './lab';
 import { strings } from './strings';
 
@@ -34,9 +34,11 @@ export function startTimeSpec(model: ModelInfo): ParamSpec {
  * the value and the allowed range (and the run starts at 0). A key given twice is reported by
  * `parseQuery` already, and left alone here.
  */
-export function parseStartTime(query: URLSearchParams, model: ModelInfo): { t: number | null; error: string | null } {
+export function parseStartTime(query: URLSearchParams, model: Model): { t: number | null; error: string | null } {
   const values = query.getAll('t');
   if (values.length !== 1) return { t: null, error: null };
+  if (model.kind === 'table')
+    return { t: null, error: strings.slides.noTime(shortValue(values[0]!), model.id, model.variable) };
   try {
     return { t: parseParam(startTimeSpec(model), values[0]!) as number, error: null };
   } catch (error) {

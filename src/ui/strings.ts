@@ -6,6 +6,11 @@ import { formatNumber } from './dom';
  * translation of the lab is a copy of this file. A string with values in it is a function of them.
  * What belongs to a model (its title, parameter labels, equations, notes) is in the model's folder.
  */
+/** A chapter as the page names it: 'Chapter 7', 'Chapter A', and an appendix by its own name ('Appendix A'). */
+function chapterName(chapter: string): string {
+  return chapter.startsWith('Appendix') ? chapter : `Chapter ${chapter}`;
+}
+
 export const strings = {
   brand: 'SimLab',
   shareLink: 'Link to this run',
@@ -79,13 +84,15 @@ export const strings = {
     galleryLede:
       'Pick a model, drag the sliders, watch. Every model is held to closed-form solutions and conserved quantities.',
     galleryTitle: 'Dynamics of engineering systems, live',
-    chapter: (chapter: string, title: string) => `Chapter ${chapter}: ${title}`,
+    chapter: (chapter: string, title: string) => `${chapterName(chapter)}: ${title}`,
     thumbnail: (title: string) => `${title}: its first frame`,
   },
 
   /** The slide-deck API and embedding. */
   slides: {
     startTime: 'start time',
+    noTime: (raw: string, model: string, variable: string) =>
+      `t=${raw} does not apply to ${model}: it is a table over ${variable}, with no time to start at`,
     startTooFar: (raw: string, limitSeconds: number, fits: number, takes: string, pausedAt: number) =>
       `t=${shortValue(raw)} is not allowed: t must be a start time this machine reaches within ${limitSeconds} s, ` +
       `about ${formatNumber(fits, 3)} s here (t = ${shortValue(raw)} s would take about ${takes}); ` +
@@ -213,7 +220,7 @@ export const strings = {
     toolbar: 'Page',
     controls: 'Controls',
     plots: 'Plots',
-    crumb: (chapter: string, title: string) => `Chapter ${chapter} · ${title}`,
+    crumb: (chapter: string, title: string) => `${chapterName(chapter)} · ${title}`,
     windowTitle: (title: string) => `${title} · SimLab`,
   },
 

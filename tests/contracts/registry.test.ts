@@ -58,6 +58,11 @@ function shortEnd(model: Model): number {
   return Math.min(model.defaults.tEnd, 20 * model.defaults.every);
 }
 
+/** The command line's flags for a short run: a table (no time) takes none. */
+function shortRunFlags(model: Model): string[] {
+  return model.kind === 'table' ? [] : ['--t-end', String(shortEnd(model))];
+}
+
 describe('parameter names stay out of the link’s own keys', () => {
   it('refuses a model with a parameter named like a reserved key', () => {
     const speed = { name: 'speed', label: 'speed', unit: 'm/s', kind: 'number', min: 0, max: 1, default: 0.5 } as const;
@@ -141,12 +146,11 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
   });
 
   it('runs on the command line from its defaults and each preset: every number finite, or warned of and stopped with the reason', () => {
-    const tEnd = String(shortEnd(model));
     for (const [label, args] of [
       ['defaults', []],
       ...model.presets.map((preset) => [`preset ${preset.name}`, ['--preset', preset.name]] as const),
     ] as const) {
-      const result = runCommand(['run', model.id, ...args, '--t-end', tEnd]);
+      const result = runCommand(['run', model.id, ...args, ...shortRunFlags(model)]);
       const output = parseRun(result.stdout);
       // A preset may show a breakdown (an explicit step above its limit), but only one the model warned of before the run.
       if (output.status === 'failed' && label !== 'defaults') {
@@ -166,22 +170,28 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
     }
   });
 
-  it("keeps a page frame's work bounded when its time is up, however far its target and however long one step", () => {
-    // The page's frame at "max" asks for a far target within a few ms. A structure at rest steps
-    // 10⁴ s at a time: the samples of one such step once held the worker for seconds. (That each
-    // frame still moves on is the engines' own tests'.)
-    const page = (params: ParamValues) =>
-      createRun(model, params, { solver: null, every: model.displayEvery?.(params) ?? model.defaults.every });
-    for (const [label, params] of parameterSets(model)) {
-      const run = page(params);
-      for (let frame = 0; frame < 200 && run.status === 'running'; frame++) {
-        const before = run.t;
-        let samples = 0;
-        run.advanceTo(before + 1e9, () => samples++, performance.now() - 1);
-        expect(samples, `${label}, frame ${frame} from t = ${before}`).toBeLessThanOrEqual(MOST_SAMPLES_PAST_DEADLINE);
+  // A table is made whole before its first frame, which hands it over at once: it has no steps to bound.
+  it.runIf(model.kind !== 'table')(
+    "keeps a page frame's work bounded when its time is up, however far its target and however long one step",
+    () => {
+      // The page's frame at "max" asks for a far target within a few ms. A structure at rest steps
+      // 10⁴ s at a time: the samples of one such step once held the worker for seconds. (That each
+      // frame still moves on is the engines' own tests'.)
+      const page = (params: ParamValues) =>
+        createRun(model, params, { solver: null, every: model.displayEvery?.(params) ?? model.defaults.every });
+      for (const [label, params] of parameterSets(model)) {
+        const run = page(params);
+        for (let frame = 0; frame < 200 && run.status === 'running'; frame++) {
+          const before = run.t;
+          let samples = 0;
+          run.advanceTo(before + 1e9, () => samples++, performance.now() - 1);
+          expect(samples, `${label}, frame ${frame} from t = ${before}`).toBeLessThanOrEqual(
+            MOST_SAMPLES_PAST_DEADLINE,
+          );
+        }
       }
-    }
-  });
+    },
+  );
 
   it.runIf(model.kind === 'ode')(
     'agrees with itself under the implicit method: rodas5p ends where dop853 does, through the same events',
@@ -209,11 +219,9 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
   );
 
   it('runs through npm run simlab: exit code 0 and JSON on stdout', () => {
-    const child = spawnSync(
-      'npm',
-      ['run', '--silent', 'simlab', '--', 'run', model.id, '--t-end', String(shortEnd(model))],
-      { encoding: 'utf8' },
-    );
+    const child = spawnSync('npm', ['run', '--silent', 'simlab', '--', 'run', model.id, ...shortRunFlags(model)], {
+      encoding: 'utf8',
+    });
     expect(child.status, child.stderr).toBe(0);
     const output = parseRun(child.stdout);
     expect(output.model).toBe(model.id);

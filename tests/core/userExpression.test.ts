@@ -397,6 +397,9 @@ describe('differentiate: derivatives that compile and match a finite difference'
     ['x^3 - 2x^-2 + x^2.5', [0.3, 1, 2.5, 4]],
     ['2^x + x^x + e^(2x)', [0.2, 0.9, 1.5, 2.2]],
     ['sin(abs(x)) * atan2(min(x, 1), x) + max(abs(x), 0.5)', [-2, -0.3, 0.7, 1.8]],
+    // A quotient to a power of x: mathjs's own rules simplified its derivative round a loop for ever.
+    ['(pi/2)^(sqrt(x^2) - pi)', [-2, -0.5, 0.7, 3]],
+    ['(k/2)^(-x) * (x/3)^(x - 1)', [0.5, 1, 2, 4]],
   ])('d/dx %s', (text, points) => {
     const expr = parseUserExpression(text, ['x', 'k']);
     const f = compileExpression(expr, ['x', 'k']);
@@ -431,7 +434,8 @@ describe('differentiate: derivatives that compile and match a finite difference'
     expect(format('sin(2x)')).toBe('2 * cos(2 x)');
     expect(format('tan(x)')).toBe('sec(x) ^ 2');
     expect(format('tanh(x)')).toBe('sech(x) ^ 2');
-    expect(format('log10(x)')).toBe('1 / log(10) / x');
+    // Without the power-of-a-product expansion (see SIMPLIFY_RULES), 1/(x·log 10) stays one quotient.
+    expect(format('log10(x)')).toBe('1 / (x * log(10))');
     expect(format('abs(x)')).toBe('sign(x)');
     expect(format('atan2(k, x)')).toBe('-(k / (k ^ 2 + x ^ 2))');
     expect(format('k*x')).toBe('k');

@@ -105,9 +105,10 @@ function solverOf(model: Model): fc.Arbitrary<SolverSettings | null> {
   return fc.oneof({ arbitrary: fc.constant(model.solverDefaults), weight: 1 }, { arbitrary: drawn, weight: 3 });
 }
 
-/** A short run: up to the model's default end time, sampled 1 to 40 times or at its default interval. */
+/** A short run: up to the model's default end time, sampled 1 to 40 times or at its default interval (a table has no times). */
 function windowOf(model: Model): fc.Arbitrary<{ tEnd: number; every: number }> {
   const { tEnd, every } = model.defaults;
+  if (model.kind === 'table') return fc.constant({ tEnd, every });
   return fc
     .tuple(logUniform(1e-3 * tEnd, tEnd), fc.oneof(fc.integer({ min: 1, max: 40 }), fc.constant(0)))
     .map(([end, count]) => ({ tEnd: end, every: count === 0 ? Math.min(every, end) : end / count }));
@@ -179,7 +180,9 @@ export function exercise(model: Model, draw: Draw): string[] {
   let samples = 0;
   const sink = (t: number, state: Float64Array, observables: Float64Array) => {
     if (problems.length > 5) return;
-    if (!(t > lastSample) || !Number.isFinite(t)) problems.push(`sample time ${t} after ${lastSample}`);
+    // A table's rows run over its variable (h falling), not forward in time; a run's samples move on.
+    if (!Number.isFinite(t) || (model.kind !== 'table' && !(t > lastSample)))
+      problems.push(`sample time ${t} after ${lastSample}`);
     nonFinite(`sample at t = ${t}: state`, state, problems);
     nonFinite(`sample at t = ${t}: observables`, observables, problems);
     for (const companion of companions) {
@@ -197,7 +200,7 @@ export function exercise(model: Model, draw: Draw): string[] {
 
   if (run.status === 'running') {
     if (run.message !== null) problems.push(`a running run has a message: ${run.message}`);
-    if (complete && !(Math.abs(run.t - window.tEnd) <= 1e-9 * window.tEnd))
+    if (complete && model.kind !== 'table' && !(Math.abs(run.t - window.tEnd) <= 1e-9 * window.tEnd))
       problems.push(`completed at t = ${run.t}, not at tEnd = ${window.tEnd}`);
     nonFinite('state', run.state, problems);
     nonFinite('observables', run.observables, problems);

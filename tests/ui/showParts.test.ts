@@ -8,10 +8,37 @@ const pulley: PartCatalogue = {
   plots: ['poincare', 'path'],
   sweep: false,
   solver: true,
+  timed: true,
 };
-const kuramoto: PartCatalogue = { model: 'kuramoto', params: ['K', 'N'], plots: ['order'], sweep: true, solver: false };
+const kuramoto: PartCatalogue = {
+  model: 'kuramoto',
+  params: ['K', 'N'],
+  plots: ['order'],
+  sweep: true,
+  solver: false,
+  timed: true,
+};
+const table: PartCatalogue = {
+  model: 'finite-difference',
+  params: ['f', 'x0'],
+  plots: ['errors'],
+  sweep: false,
+  solver: false,
+  timed: false,
+};
 
 describe('parseShowParts', () => {
+  it('gives a table (no clock) no transport and no readouts, and embeds its canvas with its plots', () => {
+    const page = parseShowParts(null, false, table);
+    expect(page.selection).toMatchObject({ canvas: true, transport: false, readouts: false, explain: true });
+    const embed = parseShowParts(null, true, table);
+    expect(embed.selection).toMatchObject({ canvas: true, transport: false, readouts: false });
+    expect([...embed.selection.plots]).toEqual(['errors']);
+    const asked = parseShowParts('canvas,transport', false, table);
+    expect(asked.errors).toEqual([expect.stringContaining("'transport'")]);
+    expect(asked.selection.transport).toBe(false);
+  });
+
   it('shows every part without show=, and only the canvas and transport in an embed', () => {
     const page = parseShowParts(null, false, kuramoto);
     expect(page.errors).toEqual([]);
@@ -99,9 +126,16 @@ describe('parseShowParts', () => {
         plots: [],
         sweep: true,
         solver: model.kind === 'ode',
+        timed: model.kind !== 'table',
       };
       const { selection, errors } = parseShowParts(PART_NAMES.join(','), false, catalogue);
-      expect(errors, model.id).toEqual(model.kind === 'ode' ? [] : [expect.stringContaining("'solver'")]);
+      // In the order show= names them: PART_NAMES's.
+      const absent = PART_NAMES.filter(
+        (part) =>
+          (part === 'solver' && model.kind !== 'ode') ||
+          (model.kind === 'table' && ['transport', 'readouts'].includes(part)),
+      ).map((part) => `'${part}'`);
+      expect(errors, model.id).toEqual(absent.map((part): unknown => expect.stringContaining(part)));
       expect(selection.controls.size, model.id).toBe(model.params.length);
     }
   });

@@ -168,6 +168,12 @@ describe('the origin rule', () => {
 describe('the start time t=', () => {
   it('reads a start time from 0 to ten times the standard run of each model', () => {
     for (const { model } of entries) {
+      if (model.kind === 'table') {
+        expect(parseStartTime(new URLSearchParams('t=1'), model).error).toBe(
+          `t=1 does not apply to ${model.id}: it is a table over ${model.variable}, with no time to start at`,
+        );
+        continue;
+      }
       const limit = START_TIME_SPAN * model.defaults.tEnd;
       expect(parseStartTime(new URLSearchParams('t=0'), model)).toEqual({ t: 0, error: null });
       expect(parseStartTime(new URLSearchParams(`t=${limit}`), model)).toEqual({ t: limit, error: null });

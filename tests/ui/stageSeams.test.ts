@@ -21,6 +21,10 @@ function startOf(entry: (typeof entries)[number]) {
     );
     return { params, state, observables };
   }
+  if (model.kind === 'table') {
+    observables.set(model.table(params)[0]!.subarray(1));
+    return { params, state: new Float64Array(0), observables };
+  }
   const system = model.create(params);
   system.observe(0, observables);
   return { params, state: system.state, observables };

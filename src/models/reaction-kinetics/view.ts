@@ -1,4 +1,4 @@
-import { formatNumber } from '../../ui/dom';
+import { escapeHtml, formatNumber } from '../../ui/dom';
 import type { ViewFactory } from '../../ui/modelView';
 import { canvasFont, canvasLine } from '../../ui/theme';
 import type { ReactionAnalysis } from './kinetics';
@@ -6,17 +6,14 @@ import { type ReactionParams, loaded } from './model';
 
 const networkOf = (text: string) => loaded().networkOf(text);
 
-/** Text typed by the reader, made safe to put in the notes' HTML (a reaction holds `<=>`). */
-function escaped(text: string): string {
-  return text.replaceAll('&', '&amp;').replaceAll('<', '&lt;').replaceAll('>', '&gt;').replaceAll('"', '&quot;');
-}
-
 /** The stoichiometric matrix as a table: a row a species, a column a reaction. */
 function matrixTable(analysis: ReactionAnalysis): string {
-  const head = analysis.reactions.map((reaction, j) => `<th scope="col" title="${escaped(reaction)}">r${j + 1}</th>`);
+  const head = analysis.reactions.map(
+    (reaction, j) => `<th scope="col" title="${escapeHtml(reaction)}">r${j + 1}</th>`,
+  );
   const rows = analysis.species.map(
     (name, i) =>
-      `<tr><th scope="row">${escaped(name)}</th>${analysis.stoichiometry[i]!.map((nu) => `<td>${nu}</td>`).join('')}</tr>`,
+      `<tr><th scope="row">${escapeHtml(name)}</th>${analysis.stoichiometry[i]!.map((nu) => `<td>${nu}</td>`).join('')}</tr>`,
   );
   return `<table class="matrix" data-testid="stoichiometry"><caption>Stoichiometric matrix N (rank ${analysis.rank})</caption>
     <thead><tr><th scope="col">species</th>${head.join('')}</tr></thead><tbody>${rows.join('')}</tbody></table>`;
@@ -110,7 +107,7 @@ export const createView: ViewFactory<ReactionParams, ReactionAnalysis> = ({ them
       const laws =
         analysis.conservation_laws.length === 0
           ? '<li>No conservation law: every combination of the species changes.</li>'
-          : analysis.conservation_laws.map((law) => `<li><b>${escaped(law)}</b> stays constant.</li>`).join('');
+          : analysis.conservation_laws.map((law) => `<li><b>${escapeHtml(law)}</b> stays constant.</li>`).join('');
       return `<h3>The network</h3>
         ${matrixTable(analysis)}
         <p>${analysis.species.length} species, ${analysis.reactions.length} reactions, rank ${analysis.rank}:
