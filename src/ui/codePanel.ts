@@ -15,7 +15,13 @@ export function codePanel(lab: Lab): HTMLElement {
   const summary = h('summary', { text: text.title });
   const panel = h('details', { class: 'code-panel', 'data-testid': 'code-panel' }, summary);
   if (model.kind !== 'ode' || !model.script) {
-    panel.append(h('p', { class: 'code-note', 'data-testid': 'code-none', text: text.none(model.title) }));
+    panel.append(
+      h('p', {
+        class: 'code-note',
+        'data-testid': 'code-none',
+        text: text.none(model.title, model.id, model.kind === 'table'),
+      }),
+    );
     return panel;
   }
   const ode: OdeModel = model;

@@ -192,7 +192,8 @@ export function exportPanel(lab: Lab, drawPlotNow: (id: string) => Promise<void>
               say(text.preparing(format.toUpperCase(), String(Number(t.toPrecision(4))), endText)),
             );
       cached = { key, files };
-      const file = `${model.id}-t${endText}.${format}`;
+      // A table is the same whatever the page's time, which it does not have.
+      const file = model.kind === 'table' ? `${model.id}.${format}` : `${model.id}-t${endText}.${format}`;
       download(new Blob([files[format]], { type: format === 'csv' ? 'text/csv' : 'application/json' }), file);
       say(text.saved(file));
     } catch (error) {

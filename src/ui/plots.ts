@@ -637,6 +637,26 @@ function shapeCoordinates(shapes: unknown, axis: 'x' | 'y'): number[] {
   return coordinates;
 }
 
+/** The least height (px, before the theme's text scale) of a plot's data area that a legend above it may leave. */
+const MIN_DATA_HEIGHT = 70;
+
+/** A log axis labels at most this many decades: over twenty-five (an error from 1e8 to 1e-17) the labels ran together. */
+const LOG_TICKS = 6;
+
+/** The room (px) a label of a log axis takes along its axis: "10⁻¹²" upright across, "1e−10" up, each with a gap. */
+const LOG_LABEL_WIDTH = 48;
+const LOG_LABEL_HEIGHT = 24;
+
+/**
+ * The decades between a log axis's ticks over `range` (in decades, as Plotly takes it): 1, or more
+ * over a wide span, and along an axis of `length` px no more labels than stand upright side by side
+ * (Plotly tilts crowded ones, and tilted they ran into the axis title).
+ */
+function decadesPerTick([from, to]: readonly [number, number], length: number, labelRoom: number): number {
+  const labels = Math.max(2, Math.min(LOG_TICKS, Math.floor(length / labelRoom)));
+  return Math.max(1, Math.ceil((to - from) / labels));
+}
+
 /** A plot's size in CSS pixels. */
 interface FigureSize {
   readonly width: number;
@@ -756,14 +776,20 @@ function layout(
   const titleText = typeof retitled === 'string' ? retitled : spec.title;
   const titleLines = wrapWords(titleText, size.width * (1 - 2 * TITLE_X), titleSize, family);
   const titleHeight = titleLines.length * titleSize * TITLE_LINE;
-  const showLegend = spec.kind === 'custom' ? spec.legend === true : plotTraces.length > 1;
   const overriddenLegend = overrides.legend as Record<string, unknown> | undefined;
-  // A legend above the data area, under the title: unless the view placed it inside.
-  const legendAbove = showLegend && overriddenLegend?.y === undefined;
-  const rows = legendAbove
-    ? legendRows(legendNames(plotTraces), size.width - margin.l - margin.r, legendSize, family)
-    : 0;
   const legendTop = TOP_PAD + titleHeight + GAP;
+  const wanted = spec.kind === 'custom' ? spec.legend === true : plotTraces.length > 1;
+  // A legend above the data area, under the title: unless the view placed it inside.
+  const wantedRows =
+    wanted && overriddenLegend?.y === undefined
+      ? legendRows(legendNames(plotTraces), size.width - margin.l - margin.r, legendSize, family)
+      : 0;
+  // A legend never takes the data's room: in a figure squeezed short (a slide's column of plots)
+  // the curves keep MIN_DATA_HEIGHT, and the legend goes (Plotly failed to scale axes it left no room).
+  const dataHeight = size.height - Math.ceil(legendTop + wantedRows * legendSize * LEGEND_ROW + GAP) - margin.b;
+  const showLegend = wanted && dataHeight >= MIN_DATA_HEIGHT * scale;
+  const legendAbove = showLegend && overriddenLegend?.y === undefined;
+  const rows = legendAbove ? wantedRows : 0;
   const top = Math.ceil(legendTop + rows * legendSize * LEGEND_ROW + GAP);
   const shared = {
     title: {
@@ -785,7 +811,13 @@ function layout(
       zeroline: false,
       nticks: 7,
       range: [...ranges.x],
-      ...(logX(spec) ? { type: 'log', dtick: 1, exponentformat: 'power' } : {}),
+      ...(logX(spec)
+        ? {
+            type: 'log',
+            dtick: decadesPerTick(ranges.x, (size.width - margin.l - margin.r) / scale, LOG_LABEL_WIDTH),
+            exponentformat: 'power',
+          }
+        : {}),
     },
     yaxis: {
       title: { text: yTitle, font: axisFont },
@@ -793,7 +825,9 @@ function layout(
       zeroline: false,
       exponentformat: 'e',
       nticks: 7,
-      ...(logY(spec) ? { type: 'log', dtick: 1 } : {}),
+      ...(logY(spec)
+        ? { type: 'log', dtick: decadesPerTick(ranges.y, (size.height - top - margin.b) / scale, LOG_LABEL_HEIGHT) }
+        : {}),
     },
     showlegend: showLegend,
     legend: legendAbove

@@ -39,6 +39,8 @@ export function plotsPanel(lab: Lab, specs: readonly PlotSpec[]): PlotsPanel {
   const invalidate = () => (dirty = true);
   lab.on('frame', (frame) => {
     plots.record(frame.events);
+    // The rows the plots draw from, for a browser test to wait on where there is no clock (a table).
+    element.dataset.samples = String(lab.history.length);
     invalidate();
   });
   lab.on('restart', () => {

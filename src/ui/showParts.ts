@@ -30,7 +30,7 @@ export type PartName = (typeof PART_NAMES)[number];
 
 /** The parts a page shows with no `show=`: all of them, or the canvas and transport in an embed. */
 export const EMBED_PARTS: readonly PartName[] = ['canvas', 'transport'];
-/** An embed of a table, which has no clock: the canvas and its plots. */
+/** An embed of a table, which has no clock: the canvas and its plots (the first of them: see `parseShowParts`). */
 const EMBED_TABLE_PARTS: readonly PartName[] = ['canvas', 'plots'];
 /** The parts that belong to a run in time: a table (no clock, no state) has neither. */
 const TIMED_PARTS: readonly PartName[] = ['transport', 'readouts'];
@@ -92,6 +92,12 @@ function selectionOf(parts: ReadonlySet<PartName>, catalogue: PartCatalogue): Pa
   };
 }
 
+/** The default parts: a table's embed takes its first plot only, which a slide has room for beside the canvas. */
+function defaultSelection(defaults: ReadonlySet<PartName>, embed: boolean, catalogue: PartCatalogue): PartSelection {
+  const selection = selectionOf(defaults, catalogue);
+  return embed && !catalogue.timed ? { ...selection, plots: new Set(catalogue.plots.slice(0, 1)) } : selection;
+}
+
 /**
  * The parts a page shows, from its `show=` value (null: not given) and whether it is embedded. A
  * part that does not exist is left out with one message naming it and listing the allowed ones;
@@ -107,7 +113,7 @@ export function parseShowParts(
       exists(part, catalogue),
     ),
   );
-  if (raw === null) return { selection: selectionOf(defaults, catalogue), errors: [] };
+  if (raw === null) return { selection: defaultSelection(defaults, embed, catalogue), errors: [] };
   const errors: string[] = [];
   const whole = new Set<PartName>();
   const controls = new Set<string>();
@@ -140,7 +146,7 @@ export function parseShowParts(
   }
   if (whole.size === 0 && controls.size === 0 && plots.size === 0) {
     if (items.length > 0) errors.push(strings.presentation.nothingShown([...defaults].join(', ')));
-    return { selection: selectionOf(defaults, catalogue), errors };
+    return { selection: defaultSelection(defaults, embed, catalogue), errors };
   }
   const chosen = selectionOf(whole, catalogue);
   return {

@@ -176,8 +176,10 @@ export const strings = {
     copy: 'Copy script',
     copied: 'Copied.',
     copyFailed: 'The browser refused to copy: select the text and copy it.',
-    none: (title: string) =>
-      `${title} advances with its own stepper on a grid, not with an ODE solver, so there is no short script for it.`,
+    none: (title: string, id: string, table: boolean) =>
+      table
+        ? `${title} is a table computed from its formula, not a run of an ODE solver, so there is no script to give: npx simlab run ${id} --format csv prints the table.`
+        : `${title} advances with its own stepper on a grid, not with an ODE solver, so there is no short script for it.`,
     howToRun: (language: 'python' | 'octave', id: string, tEnd: number, every: number) =>
       `The current parameters and solver settings, from t = 0 to ${tEnd} s every ${every} s (as simlab run). Save it as ${language === 'python' ? `${id}.py and run python3 ${id}.py > ${id}.csv` : `${id.replaceAll('-', '_')}.m and run octave ${id.replaceAll('-', '_')}.m > ${id}.csv`}; simlab script ${id} --lang ${language} prints the same.`,
     failed: (message: string) => `No script for these values: ${message}`,

@@ -2,7 +2,7 @@ import type { CDPSession, Page } from '@playwright/test';
 import { entries } from '../../src/models/registry';
 import type { PlotSpec } from '../../src/ui/plots';
 import { plotSpecsOf } from '../contracts/plotSpecs';
-import { expect, simTime, test } from './fixtures';
+import { expect, simTime, test, waitForData } from './fixtures';
 import { axeViolations, brokenReadouts, heightFor, pageBuilt, plotTextProblems, twoFrames } from './pageChecks';
 
 /** Plotly keeps the traces on its element, and an event scatter's canvas counts its points. */
@@ -64,8 +64,7 @@ for (const entry of entries) {
     await page.setViewportSize({ width: 1280, height: heightFor(1280) });
     await page.goto(`./?model=${model.id}`);
     await expect(page.getByRole('heading', { level: 1 })).toHaveText(model.title);
-    const start = await simTime(page);
-    await expect.poll(() => simTime(page), { timeout: 20_000 }).toBeGreaterThan(start);
+    await waitForData(page, model, await simTime(page));
     await plotsDrawnAndClear(page, plots);
     expect(await axeViolations(page)).toEqual([]);
     // A projector's 1920 px: the plots are laid out again for their new widths, their text still clear.
@@ -80,14 +79,12 @@ for (const entry of entries) {
     const plots = await plotSpecsOf(entry);
     await page.setViewportSize({ width: 390, height: heightFor(390) });
     await page.goto(`./?model=${model.id}`);
-    await pageBuilt(page);
+    await pageBuilt(page, model);
     const top = async (selector: string) => (await page.locator(selector).first().boundingBox())!.y;
-    const order = [
-      await top('[data-testid="stage"]'),
-      await top('.transport'),
-      await top('.controls'),
-      await top('.plots'),
-    ];
+    // A table has no clock, so no transport.
+    const parts = ['[data-testid="stage"]', ...(model.kind === 'table' ? [] : ['.transport']), '.controls', '.plots'];
+    const order: number[] = [];
+    for (const part of parts) order.push(await top(part));
     expect(order).toEqual([...order].sort((a, b) => a - b));
     expect(new Set(order).size).toBe(order.length);
     await plotsDrawnAndClear(page, plots);

@@ -3,7 +3,7 @@ import { readFile } from 'node:fs/promises';
 import type { Page } from '@playwright/test';
 import jsQR from 'jsqr';
 import { entries } from '../../src/models/registry';
-import { expect, simTime, test } from './fixtures';
+import { expect, simTime, test, waitForData } from './fixtures';
 
 // The export menu: the run's files from t = 0 to now, byte for byte what the copied command line
 // prints, the canvas and the plots as images, the link and its QR code.
@@ -81,16 +81,23 @@ for (const { model } of entries)
     test.setTimeout(120_000);
     // The first preset's values change parameters from their defaults, so the command carries --set.
     const values = Object.entries(model.presets[0]?.values ?? {}).map(([name, value]) => [name, String(value)]);
-    await runTo(page, `./?${new URLSearchParams([['model', model.id], ...values]).toString()}`, EXPORT_TIME);
+    const url = `./?${new URLSearchParams([['model', model.id], ...values]).toString()}`;
+    // A table has no time to run to: its rows are the whole export.
+    const table = model.kind === 'table';
+    if (table) {
+      await page.goto(url);
+      await waitForData(page, model);
+    } else await runTo(page, url, EXPORT_TIME);
     const csv = await downloaded(page, 'export-csv');
     const json = await downloaded(page, 'export-json');
-    expect(csv.name).toMatch(new RegExp(`^${model.id}-t[0-9.e+-]+\\.csv$`));
+    expect(csv.name).toMatch(new RegExp(table ? `^${model.id}\\.csv$` : `^${model.id}-t[0-9.e+-]+\\.csv$`));
     await page.getByTestId('copy-command').click();
     await expect(page.getByTestId('export-status')).toContainText('copied');
     const command = await clipboard(page);
-    expect(command).toMatch(new RegExp(`^npx simlab run ${model.id} .*--t-end \\S+ --every \\S+ --format csv$`));
+    const times = table ? '' : ' --t-end \\S+ --every \\S+';
+    expect(command).toMatch(new RegExp(`^npx simlab run ${model.id}(?: .*)?${times} --format csv$`));
     // The end time is the page's time (its readout shows three decimals).
-    expect(Number(/--t-end (\S+)/.exec(command)![1])).toBeCloseTo(await simTime(page), 2);
+    if (!table) expect(Number(/--t-end (\S+)/.exec(command)![1])).toBeCloseTo(await simTime(page), 2);
     // Both formats at once: each command is a process of its own, and the paused page waits.
     const [printed, printedJson] = await Promise.all([
       shell(command),

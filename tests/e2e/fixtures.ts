@@ -1,4 +1,5 @@
 import { test as base, expect, type Page } from '@playwright/test';
+import type { Model } from '../../src/core/model';
 
 /** The prefix of the console error a page logs for each Content-Security-Policy violation. */
 export const CSP_VIOLATION = 'CSP violation:';
@@ -53,6 +54,17 @@ export async function simTime(page: Page): Promise<number> {
 /** Waits until the simulated time passes `t`. */
 export async function waitForTime(page: Page, t: number): Promise<void> {
   await expect.poll(() => simTime(page), { timeout: 20_000 }).toBeGreaterThan(t);
+}
+
+/**
+ * Waits until the page's run has something to show: its time past `t`, or, for a table (which
+ * has no clock), its rows in the plots.
+ */
+export async function waitForData(page: Page, model: Pick<Model, 'kind'>, t = 0): Promise<void> {
+  if (model.kind !== 'table') return waitForTime(page, t);
+  await expect
+    .poll(async () => Number((await page.locator('.plots').getAttribute('data-samples')) ?? 0), { timeout: 20_000 })
+    .toBeGreaterThan(0);
 }
 
 /**

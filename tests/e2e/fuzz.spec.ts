@@ -4,7 +4,7 @@ import { parseParam } from '../../src/core/params';
 import { solverSpecs } from '../../src/core/solverSettings';
 import { findModel, loadAllModels, models } from '../../src/models/registry';
 import { parseQuery } from '../../src/store/urlState';
-import { expect, test, waitForTime } from './fixtures';
+import { expect, test, waitForData } from './fixtures';
 
 /**
  * Fuzzing, as PhET does: each model page of the registry is driven for FUZZ_SECONDS (4 in
@@ -303,7 +303,9 @@ class Fuzzer {
     const roll = this.random();
     if (roll < 0.08) return this.shortcut();
     if (roll < 0.16) return this.pointer();
-    if (roll < 0.26) {
+    // A table has no clock: no transport to press.
+    const timed = this.model.kind !== 'table';
+    if (roll < 0.26 && timed) {
       const button = this.pick(['play', 'step', 'reset']);
       // A run that stopped disables Play: a reader cannot press it, and the status must say why.
       if (!(await this.page.getByTestId(button).isEnabled())) {
@@ -313,7 +315,7 @@ class Fuzzer {
       this.note(`click ${button}`);
       return this.page.getByTestId(button).click();
     }
-    if (roll < 0.3) return this.pickOption('speed');
+    if (roll < 0.3 && timed) return this.pickOption('speed');
     if (roll < 0.36) return this.pickOption('preset');
     const controls = (await this.visibleControls()).filter(
       (id) => !['play', 'step', 'reset', 'speed', 'preset'].includes(id),
@@ -373,7 +375,7 @@ test.describe('fuzzing', () => {
         // The page still works: a fresh link to the model runs.
         fuzzer.note('load the defaults');
         await page.goto(`./?model=${model.id}`);
-        await waitForTime(page, 0.1);
+        await waitForData(page, model, 0.1);
         await fuzzer.check(problems);
       } catch (error) {
         const steps = fuzzer.log.slice(-20).map((step, i) => `  ${fuzzer.log.length - 20 + i + 1}. ${step}`);

@@ -1,6 +1,6 @@
 import { entries } from '../../src/models/registry';
 import { plotSpecsOf } from '../contracts/plotSpecs';
-import { expect, simTime, test } from './fixtures';
+import { expect, test, waitForData } from './fixtures';
 import { axeViolations } from './pageChecks';
 
 /** The slide sizes an embed must fill without a scrollbar. */
@@ -17,10 +17,12 @@ for (const entry of entries) {
     const param = model.params[0]!.name;
     const plot = (await plotSpecsOf(entry))[0]!.id;
     // A slide's choice (one plot, one control) fits whole; every plot and control keeps the slide still, the column scrolling.
+    // A table has no clock: no transport to ask for.
+    const clock = model.kind === 'table' ? '' : 'transport,';
     const choices = [
       { show: null, controls: 0, fits: true },
-      { show: `canvas,transport,plot:${plot},control:${param}`, controls: 1, fits: true },
-      { show: 'canvas,transport,plots,controls', controls: -1, fits: false },
+      { show: `canvas,${clock}plot:${plot},control:${param}`, controls: 1, fits: true },
+      { show: `canvas,${clock}plots,controls`, controls: -1, fits: false },
     ];
     // One load per choice at the first slide's size, then resized to each, as a deck's scaling does.
     // An iframe's document lays out in its own viewport, so a window of the slide's size is the same
@@ -31,7 +33,7 @@ for (const entry of entries) {
       await page.goto(`./?model=${model.id}&embed=1${show ? `&show=${show}` : ''}`);
       await expect(page.getByTestId('stage')).toBeVisible({ timeout: 20_000 });
       if (show) await expect(page.locator('.plot .main-svg').first()).toBeVisible({ timeout: 20_000 });
-      await expect.poll(() => simTime(page), { timeout: 20_000 }).toBeGreaterThan(0);
+      await waitForData(page, model);
       // The slide as embedded by default (the stage and the transport): axe finds nothing.
       if (show === null) expect(await axeViolations(page)).toEqual([]);
       for (const { width, height } of SLIDES) {

@@ -1,15 +1,16 @@
 import AxeBuilder from '@axe-core/playwright';
 import type { Page } from '@playwright/test';
-import { expect, waitForTime } from './fixtures';
+import type { Model } from '../../src/core/model';
+import { expect, waitForData } from './fixtures';
 
 /** A window's height for its width: a phone's 844 px below 900 px wide, a 16:9 screen above. */
 export const heightFor = (width: number) => (width < 900 ? 844 : Math.round((width * 9) / 16));
 
-/** Waits until the page is fully built: equations typeset, a plot drawn, the run going. */
-export async function pageBuilt(page: Page): Promise<void> {
+/** Waits until the page is fully built: equations typeset, a plot drawn, the run going (a table's rows come). */
+export async function pageBuilt(page: Page, model: Pick<Model, 'kind'> = { kind: 'ode' }): Promise<void> {
   await expect(page.locator('.katex').first()).toBeVisible({ timeout: 20_000 });
   await expect(page.locator('.plot .main-svg').first()).toBeVisible({ timeout: 20_000 });
-  await waitForTime(page, 0);
+  await waitForData(page, model);
 }
 
 /** Resolves after the page's next two animation frames: a change made now has been laid out and drawn. */

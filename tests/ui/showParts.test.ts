@@ -21,7 +21,7 @@ const kuramoto: PartCatalogue = {
 const table: PartCatalogue = {
   model: 'finite-difference',
   params: ['f', 'x0'],
-  plots: ['errors'],
+  plots: ['errors', 'slopes'],
   sweep: false,
   solver: false,
   timed: false,

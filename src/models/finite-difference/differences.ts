@@ -300,6 +300,26 @@ export function differenceAnalysis(text: string, x0: number, perDecade: number):
   };
 }
 
+/**
+ * The slope of log10|error| against log10 h, fitted by least squares over a window of `width` rows
+ * centred on each row (one decade: the noise of round-off averages out, a change of regime
+ * shows). Zero errors (a quotient exact at that h) are left out of a window; a window with fewer
+ * than three points left has no slope (null).
+ */
+export function windowSlopes(h: readonly number[], error: readonly number[], width: number): (number | null)[] {
+  const half = Math.floor(width / 2);
+  return h.map((_, i) => {
+    const x: number[] = [];
+    const y: number[] = [];
+    for (let j = Math.max(0, i - half); j <= Math.min(h.length - 1, i + half); j++)
+      if (error[j]! > 0) {
+        x.push(log10(h[j]!));
+        y.push(log10(error[j]!));
+      }
+    return x.length >= 3 ? leastSquaresSlope(x, y) : null;
+  });
+}
+
 function leastSquaresSlope(x: readonly number[], y: readonly number[]): number {
   const n = x.length;
   const mx = x.reduce((s, v) => s + v, 0) / n;

@@ -155,33 +155,24 @@ export const createView: ViewFactory<DifferenceParams, DifferenceAnalysis> = ({ 
       {
         kind: 'custom',
         id: 'local-slopes',
-        title: 'Local slope d log|error| / d log h',
+        title: 'Slope of log|error| against log h, over a decade',
         xLabel: 'h',
         yLabel: 'slope',
         logX: true,
         legend: true,
         traces(data) {
-          return SCHEMES.map((scheme) => {
-            const { x, y } = errorTrace(data, scheme);
-            const slopes: (number | null)[] = [];
-            const at: number[] = [];
-            for (let i = 1; i < x.length; i++) {
-              const a = y[i - 1];
-              const b = y[i];
-              at.push(Math.sqrt(x[i - 1]! * x[i]!));
-              slopes.push(a && b ? log10(a / b) / log10(x[i - 1]! / x[i]!) : null);
-            }
-            return {
-              type: 'scatter',
-              mode: 'lines',
-              name: SCHEME_LABEL[scheme],
-              x: at,
-              y: slopes,
-              line: { color: colourOf(scheme), width: 2 },
-            };
-          });
+          const h = data.history.column('h');
+          return SCHEMES.map((scheme) => ({
+            type: 'scatter',
+            mode: 'lines',
+            name: SCHEME_LABEL[scheme],
+            x: h,
+            y: loaded().windowSlopes(h, data.history.column(scheme), data.params.per_decade + 1),
+            line: { color: colourOf(scheme), width: 2 },
+          }));
         },
-        layout: () => ({ yaxis: { range: [-3, 5] } }),
+        // The orders 1, 2 and 4 on the right, round-off's −1 and −2 on the left.
+        layout: () => ({ yaxis: { range: [-3, 5], dtick: 2 } }),
       },
     ],
     equations: [
