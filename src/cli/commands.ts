@@ -26,6 +26,7 @@ import {
   samplesInWindow,
   sweepQuantities,
 } from '../engine/sweep';
+import { samplesTo, samplingText } from '../engine/sampling';
 import { type SweepPort, SweepPool } from '../engine/sweepPool';
 import { findModel, models } from '../models/registry';
 import { type MethodEntry, methodTable } from '../solvers/methods';
@@ -69,7 +70,7 @@ const SOLVER_USAGE = solverSpecs
   .join(' ');
 
 const USAGE = `usage: simlab list
-       simlab run <model> [--set name=value]... [--preset NAME] [--t-end T] [--every DT]
+       simlab run <model> [--set name=value]... [--preset NAME] [--t-end T] [--every DT] [--per-decade N]
                   ${SOLVER_USAGE} [--format json|csv] [--field] [--state] [--max-seconds S] [--quiet]
        simlab sweep <model> --vary name=from:to:count [--observable NAME] [--stat ${SWEEP_STATS.join('|')}] [--from T0] [--workers N]
                   [--set name=value]... [--preset NAME] [--t-end T] [--every DT] [solver options] [--format json|csv]
@@ -79,7 +80,8 @@ const USAGE = `usage: simlab list
 
 run prints the columns t, the state, the observables and, for an ODE model, h_step: the size (s) of
 the solver step that covers each row's time; a table model (finite-difference) prints its variable (h) and
-its columns instead, with no --t-end or --every. sweep takes the statistic (default mean) of the observable
+its columns instead, with no --t-end or --every. --per-decade N samples log-spaced instead, N a decade
+from --every on (a run over decades: Robertson's network to 1e11 s). sweep takes the statistic (default mean) of the observable
 over the samples from --from (default half of --t-end) to --t-end. script prints a Python (scipy's solve_ivp)
 or MATLAB/Octave (ode45) script that reproduces the run and prints its CSV.`;
 
@@ -186,7 +188,7 @@ interface RunArguments {
 const SOLVER_OPTIONS = solverSpecs.map((spec) => `--${spec.name}`);
 /** Options of both run and sweep: the wall-time limit, and silence on the terminal. */
 const LIMIT_OPTIONS = ['--max-seconds'];
-const VALUE_OPTIONS = ['--preset', '--t-end', '--every', ...SOLVER_OPTIONS, '--format', ...LIMIT_OPTIONS];
+const VALUE_OPTIONS = ['--preset', '--t-end', '--every', '--per-decade', ...SOLVER_OPTIONS, '--format', ...LIMIT_OPTIONS];
 /** Options that switch on an extra output: the heat plate's final field, every phase of the Kuramoto ring. */
 const FLAG_OPTIONS = ['--field', '--state', '--quiet'];
 
@@ -252,6 +254,27 @@ function positiveNumber(options: Map<string, string>, flag: string, fallback: nu
       `${flag}=${shortValue(raw)} is not allowed: ${flag} must be a finite number ${allowZero ? '≥ 0' : '> 0'}${decimalCommaAsPoint(raw) === null ? ', in decimal or scientific notation' : notationHint(raw)}`,
     );
   return value;
+}
+
+/** The most samples a decade of a log-spaced run (--per-decade). */
+const MOST_PER_DECADE = 1000;
+
+/** --per-decade N: log-spaced samples, N a decade (1 to MOST_PER_DECADE); 0 when not given: linear. */
+function perDecadeOf(options: Map<string, string>): number {
+  const raw = options.get('--per-decade');
+  if (raw === undefined) return 0;
+  return parseParam(
+    {
+      name: '--per-decade',
+      label: 'samples a decade',
+      unit: '',
+      kind: 'integer',
+      min: 1,
+      max: MOST_PER_DECADE,
+      default: 40,
+    },
+    raw,
+  ) as number;
 }
 
 /** Solver options are checked against the same specs as the page's solver panel and the URL. */
@@ -392,16 +415,18 @@ function refuseTimeFlags(model: Model, options: Map<string, string>, flags: read
 function run(args: readonly string[], io: CommandIo): CommandResult {
   const parsed = parseArguments('run', args, VALUE_OPTIONS, FLAG_OPTIONS);
   const { model, params } = modelAndParams(parsed);
-  refuseTimeFlags(model, parsed.options, ['--t-end', '--every']);
+  refuseTimeFlags(model, parsed.options, ['--t-end', '--every', '--per-decade']);
   const defaults = model.defaults;
   const tEnd = positiveNumber(parsed.options, '--t-end', defaults.tEnd, true);
   const every = positiveNumber(parsed.options, '--every', defaults.every);
+  const perDecade = perDecadeOf(parsed.options);
   const solver = solverFor(model, parsed.options);
   const format = formatOf(parsed.options);
   const limit = limitOf(parsed.options);
-  if (tEnd / every > MAX_ROWS)
+  const rows = model.kind === 'table' ? 0 : samplesTo(tEnd, { every, perDecade });
+  if (rows > MAX_ROWS)
     throw new UsageError(
-      `--t-end=${tEnd} with --every=${every} gives more than ${MAX_ROWS} rows: raise --every or lower --t-end`,
+      `--t-end=${tEnd} with ${samplingText({ every, perDecade })} gives more than ${MAX_ROWS} rows: raise --every${perDecade ? ', lower --per-decade' : ''} or lower --t-end`,
     );
   checkExtras(model, parsed.options);
 
@@ -414,7 +439,7 @@ function run(args: readonly string[], io: CommandIo): CommandResult {
     (fullState || !model.compactColumns ? stateNamesOf(model, params).length : 0) +
     observableNamesOf(model, params).length +
     (model.kind === 'ode' ? 1 : 0); // an ODE run's step size, h_step
-  if ((tEnd / every) * width > MAX_CELLS)
+  if (rows * width > MAX_CELLS)
     throw new UsageError(
       `--t-end=${tEnd} with --every=${every} and ${width} columns gives more than ${MAX_CELLS} values: raise --every, lower --t-end or drop --state`,
     );
@@ -438,7 +463,7 @@ function run(args: readonly string[], io: CommandIo): CommandResult {
   };
   let ran;
   try {
-    ran = runModel(model, params, { tEnd, every, solver, extras, fullState, budget });
+    ran = runModel(model, params, { tEnd, every, perDecade, solver, extras, fullState, budget });
   } catch (error) {
     if (error instanceof TooLongError)
       throw new UsageError(

@@ -268,6 +268,13 @@ export interface ModelInfo<P = ParamValues, A extends object = Analysis> {
   checkParams?(params: P): string | null;
   /** The page's sampling interval when it depends on the parameters (a fine grid takes small steps). */
   displayEvery?(params: P): number;
+  /**
+   * The page samples log-spaced, this many a decade from `displayEvery` on (see
+   * engine/sampling.ts): a run whose interest spans decades (Robertson's network, from microseconds
+   * to 1e11 s), which linear samples would spend on its last decade. Its export says so
+   * (`--per-decade`).
+   */
+  readonly displayPerDecade?: number;
   /** Values that are allowed but ask for trouble (an explicit step above its limit): shown before the run. */
   warnings?(params: P, solver?: SolverSettings | null): string[];
 }

@@ -17,6 +17,8 @@ export interface ExportRecipe {
   readonly solver: SolverSettings | null;
   readonly tEnd: number;
   readonly every: number;
+  /** Log-spaced samples, this many a decade from `every` on (see sampling.ts); 0 or none: linear. */
+  readonly perDecade?: number;
   /** Pointer actions the page applied (painting): replayed, so the file is the run on screen, which the link cannot make again. */
   readonly interactions?: readonly TimedInteraction[];
 }
@@ -62,7 +64,7 @@ export function canonicalRecipe(model: Model, recipe: ExportRecipe): ExportRecip
 /**
  * The `simlab run` arguments that reproduce the recipe: every parameter that differs from its
  * default as `--set`, every solver setting that differs from the model's, the end time and the
- * sampling interval (for a run in time), and the format.
+ * sampling (for a run in time: `--every`, and `--per-decade` where it is log-spaced), and the format.
  */
 export function commandArguments(model: Model, recipe: ExportRecipe, format: OutputFormat): string[] {
   const sets = specsFor(model, recipe.params)
@@ -79,7 +81,9 @@ export function commandArguments(model: Model, recipe: ExportRecipe, format: Out
           .flatMap((spec) => [`--${spec.name}`, String(recipe.solver![spec.name as keyof SolverSettings])])
       : [];
   // A table has no times to give: its rows are the whole of it.
-  const times = model.kind === 'table' ? [] : ['--t-end', String(recipe.tEnd), '--every', String(recipe.every)];
+  const logSpaced = recipe.perDecade ? ['--per-decade', String(recipe.perDecade)] : [];
+  const times =
+    model.kind === 'table' ? [] : ['--t-end', String(recipe.tEnd), '--every', String(recipe.every), ...logSpaced];
   return ['run', model.id, ...sets, ...solver, ...times, '--format', format];
 }
 
@@ -100,7 +104,7 @@ export interface ExportFiles {
  * `progress` hears the simulated time reached as the run goes.
  */
 export function exportRun(model: Model, recipe: ExportRecipe, progress?: (t: number) => void): ExportFiles {
-  const { params, solver, tEnd, every, interactions = [] } = canonicalRecipe(model, recipe);
+  const { params, solver, tEnd, every, perDecade = 0, interactions = [] } = canonicalRecipe(model, recipe);
   // No time limit: a reader who asked for the file waits for it, and sees how far it got.
   const budget: RunBudget = {
     now: () => performance.now(),
@@ -109,7 +113,7 @@ export function exportRun(model: Model, recipe: ExportRecipe, progress?: (t: num
     ...(progress ? { progress: (t: number) => progress(t) } : {}),
   };
   const replayed = interactions.filter((entry) => entry.t <= tEnd);
-  const result = withWarnings(runModel(model, params, { tEnd, every, solver, budget, interactions: replayed }), [
+  const result = withWarnings(runModel(model, params, { tEnd, every, perDecade, solver, budget, interactions: replayed }), [
     ...runWarnings(model, params, solver),
     ...(replayed.length > 0 ? [notReproducible(replayed)] : []),
   ]);

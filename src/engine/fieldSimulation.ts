@@ -12,10 +12,13 @@ import {
 } from '../core/model';
 import { LastFinite, allFinite, formatTime, stoppedAt } from './finite';
 import { InvariantTracker } from './invariantTracker';
+import { type Sampling, sampleTime } from './sampling';
 
 export interface FieldSimulationOptions {
   /** Output sampling interval; samples fall on exact multiples of it. 0 = no samples. */
   readonly every: number;
+  /** Log-spaced samples instead, this many a decade from `every` on (see sampling.ts); 0 or none: linear. */
+  readonly perDecade?: number;
   /** The last step is shortened to end exactly here. */
   readonly tEnd?: number;
 }
@@ -56,6 +59,7 @@ export class FieldSimulation implements SimulationRun {
   private readonly before: Float64Array;
   private readonly sampleRow: Float64Array;
   private readonly every: number;
+  private readonly sampling: Sampling;
   private readonly tEnd: number;
   private steps = 0;
   private sampleIndex = 0;
@@ -73,6 +77,7 @@ export class FieldSimulation implements SimulationRun {
     if (!(this.dt > 0 && Number.isFinite(this.dt)))
       throw new Error(`${model.id}: the time step ${this.dt} is not a positive number`);
     this.every = options.every;
+    this.sampling = { every: options.every, perDecade: options.perDecade ?? 0 };
     this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
     this.observables = new Float64Array(names.length);
     this.before = new Float64Array(names.length);
@@ -124,7 +129,7 @@ export class FieldSimulation implements SimulationRun {
       }
       const start = this.t;
       const end = dt === this.dt ? (this.steps + 1) * this.dt : this.tEnd;
-      const sampleDue = this.every > 0 && this.sampleIndex * this.every <= end * (1 + TIME_SLACK);
+      const sampleDue = this.every > 0 && sampleTime(this.sampleIndex, this.sampling) <= end * (1 + TIME_SLACK);
       if (sampleDue) {
         this.observe();
         if (this.status !== 'running') break;
@@ -189,7 +194,7 @@ export class FieldSimulation implements SimulationRun {
     if (this.status !== 'running') return;
     const { before, observables, interpolated, sampleRow: row } = this;
     for (;;) {
-      const time = this.sampleIndex * this.every;
+      const time = sampleTime(this.sampleIndex, this.sampling);
       if (time > this.t * (1 + TIME_SLACK)) return;
       const fraction = (time - start) / (this.t - start);
       for (let k = 0; k < row.length; k++)

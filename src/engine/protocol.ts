@@ -18,6 +18,8 @@ export interface LoadMessage {
   readonly params: ParamValues;
   readonly solver: SolverSettings | null;
   readonly every: number;
+  /** Log-spaced samples, this many a decade from `every` on (see sampling.ts); 0: linear. */
+  readonly perDecade: number;
 }
 
 /** A pointer action on the canvas (painting a field); the next frame shows its effect. */

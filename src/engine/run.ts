@@ -8,10 +8,13 @@ import type {
   SolverSettings,
 } from '../core/model';
 import { createRun } from './createRun';
+import { type Sampling, sampleTime, samplesTo } from './sampling';
 
 export interface RunOptions {
   readonly tEnd: number;
   readonly every: number;
+  /** Log-spaced samples, this many a decade from `every` on (see sampling.ts); 0 or none: linear. */
+  readonly perDecade?: number;
   /** For ODE models (null: the model's defaults). */
   readonly solver: SolverSettings | null;
   /** Names of extra outputs asked for (e.g. 'field'). */
@@ -74,16 +77,17 @@ const LEG_MS = 100;
 /**
  * Advances `run` to tEnd within the budget: the one loop of a command-line run and a sweep job.
  * Returns whether it got there (or the model ended it); false when the budget ran out first.
- * The legs end on sample times (multiples of `every`), where the run reports what it just sampled,
+ * The legs end on sample times (see sampling.ts), where the run reports what it just sampled,
  * so they change no number; only a leg that outlasts LEG_MS is cut at a step's end.
  */
 export function advanceWithin(
   run: SimulationRun,
   tEnd: number,
-  every: number,
+  sampling: number | Sampling,
   sink: SampleSink,
   budget?: RunBudget,
 ): boolean {
+  const times: Sampling = typeof sampling === 'number' ? { every: sampling, perDecade: 0 } : sampling;
   if (!budget) {
     run.advanceTo(tEnd, sink);
     return true;
@@ -94,14 +98,15 @@ export function advanceWithin(
     samples++;
     sink(t, state, observables);
   };
-  const stride = Math.max(1, Math.ceil(Math.floor(tEnd / every) / LEGS));
+  const stride = Math.max(1, Math.ceil((samplesTo(tEnd, times) - 1) / LEGS));
   const probe = budget.probe;
   const workStarted = probe?.clock() ?? 0;
   let probed = probe === undefined;
   /** Where the probe's second half starts: the pace is taken from there on, past the start-up (JIT) work. */
   let checkpoint: { t: number; work: number } | null = null;
   for (let index = stride; run.status === 'running';) {
-    const target = index * every < tEnd ? index * every : tEnd;
+    const time = sampleTime(index, times);
+    const target = time < tEnd ? time : tEnd;
     // A step still working when the budget runs out gives up (abortAt), so one step of minutes cannot outlast the limit.
     const legStart = performance.now();
     if (run.advanceTo(target, counting, legStart + LEG_MS, legStart + (budget.endsAt - budget.now()))) {
@@ -151,9 +156,11 @@ export interface RunResult {
 
 /** Runs a model headless from t = 0 to tEnd, sampling every `every` seconds (and at the end). */
 export function runModel(model: Model, params: ParamValues, options: RunOptions): RunResult {
+  const sampling: Sampling = { every: options.every, perDecade: options.perDecade ?? 0 };
   const run = createRun(model, params, {
     solver: options.solver,
     every: options.every,
+    perDecade: sampling.perDecade,
     tEnd: options.tEnd,
     fullState: options.fullState === true,
   });
@@ -166,13 +173,13 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
   let inTime = true;
   for (const { t, action } of options.interactions ?? []) {
     if (t > options.tEnd || run.status !== 'running') break;
-    inTime = advanceWithin(run, t, options.every, sink, options.budget);
+    inTime = advanceWithin(run, t, sampling, sink, options.budget);
     if (!inTime) break;
     run.interact?.(action);
   }
   // A table is whole at its first advance: it has no end time to pace toward.
   if (model.kind === 'table') run.advanceTo(0, sink);
-  else if (inTime) inTime = advanceWithin(run, options.tEnd, options.every, sink, options.budget);
+  else if (inTime) inTime = advanceWithin(run, options.tEnd, sampling, sink, options.budget);
   // The last row is the final state, whether the run reached tEnd or halted before it.
   // Rows hold the state only when the columns do (not a field, not a compact state).
   const stateInRows = run.columns.length > 1 + run.observables.length;

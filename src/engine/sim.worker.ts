@@ -66,7 +66,11 @@ function load(message: LoadMessage): void {
   run = message.run;
   const model = findModel(message.modelId);
   if (!model) throw new Error(`unknown model ${message.modelId}`);
-  const built = createRun(model, message.params, { solver: message.solver, every: message.every });
+  const built = createRun(model, message.params, {
+    solver: message.solver,
+    every: message.every,
+    perDecade: message.perDecade,
+  });
   const specs = model.companions ?? [];
   const taken = new Set(built.columns);
   for (const spec of specs)

@@ -1,3 +1,4 @@
+import type { Sampling } from './sampling';
 import type { Interaction, ParamValues, SolverSettings } from '../core/model';
 import type { AdvanceMessage, CompanionColumns, Frame, FromWorker, LoadMessage, ToWorker } from './protocol';
 
@@ -145,9 +146,10 @@ export class SimClient {
     return this.interactions;
   }
 
-  load(modelId: string, params: ParamValues, solver: SolverSettings | null, every: number): void {
+  load(modelId: string, params: ParamValues, solver: SolverSettings | null, sampling: number | Sampling): void {
     this.run++;
-    this.recipe = { kind: 'load', run: this.run, modelId, params, solver, every };
+    const { every, perDecade } = typeof sampling === 'number' ? { every: sampling, perDecade: 0 } : sampling;
+    this.recipe = { kind: 'load', run: this.run, modelId, params, solver, every, perDecade };
     this.loadedShown = false;
     this.interactions = [];
     this.current = null;

@@ -16,6 +16,7 @@ import type {
 import { observableNamesOf, stateNamesOf } from '../core/model';
 import { LastFinite, allFinite, firstNonFinite, formatTime, stoppedAt } from './finite';
 import { InvariantTracker } from './invariantTracker';
+import { type Sampling, sampleTime } from './sampling';
 import { crosses, cubicAt, cubicCriticalPoints, locateRoot } from '../solvers/events';
 import { findMethod } from '../solvers/methods';
 import { type Stepper, type StepperProblem, type StepperStats, stepperStats } from '../solvers/stepper';
@@ -24,6 +25,8 @@ export interface SimulationOptions {
   readonly solver: SolverSettings;
   /** Output sampling interval; samples fall on exact multiples of it. 0 = no samples. */
   readonly every: number;
+  /** Log-spaced samples instead, this many a decade from `every` on (see sampling.ts); 0 or none: linear. */
+  readonly perDecade?: number;
   /** The integration never steps past this time. */
   readonly tEnd?: number;
   /** Put the whole state in the output columns even when the model keeps them compact. */
@@ -110,6 +113,7 @@ export class Simulation implements SimulationRun {
   private readonly invariants: InvariantTracker;
   private readonly lastFinite: LastFinite;
   private readonly every: number;
+  private readonly sampling: Sampling;
   private readonly t0: number;
   private readonly tEnd: number;
   private readonly critical = new Float64Array(2);
@@ -157,6 +161,7 @@ export class Simulation implements SimulationRun {
     this.modes.set(modes);
     this.t = 0;
     this.every = options.every;
+    this.sampling = { every: options.every, perDecade: options.perDecade ?? 0 };
     this.tEnd = options.tEnd ?? Number.POSITIVE_INFINITY;
     this.probe = new Float64Array(n);
     const stateInColumns = !model.compactColumns || options.fullState === true;
@@ -212,7 +217,7 @@ export class Simulation implements SimulationRun {
     for (;;) {
       if (this.every > 0 && !this.emitSamples(Math.min(this.segmentEnd, goal), sink, deadline)) {
         // Out of time inside one long step (a structure at rest steps 10⁴ s at a time): stop at the last sample sent.
-        this.report(this.t0 + (this.sampleIndex - 1) * this.every);
+        this.report(sampleTime(this.sampleIndex - 1, this.sampling));
         return this.status !== 'running';
       }
       if (this.status !== 'running') return true;
@@ -360,7 +365,7 @@ export class Simulation implements SimulationRun {
     const cost =
       this.stepsToEnd() > CRAWL_REMAINING
         ? `reaching t = ${formatTime(this.tEnd)} s would take about ${Number(this.stepsToEnd().toPrecision(2))} more steps`
-        : `one sample interval (${formatTime(this.every)} s) took more than ${CRAWL_STEPS} steps`;
+        : `one sample interval (${formatTime(sampleTime(this.sampleIndex + 1, this.sampling) - sampleTime(this.sampleIndex, this.sampling))} s) took more than ${CRAWL_STEPS} steps`;
     return `the problem is stiff for ${this.method}: from t = ${from} s its step has been held at the method's stability limit, and ${cost}; use the implicit method rodas5p, or auto`;
   }
 
@@ -400,7 +405,7 @@ export class Simulation implements SimulationRun {
   private emitSamples(limit: number, sink: SampleSink | undefined, deadline: number | undefined): boolean {
     if (this.stepSize === 0) return true;
     for (let sent = 1; ; sent++) {
-      const time = this.t0 + this.sampleIndex * this.every;
+      const time = sampleTime(this.sampleIndex, this.sampling);
       if (time > limit) return true;
       this.stepper.denseAt(time, this.probe);
       const modes = this.modesAt(time);

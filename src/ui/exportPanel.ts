@@ -1,3 +1,4 @@
+import { pageSampling, samplesTo } from '../engine/sampling';
 import { type ExportFiles, type ExportRecipe, commandLine, endTimeOf } from '../engine/exportRecipe';
 import type { ExportAnswer, ExportRequest } from '../engine/export.worker';
 import { copyText, h } from './dom';
@@ -164,7 +165,7 @@ export function exportPanel(lab: Lab, drawPlotNow: (id: string) => Promise<void>
       params: lab.params,
       solver: lab.solver,
       tEnd: end.value,
-      every: model.displayEvery?.(lab.params) ?? model.defaults.every,
+      ...pageSampling(model, lab.params),
       interactions,
       endText: end.text,
     };
@@ -177,7 +178,7 @@ export function exportPanel(lab: Lab, drawPlotNow: (id: string) => Promise<void>
     const wanted = await recipe();
     if (!wanted) return say(text.noRun);
     const { endText, ...run } = wanted;
-    const rows = Math.floor(run.tEnd / run.every) + 1;
+    const rows = samplesTo(run.tEnd, { every: run.every, perDecade: run.perDecade ?? 0 });
     if (rows > EXPORT_MAX_ROWS) return say(text.tooLong(rows, endText, run.every, EXPORT_MAX_ROWS));
     const key = JSON.stringify(run);
     busy = true;

@@ -1,6 +1,7 @@
 import type { EventRecord, Interaction, ParamValue, ParamValues, SolverSettings } from '../core/model';
 import { conformParams, presetParams } from '../core/params';
 import type { Frame } from '../engine/protocol';
+import { pageSampling } from '../engine/sampling';
 import { SimClient } from '../engine/simClient';
 import type { ModelEntry } from '../models/registry';
 import { Store } from '../store/store';
@@ -250,12 +251,7 @@ export class Lab {
     this.advised = false;
     this.clock = 0;
     this.emit('restart', state);
-    this.client.load(
-      this.model.id,
-      state.params,
-      state.solver,
-      this.model.displayEvery?.(state.params) ?? this.model.defaults.every,
-    );
+    this.client.load(this.model.id, state.params, state.solver, pageSampling(this.model, state.params));
     this.client.requestFrame(0, FRAME_BUDGET_MS);
   }
 

@@ -94,7 +94,8 @@ for (const { model } of entries)
     await page.getByTestId('copy-command').click();
     await expect(page.getByTestId('export-status')).toContainText('copied');
     const command = await clipboard(page);
-    const times = table ? '' : ' --t-end \\S+ --every \\S+';
+    // A log-spaced page (reaction-kinetics) exports its sampling too.
+    const times = table ? '' : ' --t-end \\S+ --every \\S+(?: --per-decade \\d+)?';
     expect(command).toMatch(new RegExp(`^npx simlab run ${model.id}(?: .*)?${times} --format csv$`));
     // The end time is the page's time (its readout shows three decimals).
     if (!table) expect(Number(/--t-end (\S+)/.exec(command)![1])).toBeCloseTo(await simTime(page), 2);

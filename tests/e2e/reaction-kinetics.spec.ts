@@ -47,3 +47,19 @@ test('an explicit method on Robertson’s network says it is stiff, and what to 
   await expect(page.getByTestId('error')).toContainText('stiff for dopri5');
   await expect(page.getByTestId('error')).toContainText('rodas5p');
 });
+
+test('Robertson’s network at speed max fills the log-t plot from a microsecond over eleven decades', async ({
+  page,
+}) => {
+  await page.goto('./?model=reaction-kinetics&preset=robertson&speed=max');
+  await waitForTime(page, 1e11);
+  const plot = page.getByTestId('plot-concentrations-log');
+  // The samples are log-spaced (40 a decade from 1e-6 s), so every decade is on the plot.
+  const decades = () =>
+    plot.evaluate((element) => {
+      const x = ((element as HTMLElement & { data?: { x?: number[] }[] }).data ?? [])[0]?.x ?? [];
+      const positive = x.filter((t) => t > 0);
+      return positive.length > 0 ? Math.log10(Math.max(...positive) / Math.min(...positive)) : 0;
+    });
+  await expect.poll(decades, { timeout: 20_000 }).toBeGreaterThan(16);
+});

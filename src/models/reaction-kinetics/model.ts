@@ -49,7 +49,7 @@ export const reactionKinetics: OdeModel<ReactionParams, ReactionAnalysis> = {
   summary:
     'Type a reaction network: its mass-action equations, stoichiometric matrix and conservation laws follow, solved by a stiff-aware integrator, with the exact e^{Kt}c₀ for first-order networks.',
   tryThis:
-    'Pick Robertson’s network and switch the time axis to log: eleven decades, and auto switches to the stiff solver.',
+    'Pick Robertson’s network and set the speed to max: the log-t plot fills eleven decades, and auto switches to the stiff solver.',
   params: reactionParams.specs,
   paramsFor: (p) => loaded().paramsFor(p),
   presets: [
@@ -86,6 +86,10 @@ export const reactionKinetics: OdeModel<ReactionParams, ReactionAnalysis> = {
   invariants: [],
   eventNames: [],
   defaults: { tEnd: 20, every: 0.05, speed: 1 },
+  // The page samples 40 a decade from a microsecond on: Robertson's network spans eleven decades,
+  // and a network's fast transients are over before the first 0.05 s.
+  displayEvery: () => 1e-6,
+  displayPerDecade: 40,
   solverDefaults: { method: 'auto', rtol: 1e-8, atol: 1e-12, dt: 0.001 },
   checkParams: (p) => {
     const problem = loaded().badCoefficient(loaded().networkOf(p.network), p.T);
