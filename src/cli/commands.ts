@@ -188,7 +188,15 @@ interface RunArguments {
 const SOLVER_OPTIONS = solverSpecs.map((spec) => `--${spec.name}`);
 /** Options of both run and sweep: the wall-time limit, and silence on the terminal. */
 const LIMIT_OPTIONS = ['--max-seconds'];
-const VALUE_OPTIONS = ['--preset', '--t-end', '--every', '--per-decade', ...SOLVER_OPTIONS, '--format', ...LIMIT_OPTIONS];
+const VALUE_OPTIONS = [
+  '--preset',
+  '--t-end',
+  '--every',
+  '--per-decade',
+  ...SOLVER_OPTIONS,
+  '--format',
+  ...LIMIT_OPTIONS,
+];
 /** Options that switch on an extra output: the heat plate's final field, every phase of the Kuramoto ring. */
 const FLAG_OPTIONS = ['--field', '--state', '--quiet'];
 

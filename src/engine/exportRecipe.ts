@@ -113,10 +113,10 @@ export function exportRun(model: Model, recipe: ExportRecipe, progress?: (t: num
     ...(progress ? { progress: (t: number) => progress(t) } : {}),
   };
   const replayed = interactions.filter((entry) => entry.t <= tEnd);
-  const result = withWarnings(runModel(model, params, { tEnd, every, perDecade, solver, budget, interactions: replayed }), [
-    ...runWarnings(model, params, solver),
-    ...(replayed.length > 0 ? [notReproducible(replayed)] : []),
-  ]);
+  const result = withWarnings(
+    runModel(model, params, { tEnd, every, perDecade, solver, budget, interactions: replayed }),
+    [...runWarnings(model, params, solver), ...(replayed.length > 0 ? [notReproducible(replayed)] : [])],
+  );
   return { csv: formatOutput('csv', result), json: formatOutput('json', result) };
 }
 
