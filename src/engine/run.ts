@@ -183,7 +183,9 @@ export function runModel(model: Model, params: ParamValues, options: RunOptions)
   // The last row is the final state, whether the run reached tEnd or halted before it.
   // Rows hold the state only when the columns do (not a field, not a compact state).
   const stateInRows = run.columns.length > 1 + run.observables.length;
-  if (run.t > lastSample) rows.push([run.t, ...(stateInRows ? run.state : []), ...run.observables]);
+  // A table's rows are all it has: no state at an end time to add.
+  if (model.kind !== 'table' && run.t > lastSample)
+    rows.push([run.t, ...(stateInRows ? run.state : []), ...run.observables]);
   const invariants: RunResult['invariants'] = {};
   for (const entry of run.drift)
     invariants[entry.name] = { drift: entry.current, largest: entry.largest, conserved: entry.conserved };

@@ -22,10 +22,11 @@ export function sampleTime(index: number, { every, perDecade }: Sampling): numbe
 /** The number of samples from t = 0 to tEnd, both ends included where they fall on a sample. */
 export function samplesTo(tEnd: number, sampling: Sampling): number {
   const { every, perDecade } = sampling;
-  if (perDecade === 0) return Math.floor(tEnd / every) + 1;
-  if (tEnd < every) return 1;
-  let count = 2 + Math.floor(perDecade * log10(tEnd / every));
-  // pow and log10 differ in their last bits: count what sampleTime gives.
+  if (!(every > 0)) return 1;
+  if (perDecade > 0 && tEnd < every) return 1;
+  let count = perDecade === 0 ? Math.floor(tEnd / every) + 1 : 2 + Math.floor(perDecade * log10(tEnd / every));
+  if (!Number.isFinite(count)) return count;
+  // A quotient, pow and log10 round in their last bits: count what sampleTime gives.
   while (count > 1 && sampleTime(count - 1, sampling) > tEnd) count--;
   while (sampleTime(count, sampling) <= tEnd) count++;
   return count;

@@ -359,13 +359,19 @@ export class Simulation implements SimulationRun {
     return `the problem is stiff for ${this.method}: from t = ${Number(since.toPrecision(6))} s its step has been held at the method's stability limit; use the implicit method rodas5p, or auto`;
   }
 
+  /** The length of the sample interval being filled: from the last sample sent to the next due. */
+  private fillingInterval(): number {
+    const next = Math.max(1, this.sampleIndex);
+    return sampleTime(next, this.sampling) - sampleTime(next - 1, this.sampling);
+  }
+
   /** Why a crawling stiff run stops, with the method to use instead. */
   private stiffness(): string {
     const from = Number(this.stepper.stiffAt!.toPrecision(6));
     const cost =
       this.stepsToEnd() > CRAWL_REMAINING
         ? `reaching t = ${formatTime(this.tEnd)} s would take about ${Number(this.stepsToEnd().toPrecision(2))} more steps`
-        : `one sample interval (${formatTime(sampleTime(this.sampleIndex + 1, this.sampling) - sampleTime(this.sampleIndex, this.sampling))} s) took more than ${CRAWL_STEPS} steps`;
+        : `one sample interval (${formatTime(this.fillingInterval())} s) took more than ${CRAWL_STEPS} steps`;
     return `the problem is stiff for ${this.method}: from t = ${from} s its step has been held at the method's stability limit, and ${cost}; use the implicit method rodas5p, or auto`;
   }
 

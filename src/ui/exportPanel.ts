@@ -178,7 +178,8 @@ export function exportPanel(lab: Lab, drawPlotNow: (id: string) => Promise<void>
     const wanted = await recipe();
     if (!wanted) return say(text.noRun);
     const { endText, ...run } = wanted;
-    const rows = samplesTo(run.tEnd, { every: run.every, perDecade: run.perDecade ?? 0 });
+    // A table's rows are fixed by its parameters; a run's by its end time and sampling.
+    const rows = model.kind === 'table' ? 0 : samplesTo(run.tEnd, { every: run.every, perDecade: run.perDecade ?? 0 });
     if (rows > EXPORT_MAX_ROWS) return say(text.tooLong(rows, endText, run.every, EXPORT_MAX_ROWS));
     const key = JSON.stringify(run);
     busy = true;

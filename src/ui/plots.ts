@@ -640,7 +640,7 @@ function shapeCoordinates(shapes: unknown, axis: 'x' | 'y'): number[] {
 /** The least height (px, before the theme's text scale) of a plot's data area that a legend above it may leave. */
 const MIN_DATA_HEIGHT = 70;
 
-/** A log axis labels at most this many decades: over twenty-five (an error from 1e8 to 1e-17) the labels ran together. */
+/** A log axis has about this many labels at most: one a decade over twenty-five (an error from 1e8 to 1e-17) ran together. */
 const LOG_TICKS = 6;
 
 /** The room (px) a label of a log axis takes along its axis: "10⁻¹²" upright across, "1e−10" up, each with a gap. */

@@ -74,7 +74,8 @@ export function stageDescription(lab: Lab, view: ModelView): StageDescription {
       (stateNames.length === state.length && state.length <= FALLBACK_VALUES
         ? namedValues(stateNames, state)
         : namedValues(model.observableNames, observables));
-    setText(element, strings.access.description(formatNumber(t, 4), body, [...counts]));
+    // A table has no time to name.
+    setText(element, strings.access.description(model.kind === 'table' ? null : formatNumber(t, 4), body, [...counts]));
   });
   return {
     element,

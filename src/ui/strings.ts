@@ -188,8 +188,8 @@ export const strings = {
   /** Accessibility: descriptions, keyboard help, slider values. */
   access: {
     /** The stage's spoken text: the time, the view's sentence, and the events so far by name. */
-    description: (t: string, body: string, events: readonly (readonly [string, number])[]) =>
-      `t = ${t} s. ${body}.${events.length > 0 ? ` Events so far: ${events.map(([name, count]) => `${name} ${count}`).join(', ')}.` : ''}`,
+    description: (t: string | null, body: string, events: readonly (readonly [string, number])[]) =>
+      `${t === null ? '' : `t = ${t} s. `}${body}.${events.length > 0 ? ` Events so far: ${events.map(([name, count]) => `${name} ${count}`).join(', ')}.` : ''}`,
     stageName: (title: string) => `${title}: animation`,
     fromStraightDown: (degrees: string, left: boolean) => `${degrees}° ${left ? 'left' : 'right'} of straight down`,
     /** How the stage is used from the keyboard, said when it takes the focus. */

@@ -66,7 +66,7 @@ export interface Differentiated {
   readonly text: string;
   /** f at x. */
   readonly f: (x: number) => number;
-  /** f^(k) at x for k = 1 … `orders`; undefined past it (a derivative too large to take). */
+  /** f^(k) at x, f′ first, up to f⁽⁵⁾ or the last derivative small enough to take (MAX_DERIVATIVE_NODES). */
   readonly derivative: readonly ((x: number) => number)[];
   /** The derivatives as a student reads them: f′ first. */
   readonly formulas: readonly string[];
@@ -187,6 +187,12 @@ export function problemOf(text: string, x0: number, perDecade: number): string |
     for (const x of [x0 + h, x0 - h, x0 + h / 2, x0 - h / 2])
       if (!Number.isFinite(f(x)))
         return `f=${text} is ${f(x)} at x = ${at(x)} (x0 ${x > x0 ? '+' : '−'} ${at(Math.abs(x - x0))}, with x0=${at(x0)}): the table reads f at x0 ± h and x0 ± h/2 for every h from 1 to 1e-${DECADES}, so f must be finite on [x0 − 1, x0 + 1]`;
+  // Finite values of f can still overflow a quotient (1e308·sin x over h²).
+  for (const row of errorTable(text, x0, perDecade)) {
+    const bad = row.findIndex((value) => !Number.isFinite(value));
+    if (bad > 0)
+      return `f=${text} is too large for the ${SCHEMES[bad - 1]} quotient: its error is ${row[bad]} at h = ${at(row[0]!)} (x0=${at(x0)}); scale f down`;
+  }
   return null;
 }
 
@@ -256,6 +262,7 @@ export function differenceAnalysis(text: string, x0: number, perDecade: number):
     const model = ERROR_MODEL[scheme];
     const x: number[] = [];
     const y: number[] = [];
+    const fitted: number[] = [];
     for (const row of rows) {
       const h = row[0]!;
       if (h > FIT_MAX_H * (1 + 1e-12)) continue;
@@ -265,9 +272,10 @@ export function differenceAnalysis(text: string, x0: number, perDecade: number):
       if (!(error > TRUNCATION_MARGIN * roundoff)) break;
       x.push(log10(h));
       y.push(log10(error));
+      fitted.push(h);
     }
     if (x.length < 3) return null;
-    return { slope: leastSquaresSlope(x, y), range: [pow(10, x.at(-1)!), pow(10, x[0]!)] as const, points: x.length };
+    return { slope: leastSquaresSlope(x, y), range: [fitted.at(-1)!, fitted[0]!] as const, points: x.length };
   });
 
   const h_opt = per((scheme) => {

@@ -136,6 +136,8 @@ describe('finite-difference: bad input is refused by name, never run', () => {
     expect(refusal('1/x', 0)).toMatch(/^f=1\/x is Infinity at x0=0/);
     expect(refusal('sqrt(x)', 0.5)).toMatch(/^f=sqrt\(x\) is NaN at x = -0\.5/);
     expect(refusal('sqrt(x)', 4)).toBeNull();
+    // Finite values whose quotient overflows: 4·D₀(h/2) is past the largest double.
+    expect(refusal('1e308*sin(x)')).toMatch(/^f=1e308\*sin\(x\) is too large for the richardson quotient/);
   });
 
   it('answers a formula that does not read with its column, on the command line too (exit 2)', () => {
@@ -155,7 +157,7 @@ describe('finite-difference: bad input is refused by name, never run', () => {
   });
 
   it('never hands over a number that is not finite, for any formula built from the whitelist', () => {
-    const leaf = fc.constantFrom('x', '2', '0.5', 'pi', 'x^2', '(x - 1)');
+    const leaf = fc.constantFrom('x', '2', '0.5', 'pi', 'x^2', '(x - 1)', '1e300');
     const unary = fc.constantFrom('sin', 'cos', 'exp', 'log', 'sqrt', 'atan', 'tanh', 'abs');
     const formula = fc.letrec<{ node: string }>((tie) => ({
       node: fc.oneof(

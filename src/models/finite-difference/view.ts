@@ -43,9 +43,11 @@ export const createView: ViewFactory<DifferenceParams, DifferenceAnalysis> = ({ 
       const here = f(x0);
       // f over [x0 − 1, x0 + 1], every point the table reads, scaled into the world.
       const xs = Array.from({ length: CURVE_POINTS + 1 }, (_, i) => x0 - 1 + (2 * i) / CURVE_POINTS);
+      // A pole between the stencils' points (1/(x − 1.3) at x₀ = 1) breaks the curve there.
       const ys = xs.map(f);
-      const low = Math.min(...ys);
-      const high = Math.max(...ys);
+      const finite = ys.filter((y) => Number.isFinite(y));
+      const low = Math.min(...finite);
+      const high = Math.max(...finite);
       const span = high - low || 1;
       const sx = (x: number) =>
         stage.screenX(WORLD.xMin + MARGIN_X + ((x - (x0 - 1)) / 2) * (WORLD.xMax - 2 * MARGIN_X));
@@ -68,7 +70,16 @@ export const createView: ViewFactory<DifferenceParams, DifferenceAnalysis> = ({ 
       context.strokeStyle = theme.strong;
       context.lineWidth = canvasLine(theme, 3);
       context.beginPath();
-      xs.forEach((x, i) => (i === 0 ? context.moveTo(sx(x), sy(ys[i]!)) : context.lineTo(sx(x), sy(ys[i]!))));
+      let drawing = false;
+      xs.forEach((x, i) => {
+        const y = ys[i]!;
+        if (!Number.isFinite(y)) drawing = false;
+        else if (drawing) context.lineTo(sx(x), sy(y));
+        else {
+          context.moveTo(sx(x), sy(y));
+          drawing = true;
+        }
+      });
       context.stroke();
       // The secants of the three first-derivative quotients at h = STAGE_H.
       const right = f(x0 + STAGE_H);
@@ -132,7 +143,7 @@ export const createView: ViewFactory<DifferenceParams, DifferenceAnalysis> = ({ 
             };
             const best = analysis.h_opt[scheme];
             if (best === undefined) return [curve];
-            // The theoretical optimum, on the curve where the table has the nearest step.
+            // The theoretical optimum, at the height of the table's error at the nearest step.
             const { x, y } = errorTrace(data, scheme);
             let nearest = 0;
             x.forEach((h, i) => {
@@ -203,8 +214,8 @@ export const createView: ViewFactory<DifferenceParams, DifferenceAnalysis> = ({ 
           <tbody>${rows}</tbody></table>
         <p>A slope is fitted where h ≤ 0.1 and the error is at least a thousand times the round-off it could hold,
           so truncation alone makes it. h<sub>opt</sub> (the diamonds) balances the leading truncation term
-          against the worst-case round-off u|f|; a dash means that term vanishes at x₀, and the scheme is
-          better than its order there. Below h<sub>opt</sub> the error grows again as h shrinks: each value of f
+          against the worst-case round-off u|f|; a dash means that term vanishes at x₀ (the scheme is
+          better than its order there), or that f and x₀f′ both vanish, leaving round-off nothing to scale with. Below h<sub>opt</sub> the error grows again as h shrinks: each value of f
           is off by about u|f|, and the quotient divides that by h (by h² for f″).</p>`;
     },
     describe({ params }) {
@@ -212,7 +223,7 @@ export const createView: ViewFactory<DifferenceParams, DifferenceAnalysis> = ({ 
       const slopes = SCHEMES.map(
         (scheme) => `${SCHEME_LABEL[scheme]} ${analysis.slopes[scheme]?.toFixed(2) ?? 'no truncation range'}`,
       );
-      return `f(x) = ${params.f} near x₀ = ${formatNumber(params.x0, 4)} with its tangent and three secants at h = ${STAGE_H}. Fitted slopes: ${slopes.join(', ')}.`;
+      return `f(x) = ${params.f} near x₀ = ${formatNumber(params.x0, 4)} with its tangent and three secants at h = ${STAGE_H}. Fitted slopes: ${slopes.join(', ')}`;
     },
   };
 };
