@@ -205,7 +205,8 @@ export function slideApi(lab: Lab, query: URLSearchParams): void {
     const { command } = parsed;
     switch (command.type) {
       case 'simlab:play':
-        if (lab.stopReason !== null) refuse([strings.slides.apiStopped(lab.stopReason)]);
+        if (lab.model.kind === 'table') refuse([strings.slides.apiNoClock(lab.model.id, lab.model.variable)]);
+        else if (lab.stopReason !== null) refuse([strings.slides.apiStopped(lab.stopReason)]);
         else lab.setPlaying(true);
         return;
       case 'simlab:pause':

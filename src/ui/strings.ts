@@ -124,6 +124,8 @@ export const strings = {
       `Embed code copied; it starts at t = 0, since a start time (t=) may be at most ${limit} s for this model`,
     embedCodeLabel: 'Embed code',
     copyRefused: 'The browser did not allow copying: the code is selected here, press Ctrl+C (⌘C on a Mac)',
+    apiNoClock: (model: string, variable: string) =>
+      `simlab:play does not apply to ${model}: it is a table over ${variable}, with no clock to play`,
     apiStopped: (reason: string) =>
       `simlab:play is refused: the run has stopped (${reason}); send simlab:reset or set a parameter`,
   },

@@ -58,3 +58,12 @@ test('an embed shows the stage and the error plot, and t= is named as not applyi
   await expect(page.getByTestId('plot-local-slopes')).toHaveCount(0);
   await expect(page.getByTestId('error')).toContainText('t=3 does not apply to finite-difference');
 });
+
+test('a deck’s simlab:play is answered: a table has no clock to play', async ({ page }) => {
+  await page.goto('./?model=finite-difference');
+  await waitForData(page, model);
+  await page.evaluate(() => window.postMessage({ type: 'simlab:play' }, window.location.origin));
+  await expect(page.getByTestId('error')).toContainText(
+    'simlab:play does not apply to finite-difference: it is a table over h, with no clock to play',
+  );
+});

@@ -1,3 +1,4 @@
+import type { Model } from '../../src/core/model';
 import type { Page } from '@playwright/test';
 import { entries } from '../../src/models/registry';
 import { expect, simTime, stagePoint, test, waitForTime } from './fixtures';
@@ -6,11 +7,14 @@ import { expect, simTime, stagePoint, test, waitForTime } from './fixtures';
 const linkOf = (page: Page) => new URL(page.url()).searchParams;
 
 /** Opens a model paused, with its first frame on screen (a body can be held once there is a state). */
-async function openPaused(page: Page, query: string): Promise<void> {
+async function openPaused(page: Page, query: string, model: Pick<Model, 'kind'> = { kind: 'ode' }): Promise<void> {
   await page.goto(`./?${query}&play=0`);
   await expect(page.getByTestId('stage')).toHaveAttribute('data-world', /scale/, { timeout: 20_000 });
-  // The first frame is described (a loaded machine may take a while to load the plots before it).
-  await expect(page.getByTestId('stage-description')).toHaveText(/^t = 0 s/, { timeout: 30_000 });
+  // The first frame is described (a loaded machine may take a while to load the plots before it);
+  // a table's description names no time.
+  await expect(page.getByTestId('stage-description')).toHaveText(model.kind === 'table' ? /\S/ : /^t = 0 s/, {
+    timeout: 30_000,
+  });
 }
 
 test('Space and Enter on a focused button press that button, not play or pause', async ({ page }) => {
@@ -113,7 +117,7 @@ test('a body held from the keyboard while playing pauses the run; Escape puts it
 /** Every model whose bodies a pointer drags: the keyboard takes each one and moves it, and the link follows. */
 for (const { model } of entries)
   test(`${model.id}: every pointer action on the stage has a keyboard alternative`, async ({ page }) => {
-    await openPaused(page, `model=${model.id}`);
+    await openPaused(page, `model=${model.id}`, model);
     const stage = page.getByTestId('stage');
     const mode = await stage.getAttribute('data-keyboard');
     const pointerCursor = await stage.evaluate((canvas) => canvas.style.touchAction);

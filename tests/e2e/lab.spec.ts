@@ -1,5 +1,5 @@
 import { models } from '../../src/models/registry';
-import { expect, simTime, test, waitForTime } from './fixtures';
+import { expect, simTime, test, waitForData, waitForTime } from './fixtures';
 
 test('the gallery lists each model by chapter, each card links to its page, and a card opens it', async ({
   page,
@@ -13,10 +13,10 @@ test('the gallery lists each model by chapter, each card links to its page, and 
     await expect(card).toHaveAttribute('href', `?model=${id}`);
     await expect(card).toContainText(title);
   }
-  const { id, title } = models.at(-1)!;
-  await page.getByTestId(`model-${id}`).click();
-  await expect(page.getByRole('heading', { level: 1 })).toHaveText(title);
-  await waitForTime(page, 0.5);
+  const last = models.at(-1)!;
+  await page.getByTestId(`model-${last.id}`).click();
+  await expect(page.getByRole('heading', { level: 1 })).toHaveText(last.title);
+  await waitForData(page, last, 0.5);
   await expect(page.locator('.katex').first()).toBeVisible();
   expect(problems).toEqual([]);
 });

@@ -5,7 +5,7 @@ import { join } from 'node:path';
 import { entries } from '../../src/models/registry';
 import { strings } from '../../src/ui/strings';
 import { CHROMIUM_ARGS, findChromium } from '../../scripts/chromium.mjs';
-import { expect, simTime, test, waitForTime } from './fixtures';
+import { expect, simTime, test, waitForData, waitForTime } from './fixtures';
 
 // Every other spec blocks service workers (playwright.config.ts), so that none downloads the precache.
 test.use({ serviceWorkers: 'allow' });
@@ -40,7 +40,7 @@ test('after one visit to the gallery, the gallery and every model page open with
   // and KaTeX's equations (its fonts) load from the precache.
   for (const { model } of entries) {
     await page.goto(`./?model=${model.id}`);
-    await waitForTime(page, 0.2);
+    await waitForData(page, model, 0.2);
     await expect(page.locator('.js-plotly-plot').first()).toBeVisible();
     await expect(page.locator('.katex').first()).toBeVisible();
     const colours = await page.getByTestId('stage').evaluate((canvas: HTMLCanvasElement) => {
