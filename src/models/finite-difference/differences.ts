@@ -6,6 +6,7 @@ import {
   formatExpression,
   parseUserExpression,
 } from '../../core/userExpression';
+import { leastSquaresSlope } from '../../core/leastSquares';
 import { log10, pow } from '../../core/libm';
 
 /**
@@ -196,15 +197,27 @@ export function problemOf(text: string, x0: number, perDecade: number): string |
   return null;
 }
 
-/** The rows h, then |error| of each scheme, from h = 1 down. */
-export function errorTable(text: string, x0: number, perDecade: number): Float64Array[] {
+/**
+ * The last table and analysis made, by their parameters: the check, the run, the plots' redraws
+ * and the description all ask for the same ones.
+ */
+let lastTable: { readonly key: string; readonly rows: readonly Float64Array[] } | null = null;
+let lastAnalysis: { readonly key: string; readonly analysis: DifferenceAnalysis } | null = null;
+const keyOf = (text: string, x0: number, perDecade: number) => `${text}\u0000${x0}\u0000${perDecade}`;
+
+/** The rows h, then |error| of each scheme, from h = 1 down (shared: read them, never write). */
+export function errorTable(text: string, x0: number, perDecade: number): readonly Float64Array[] {
+  const key = keyOf(text, x0, perDecade);
+  if (lastTable?.key === key) return lastTable.rows;
   const { f, derivative } = differentiated(text);
   const exact = derivative[0]!(x0);
   const exact2 = derivative[1]!(x0);
-  return Array.from(steps(perDecade), (h) => {
+  const rows = Array.from(steps(perDecade), (h) => {
     const q = quotients(f, x0, h);
     return Float64Array.of(h, ...SCHEMES.map((scheme) => Math.abs(q[scheme] - exactOf(scheme, exact, exact2))));
   });
+  lastTable = { key, rows };
+  return rows;
 }
 
 export interface SchemeFit {
@@ -243,6 +256,12 @@ export type DifferenceAnalysis = {
 
 /** The table's facts, from its rows and the exact derivatives. */
 export function differenceAnalysis(text: string, x0: number, perDecade: number): DifferenceAnalysis {
+  const key = keyOf(text, x0, perDecade);
+  if (lastAnalysis?.key !== key) lastAnalysis = { key, analysis: analysed(text, x0, perDecade) };
+  return lastAnalysis.analysis;
+}
+
+function analysed(text: string, x0: number, perDecade: number): DifferenceAnalysis {
   const { f, derivative, formulas } = differentiated(text);
   const exact = derivative[0]!(x0);
   const exact2 = derivative[1]!(x0);
@@ -250,6 +269,10 @@ export function differenceAnalysis(text: string, x0: number, perDecade: number):
   const arguments_ = Math.abs(x0) * Math.abs(exact);
   const scale = Math.abs(f(x0)) + arguments_;
   /** Each scheme's value (its column in the rows after h), leaving out the schemes that have none. */
+  // The largest |f| each row's stencil reads, with the rounding of x0 ± h: the round-off scale, once a row.
+  const stencilScale = rows.map(
+    (row) => quotients(f, x0, row[0]!).largest + (Math.abs(x0) + row[0]!) * Math.abs(exact),
+  );
   const per = <T>(value: (scheme: Scheme, column: number) => T | null) =>
     Object.fromEntries(
       SCHEMES.flatMap((scheme, i) => {
@@ -263,11 +286,10 @@ export function differenceAnalysis(text: string, x0: number, perDecade: number):
     const x: number[] = [];
     const y: number[] = [];
     const fitted: number[] = [];
-    for (const row of rows) {
+    for (const [r, row] of rows.entries()) {
       const h = row[0]!;
       if (h > FIT_MAX_H * (1 + 1e-12)) continue;
-      const largest = quotients(f, x0, h).largest + (Math.abs(x0) + h) * Math.abs(exact);
-      const roundoff = (model.roundoff * UNIT_ROUNDOFF * largest) / pow(h, model.power);
+      const roundoff = (model.roundoff * UNIT_ROUNDOFF * stencilScale[r]!) / pow(h, model.power);
       const error = row[column]!;
       if (!(error > TRUNCATION_MARGIN * roundoff)) break;
       x.push(log10(h));
@@ -326,17 +348,4 @@ export function windowSlopes(h: readonly number[], error: readonly number[], wid
       }
     return x.length >= 3 ? leastSquaresSlope(x, y) : null;
   });
-}
-
-function leastSquaresSlope(x: readonly number[], y: readonly number[]): number {
-  const n = x.length;
-  const mx = x.reduce((s, v) => s + v, 0) / n;
-  const my = y.reduce((s, v) => s + v, 0) / n;
-  let sxy = 0;
-  let sxx = 0;
-  for (let i = 0; i < n; i++) {
-    sxy += (x[i]! - mx) * (y[i]! - my);
-    sxx += (x[i]! - mx) * (x[i]! - mx);
-  }
-  return sxy / sxx;
 }

@@ -2,6 +2,7 @@ import { wrapAngle } from '../../core/angles';
 import { describe, expect, it } from 'vitest';
 import { type RunResult, runModel } from '../../engine/run';
 import { ellipticK, pendulum, pendulumAnalysis, pendulumEnergy, pendulumParams, separatrixRate } from './model';
+import { leastSquaresSlope } from '../../core/leastSquares';
 
 const defaults = pendulumParams.defaults;
 const solver = pendulum.solverDefaults;
@@ -25,20 +26,6 @@ function exactPeriod(values: Overrides): number {
   const analysis = pendulumAnalysis({ ...defaults, ...values });
   if (!('T_exact' in analysis)) throw new Error(`no period: the motion is ${analysis.motion}`);
   return analysis.T_exact;
-}
-
-/** Least-squares slope of y against x. */
-function slope(x: readonly number[], y: readonly number[]): number {
-  const n = x.length;
-  const mx = x.reduce((s, v) => s + v, 0) / n;
-  const my = y.reduce((s, v) => s + v, 0) / n;
-  let sxy = 0;
-  let sxx = 0;
-  for (let i = 0; i < n; i++) {
-    sxy += (x[i]! - mx) * (y[i]! - my);
-    sxx += (x[i]! - mx) ** 2;
-  }
-  return sxy / sxx;
 }
 
 /**
@@ -212,7 +199,7 @@ describe('pendulum: damping and drive', () => {
     const points = turns(run({ alpha, theta0: 1e-3 }, 40, 1));
     expect(points.length).toBeGreaterThan(20);
     // Turning points sit at a fixed phase of the damped sine, so |θ| there is C·e^{−αt/2}.
-    const rate = slope(
+    const rate = leastSquaresSlope(
       points.map((point) => point.t),
       points.map((point) => Math.log(Math.abs(point.theta))),
     );
