@@ -1,6 +1,5 @@
 import { spawnSync } from 'node:child_process';
-import { rodas5p } from '../src/solvers/rodas5p';
-import { Rosenbrock } from '../src/solvers/rosenbrock';
+import { type MethodEntry, methodTable } from '../src/solvers/methods';
 import type { Derivative } from '../src/solvers/stepper';
 import { costAt } from './workPrecision';
 
@@ -126,11 +125,13 @@ print(json.dumps(out))`;
   return JSON.parse(result.stdout.replace(/Infinity/g, '1e308')) as ReturnType<typeof scipyRuns>;
 }
 
-function rodasRun(problem: StiffProblem, tol: number, reference: readonly number[]): Costs {
-  const stepper = new Rosenbrock(
-    rodas5p,
+/** The engine's implicit methods, each measured against scipy. */
+const IMPLICIT = methodTable.filter((method) => method.formulation === 'implicit');
+
+function ownRun(method: MethodEntry, problem: StiffProblem, tol: number, reference: readonly number[]): Costs {
+  const stepper = method.create(
     { n: problem.y0.length, derivative: problem.f },
-    { rtol: tol, atol: tol * problem.atolScale },
+    { method: method.name as never, rtol: tol, atol: tol * problem.atolScale, dt: 0 },
   );
   // The best of three: a run takes milliseconds, and the first compiles the code.
   let ms = Number.POSITIVE_INFINITY;
@@ -140,7 +141,7 @@ function rodasRun(problem: StiffProblem, tol: number, reference: readonly number
     while (stepper.t < problem.tEnd && stepper.step(problem.tEnd));
     ms = Math.min(ms, performance.now() - started);
   }
-  const { steps, evaluations, jacobians, factorizations } = stepper;
+  const { steps, evaluations, jacobians = 0, factorizations = 0 } = stepper;
   const error = stepper.failure ? Number.POSITIVE_INFINITY : endError(stepper.y, reference);
   return { error, steps, evaluations, jacobians, factorizations, ms };
 }
@@ -148,8 +149,9 @@ function rodasRun(problem: StiffProblem, tol: number, reference: readonly number
 const TARGETS = [1e-4, 1e-7] as const;
 
 export function stiffBench(report: (line: string) => void): void {
+  const own = IMPLICIT.map((method) => method.name);
   report(
-    '\nstiff work–precision: rodas5p against scipy at equal error (mixed error at the end against scipy Radau at rtol 1e-13; costs read off each method’s tolerance sweep, log–log):',
+    `\nstiff work–precision: ${own.join(', ')} against scipy at equal error (mixed error at the end against scipy Radau at rtol 1e-13; costs read off each method’s tolerance sweep, log–log):`,
   );
   const scipy = scipyRuns();
   if (!scipy) {
@@ -158,8 +160,11 @@ export function stiffBench(report: (line: string) => void): void {
   }
   PROBLEMS.forEach((problem, p) => {
     const reference = scipy.references[p]!;
-    const ours = TOLERANCES.map((tol) => rodasRun(problem, tol, reference));
-    const curves: Record<string, readonly Costs[]> = { rodas5p: ours, ...scipy.runs[p]! };
+    const ours = Object.fromEntries(
+      IMPLICIT.map((method) => [method.name, TOLERANCES.map((tol) => ownRun(method, problem, tol, reference))]),
+    );
+    const curves: Record<string, readonly Costs[]> = { ...ours, ...scipy.runs[p]! };
+    const names = [...own, ...SCIPY_METHODS];
     report(`  ${problem.name}:`);
     for (const target of TARGETS) {
       const at = (costs: readonly Costs[], field: keyof Costs) =>
@@ -173,20 +178,20 @@ export function stiffBench(report: (line: string) => void): void {
         if (Number.isNaN(steps)) return `${name} does not reach it`;
         return `${name} ${steps} steps, ${at(costs, 'evaluations')} f, ${at(costs, 'jacobians')} J, ${at(costs, 'factorizations')} LU`;
       };
-      const ratio = at(ours, 'steps') / at(curves.Radau!, 'steps');
-      report(
-        `    error ${target.toExponential(0)}: ${['rodas5p', ...SCIPY_METHODS].map(cell).join('; ')}; rodas5p/Radau steps = ${ratio.toFixed(2)}× (goal < 1)`,
-      );
+      const ratios = own
+        .map((name) => `${name}/Radau steps = ${(at(curves[name]!, 'steps') / at(curves.Radau!, 'steps')).toFixed(2)}×`)
+        .join(', ');
+      report(`    error ${target.toExponential(0)}: ${names.map(cell).join('; ')}; ${ratios} (goal < 1)`);
     }
     const i = TOLERANCES.findIndex((tol) => Math.abs(tol / 1e-6 - 1) < 1e-9);
     const row = (name: string) => {
       const c = curves[name]![i]!;
       return `${name} ${c.steps} steps (error ${c.error.toExponential(1)})`;
     };
-    report(
-      `    at rtol 1e-6, atol ${(1e-6 * problem.atolScale).toExponential(0)}: ${['rodas5p', ...SCIPY_METHODS].map(row).join(', ')}`,
-    );
-    const slowest = Math.max(...ours.map((c) => c.ms!));
-    report(`    each rodas5p run of the sweep: ${slowest.toFixed(1)} ms at most (rtol 1e-3 … 1e-9)`);
+    report(`    at rtol 1e-6, atol ${(1e-6 * problem.atolScale).toExponential(0)}: ${names.map(row).join(', ')}`);
+    for (const name of own) {
+      const slowest = Math.max(...ours[name]!.map((c) => c.ms!));
+      report(`    each ${name} run of the sweep: ${slowest.toFixed(1)} ms at most (rtol 1e-3 … 1e-9)`);
+    }
   });
 }

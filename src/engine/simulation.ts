@@ -18,8 +18,14 @@ import { LastFinite, allFinite, firstNonFinite, formatTime, stoppedAt } from './
 import { InvariantTracker } from './invariantTracker';
 import { type Sampling, sampleTime } from './sampling';
 import { crosses, cubicAt, cubicCriticalPoints, locateRoot } from '../solvers/events';
-import { findMethod } from '../solvers/methods';
+import { findMethod, methodTable } from '../solvers/methods';
 import { type Stepper, type StepperProblem, type StepperStats, stepperStats } from '../solvers/stepper';
+
+/** What a stiff run's message tells the user to use instead: the implicit methods of the table, or auto. */
+const STIFF_REMEDY = `use an implicit method (${methodTable
+  .filter((method) => method.formulation === 'implicit')
+  .map((method) => method.name)
+  .join(' or ')}), or auto`;
 
 export interface SimulationOptions {
   readonly solver: SolverSettings;
@@ -356,7 +362,7 @@ export class Simulation implements SimulationRun {
   get advice(): string | null {
     const since = this.stepper.stiffAt ?? null;
     if (since === null || this.status !== 'running') return null;
-    return `the problem is stiff for ${this.method}: from t = ${Number(since.toPrecision(6))} s its step has been held at the method's stability limit; use the implicit method rodas5p, or auto`;
+    return `the problem is stiff for ${this.method}: from t = ${Number(since.toPrecision(6))} s its step has been held at the method's stability limit; ${STIFF_REMEDY}`;
   }
 
   /** The length of the sample interval being filled: from the last sample sent to the next due. */
@@ -372,7 +378,7 @@ export class Simulation implements SimulationRun {
       this.stepsToEnd() > CRAWL_REMAINING
         ? `reaching t = ${formatTime(this.tEnd)} s would take about ${Number(this.stepsToEnd().toPrecision(2))} more steps`
         : `one sample interval (${formatTime(this.fillingInterval())} s) took more than ${CRAWL_STEPS} steps`;
-    return `the problem is stiff for ${this.method}: from t = ${from} s its step has been held at the method's stability limit, and ${cost}; use the implicit method rodas5p, or auto`;
+    return `the problem is stiff for ${this.method}: from t = ${from} s its step has been held at the method's stability limit, and ${cost}; ${STIFF_REMEDY}`;
   }
 
   /** Events reported since the last call, in time order. */

@@ -1,5 +1,5 @@
 import { pow } from '../core/libm';
-import { firstStep, stepFloor } from './stepSize';
+import { firstStep, stepFloor, stepTowards } from './stepSize';
 import { StiffnessWatch, realStabilityLimit } from './stiffness';
 import type { Stepper } from './stepper';
 import { type ExtraStages, type Tableau, extraStagesOf } from './tableau';
@@ -171,12 +171,8 @@ export class ExplicitRungeKutta implements Stepper {
     this.tOld = this.t;
     let rejectedBefore = false;
     for (;;) {
-      let h = this.hNext;
-      if (this.options.maxStep !== undefined && h > this.options.maxStep) h = this.options.maxStep;
-      const remaining = tBound - this.t;
-      // Land on tBound rather than leave a sliver step of round-off size after it.
-      const landing = h >= remaining || remaining - h < 1e-8 * h;
-      if (landing) h = remaining;
+      const h = stepTowards(this.hNext, this.t, tBound, this.options.maxStep);
+      const landing = h === tBound - this.t;
       if (!(h > stepFloor(this.t))) {
         this.failure = `the step size fell to ${h.toExponential(2)} s at t = ${Number(this.t.toPrecision(10))} s: the solution is blowing up or the problem is too stiff for an explicit method`;
         return false;

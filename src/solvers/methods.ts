@@ -5,6 +5,7 @@ import { dormandPrince54 } from './dormandPrince54';
 import { ExplicitRungeKutta } from './explicitRungeKutta';
 import { rk4 } from './rk4';
 import { rodas5p } from './rodas5p';
+import { RadauIIA } from './radauIIA';
 import { Rosenbrock, type RosenbrockTableau } from './rosenbrock';
 import type { StepperFactory } from './stepper';
 import type { Tableau } from './tableau';
@@ -72,6 +73,23 @@ function rosenbrock<const Name extends string>(name: Name, tableau: RosenbrockTa
   };
 }
 
+/** Radau IIA with an odd number of stages: fully implicit, order 2·stages − 1, for stiff systems. */
+function radau<const Name extends string>(name: Name, stages: number): MethodEntry<Name> {
+  return {
+    name,
+    label: `Radau IIA (order ${2 * stages - 1}, ${stages} stages, L-stable)`,
+    stepControl: 'adaptive',
+    formulation: 'implicit',
+    settings: adaptiveSettings,
+    create: (problem, settings) =>
+      new RadauIIA(name as MethodName, stages, problem, {
+        rtol: settings.rtol,
+        atol: settings.atol,
+        ...(problem.maxStep !== undefined ? { maxStep: problem.maxStep } : {}),
+      }),
+  };
+}
+
 /**
  * `auto`: DOPRI5 while the problem is not stiff, then Rodas5P from where DOPRI5's stiffness test
  * fires (the engine reports the switch as the event `stiff`).
@@ -109,7 +127,12 @@ const explicitMethods = [
 ] as const;
 
 /** Every integration method, in the order they are offered. Registering a method is one line here. */
-export const methodTable = [...explicitMethods, rosenbrock('rodas5p', rodas5p), automatic('auto')] as const;
+export const methodTable = [
+  ...explicitMethods,
+  rosenbrock('rodas5p', rodas5p),
+  radau('radau9', 5),
+  automatic('auto'),
+] as const;
 
 export type MethodName = (typeof methodTable)[number]['name'];
 

@@ -1,9 +1,8 @@
-import { pow } from '../core/libm';
 import { ParamError } from '../core/params';
 import type { MethodName } from '../core/model';
 import { type JacobianSource, jacobianOf } from './jacobian';
 import { LuFactorization } from './linalg';
-import { firstStep, stepFloor } from './stepSize';
+import { PredictiveController, firstStep, stepFloor, stepTowards } from './stepSize';
 import type { Derivative, Stepper, StepperProblem } from './stepper';
 
 /**
@@ -38,8 +37,7 @@ export interface RosenbrockOptions {
   readonly fixedStep?: number;
 }
 
-/** Step-size factors: the usual safety, and bounds on one step's change (Hairer's RODAS uses 1/5 and 6). */
-const SAFETY = 0.9;
+/** Bounds on one step's change of size (Hairer's RODAS uses 1/5 and 6). */
 const MIN_FACTOR = 0.2;
 const MAX_FACTOR = 6;
 /**
@@ -95,9 +93,7 @@ export class Rosenbrock implements Stepper {
   /** The Jacobian (and ∂f/∂t) belong to the current (t, y): kept across a rejected step. */
   private jacobianCurrent = false;
   private hNext = 0;
-  /** The last accepted step and its error norm, for the predictive controller. */
-  private previousAccepted = 0;
-  private previousError = 1;
+  private readonly controller: PredictiveController;
   private readonly a: Float64Array[];
   private readonly C: Float64Array[];
 
@@ -133,6 +129,7 @@ export class Rosenbrock implements Stepper {
     this.denseRows = tableau.H.map(() => new Float64Array(n));
     this.a = tableau.a.map((row) => Float64Array.from(row));
     this.C = tableau.C.map((row) => Float64Array.from(row));
+    this.controller = new PredictiveController(tableau.errorOrder, MIN_FACTOR, MAX_FACTOR);
   }
 
   reset(t0: number, y0: Float64Array): void {
@@ -142,8 +139,7 @@ export class Rosenbrock implements Stepper {
     this.jacobians = 0;
     this.factorizations = 0;
     this.failure = null;
-    this.previousAccepted = 0;
-    this.previousError = 1;
+    this.controller.reset();
     this.restart(t0, y0);
     const { rtol, atol, maxStep, fixedStep } = this.options;
     if (fixedStep !== undefined) {
@@ -189,11 +185,8 @@ export class Rosenbrock implements Stepper {
     let rejectedBefore = false;
     let singular = 0;
     for (;;) {
-      let h = this.hNext;
-      if (this.options.maxStep !== undefined && h > this.options.maxStep) h = this.options.maxStep;
-      const remaining = tBound - this.t;
-      const landing = h >= remaining || remaining - h < 1e-8 * h;
-      if (landing) h = remaining;
+      const h = stepTowards(this.hNext, this.t, tBound, this.options.maxStep);
+      const landing = h === tBound - this.t;
       if (!(h > stepFloor(this.t))) {
         this.failure = `the step size fell to ${h.toExponential(2)} s at t = ${Number(this.t.toPrecision(10))} s: the solution is blowing up or is not smooth there`;
         return false;
@@ -209,7 +202,7 @@ export class Rosenbrock implements Stepper {
       const error = this.attempt(h);
       const fixed = this.options.fixedStep !== undefined;
       if (error <= 1 || (fixed && Number.isFinite(error))) {
-        if (!fixed) this.hNext = h * this.acceptedFactor(h, error, rejectedBefore);
+        if (!fixed) this.hNext = h * this.controller.accepted(h, error, rejectedBefore);
         this.t = landing ? tBound : this.t + h;
         this.hLast = h;
         for (let i = 0; i < n; i++) this.y[i] = this.yNew[i]!;
@@ -222,32 +215,8 @@ export class Rosenbrock implements Stepper {
       }
       this.rejected++;
       rejectedBefore = true;
-      this.hNext = h * (Number.isFinite(error) ? this.factorFor(error) : MIN_FACTOR);
+      this.hNext = h * this.controller.factorFor(error);
     }
-  }
-
-  /** The step-size factor the error asks for, within the bounds of one step's change. */
-  private factorFor(error: number): number {
-    const factor = error === 0 ? MAX_FACTOR : SAFETY * pow(error, -1 / (this.tableau.errorOrder + 1));
-    return Math.min(MAX_FACTOR, Math.max(MIN_FACTOR, factor));
-  }
-
-  /**
-   * After an accepted step: the smaller of the usual factor and Gustafsson's predictive one, which
-   * also looks at how the error changed since the last accepted step (Hairer's RODAS does the
-   * same). It keeps a stiff run from growing its step into rejection after rejection. No growth
-   * straight after a rejection.
-   */
-  private acceptedFactor(h: number, error: number, rejectedBefore: boolean): number {
-    let factor = this.factorFor(error);
-    if (this.previousAccepted > 0 && error > 0) {
-      const exponent = 1 / (this.tableau.errorOrder + 1);
-      const predicted = SAFETY * (h / this.previousAccepted) * pow(this.previousError / (error * error), exponent);
-      factor = Math.min(factor, Math.min(MAX_FACTOR, Math.max(MIN_FACTOR, predicted)));
-    }
-    this.previousAccepted = h;
-    this.previousError = Math.max(1e-2, error);
-    return rejectedBefore ? Math.min(1, factor) : factor;
   }
 
   get slopeAtStart(): Float64Array {

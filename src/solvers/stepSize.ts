@@ -57,3 +57,58 @@ export function firstStep(input: FirstStepInput): number {
   const h = Math.max(Math.min(100 * h0, h1), 1000 * stepFloor(t));
   return maxStep !== undefined ? Math.min(h, maxStep) : h;
 }
+
+/**
+ * The step to try from t towards tBound: h, capped by maxStep, or the rest of the way when h
+ * would reach tBound or leave a sliver of round-off size after it. The step lands on tBound
+ * exactly when the result equals tBound − t.
+ */
+export function stepTowards(h: number, t: number, tBound: number, maxStep?: number): number {
+  const capped = maxStep !== undefined && h > maxStep ? maxStep : h;
+  const remaining = tBound - t;
+  return capped >= remaining || remaining - capped < 1e-8 * capped ? remaining : capped;
+}
+
+/**
+ * Step-size control for the implicit methods: the usual factor safety · error^(−1/(q+1)), and
+ * after an accepted step the smaller of it and Gustafsson's predictive factor, which also looks at
+ * how the error changed since the last accepted step (Hairer's RODAS and RADAU5 do the same). It
+ * keeps a stiff run from growing its step into rejection after rejection. No growth straight
+ * after a rejection.
+ */
+export class PredictiveController {
+  private previousAccepted = 0;
+  private previousError = 1;
+
+  constructor(
+    /** The order q of the error estimate. */
+    private readonly errorOrder: number,
+    private readonly minFactor: number,
+    private readonly maxFactor: number,
+    private readonly safety = 0.9,
+  ) {}
+
+  reset(): void {
+    this.previousAccepted = 0;
+    this.previousError = 1;
+  }
+
+  /** The factor the error asks for, within the bounds of one step's change; a lower safety where the step was hard. */
+  factorFor(error: number, safety = this.safety): number {
+    if (!Number.isFinite(error)) return this.minFactor;
+    const factor = error === 0 ? this.maxFactor : safety * pow(error, -1 / (this.errorOrder + 1));
+    return Math.min(this.maxFactor, Math.max(this.minFactor, factor));
+  }
+
+  accepted(h: number, error: number, rejectedBefore: boolean, safety = this.safety): number {
+    let factor = this.factorFor(error, safety);
+    if (this.previousAccepted > 0 && error > 0) {
+      const exponent = 1 / (this.errorOrder + 1);
+      const predicted = this.safety * (h / this.previousAccepted) * pow(this.previousError / (error * error), exponent);
+      factor = Math.min(factor, Math.min(this.maxFactor, Math.max(this.minFactor, predicted)));
+    }
+    this.previousAccepted = h;
+    this.previousError = Math.max(1e-2, error);
+    return rejectedBefore ? Math.min(1, factor) : factor;
+  }
+}

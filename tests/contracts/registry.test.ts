@@ -1,14 +1,20 @@
 import { spawnSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';
 import { runCommand } from '../../src/cli/commands';
-import type { Model, ParamValues } from '../../src/core/model';
+import type { MethodName, Model, ParamValues } from '../../src/core/model';
 import { applyPreset, defaultParams, parseParam } from '../../src/core/params';
 import { createRun } from '../../src/engine/createRun';
 import { entries } from '../../src/models/registry';
+import { methodTable } from '../../src/solvers/methods';
 import { pulleyChaos } from '../../src/models/pulley-chaos/model';
 import { RESERVED_KEYS, SOLVER_PREFIX, checkParamNames } from '../../src/store/urlState';
 import { parseRun } from '../cli/output';
 import { plotSpecsOf } from './plotSpecs';
+
+/** The contract runs every ODE model under each implicit method, against dop853. */
+const implicitMethodNames = methodTable
+  .filter((method) => method.formulation === 'implicit')
+  .map((method) => method.name);
 
 /**
  * What every model of the registry must keep, checked for all of them at once: a new model gets
@@ -193,30 +199,42 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
     },
   );
 
-  it.runIf(model.kind === 'ode')(
-    'agrees with itself under the implicit method: rodas5p ends where dop853 does, through the same events',
-    () => {
-      const params = defaultParams(model.params);
-      const tEnd = shortEnd(model);
-      const finish = (method: 'dop853' | 'rodas5p', rtol: number) => {
-        const run = createRun(model, params, {
-          solver: { method, rtol, atol: rtol * 1e-2, dt: 0.01 },
-          every: model.defaults.every,
-          tEnd,
-        });
-        run.advanceTo(tEnd);
-        return { state: run.state.slice(), events: run.drainEvents().map((event) => event.name), status: run.status };
-      };
-      const reference = finish('dop853', 1e-11);
-      const implicit = finish('rodas5p', 1e-8);
-      expect(implicit.status).toBe(reference.status);
-      expect(implicit.events).toEqual(reference.events);
-      const scale = Math.max(1, ...Array.from(reference.state, Math.abs));
-      reference.state.forEach((value, i) =>
-        expect(Math.abs(implicit.state[i]! - value), `state ${i}`).toBeLessThan(1e-5 * scale),
-      );
-    },
-  );
+  for (const implicitMethod of implicitMethodNames)
+    it.runIf(model.kind === 'ode')(
+      `agrees with itself under the implicit method ${implicitMethod}: it ends where dop853 does, through the same events`,
+      () => {
+        const params = defaultParams(model.params);
+        const tEnd = shortEnd(model);
+        const finish = (method: MethodName, rtol: number) => {
+          const run = createRun(model, params, {
+            solver: { method, rtol, atol: rtol * 1e-2, dt: 0.01 },
+            every: model.defaults.every,
+            tEnd,
+          });
+          run.advanceTo(tEnd);
+          return { state: run.state.slice(), events: run.drainEvents().map((event) => event.name), status: run.status };
+        };
+        const reference = finish('dop853', 1e-11);
+        // A system too large for the method's dense linear algebra is refused, naming its size.
+        let implicit: ReturnType<typeof finish>;
+        try {
+          implicit = finish(implicitMethod, 1e-8);
+        } catch (error) {
+          expect(String(error)).toMatch(
+            new RegExp(
+              `method=${implicitMethod} is not allowed: .* for ${reference.state.length} states: .*allows at most`,
+            ),
+          );
+          return;
+        }
+        expect(implicit.status).toBe(reference.status);
+        expect(implicit.events).toEqual(reference.events);
+        const scale = Math.max(1, ...Array.from(reference.state, Math.abs));
+        reference.state.forEach((value, i) =>
+          expect(Math.abs(implicit.state[i]! - value), `state ${i}`).toBeLessThan(1e-5 * scale),
+        );
+      },
+    );
 
   it('runs through npm run simlab: exit code 0 and JSON on stdout', () => {
     const child = spawnSync('npm', ['run', '--silent', 'simlab', '--', 'run', model.id, ...shortRunFlags(model)], {

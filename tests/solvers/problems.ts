@@ -81,6 +81,20 @@ export const arenstorf: Problem = {
   exact: () => Float64Array.of(0.994, 0, 0, -2.00158510637908252240537862224),
 };
 
+/** Robertson's chemical kinetics (Hairer & Wanner, Solving ODEs II, IV.1), the classic stiff test. */
+export const robertson = (_t: number, y: Float64Array, dydt: Float64Array): void => {
+  const [a, b, c] = [y[0]!, y[1]!, y[2]!];
+  dydt[0] = -0.04 * a + 1e4 * b * c;
+  dydt[1] = 0.04 * a - 1e4 * b * c - 3e7 * b * b;
+  dydt[2] = 3e7 * b * b;
+};
+export const robertsonJacobian = (_t: number, y: Float64Array, J: Float64Array): void => {
+  const [b, c] = [y[1]!, y[2]!];
+  J.set([-0.04, 1e4 * c, 1e4 * b, 0.04, -1e4 * c - 6e7 * b, -1e4 * b, 0, 6e7 * b, 0]);
+};
+/** y(40), from Hairer & Wanner's stiff test set (computed there at tolerance 1e-14). */
+export const ROBERTSON_40 = [0.7158270687193996, 9.185534764557e-6, 0.2841637457458];
+
 export function maxError(a: Float64Array, b: Float64Array): number {
   let worst = 0;
   for (let i = 0; i < a.length; i++) worst = Math.max(worst, Math.abs(a[i]! - b[i]!));

@@ -73,7 +73,7 @@ describe('a stiff run on the engine', () => {
     run.advanceTo(model.defaults.tEnd);
     expect(run.status).toBe('failed');
     expect(run.message).toMatch(
-      /^the problem is stiff for dopri5: from t = .* s its step has been held at the method's stability limit, and one sample interval \(100 s\) took more than 5000 steps; use the implicit method rodas5p, or auto: /,
+      /^the problem is stiff for dopri5: from t = .* s its step has been held at the method's stability limit, and one sample interval \(100 s\) took more than 5000 steps; use an implicit method \(rodas5p or radau9\), or auto: /,
     );
     // Stopped within two sample intervals' steps: milliseconds of work (the bench times runs, tests do not).
     expect(run.stats.steps).toBeLessThan(2 * CRAWL_STEPS);

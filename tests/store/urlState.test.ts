@@ -47,7 +47,7 @@ describe('URL state', () => {
     expect(errors).toEqual([
       'omega=12 is not allowed: omega must be a number from 0.1 to 5 rad/s',
       'x1=abc is not allowed: x1 must be a number from -4 to 4 c',
-      'ode.method=euler is not allowed: ode.method must be one of rk4, dopri5, dop853, vern7, vern9, rodas5p, auto',
+      'ode.method=euler is not allowed: ode.method must be one of rk4, dopri5, dop853, vern7, vern9, rodas5p, radau9, auto',
       'speed=0 is not allowed: speed must be a number from 0.01 to 1000000 ×',
     ]);
   });

@@ -114,7 +114,7 @@ describe('reaction-kinetics: Robertson’s stiff network', () => {
     expect(run.advice).toBeNull();
     run.advanceTo(1);
     expect(run.status).toBe('running');
-    expect(run.advice).toMatch(/stiff for dopri5: from t = .* use the implicit method rodas5p, or auto/);
+    expect(run.advice).toMatch(/stiff for dopri5: from t = .* use an implicit method \(rodas5p or radau9\), or auto/);
     const implicit = createRun(reactionKinetics, robertson, { solver: reactionKinetics.solverDefaults, every: 0.05 });
     implicit.advanceTo(1);
     expect(implicit.advice ?? null).toBeNull();
