@@ -10,7 +10,18 @@ export class LuFactorization {
   private readonly pivots: Int32Array;
   private factored = false;
 
-  constructor(readonly n: number) {
+  /**
+   * @param negligible A pivot at or below this fraction of A's largest entry makes A singular.
+   *   The default, n·ε, suits a system solved for its own answer (power flow, modal analysis). An
+   *   implicit ODE step passes 0, as Hairer's DEC does (only an exact zero pivot is singular): its
+   *   matrix I/(hγ) − J is near-singular by nature once h is long and J has a conserved direction
+   *   (a reaction network at equilibrium), the right-hand side has no component there, and the
+   *   step's own error estimate and Newton test judge the result.
+   */
+  constructor(
+    readonly n: number,
+    private readonly negligible = n * Number.EPSILON,
+  ) {
     this.lu = new Float64Array(n * n);
     this.pivots = new Int32Array(n);
   }
@@ -24,7 +35,7 @@ export class LuFactorization {
     lu.set(a.subarray(0, n * n));
     let largest = 0;
     for (let i = 0; i < n * n; i++) largest = Math.max(largest, Math.abs(lu[i]!));
-    const negligible = n * Number.EPSILON * largest;
+    const negligible = this.negligible * largest;
     this.factored = false;
     for (let col = 0; col < n; col++) {
       let pivot = col;

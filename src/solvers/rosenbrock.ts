@@ -115,7 +115,7 @@ export class Rosenbrock implements Stepper {
     this.source = jacobianOf(problem, Math.max(options.atol, 1e-200));
     this.jacobian = new Float64Array(n * n);
     this.iteration = new Float64Array(n * n);
-    this.lu = new LuFactorization(n);
+    this.lu = new LuFactorization(n, 0);
     this.stageData = new Float64Array(tableau.stages * n);
     this.stages = Array.from({ length: tableau.stages }, (_, i) => this.stageData.subarray(i * n, (i + 1) * n));
     this.argument = new Float64Array(n);
@@ -257,8 +257,10 @@ export class Rosenbrock implements Stepper {
     this.source.evaluate(t, y, this.jacobian, fStart);
     this.evaluations += this.source.evaluations - before;
     this.jacobians++;
-    // ∂f/∂t by a forward difference, the increment of Hairer's RODAS for a non-autonomous problem.
-    const delta = Math.sqrt(Number.EPSILON * Math.max(1e-5, Math.abs(t)));
+    // ∂f/∂t by a forward difference, the increment of Hairer's RODAS for a non-autonomous problem,
+    // but at least 16 ulps of t: past t ≈ 1.8e13 s RODAS's increment is below t's last digit,
+    // t + δ rounds to t, and the difference quotient is 0/0 (Robertson on the page at 6e16 s).
+    const delta = Math.max(Math.sqrt(Number.EPSILON * Math.max(1e-5, Math.abs(t))), 16 * Number.EPSILON * Math.abs(t));
     const shifted = t + delta;
     argument.set(y);
     this.derivative(shifted, argument, timeDerivative);

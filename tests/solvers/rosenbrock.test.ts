@@ -90,6 +90,19 @@ describe('Rodas5P', () => {
     expect(run.factorizations).toBeGreaterThanOrEqual(run.steps);
   });
 
+  it('runs on where t has lost its small digits: Robertson to t = 1e20, past the 1.8e13 s at which RODAS’s ∂f/∂t increment rounds away', () => {
+    const run = integrate(
+      stepper({ n: 3, derivative: robertson }, { rtol: 1e-6, atol: 1e-10 }),
+      0,
+      Float64Array.of(1, 0, 0),
+      1e20,
+    );
+    expect(run.failure).toBeNull();
+    expect(Math.abs(run.y[0]! + run.y[1]! + run.y[2]! - 1)).toBeLessThan(1e-9);
+    expect(run.y[2]!).toBeGreaterThan(1 - 1e-9);
+    expect(run.steps).toBeLessThan(400);
+  });
+
   it('refuses, naming the size and the way out, a system too large for a dense Jacobian', () => {
     expect(() => stepper({ n: 5000, derivative: () => undefined }, { rtol: 1e-6, atol: 1e-9 })).toThrow(
       "method=rodas5p is not allowed: method must be an explicit method for 5000 states: rodas5p's dense Jacobian allows at most 500",
