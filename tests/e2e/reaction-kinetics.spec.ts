@@ -45,21 +45,25 @@ test('a typed network brings its species’ controls; a mistake is named under t
 test('an explicit method on Robertson’s network says it is stiff, and what to use', async ({ page }) => {
   await page.goto('./?model=reaction-kinetics&preset=robertson&ode.method=dopri5&speed=max');
   await expect(page.getByTestId('error')).toContainText('stiff for dopri5');
-  await expect(page.getByTestId('error')).toContainText('rodas5p');
+  await expect(page.getByTestId('error')).toContainText('an implicit method (rodas5p or radau9)');
 });
 
-test('Robertson’s network at speed max fills the log-t plot from a microsecond over eleven decades', async ({
-  page,
-}) => {
-  await page.goto('./?model=reaction-kinetics&preset=robertson&speed=max');
-  await waitForTime(page, 1e11);
-  const plot = page.getByTestId('plot-concentrations-log');
-  // The samples are log-spaced (40 a decade from 1e-6 s), so every decade is on the plot.
-  const decades = () =>
-    plot.evaluate((element) => {
-      const x = ((element as HTMLElement & { data?: { x?: number[] }[] }).data ?? [])[0]?.x ?? [];
-      const positive = x.filter((t) => t > 0);
-      return positive.length > 0 ? Math.log10(Math.max(...positive) / Math.min(...positive)) : 0;
-    });
-  await expect.poll(decades, { timeout: 20_000 }).toBeGreaterThan(16);
-});
+// `auto` (the default, switching to rodas5p) and the other implicit method: each runs on past the
+// eleven decades without a notice.
+for (const method of ['auto', 'radau9'])
+  test(`Robertson’s network at speed max under ${method} fills the log-t plot from a microsecond over eleven decades`, async ({
+    page,
+  }) => {
+    await page.goto(`./?model=reaction-kinetics&preset=robertson&speed=max&ode.method=${method}`);
+    await waitForTime(page, 1e11);
+    const plot = page.getByTestId('plot-concentrations-log');
+    // The samples are log-spaced (40 a decade from 1e-6 s), so every decade is on the plot.
+    const decades = () =>
+      plot.evaluate((element) => {
+        const x = ((element as HTMLElement & { data?: { x?: number[] }[] }).data ?? [])[0]?.x ?? [];
+        const positive = x.filter((t) => t > 0);
+        return positive.length > 0 ? Math.log10(Math.max(...positive) / Math.min(...positive)) : 0;
+      });
+    await expect.poll(decades, { timeout: 20_000 }).toBeGreaterThan(16);
+    await expect(page.getByTestId('error')).toBeHidden();
+  });
