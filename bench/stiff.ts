@@ -4,7 +4,7 @@ import type { Derivative } from '../src/solvers/stepper';
 import { costAt } from './workPrecision';
 
 /**
- * Work–precision of rodas5p on Hairer & Wanner's stiff test problems (Solving ODEs II, IV.10)
+ * Work–precision of the engine's implicit methods (rodas5p, radau9) on Hairer & Wanner's stiff test problems (Solving ODEs II, IV.10)
  * against scipy's Radau, BDF and LSODA in the same run: steps, f-evaluations, Jacobians and LU
  * factorisations at equal error. The reference solutions are scipy's Radau at rtol 1e-13: the
  * code under test plays no part in them. Without python3 and scipy it says so and skips.

@@ -42,7 +42,7 @@ export class FiniteDifferenceJacobian implements JacobianSource {
       this.derivative(t, y, base);
       this.evaluations++;
     }
-    shifted.set(y.subarray(0, n));
+    for (let j = 0; j < n; j++) shifted[j] = y[j]!;
     for (let j = 0; j < n; j++) {
       const yj = y[j]!;
       const h = SQRT_EPSILON * Math.max(this.smallest, Math.abs(yj));

@@ -32,7 +32,7 @@ export class LuFactorization {
    */
   factor(a: Float64Array): boolean {
     const { n, lu, pivots } = this;
-    lu.set(a.subarray(0, n * n));
+    for (let i = 0; i < n * n; i++) lu[i] = a[i]!;
     let largest = 0;
     for (let i = 0; i < n * n; i++) largest = Math.max(largest, Math.abs(lu[i]!));
     const negligible = this.negligible * largest;
@@ -72,7 +72,7 @@ export class LuFactorization {
   solve(b: Float64Array, x: Float64Array = b): void {
     if (!this.factored) throw new Error('LuFactorization.solve: no successful factorisation to solve with');
     const { n, lu, pivots } = this;
-    if (x !== b) x.set(b.subarray(0, n));
+    if (x !== b) for (let i = 0; i < n; i++) x[i] = b[i]!;
     for (let i = 0; i < n; i++) {
       const p = pivots[i]!;
       if (p !== i) {

@@ -5,8 +5,8 @@ import { dormandPrince54 } from './dormandPrince54';
 import { ExplicitRungeKutta } from './explicitRungeKutta';
 import { rk4 } from './rk4';
 import { rodas5p } from './rodas5p';
-import { RadauIIA } from './radauIIA';
-import { Rosenbrock, type RosenbrockTableau } from './rosenbrock';
+import { RadauIIA, radauMaxStates } from './radauIIA';
+import { ROSENBROCK_MAX_STATES, Rosenbrock, type RosenbrockTableau } from './rosenbrock';
 import type { StepperFactory } from './stepper';
 import type { Tableau } from './tableau';
 import { vern7 } from './vern7';
@@ -28,6 +28,8 @@ export interface MethodEntry<Name extends string = string> {
   readonly create: StepperFactory;
   /** The Butcher tableau, for Runge–Kutta methods given as one. */
   readonly tableau?: Tableau;
+  /** For an implicit method: the most states its dense linear algebra takes (it refuses more, by name). */
+  readonly maxStates?: number;
 }
 
 const adaptiveSettings: readonly SolverSettingName[] = ['rtol', 'atol'];
@@ -64,6 +66,7 @@ function rosenbrock<const Name extends string>(name: Name, tableau: RosenbrockTa
     stepControl: 'adaptive',
     formulation: 'implicit',
     settings: adaptiveSettings,
+    maxStates: ROSENBROCK_MAX_STATES,
     create: (problem, settings) =>
       new Rosenbrock(tableau, problem, {
         rtol: settings.rtol,
@@ -81,6 +84,7 @@ function radau<const Name extends string>(name: Name, stages: number): MethodEnt
     stepControl: 'adaptive',
     formulation: 'implicit',
     settings: adaptiveSettings,
+    maxStates: radauMaxStates(stages),
     create: (problem, settings) =>
       new RadauIIA(name as MethodName, stages, problem, {
         rtol: settings.rtol,

@@ -28,6 +28,11 @@ const KEEP_JACOBIAN = 0.001;
 const KEEP_STEP_RANGE = 1.2;
 /** The most unknowns of the coupled Newton system (stages × states) that its dense LU is made for. */
 const MAX_SYSTEM_SIZE = 500;
+
+/** The most states Radau IIA with this many stages takes. */
+export function radauMaxStates(stages: number): number {
+  return Math.floor(MAX_SYSTEM_SIZE / stages);
+}
 /** A singular iteration matrix halves the step this many times before the step is given up. */
 const SINGULAR_RETRIES = 8;
 
@@ -118,11 +123,11 @@ export class RadauIIA implements Stepper {
   ) {
     const n = problem.n;
     const size = stages * n;
-    if (size > MAX_SYSTEM_SIZE)
+    if (n > radauMaxStates(stages))
       throw new ParamError(
         'method',
         name,
-        `an explicit method for ${n} states: ${name}'s Newton system of ${stages} stages × ${n} states allows at most ${MAX_SYSTEM_SIZE} unknowns`,
+        `an explicit method for ${n} states: ${name}'s Newton system of ${stages} stages × ${n} states allows at most ${MAX_SYSTEM_SIZE} unknowns (${radauMaxStates(stages)} states)`,
       );
     this.tableau = radauTableau(stages);
     this.stages = stages;
@@ -161,9 +166,6 @@ export class RadauIIA implements Stepper {
     this.jacobians = 0;
     this.factorizations = 0;
     this.failure = null;
-    this.controller.reset();
-    this.contraction = 1;
-    this.firstAttempt = true;
     this.restart(t0, y0);
     const { rtol, atol, maxStep, fixedStep } = this.options;
     if (fixedStep !== undefined) {
@@ -197,6 +199,10 @@ export class RadauIIA implements Stepper {
     this.evaluations++;
     this.havePolynomial = false;
     this.jacobianValid = false;
+    // The state jumped: what the controller and Newton learnt before the jump no longer holds.
+    this.controller.reset();
+    this.contraction = 1;
+    this.firstAttempt = true;
   }
 
   step(tBound: number): boolean {
@@ -405,7 +411,8 @@ export class RadauIIA implements Stepper {
         this.newtonCut = 0.5;
         return Newton.Failed;
       }
-      if (iteration >= 1) {
+      // RADAU5 judges the rate from the second iteration to the last but one.
+      if (iteration >= 1 && iteration < limit - 1) {
         const ratio = norm / previousNorm;
         this.theta = iteration === 1 ? ratio : Math.sqrt(ratio * previousRatio);
         previousRatio = ratio;
@@ -415,7 +422,7 @@ export class RadauIIA implements Stepper {
         }
         this.contraction = this.theta / (1 - this.theta);
         // Where the iterations left would not reach the tolerance, a smaller step will.
-        const remaining = limit - 1 - iteration;
+        const remaining = limit - 2 - iteration;
         const shortfall = (this.contraction * norm * pow(this.theta, remaining)) / tolerance;
         if (shortfall >= 1) {
           const q = Math.max(1e-4, Math.min(20, shortfall));

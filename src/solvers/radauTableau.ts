@@ -126,8 +126,22 @@ function determinant(matrix: Float64Array, n: number): number {
   return det;
 }
 
+const built = new Map<number, RadauTableau>();
+
+/** The tableau of `stages` stages, built once per stage count. */
 export function radauTableau(stages: number): RadauTableau {
-  if (stages % 2 === 0) throw new Error('Radau IIA here needs an odd number of stages: A then has one real eigenvalue');
+  let tableau = built.get(stages);
+  if (!tableau) {
+    tableau = buildTableau(stages);
+    built.set(stages, tableau);
+  }
+  return tableau;
+}
+
+function buildTableau(stages: number): RadauTableau {
+  // Odd, so that A has one real eigenvalue; at least 3, so that the dense output's quotient q exists.
+  if (stages % 2 === 0 || stages < 3)
+    throw new Error(`Radau IIA here needs an odd number of stages from 3: not ${stages}`);
   const s = stages;
   const nodes = radauNodes(s);
   const basis = nodes.map((_, j) => lagrange(nodes, j));

@@ -45,7 +45,7 @@ const MAX_FACTOR = 6;
  * flops (tens of ms) and a finite-difference Jacobian 500 evaluations of f. Stiff systems of the
  * course (reaction networks, circuits) have a handful of states.
  */
-const MAX_DENSE_SIZE = 500;
+export const ROSENBROCK_MAX_STATES = 500;
 /** A singular iteration matrix halves the step this many times before the step is given up. */
 const SINGULAR_RETRIES = 8;
 
@@ -103,11 +103,11 @@ export class Rosenbrock implements Stepper {
     private readonly options: RosenbrockOptions,
   ) {
     const n = problem.n;
-    if (n > MAX_DENSE_SIZE)
+    if (n > ROSENBROCK_MAX_STATES)
       throw new ParamError(
         'method',
         tableau.name,
-        `an explicit method for ${n} states: ${tableau.name}'s dense Jacobian allows at most ${MAX_DENSE_SIZE}`,
+        `an explicit method for ${n} states: ${tableau.name}'s dense Jacobian allows at most ${ROSENBROCK_MAX_STATES}`,
       );
     this.n = n;
     this.derivative = problem.derivative;

@@ -12,9 +12,7 @@ import { parseRun } from '../cli/output';
 import { plotSpecsOf } from './plotSpecs';
 
 /** The contract runs every ODE model under each implicit method, against dop853. */
-const implicitMethodNames = methodTable
-  .filter((method) => method.formulation === 'implicit')
-  .map((method) => method.name);
+const implicitMethods = methodTable.filter((method) => method.formulation === 'implicit');
 
 /**
  * What every model of the registry must keep, checked for all of them at once: a new model gets
@@ -199,7 +197,7 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
     },
   );
 
-  for (const implicitMethod of implicitMethodNames)
+  for (const { name: implicitMethod, maxStates } of implicitMethods)
     it.runIf(model.kind === 'ode')(
       `agrees with itself under the implicit method ${implicitMethod}: it ends where dop853 does, through the same events`,
       () => {
@@ -215,18 +213,16 @@ describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_
           return { state: run.state.slice(), events: run.drainEvents().map((event) => event.name), status: run.status };
         };
         const reference = finish('dop853', 1e-11);
-        // A system too large for the method's dense linear algebra is refused, naming its size.
-        let implicit: ReturnType<typeof finish>;
-        try {
-          implicit = finish(implicitMethod, 1e-8);
-        } catch (error) {
-          expect(String(error)).toMatch(
+        // A system larger than the method's dense linear algebra takes is refused, naming its size.
+        if (reference.state.length > maxStates!) {
+          expect(() => finish(implicitMethod, 1e-8)).toThrow(
             new RegExp(
               `method=${implicitMethod} is not allowed: .* for ${reference.state.length} states: .*allows at most`,
             ),
           );
           return;
         }
+        const implicit = finish(implicitMethod, 1e-8);
         expect(implicit.status).toBe(reference.status);
         expect(implicit.events).toEqual(reference.events);
         const scale = Math.max(1, ...Array.from(reference.state, Math.abs));

@@ -6,6 +6,13 @@ import { ROBERTSON_40, kepler, maxError, oscillator, robertson, robertsonJacobia
 /** What every implicit method of the engine must do, whatever its kind: the facts are the problems'. */
 const implicitMethods = methodTable.filter((method) => method.formulation === 'implicit');
 
+/**
+ * How much more accurate than asked each method may be on a smooth problem. radau9's error
+ * estimate is of order 5 for a method of order 9, so at tight tolerances its true error falls
+ * far below the estimate (RADAU5 maps rtol to 0.1·rtol^(2/3) for the same reason).
+ */
+const overshoot: Partial<Record<string, number>> = { rodas5p: 1e-3, radau9: 1e-4 };
+
 function integrate(stepper: Stepper, y0: Float64Array, tEnd: number): Stepper {
   stepper.reset(0, y0);
   while (stepper.t < tEnd) if (!stepper.step(tEnd)) throw new Error(stepper.failure ?? 'failed');
@@ -28,7 +35,7 @@ describe.each(implicitMethods.map((method) => [method.name, method] as const))(
         run.denseAtOffset(0, out);
         expect(maxError(out, previousEnd)).toBeLessThan(1e-15);
         run.denseAtOffset(run.hLast, out);
-        expect(maxError(out, run.y)).toBeLessThan(1e-14);
+        expect(maxError(out, run.y)).toBeLessThan(1e-15);
         previousEnd = run.y.slice();
       }
     });
@@ -38,7 +45,7 @@ describe.each(implicitMethods.map((method) => [method.name, method] as const))(
         const run = integrate(make(kepler.derivative, 4, tol, tol), kepler.y0, 6);
         const error = maxError(run.y, kepler.exact(6));
         expect(error).toBeLessThan(200 * tol);
-        expect(error).toBeGreaterThan(1e-4 * tol);
+        expect(error).toBeGreaterThan(overshoot[name]! * tol);
       }
     });
 

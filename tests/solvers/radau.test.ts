@@ -109,7 +109,7 @@ describe('the Radau IIA stepper', () => {
     expect(
       () => new RadauIIA('radau9', 5, { n: 200, derivative: () => undefined }, { rtol: 1e-6, atol: 1e-9 }),
     ).toThrow(
-      "method=radau9 is not allowed: method must be an explicit method for 200 states: radau9's Newton system of 5 stages × 200 states allows at most 500 unknowns",
+      "method=radau9 is not allowed: method must be an explicit method for 200 states: radau9's Newton system of 5 stages × 200 states allows at most 500 unknowns (100 states)",
     );
   });
 });
