@@ -13,6 +13,7 @@ import { methods } from '../src/solvers/methods';
 import { ARENSTORF_PERIOD, arenstorf } from '../tests/solvers/problems';
 import { heatPlateBench } from './heatPlate';
 import { kuramotoBench, kuramotoSweepBench } from './kuramoto';
+import { lennardJonesBench } from './lennardJones';
 import { modelsBench } from './models';
 import { stiffBench } from './stiff';
 import { throughputBench } from './throughput';
@@ -158,6 +159,7 @@ throughputBench(report);
 modelsBench(report);
 stiffBench(report);
 heatPlateBench(report);
+lennardJonesBench(report);
 kuramotoBench(report);
 await kuramotoSweepBench(report);
 

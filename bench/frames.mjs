@@ -10,6 +10,7 @@ const PAGES = [
   { title: 'heat-plate 65², speed max', query: '?model=heat-plate&speed=max', ready: 'residual', ms: 3000 },
   { title: 'heat-plate 257²', query: '?model=heat-plate&nx=257&ny=257', ready: 'residual', ms: 3000 },
   { title: 'kuramoto N = 10,000', query: '?model=kuramoto&N=10000&K=2', ready: 'sweep', ms: 3000 },
+  { title: 'lennard-jones N = 20,000', query: '?model=lennard-jones&N=20000', ready: 'rdf', ms: 3000 },
 ];
 
 /** Counts animation frames and records long tasks from the page's first script on. */

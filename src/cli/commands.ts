@@ -197,7 +197,7 @@ const VALUE_OPTIONS = [
   '--format',
   ...LIMIT_OPTIONS,
 ];
-/** Options that switch on an extra output: the heat plate's final field, every phase of the Kuramoto ring. */
+/** Options that switch on an extra output: the heat plate's final field, every phase of the Kuramoto ring, the particles. */
 const FLAG_OPTIONS = ['--field', '--state', '--quiet'];
 
 function parseArguments(
@@ -441,7 +441,8 @@ function run(args: readonly string[], io: CommandIo): CommandResult {
   const extras = new Set(
     FLAG_OPTIONS.filter((flag) => flag !== '--quiet' && parsed.options.has(flag)).map((flag) => flag.slice(2)),
   );
-  const fullState = extras.delete('state');
+  // --state puts the whole state in every row of an ODE run; a field model adds its state at the end.
+  const fullState = model.kind !== 'field' && extras.delete('state');
   const width =
     1 +
     (fullState || !model.compactColumns ? stateNamesOf(model, params).length : 0) +
@@ -515,16 +516,19 @@ function script(args: readonly string[]): CommandResult {
   return ok(generateScript({ model, params, solver, tEnd, every, command }, language as Language));
 }
 
+/** A field model's extra outputs (see FieldModel.extraOutputs). */
+const extraOutputsOf = (model: Model) => (model.kind === 'field' ? (model.extraOutputs ?? []) : []);
+
 /** --field and --state ask for what only some models have; elsewhere they are refused, not ignored. */
 function checkExtras(model: Model, options: Map<string, string>): void {
-  if (options.has('--field') && model.kind !== 'field')
+  if (options.has('--field') && !extraOutputsOf(model).includes('field'))
     throw new UsageError(
-      `--field does not apply to ${model.id}: only a field model has a field to print (${models
-        .filter((m) => m.kind === 'field')
+      `--field does not apply to ${model.id}: only a model with a field prints it (${models
+        .filter((m) => extraOutputsOf(m).includes('field'))
         .map((m) => m.id)
         .join(', ')})`,
     );
-  if (options.has('--state') && !model.compactColumns)
+  if (options.has('--state') && !model.compactColumns && !extraOutputsOf(model).includes('state'))
     throw new UsageError(`--state does not apply to ${model.id}: its rows hold the whole state already`);
 }
 

@@ -252,6 +252,8 @@ export interface ModelInfo<P = ParamValues, A extends object = Analysis> {
   observableInfoFor?(params: P): Readonly<Record<string, ObservableInfo>>;
   readonly invariants: readonly Invariant<P>[];
   readonly eventNames: readonly string[];
+  /** The unit of its time, where it is not the second (a molecular-dynamics run counts τ = σ√(m/ε)). */
+  readonly timeUnit?: string;
   readonly defaults: RunDefaults;
   /**
    * Loads the code the model needs before anything reads its values (the mathjs parser of typed
@@ -300,6 +302,11 @@ export interface FieldModel<P = ParamValues, A extends object = Analysis> extend
   create(params: P): FieldSystem;
   /** Simulations run beside the model for comparison, in this order. */
   readonly companions?: readonly Companion<P>[];
+  /**
+   * What the command line may add to its JSON from the end of the run (FieldSystem.extras): the
+   * final field (--field), the particles' positions and velocities (--state).
+   */
+  readonly extraOutputs?: readonly ('field' | 'state')[];
 }
 
 /** What a field step returns when it gave up at its `abortAt` time, its state untouched. */
@@ -357,6 +364,11 @@ export interface TableModel<P = ParamValues, A extends object = Analysis> extend
 }
 
 export type Model<P = ParamValues, A extends object = Analysis> = OdeModel<P, A> | FieldModel<P, A> | TableModel<P, A>;
+
+/** The unit of a model's time as its messages, readouts and axes print it: the second unless it says otherwise. */
+export function timeUnitOf(model: { readonly timeUnit?: string }): string {
+  return model.timeUnit ?? 's';
+}
 
 export type RunStatus = 'running' | 'halted' | 'failed';
 

@@ -9,6 +9,7 @@ import { doublePendulum } from './double-pendulum/model';
 import { finiteDifference } from './finite-difference/model';
 import { heatPlate } from './heat-plate/model';
 import { kuramoto } from './kuramoto/model';
+import { lennardJones } from './lennard-jones/model';
 import { msd } from './msd/model';
 import { powerGrid } from './power-grid/model';
 import { parabolaBall } from './parabola-ball/model';
@@ -51,6 +52,7 @@ export const entries: readonly ModelEntry[] = [
   entry(kuramoto, () => import('./kuramoto/view').then((m) => m.createView)),
   entry(powerGrid, () => import('./power-grid/view').then((m) => m.createView)),
   entry(tank, () => import('./tank/view').then((m) => m.createView)),
+  entry(lennardJones, () => import('./lennard-jones/view').then((m) => m.createView)),
   entry(viscoelastic, () => import('./viscoelastic/view').then((m) => m.createView)),
   entry(heatPlate, () => import('./heat-plate/view').then((m) => m.createView)),
   entry(reactionKinetics, () => import('./reaction-kinetics/view').then((m) => m.createView)),

@@ -59,13 +59,15 @@ export type PlotSpec<P = ParamValues> = PlotExtras<P> &
         readonly xLabel: string;
         readonly yLabel: string;
       }
-    /** Relative drift (I − I0)/|I0| of observables against t. */
+    /** Relative drift (I − I0)/|I0| of observables against t; I − I0 itself where `absolute` gives its axis label. */
     | {
         readonly kind: 'drift';
         readonly id: string;
         readonly title: string;
         readonly columns: readonly string[];
         readonly labels?: readonly string[];
+        /** The axis label of an absolute drift (an invariant whose I0 may be near 0: an energy per particle). */
+        readonly absolute?: string;
       }
     /** Traces the view builds itself from the latest state (a profile along a probe line). */
     | {
@@ -291,6 +293,8 @@ export class PlotPanel {
     container: HTMLElement,
     private readonly specs: readonly PlotSpec[],
     private readonly theme: Theme,
+    /** The unit on the time axes. */
+    private readonly timeUnit = 's',
   ) {
     for (const spec of specs) {
       const figure = document.createElement('figure');
@@ -411,7 +415,15 @@ export class PlotPanel {
     await this.plot(
       spec,
       plotTraces,
-      layout(spec, overrides, this.theme, rangesOf(spec, plotTraces, overrides), plotTraces, this.sizeOf(spec)),
+      layout(
+        spec,
+        overrides,
+        this.theme,
+        rangesOf(spec, plotTraces, overrides),
+        plotTraces,
+        this.sizeOf(spec),
+        this.timeUnit,
+      ),
     );
   }
 
@@ -443,7 +455,11 @@ export class PlotPanel {
       // An empty trace makes the axes a scatter's; the points themselves are the canvas's.
       const empty = { type: 'scatter', mode: 'markers', name: spec.event, x: [], y: [], hoverinfo: 'skip' };
       const ranges = { x: around('x'), y: around('y') };
-      await this.plot(spec, [empty], layout(spec, overrides, this.theme, ranges, [empty], this.sizeOf(spec)));
+      await this.plot(
+        spec,
+        [empty],
+        layout(spec, overrides, this.theme, ranges, [empty], this.sizeOf(spec), this.timeUnit),
+      );
       cloud.drawn = { points, params, look, width };
     }
     cloud.layer.sync(plotFrame(this.elements.get(spec.id)!));
@@ -568,7 +584,7 @@ function traces(spec: Exclude<PlotSpec, { kind: 'events' }>, data: PlotData, the
       return spec.columns.map((name, i) => {
         const column = history.index(name);
         const initial = data.initial.get(name) ?? Number.NaN;
-        const scale = initial === 0 ? 1 : Math.abs(initial);
+        const scale = spec.absolute !== undefined || initial === 0 ? 1 : Math.abs(initial);
         return {
           type: 'scatter',
           mode: 'lines',
@@ -754,6 +770,7 @@ function layout(
   ranges: AxisRanges,
   plotTraces: readonly object[],
   size: FigureSize,
+  timeUnit: string,
 ): object {
   const scale = theme.textScale;
   const family = theme.font.drawing;
@@ -764,10 +781,12 @@ function layout(
   const left = MARGIN.l + (exponentTicks(spec, ranges.y) ? EXPONENT_LABEL_ROOM : 0);
   const margin = { l: Math.round(left * scale), r: MARGIN.r, b: Math.round(MARGIN.b * scale) };
   const xTitle =
-    spec.kind === 'series' || spec.kind === 'drift' || spec.kind === 'difference' ? strings.plots.time : spec.xLabel;
+    spec.kind === 'series' || spec.kind === 'drift' || spec.kind === 'difference'
+      ? strings.plots.time(timeUnit)
+      : spec.xLabel;
   const yTitle =
     spec.kind === 'drift'
-      ? strings.plots.relativeDrift
+      ? (spec.absolute ?? strings.plots.relativeDrift)
       : spec.kind === 'difference'
         ? strings.plots.absoluteDifference
         : spec.yLabel;

@@ -1,3 +1,4 @@
+import { timeUnitOf } from '../core/model';
 import { afterRunShown, whenIdle } from './deferred';
 import { h } from './dom';
 import type { Lab } from './lab';
@@ -18,7 +19,7 @@ export interface PlotsPanel {
 /** The grid of plots, redrawn one at a time in idle tasks whenever the run, the parameters or a view's state changed. */
 export function plotsPanel(lab: Lab, specs: readonly PlotSpec[]): PlotsPanel {
   const element = h('section', { class: 'plots', 'aria-label': strings.page.plots });
-  const plots = new PlotPanel(element, specs, lab.theme);
+  const plots = new PlotPanel(element, specs, lab.theme, timeUnitOf(lab.model));
   lab.own(() => plots.dispose());
   const data = (): PlotData => ({
     history: lab.history,

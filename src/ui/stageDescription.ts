@@ -1,3 +1,4 @@
+import { timeUnitOf } from '../core/model';
 import { wrapAngle } from '../core/angles';
 import { formatNumber, h } from './dom';
 import type { Lab } from './lab';
@@ -75,7 +76,12 @@ export function stageDescription(lab: Lab, view: ModelView): StageDescription {
         ? namedValues(stateNames, state)
         : namedValues(model.observableNames, observables));
     // A table has no time to name.
-    setText(element, strings.access.description(model.kind === 'table' ? null : formatNumber(t, 4), body, [...counts]));
+    setText(
+      element,
+      strings.access.description(model.kind === 'table' ? null : formatNumber(t, 4), timeUnitOf(model), body, [
+        ...counts,
+      ]),
+    );
   });
   return {
     element,

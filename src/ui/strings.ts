@@ -156,9 +156,9 @@ export const strings = {
       `The browser refused the clipboard: the ${what} is selected below; copy it with Ctrl+C (⌘C).`,
     reproducible: 'The link and the command line reproduce this run, and the files are what they print.',
     painted: (count: number) =>
-      `Painted ${count} time${count === 1 ? '' : 's'}: the link and the command line start this run without the painting, so they do not reproduce it. The files replay it and say so.`,
+      `Changed by hand ${count} time${count === 1 ? '' : 's'} (painted, pulled, heated…): the link and the command line start this run without those changes, so they do not reproduce it. The files replay them and say so.`,
     commandWithoutPainting:
-      'Command line copied: it runs the link’s settings without the painting, so it does not reproduce this run.',
+      'Command line copied: it runs the link’s settings without the changes made by hand, so it does not reproduce this run.',
     imageFailed: (why: string) => `Could not make the image: ${why}`,
     noCanvas: 'the page has no canvas',
     noImage: 'the canvas gave no image',
@@ -190,8 +190,8 @@ export const strings = {
   /** Accessibility: descriptions, keyboard help, slider values. */
   access: {
     /** The stage's spoken text: the time, the view's sentence, and the events so far by name. */
-    description: (t: string | null, body: string, events: readonly (readonly [string, number])[]) =>
-      `${t === null ? '' : `t = ${t} s. `}${body}.${events.length > 0 ? ` Events so far: ${events.map(([name, count]) => `${name} ${count}`).join(', ')}.` : ''}`,
+    description: (t: string | null, unit: string, body: string, events: readonly (readonly [string, number])[]) =>
+      `${t === null ? '' : `t = ${t} ${unit}. `}${body}.${events.length > 0 ? ` Events so far: ${events.map(([name, count]) => `${name} ${count}`).join(', ')}.` : ''}`,
     stageName: (title: string) => `${title}: animation`,
     fromStraightDown: (degrees: string, left: boolean) => `${degrees}° ${left ? 'left' : 'right'} of straight down`,
     /** How the stage is used from the keyboard, said when it takes the focus. */
@@ -245,7 +245,7 @@ export const strings = {
     speedOption: (speed: number) => `${speed}×`,
     /** Around the clock's number: "t = 1.234 s". */
     timeBefore: 't = ',
-    timeAfter: ' s',
+    timeAfter: (unit: string) => ` ${unit}`,
     stopped: (reason: string) => `Stopped: ${reason}`,
     slowed: (percent: number) => `slowed: the physics keeps up with ${percent}% of the chosen speed`,
   },
@@ -262,7 +262,7 @@ export const strings = {
   /** The plots' own texts; a model's plots bring their titles and labels. */
   plots: {
     closedForm: 'Difference from the closed form',
-    time: 't (s)',
+    time: (unit: string) => `t (${unit})`,
     relativeDrift: 'relative drift',
     absoluteDifference: 'absolute difference',
     exact: (label: string) => `${label} exact`,

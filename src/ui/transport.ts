@@ -1,3 +1,4 @@
+import { timeUnitOf } from '../core/model';
 import { initialLabState } from '../store/urlState';
 import { h } from './dom';
 import type { Lab } from './lab';
@@ -83,7 +84,7 @@ export function transportPanel(lab: Lab): HTMLElement {
     stepButton,
     resetButton,
     h('label', { class: 'speed' }, text.speed, ' ', speedSelect),
-    h('span', { class: 'time' }, text.timeBefore, simTime, text.timeAfter),
+    h('span', { class: 'time' }, text.timeBefore, simTime, text.timeAfter(timeUnitOf(lab.model))),
     clockStatus,
     workerStatus,
     status,

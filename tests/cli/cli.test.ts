@@ -193,7 +193,10 @@ describe('simlab run', () => {
     [['run', 'pulley-chaos', '--t-end', '1', '--t-end=2'], /--t-end is given twice \('1' and '2'\)/],
     [['list', 'extra'], /^simlab: list takes no arguments, got 'extra'$/],
     [['run', 'pulley-chaos', 'extra'], /unexpected word 'extra': run takes one model id, then options/],
-    [['run', 'pulley-chaos', '--field'], /--field does not apply to pulley-chaos: only a field model .*heat-plate/],
+    [
+      ['run', 'pulley-chaos', '--field'],
+      /--field does not apply to pulley-chaos: only a model with a field prints it \(heat-plate\)/,
+    ],
     [['run', 'pulley-chaos', '--state'], /--state does not apply to pulley-chaos/],
     [['run', 'heat-plate', '--field=yes'], /--field takes no value/],
   ])('rejects %j with exit code 2 and one line on stderr', (argv, pattern) => rejects(argv, pattern));

@@ -1,4 +1,4 @@
-import type { Model } from '../../src/core/model';
+import { type Model, timeUnitOf } from '../../src/core/model';
 import type { Page } from '@playwright/test';
 import { entries } from '../../src/models/registry';
 import { expect, simTime, stagePoint, test, waitForTime } from './fixtures';
@@ -7,14 +7,21 @@ import { expect, simTime, stagePoint, test, waitForTime } from './fixtures';
 const linkOf = (page: Page) => new URL(page.url()).searchParams;
 
 /** Opens a model paused, with its first frame on screen (a body can be held once there is a state). */
-async function openPaused(page: Page, query: string, model: Pick<Model, 'kind'> = { kind: 'ode' }): Promise<void> {
+async function openPaused(
+  page: Page,
+  query: string,
+  model: Pick<Model, 'kind' | 'timeUnit'> = { kind: 'ode' },
+): Promise<void> {
   await page.goto(`./?${query}&play=0`);
   await expect(page.getByTestId('stage')).toHaveAttribute('data-world', /scale/, { timeout: 20_000 });
   // The first frame is described (a loaded machine may take a while to load the plots before it);
   // a table's description names no time.
-  await expect(page.getByTestId('stage-description')).toHaveText(model.kind === 'table' ? /\S/ : /^t = 0 s/, {
-    timeout: 30_000,
-  });
+  await expect(page.getByTestId('stage-description')).toHaveText(
+    model.kind === 'table' ? /\S/ : new RegExp(`^t = 0 ${timeUnitOf(model)}`),
+    {
+      timeout: 30_000,
+    },
+  );
 }
 
 test('Space and Enter on a focused button press that button, not play or pause', async ({ page }) => {

@@ -1,5 +1,12 @@
 import fc from 'fast-check';
-import type { Model, ParamSpec, ParamValues, SimulationRun, SolverSettings } from '../../src/core/model';
+import {
+  type Model,
+  type ParamSpec,
+  type ParamValues,
+  type SimulationRun,
+  type SolverSettings,
+  timeUnitOf,
+} from '../../src/core/model';
 import { ParamError, findSpec, parseParam, specsFor } from '../../src/core/params';
 import { solverSpecs } from '../../src/core/solverSettings';
 import { createRun } from '../../src/engine/createRun';
@@ -210,8 +217,9 @@ export function exercise(model: Model, draw: Draw): string[] {
   if (run.status !== 'failed' && run.status !== 'halted') problems.push(`unknown status ${String(run.status)}`);
   if (typeof run.message !== 'string' || run.message.trim() === '') problems.push(`${run.status} without a message`);
   if (run.t < lastSample) problems.push(`stopped at t = ${run.t}, before its last sample ${lastSample}`);
-  if (run.status === 'failed' && !run.message?.includes(`t = ${formatTime(run.t)} s`))
-    problems.push(`the message does not name the time the run stopped, t = ${formatTime(run.t)} s: ${run.message}`);
+  const stopped = `t = ${formatTime(run.t)} ${timeUnitOf(model)}`;
+  if (run.status === 'failed' && !run.message?.includes(stopped))
+    problems.push(`the message does not name the time the run stopped, ${stopped}: ${run.message}`);
   // What it reports at its end is a state it had: finite, once anything was.
   if (samples > 0) {
     nonFinite('observables at the end', run.observables, problems);

@@ -268,6 +268,7 @@ export const heatPlate: FieldModel<PlateParams, PlateAnalysis> = {
   eventNames: [],
   defaults: { tEnd: 600, every: 10, speed: 200 },
   create: (params) => new HeatPlate(plateSettings(params)),
+  extraOutputs: ['field'],
   analysis: plateAnalysis,
   displayEvery(p) {
     // Every 20 steps, and at least every 10 s: plots fill in whether a step is 10 s or 10 ms.

@@ -1,4 +1,5 @@
-import { cos, tan, log } from '../../core/libm';
+import { log, tan } from '../../core/libm';
+import { normalVariate, seededRandom } from '../../core/random';
 /**
  * Natural frequencies and initial phases of the Kuramoto oscillators: three symmetric unimodal
  * distributions of spread γ, drawn at random from a seed or put at evenly spaced quantiles (the
@@ -7,21 +8,6 @@ import { cos, tan, log } from '../../core/libm';
 
 export type Distribution = 'uniform' | 'normal' | 'lorentzian';
 export type Sampling = 'random' | 'quantile';
-
-/**
- * A small, fast, seeded generator (mulberry32): every run from the same seed is the same run, in
- * the browser, in the worker and on the command line. Returns uniform numbers in [0, 1).
- */
-function seededRandom(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** g(0), the density at the centre: uniform on [−γ, γ], normal of deviation γ, Cauchy of half-width γ. */
 function densityAtCentre(distribution: Distribution, gamma: number): number {
@@ -89,11 +75,6 @@ export function standardNormalQuantile(p: number): number {
 
 /** Half the generator's resolution: shifts its [0, 1) onto (0, 1), where every quantile is finite. */
 const HALF_STEP = 0.5 / 4294967296;
-
-/** A standard normal variate by Box–Muller (1 − u keeps the logarithm finite). */
-function normalVariate(random: () => number): number {
-  return Math.sqrt(-2 * log(1 - random())) * cos(2 * Math.PI * random());
-}
 
 export interface Oscillators {
   readonly omega: Float64Array;
