@@ -17,11 +17,13 @@ test('Heat and Cool scale the temperature of a paused fluid, and the export says
 
 test('Compress raises the density: the box shrinks on the stage and the pressure rises', async ({ page }) => {
   await page.goto('./?model=lennard-jones&play=0');
+  await expect(page.getByTestId('stage-description')).toContainText('density 0.5');
   const before = await observable(page, 'P');
-  for (let press = 0; press < 4; press++) await page.getByTestId('compress').click();
-  // ρ 0.5 → 0.73: the particles are pushed together, the virial pressure climbs.
-  await expect.poll(() => observable(page, 'P')).toBeGreaterThan(before + 0.3);
-  await expect(page.getByTestId('stage-description')).toContainText('density 0.73');
+  for (let press = 0; press < 6; press++) await page.getByTestId('compress').click();
+  // ρ 0.5 → 0.886: the square lattice's spacing falls below the potential's minimum, 2^(1/6), and
+  // the virial pressure turns from attraction (−0.81) to repulsion (+4.66).
+  await expect.poll(() => observable(page, 'P')).toBeGreaterThan(before + 5);
+  await expect(page.getByTestId('stage-description')).toContainText('density 0.886');
 });
 
 test('a particle dragged with the pointer is pulled on its spring by the worker, and the export says the link no longer reproduces the run', async ({
@@ -37,7 +39,9 @@ test('a particle dragged with the pointer is pulled on its spring by the worker,
   const spacing = side / 20;
   const from = [origin + 0.25 * spacing, origin + 0.5 * spacing] as const;
   await dragOnStage(page, from, [from[0] + 3, from[1] + 3]);
+  await page.getByTestId('export-menu').click();
   await expect(page.getByTestId('export-note')).toContainText('do not reproduce it');
+  await page.getByTestId('export-menu').click();
   await page.getByTestId('play').click();
   await waitForTime(page, 1);
   await expect(page.getByTestId('error')).toBeHidden();
