@@ -128,12 +128,12 @@ export class LennardJonesBox {
    */
   step(dt: number): number {
     const { n, x, y, vx, vy, fx, fy } = this;
-    const half = 0.5 * dt;
+    const halfStep = 0.5 * dt;
     const L = this.side;
     let fastest = 0;
     for (let i = 0; i < n; i++) {
-      vx[i]! += half * fx[i]!;
-      vy[i]! += half * fy[i]!;
+      vx[i]! += halfStep * fx[i]!;
+      vy[i]! += halfStep * fy[i]!;
       const speed2 = vx[i]! * vx[i]! + vy[i]! * vy[i]!;
       if (speed2 > fastest) fastest = speed2;
       let xi = x[i]! + dt * vx[i]!;
@@ -151,8 +151,8 @@ export class LennardJonesBox {
     if (this.pairs === 'cells' && this.movedTooFar()) this.buildList();
     this.computeForces();
     for (let i = 0; i < n; i++) {
-      vx[i]! += half * fx[i]!;
-      vy[i]! += half * fy[i]!;
+      vx[i]! += halfStep * fx[i]!;
+      vy[i]! += halfStep * fy[i]!;
     }
     return moved;
   }
@@ -164,7 +164,7 @@ export class LennardJonesBox {
   histogramPairs(counts: Float64Array, range: number): void {
     const { n, x, y, start, neighbours } = this;
     const L = this.side;
-    const inverseL = 1 / L;
+    const half = 0.5 * L;
     const bins = counts.length;
     const perBin = bins / range;
     const range2 = range * range;
@@ -178,8 +178,10 @@ export class LennardJonesBox {
         const j = everyPair ? k : neighbours[k]!;
         let dx = xi - x[j]!;
         let dy = yi - y[j]!;
-        dx -= L * Math.round(dx * inverseL);
-        dy -= L * Math.round(dy * inverseL);
+        if (dx > half) dx -= L;
+        else if (dx < -half) dx += L;
+        if (dy > half) dy -= L;
+        else if (dy < -half) dy += L;
         const r2 = dx * dx + dy * dy;
         if (r2 < range2) counts[Math.min(bins - 1, Math.floor(Math.sqrt(r2) * perBin))]! += 1;
       }
@@ -213,14 +215,16 @@ export class LennardJonesBox {
   private movedTooFar(): boolean {
     const { n, x, y, xAtBuild, yAtBuild } = this;
     const L = this.side;
-    const inverseL = 1 / L;
+    const half = 0.5 * L;
     const halfSkin = 0.5 * (this.listRange - Math.sqrt(this.rc2));
     const limit = halfSkin * halfSkin;
     for (let i = 0; i < n; i++) {
       let dx = x[i]! - xAtBuild[i]!;
       let dy = y[i]! - yAtBuild[i]!;
-      dx -= L * Math.round(dx * inverseL);
-      dy -= L * Math.round(dy * inverseL);
+      if (dx > half) dx -= L;
+      else if (dx < -half) dx += L;
+      if (dy > half) dy -= L;
+      else if (dy < -half) dy += L;
       if (dx * dx + dy * dy > limit) return true;
     }
     return false;
@@ -250,7 +254,7 @@ export class LennardJonesBox {
   private listFromAllPairs(range2: number): number {
     const { n, x, y, start, neighbours } = this;
     const L = this.side;
-    const inverseL = 1 / L;
+    const half = 0.5 * L;
     const capacity = neighbours.length;
     let count = 0;
     for (let i = 0; i < n; i++) {
@@ -260,8 +264,10 @@ export class LennardJonesBox {
       for (let j = i + 1; j < n; j++) {
         let dx = xi - x[j]!;
         let dy = yi - y[j]!;
-        dx -= L * Math.round(dx * inverseL);
-        dy -= L * Math.round(dy * inverseL);
+        if (dx > half) dx -= L;
+        else if (dx < -half) dx += L;
+        if (dy > half) dy -= L;
+        else if (dy < -half) dy += L;
         if (dx * dx + dy * dy < range2) {
           if (count === capacity) return -1;
           neighbours[count++] = j;
@@ -283,7 +289,7 @@ export class LennardJonesBox {
     const head = this.cellHead;
     head.fill(-1);
     const L = this.side;
-    const inverseL = 1 / L;
+    const half = 0.5 * L;
     const perLength = cellsPerSide / L;
     for (let i = n - 1; i >= 0; i--) {
       const cx = Math.min(cellsPerSide - 1, Math.floor(x[i]! * perLength));
@@ -305,8 +311,10 @@ export class LennardJonesBox {
       for (let j = cellNext[i]!; j >= 0; j = cellNext[j]!) {
         let dx = xi - x[j]!;
         let dy = yi - y[j]!;
-        dx -= L * Math.round(dx * inverseL);
-        dy -= L * Math.round(dy * inverseL);
+        if (dx > half) dx -= L;
+        else if (dx < -half) dx += L;
+        if (dy > half) dy -= L;
+        else if (dy < -half) dy += L;
         if (dx * dx + dy * dy < range2) {
           if (count === capacity) return -1;
           neighbours[count++] = j;
@@ -324,8 +332,10 @@ export class LennardJonesBox {
         for (let j = head[ny * cellsPerSide + nx]!; j >= 0; j = cellNext[j]!) {
           let dx = xi - x[j]!;
           let dy = yi - y[j]!;
-          dx -= L * Math.round(dx * inverseL);
-          dy -= L * Math.round(dy * inverseL);
+          if (dx > half) dx -= L;
+          else if (dx < -half) dx += L;
+          if (dy > half) dy -= L;
+          else if (dy < -half) dy += L;
           if (dx * dx + dy * dy < range2) {
             if (count === capacity) return -1;
             neighbours[count++] = j;
@@ -345,6 +355,7 @@ export class LennardJonesBox {
     fx.fill(0);
     fy.fill(0);
     const L = this.side;
+    const half = 0.5 * L;
     const inverseL = 1 / L;
     const everyPair = this.pairs === 'all';
     let potential = 0;
@@ -358,10 +369,13 @@ export class LennardJonesBox {
       const end = everyPair ? n : start[i + 1]!;
       for (let k = first; k < end; k++) {
         const j = everyPair ? k : neighbours[k]!;
+        // Minimum image: positions are wrapped into [0, L), so one comparison a coordinate does it.
         let dx = xi - x[j]!;
         let dy = yi - y[j]!;
-        dx -= L * Math.round(dx * inverseL);
-        dy -= L * Math.round(dy * inverseL);
+        if (dx > half) dx -= L;
+        else if (dx < -half) dx += L;
+        if (dy > half) dy -= L;
+        else if (dy < -half) dy += L;
         const r2 = dx * dx + dy * dy;
         if (r2 >= rc2) continue;
         const inverse2 = 1 / r2;
