@@ -9,6 +9,7 @@ import {
   STEP_ABORTED,
   type SampleSink,
   type SimulationRun,
+  timeUnitOf,
 } from '../core/model';
 import { LastFinite, allFinite, formatTime, stoppedAt } from './finite';
 import { InvariantTracker } from './invariantTracker';
@@ -148,12 +149,12 @@ export class FieldSimulation implements SimulationRun {
         // The model stops while its numbers are finite: the run ends at this step, with its reason.
         this.observe();
         if (this.status === 'running') this.fail(failure);
-        else this.fail(`${failure}: ${stoppedAt(this.t)}`);
+        else this.fail(`${failure}: ${stoppedAt(this.t, timeUnitOf(this.model))}`);
         break;
       }
       if (!allFinite(this.system.state)) {
         this.breakDown(
-          `the state became non-finite at t = ${formatTime(end)} s (step ${this.steps}, Δt = ${format(dt)} s)`,
+          `the state became non-finite at t = ${formatTime(end)} ${timeUnitOf(this.model)} (step ${this.steps}, Δt = ${format(dt)} ${timeUnitOf(this.model)})`,
         );
         break;
       }
@@ -200,7 +201,9 @@ export class FieldSimulation implements SimulationRun {
       for (let k = 0; k < row.length; k++)
         row[k] = interpolated[k] ? before[k]! + fraction * (observables[k]! - before[k]!) : observables[k]!;
       if (!allFinite(row)) {
-        this.breakDown(`the interpolated observables became non-finite at t = ${formatTime(time)} s`);
+        this.breakDown(
+          `the interpolated observables became non-finite at t = ${formatTime(time)} ${timeUnitOf(this.model)}`,
+        );
         return;
       }
       sink?.(time, NO_STATE, row);
@@ -218,7 +221,9 @@ export class FieldSimulation implements SimulationRun {
     this.system.observe(this.t, this.observables);
     for (let k = 0; k < this.observables.length; k++) {
       if (Number.isFinite(this.observables[k]!)) continue;
-      this.breakDown(`${this.model.observableNames[k]} became non-finite at t = ${formatTime(this.t)} s`);
+      this.breakDown(
+        `${this.model.observableNames[k]} became non-finite at t = ${formatTime(this.t)} ${timeUnitOf(this.model)}`,
+      );
       return;
     }
     this.invariants.update(this.observables);
@@ -230,7 +235,7 @@ export class FieldSimulation implements SimulationRun {
     this.t = this.lastFinite.t;
     this.observables.set(this.lastFinite.observables);
     this.observed = true;
-    this.fail(`${reason}: ${stoppedAt(this.t)}`);
+    this.fail(`${reason}: ${stoppedAt(this.t, timeUnitOf(this.model))}`);
   }
 
   private fail(message: string): void {

@@ -37,8 +37,8 @@ export function formatTime(t: number): string {
 }
 
 /** How a failed run's message ends: where it stopped, which is where its last row is. */
-export function stoppedAt(t: number): string {
-  return `the run stopped at t = ${formatTime(t)} s, the last time every value was finite`;
+export function stoppedAt(t: number, unit = 's'): string {
+  return `the run stopped at t = ${formatTime(t)} ${unit}, the last time every value was finite`;
 }
 
 /**

@@ -51,14 +51,28 @@ const column = (rows: readonly (readonly number[])[], index: number, from: numbe
   rows.filter((row) => row[0]! >= from).map((row) => row[index]!);
 
 describe.runIf(available)('lennard-jones against LAMMPS', () => {
-  for (const { rho, rc, T0 } of [
-    { rho: 0.5, rc: 2.5, T0: 1 },
-    { rho: 0.8, rc: 3, T0: 0.5 },
-    { rho: 0.2, rc: 2.5, T0: 2 },
-  ])
-    it(`follows LAMMPS step for step from the same start (ρ = ${rho}, rc = ${rc}, T₀ = ${T0}): T, PE, KE, E and P over 100 steps`, () => {
-      const system = fluid({ rho, rc, T0, N: 400 });
-      const settings: LammpsSettings = { rc, dt: 0.005, steps: 100, thermoEvery: 10 };
+  for (const { rho, rc, T0, lattice, berendsen } of [
+    { rho: 0.5, rc: 2.5, T0: 1, lattice: 'square' },
+    { rho: 0.8, rc: 3, T0: 0.5, lattice: 'hex' },
+    { rho: 0.2, rc: 2.5, T0: 2, lattice: 'random' },
+    { rho: 0.5, rc: 2.5, T0: 1, lattice: 'square', berendsen: { temperature: 0.5, tau: 0.1 } },
+  ] as const)
+    it(`follows LAMMPS step for step from the same start (ρ = ${rho}, rc = ${rc}, T₀ = ${T0}, ${lattice}${berendsen ? ', Berendsen at T = 0.5' : ''}): T, PE, KE, E and P over 100 steps`, () => {
+      const system = fluid({
+        rho,
+        rc,
+        T0,
+        N: 400,
+        lattice,
+        ...(berendsen ? { thermostat: 'berendsen', T_target: berendsen.temperature, tau: berendsen.tau } : {}),
+      });
+      const settings: LammpsSettings = {
+        rc,
+        dt: 0.005,
+        steps: 100,
+        thermoEvery: 10,
+        ...(berendsen ? { berendsen } : {}),
+      };
       const reference = runLammps(system.box, settings).rows;
       const ours = ownRows(system, settings.steps, settings.thermoEvery);
       expect(reference.length).toBe(ours.length);

@@ -65,14 +65,17 @@ describe('the pair potential', () => {
 });
 
 describe('the pair search', () => {
-  for (const [rho, rc] of [
-    [0.3, 2.5],
-    [0.6, 2.5],
-    [0.9, 3],
+  for (const [n, rho, rc] of [
+    [900, 0.3, 2.5],
+    [900, 0.6, 2.5],
+    [900, 0.9, 3],
+    // Three cells a side (the half shell's smallest case), and two: the list then comes from all pairs.
+    [50, 0.5, 2.5],
+    [20, 0.5, 2.5],
   ] as const)
-    it(`finds every pair within rc once with cells as with all pairs (ρ = ${rho}, rc = ${rc}): the same forces, potential and virial`, () => {
+    it(`finds every pair within rc once with cells as with all pairs (N = ${n}, ρ = ${rho}, rc = ${rc}): the same forces, potential and virial`, () => {
       const make = (pairs: 'cells' | 'all') => {
-        const box = new LennardJonesBox({ n: 900, rho, rc, skin: 0.3, pairs });
+        const box = new LennardJonesBox({ n, rho, rc, skin: 0.3, pairs });
         const random = seededRandom(7);
         placeParticles(box, 'square', random);
         // Jiggle the lattice so that many pairs sit near rc.
@@ -85,11 +88,20 @@ describe('the pair search', () => {
       };
       const cells = make('cells');
       const all = make('all');
-      expect(cells.sums.potential).toBeCloseTo(all.sums.potential, 9);
-      expect(cells.sums.virial).toBeCloseTo(all.sums.virial, 9);
+      // And after 200 steps, through the rebuilds of the list.
+      for (let s = 0; s < 200; s++) {
+        cells.step(0.005);
+        all.step(0.005);
+      }
+      expect(cells.builds).toBeGreaterThan(1);
+      // The sums run in another order, and 200 chaotic steps grow that round-off to about 1e-10; a
+      // pair missed at a rebuild would differ by its force, 0.04 even at rc.
+      const near = (a: number, b: number) => expect(Math.abs(a - b)).toBeLessThan(1e-8 * Math.max(1, Math.abs(b)));
+      near(cells.sums.potential, all.sums.potential);
+      near(cells.sums.virial, all.sums.virial);
       for (let i = 0; i < cells.n; i++) {
-        expect(cells.fx[i]).toBeCloseTo(all.fx[i]!, 9);
-        expect(cells.fy[i]).toBeCloseTo(all.fy[i]!, 9);
+        near(cells.fx[i]!, all.fx[i]!);
+        near(cells.fy[i]!, all.fy[i]!);
       }
     });
 
@@ -204,7 +216,7 @@ describe('the thermostat and the distributions', () => {
     const where = ((solidG.indexOf(peak) + 0.5) / RDF_BINS) * 2.5;
     // A triangular lattice at ρ = 0.9: spacing √(2/(√3 ρ)) = 1.13 σ.
     expect(peak).toBeGreaterThan(4);
-    expect(Math.abs(where - Math.sqrt(2 / (Math.sqrt(3) * 0.9)))).toBeLessThan(0.1);
+    expect(Math.abs(where - Math.sqrt(2 / (Math.sqrt(3) * 0.9)))).toBeLessThan(0.03);
   });
 });
 
@@ -251,7 +263,29 @@ describe('bad input', () => {
     created.advanceTo(50);
     expect(created.status).toBe('failed');
     expect(created.message).toMatch(/dt=0\.02 is too large/);
-    expect(Array.from(created.observables).every(Number.isFinite)).toBe(true);
+    // The step that would have flung a particle was not taken: the state is the last one resolved.
+    const [KE, , , , P] = Array.from(created.observables);
+    expect(Number.isFinite(KE) && Number.isFinite(P)).toBe(true);
+    expect(KE!).toBeLessThan(1e3);
+  });
+
+  it('refuses a Berendsen time shorter than the step, naming both, and a random start it cannot place', () => {
+    expect(lennardJones.checkParams!(params({ thermostat: 'berendsen', tau: 0.01, dt: 0.02 }))).toMatch(
+      /tau=0\.01 is shorter than dt=0\.02/,
+    );
+    expect(lennardJones.checkParams!(params({ lattice: 'random', rho: 0.65 }))).toMatch(/rho=0\.65/);
+    for (const seed of [1, 2, 3, 4, 5])
+      expect(() => fluid({ N: 2000, rho: 0.6, lattice: 'random', seed })).not.toThrow();
+  });
+
+  it('takes the piston only within the density’s range and a box no narrower than 2·rc', () => {
+    const system = fluid({ N: 100, rho: 0.5 });
+    const piston = (value: number) => system.interact({ kind: 'piston', x: 0, y: 0, radius: 0, value });
+    expect(piston(5)).toBe(false);
+    expect(piston(Number.NaN)).toBe(false);
+    // N = 100 at ρ = 1.2 is a box of side 9.1 σ, wider than 2·rc.
+    expect(piston(1.2)).toBe(true);
+    expect(system.interact({ kind: 'grab', x: Number.NaN, y: 0, radius: 0, value: 0 })).toBe(false);
   });
 
   it('answers a bad enum or number in the one-line form every parameter has', () => {

@@ -123,19 +123,27 @@ export class LennardJonesBox {
   }
 
   /**
-   * One velocity-Verlet step of dt. Returns the largest distance a particle moved (σ): a step
-   * that moves one by a good part of σ has not resolved the collision, and the next is a blow-up.
+   * One velocity-Verlet step of dt, unless it would move a particle farther than `largestMove`
+   * (σ): a step that moves one by a good part of σ has not resolved the collision, and the next
+   * is a blow-up. Returns the largest distance the step moves a particle; one over the limit (or
+   * not finite) leaves the state as it was.
    */
-  step(dt: number): number {
+  step(dt: number, largestMove = Number.POSITIVE_INFINITY): number {
     const { n, x, y, vx, vy, fx, fy } = this;
     const halfStep = 0.5 * dt;
     const L = this.side;
     let fastest = 0;
     for (let i = 0; i < n; i++) {
+      const ux = vx[i]! + halfStep * fx[i]!;
+      const uy = vy[i]! + halfStep * fy[i]!;
+      const speed2 = ux * ux + uy * uy;
+      if (!(speed2 <= fastest)) fastest = speed2;
+    }
+    const moved = dt * Math.sqrt(fastest);
+    if (!(moved <= largestMove) || !(moved < L)) return Number.isFinite(moved) ? moved : Number.POSITIVE_INFINITY;
+    for (let i = 0; i < n; i++) {
       vx[i]! += halfStep * fx[i]!;
       vy[i]! += halfStep * fy[i]!;
-      const speed2 = vx[i]! * vx[i]! + vy[i]! * vy[i]!;
-      if (speed2 > fastest) fastest = speed2;
       let xi = x[i]! + dt * vx[i]!;
       let yi = y[i]! + dt * vy[i]!;
       if (xi >= L) xi -= L;
@@ -145,9 +153,6 @@ export class LennardJonesBox {
       x[i] = xi;
       y[i] = yi;
     }
-    const moved = dt * Math.sqrt(fastest);
-    // Not finite: leave the state as it is for the caller to stop on (no list or forces from NaN).
-    if (!(moved < L)) return Number.POSITIVE_INFINITY;
     if (this.pairs === 'cells' && this.movedTooFar()) this.buildList();
     this.computeForces();
     for (let i = 0; i < n; i++) {

@@ -1,12 +1,20 @@
 import { pow } from '../../core/libm';
 import type { FieldModel } from '../../core/model';
 import { type ParamsOf, choice, defineParams, int, num } from '../../core/paramBuilders';
-import { LennardJonesFluid, SKIN } from './system';
+import { DENSITY_RANGE, LennardJonesFluid, SKIN } from './system';
+import { RANDOM_DENSITY_LIMIT } from './start';
 
 export const fluidParams = defineParams(
   {
     N: int({ label: 'particles N', min: 2, max: 20000, default: 400, scale: 'log', group: 'physical' }),
-    rho: num({ label: 'density ρ', unit: 'σ⁻²', min: 0.05, max: 1.2, default: 0.5, group: 'physical' }),
+    rho: num({
+      label: 'density ρ',
+      unit: 'σ⁻²',
+      min: DENSITY_RANGE[0],
+      max: DENSITY_RANGE[1],
+      default: 0.5,
+      group: 'physical',
+    }),
     T0: num({ label: 'initial temperature T₀', unit: 'ε/k', min: 0.01, max: 5, default: 1, group: 'initial' }),
     lattice: choice(['square', 'hex', 'random'] as const, { label: 'start', default: 'square', group: 'initial' }),
     // A seed names a sequence; a slider over 2³¹ of them means nothing: a number field alone.
@@ -40,9 +48,6 @@ export const fluidParams = defineParams(
   },
 );
 export type FluidParams = ParamsOf<typeof fluidParams>;
-
-/** The densest random start that places its particles 0.9 σ apart without fail. */
-const RANDOM_DENSITY_LIMIT = 0.7;
 
 export function fluidAnalysis(p: FluidParams) {
   const side = Math.sqrt(p.N / p.rho);
@@ -125,6 +130,8 @@ export const lennardJones: FieldModel<FluidParams, FluidAnalysis> = {
     const side = Math.sqrt(p.N / p.rho);
     if (side < 2 * p.rc)
       return `N=${p.N} at rho=${p.rho} makes a box of side ${Number(side.toPrecision(4))} σ, narrower than 2·rc = ${2 * p.rc} σ (rc=${p.rc}): a particle would meet its own image; take more particles, a lower density or a shorter rc`;
+    if (p.thermostat === 'berendsen' && p.tau < p.dt)
+      return `tau=${p.tau} is shorter than dt=${p.dt}: Berendsen's thermostat would overshoot its temperature in one step; take tau ≥ dt`;
     if (p.lattice === 'random' && p.rho > RANDOM_DENSITY_LIMIT)
       return `lattice=random cannot place particles 0.9 σ apart at rho=${p.rho}: it needs rho ≤ ${RANDOM_DENSITY_LIMIT}; use lattice=square or hex`;
     return null;

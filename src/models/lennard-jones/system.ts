@@ -1,4 +1,5 @@
 import { exp } from '../../core/libm';
+import { ParamError } from '../../core/params';
 import { formatTime } from '../../engine/finite';
 import type { FieldSystem, Interaction } from '../../core/model';
 import { seededRandom } from '../../core/random';
@@ -32,6 +33,8 @@ const SAMPLE_EVERY = 10;
 const WINDOW = 40;
 /** A particle moving this far (σ) in one step was not resolved by it: the run stops there, naming dt. */
 export const LARGEST_MOVE = 0.5;
+/** The densities the parameter allows, and the piston too. */
+export const DENSITY_RANGE = [0.05, 1.2] as const;
 
 /**
  * Where each part of the state is: the box side (it changes with the piston), the positions and
@@ -86,7 +89,7 @@ export class LennardJonesFluid implements FieldSystem {
     this.speedSample = new Float64Array(SPEED_BINS);
     const random = seededRandom(settings.seed);
     const refused = placeParticles(this.box, settings.lattice, random);
-    if (refused) throw new Error(refused);
+    if (refused) throw new ParamError('lattice', settings.lattice, '', refused);
     drawVelocities(this.box, settings.T0, random);
     this.box.refresh();
     this.sampleDistributions();
@@ -98,10 +101,10 @@ export class LennardJonesFluid implements FieldSystem {
   }
 
   step(t: number, dt: number): string | null {
-    const moved = this.box.step(dt);
+    const moved = this.box.step(dt, LARGEST_MOVE);
     if (!(moved <= LARGEST_MOVE)) {
       const distance = Number.isFinite(moved) ? `${Number(moved.toPrecision(2))} σ` : 'farther than the box';
-      return `dt=${this.settings.dt} is too large for this fluid: at t = ${formatTime(t + dt)} τ a particle moved ${distance} in one step, a collision the step does not resolve, and the run would blow up; lower dt (0.005 resolves the collisions of T up to about 5)`;
+      return `dt=${this.settings.dt} is too large for this fluid: at t = ${formatTime(t + dt)} τ a particle would move ${distance} in one step, a collision the step does not resolve, and the run would blow up; the state is kept as it was at t = ${formatTime(t)} τ; lower dt (0.005 resolves the collisions of T up to about 5)`;
     }
     if (this.settings.thermostat === 'berendsen') {
       const temperature = this.temperature();
@@ -149,22 +152,25 @@ export class LennardJonesFluid implements FieldSystem {
         this.scaleVelocities(Math.sqrt(action.value));
         break;
       case 'piston':
-        if (!(action.value > 0) || box.n / (action.value * 4 * this.settings.rc * this.settings.rc) < 1) return false;
+        // Within the density's range, and never a box narrower than 2·rc.
+        if (!(action.value >= DENSITY_RANGE[0] && action.value <= DENSITY_RANGE[1])) return false;
+        if (box.n / action.value < 4 * this.settings.rc * this.settings.rc) return false;
         box.setDensity(action.value);
         this.resetWindow();
         break;
       case 'grab':
-        if (!(action.value >= 0 && action.value < box.n)) return false;
+        if (!(action.value >= 0 && action.value < box.n) || !Number.isFinite(action.x + action.y)) return false;
         box.tethered = Math.floor(action.value);
         box.tetherX = action.x;
         box.tetherY = action.y;
         break;
       case 'pull':
-        if (box.tethered < 0) return false;
+        if (box.tethered < 0 || !Number.isFinite(action.x + action.y)) return false;
         box.tetherX = action.x;
         box.tetherY = action.y;
         break;
       case 'release':
+        if (box.tethered < 0) return false;
         box.tethered = -1;
         break;
       default:
@@ -204,7 +210,7 @@ export class LennardJonesFluid implements FieldSystem {
   /**
    * One sample of g(r) over 0 … rc (every pair within rc once, minimum image) and of the speeds in
    * units of √T, folded into the exponential window. A pair count in the ring [r, r + dr] over
-   * what an ideal gas of the same density would put there: N ρ π ((r + dr)² − r²) / 2.
+   * what an ideal gas of the same density would put there: N (N − 1)/A π ((r + dr)² − r²) / 2.
    */
   private sampleDistributions(): void {
     const { box, rdfSample, speedSample } = this;
@@ -213,10 +219,11 @@ export class LennardJonesFluid implements FieldSystem {
     const binWidth = rc / RDF_BINS;
     rdfSample.fill(0);
     box.histogramPairs(rdfSample, rc);
-    const rho = n / (box.side * box.side);
+    // Each particle sees the other N − 1 (LAMMPS's compute rdf normalises so too).
+    const others = (n - 1) / (box.side * box.side);
     for (let k = 0; k < RDF_BINS; k++) {
       const ring = Math.PI * binWidth * binWidth * ((k + 1) * (k + 1) - k * k);
-      rdfSample[k] = (2 * rdfSample[k]!) / (n * rho * ring);
+      rdfSample[k] = (2 * rdfSample[k]!) / (n * others * ring);
     }
     speedSample.fill(0);
     const scale = Math.sqrt(Math.max(this.temperature(), 1e-300));
