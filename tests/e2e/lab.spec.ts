@@ -435,7 +435,9 @@ test('a running sweep can be cancelled, and the page goes on', async ({ page }) 
   await page.getByTestId('sweep-t_end').press('Enter');
   const run = page.getByTestId('sweep-run');
   await run.click();
-  await expect(run).toHaveText('Cancel sweep');
+  // 20,000 oscillators keep the page's main thread busy: on a loaded machine the click's handler
+  // may wait seconds for its turn (CI once took more than 5 s).
+  await expect(run).toHaveText('Cancel sweep', { timeout: 20_000 });
   await expect(page.getByTestId('sweep-status')).toContainText('0 of 20 runs');
   await run.click();
   await expect(page.getByTestId('sweep-status')).toHaveText('Sweep cancelled.');
