@@ -9,7 +9,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { LennardJonesBox } from '../src/models/lennard-jones/md';
 import { lammpsAvailable } from '../src/models/lennard-jones/lammps';
-import { drawVelocities, placeParticles, seededRandom } from '../src/models/lennard-jones/start';
+import { seededRandom } from '../src/core/random';
+import { drawVelocities, placeParticles } from '../src/models/lennard-jones/start';
 import { best } from './timing';
 
 type Report = (line: string) => void;

@@ -1,9 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { defaultParams, parseParam } from '../../core/params';
+import { seededRandom } from '../../core/random';
 import { createRun } from '../../engine/createRun';
 import { LennardJonesBox } from './md';
 import { type FluidParams, lennardJones } from './model';
-import { placeParticles, seededRandom } from './start';
+import { placeParticles } from './start';
 import { LennardJonesFluid, RDF_BINS, SPEED_BINS, SPEED_RANGE, maxwellBoltzmann, stateLayout } from './system';
 
 const params = (values: Partial<FluidParams> = {}): FluidParams => ({

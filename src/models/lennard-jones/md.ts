@@ -32,6 +32,15 @@ export interface PairSums {
   virial: number;
 }
 
+/**
+ * The minimum image of a difference d of two coordinates in [0, L): one comparison does it, which
+ * is faster than d − L·round(d/L) in the pair loops. `half` is L/2, passed in so that it is
+ * computed once a loop.
+ */
+export function nearestImage(d: number, side: number, half: number): number {
+  return d > half ? d - side : d < -half ? d + side : d;
+}
+
 export class LennardJonesBox {
   readonly n: number;
   /** Side of the square box, √(N/ρ); changed only by `setDensity`. */
@@ -181,12 +190,8 @@ export class LennardJonesBox {
       const end = everyPair ? n : start[i + 1]!;
       for (let k = first; k < end; k++) {
         const j = everyPair ? k : neighbours[k]!;
-        let dx = xi - x[j]!;
-        let dy = yi - y[j]!;
-        if (dx > half) dx -= L;
-        else if (dx < -half) dx += L;
-        if (dy > half) dy -= L;
-        else if (dy < -half) dy += L;
+        const dx = nearestImage(xi - x[j]!, L, half);
+        const dy = nearestImage(yi - y[j]!, L, half);
         const r2 = dx * dx + dy * dy;
         if (r2 < range2) counts[Math.min(bins - 1, Math.floor(Math.sqrt(r2) * perBin))]! += 1;
       }
@@ -224,12 +229,8 @@ export class LennardJonesBox {
     const halfSkin = 0.5 * (this.listRange - Math.sqrt(this.rc2));
     const limit = halfSkin * halfSkin;
     for (let i = 0; i < n; i++) {
-      let dx = x[i]! - xAtBuild[i]!;
-      let dy = y[i]! - yAtBuild[i]!;
-      if (dx > half) dx -= L;
-      else if (dx < -half) dx += L;
-      if (dy > half) dy -= L;
-      else if (dy < -half) dy += L;
+      const dx = nearestImage(x[i]! - xAtBuild[i]!, L, half);
+      const dy = nearestImage(y[i]! - yAtBuild[i]!, L, half);
       if (dx * dx + dy * dy > limit) return true;
     }
     return false;
@@ -267,12 +268,8 @@ export class LennardJonesBox {
       const xi = x[i]!;
       const yi = y[i]!;
       for (let j = i + 1; j < n; j++) {
-        let dx = xi - x[j]!;
-        let dy = yi - y[j]!;
-        if (dx > half) dx -= L;
-        else if (dx < -half) dx += L;
-        if (dy > half) dy -= L;
-        else if (dy < -half) dy += L;
+        const dx = nearestImage(xi - x[j]!, L, half);
+        const dy = nearestImage(yi - y[j]!, L, half);
         if (dx * dx + dy * dy < range2) {
           if (count === capacity) return -1;
           neighbours[count++] = j;
@@ -312,35 +309,24 @@ export class LennardJonesBox {
       const yi = y[i]!;
       const cx = Math.min(cellsPerSide - 1, Math.floor(xi * perLength));
       const cy = Math.min(cellsPerSide - 1, Math.floor(yi * perLength));
-      // The later particles of its own cell.
-      for (let j = cellNext[i]!; j >= 0; j = cellNext[j]!) {
-        let dx = xi - x[j]!;
-        let dy = yi - y[j]!;
-        if (dx > half) dx -= L;
-        else if (dx < -half) dx += L;
-        if (dy > half) dy -= L;
-        else if (dy < -half) dy += L;
-        if (dx * dx + dy * dy < range2) {
-          if (count === capacity) return -1;
-          neighbours[count++] = j;
+      // Shell −1 is the later particles of its own cell; 0–3 the half shell: east, north-east,
+      // north, north-west.
+      for (let shell = -1; shell < 4; shell++) {
+        let j: number;
+        if (shell < 0) j = cellNext[i]!;
+        else {
+          const ox = shell === 0 ? 1 : shell === 1 ? 1 : shell === 2 ? 0 : -1;
+          const oy = shell === 0 ? 0 : 1;
+          let nx = cx + ox;
+          let ny = cy + oy;
+          if (nx >= cellsPerSide) nx -= cellsPerSide;
+          else if (nx < 0) nx += cellsPerSide;
+          if (ny >= cellsPerSide) ny -= cellsPerSide;
+          j = head[ny * cellsPerSide + nx]!;
         }
-      }
-      // The half shell: east, north-east, north, north-west.
-      for (let shell = 0; shell < 4; shell++) {
-        const ox = shell === 0 ? 1 : shell === 1 ? 1 : shell === 2 ? 0 : -1;
-        const oy = shell === 0 ? 0 : 1;
-        let nx = cx + ox;
-        let ny = cy + oy;
-        if (nx >= cellsPerSide) nx -= cellsPerSide;
-        else if (nx < 0) nx += cellsPerSide;
-        if (ny >= cellsPerSide) ny -= cellsPerSide;
-        for (let j = head[ny * cellsPerSide + nx]!; j >= 0; j = cellNext[j]!) {
-          let dx = xi - x[j]!;
-          let dy = yi - y[j]!;
-          if (dx > half) dx -= L;
-          else if (dx < -half) dx += L;
-          if (dy > half) dy -= L;
-          else if (dy < -half) dy += L;
+        for (; j >= 0; j = cellNext[j]!) {
+          const dx = nearestImage(xi - x[j]!, L, half);
+          const dy = nearestImage(yi - y[j]!, L, half);
           if (dx * dx + dy * dy < range2) {
             if (count === capacity) return -1;
             neighbours[count++] = j;
@@ -374,13 +360,8 @@ export class LennardJonesBox {
       const end = everyPair ? n : start[i + 1]!;
       for (let k = first; k < end; k++) {
         const j = everyPair ? k : neighbours[k]!;
-        // Minimum image: positions are wrapped into [0, L), so one comparison a coordinate does it.
-        let dx = xi - x[j]!;
-        let dy = yi - y[j]!;
-        if (dx > half) dx -= L;
-        else if (dx < -half) dx += L;
-        if (dy > half) dy -= L;
-        else if (dy < -half) dy += L;
+        const dx = nearestImage(xi - x[j]!, L, half);
+        const dy = nearestImage(yi - y[j]!, L, half);
         const r2 = dx * dx + dy * dy;
         if (r2 >= rc2) continue;
         const inverse2 = 1 / r2;

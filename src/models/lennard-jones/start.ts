@@ -1,5 +1,5 @@
-import { normalVariate, seededRandom } from '../../core/random';
-import type { LennardJonesBox } from './md';
+import { normalVariate } from '../../core/random';
+import { type LennardJonesBox, nearestImage } from './md';
 
 export type Lattice = 'square' | 'hex' | 'random';
 
@@ -72,12 +72,8 @@ function placeAtRandom(box: LennardJonesBox, random: () => number): string | nul
         for (let ox = -1; ox <= 1 && placed; ox++) {
           const cell = ((cy + oy + perSide) % perSide) * perSide + ((cx + ox + perSide) % perSide);
           for (let j = head[cell]!; j >= 0 && placed; j = next[j]!) {
-            let dx = xi - x[j]!;
-            let dy = yi - y[j]!;
-            if (dx > half) dx -= L;
-            else if (dx < -half) dx += L;
-            if (dy > half) dy -= L;
-            else if (dy < -half) dy += L;
+            const dx = nearestImage(xi - x[j]!, L, half);
+            const dy = nearestImage(yi - y[j]!, L, half);
             if (dx * dx + dy * dy < closest2) placed = false;
           }
         }
@@ -121,5 +117,3 @@ export function drawVelocities(box: LennardJonesBox, temperature: number, random
     vy[i]! *= factor;
   }
 }
-
-export { seededRandom };
