@@ -1,10 +1,8 @@
 import { pow } from '../core/libm';
 import { firstStep, stepFloor, stepTowards } from './stepSize';
 import { StiffnessWatch, realStabilityLimit } from './stiffness';
-import type { Stepper } from './stepper';
+import type { Derivative, Stepper } from './stepper';
 import { type ExtraStages, type Tableau, extraStagesOf } from './tableau';
-
-export type Derivative = (t: number, y: Float64Array, dydt: Float64Array) => void;
 
 export interface StepperOptions {
   rtol: number;

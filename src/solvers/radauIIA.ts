@@ -4,16 +4,9 @@ import { ParamError } from '../core/params';
 import { type JacobianSource, jacobianOf } from './jacobian';
 import { LuFactorization } from './linalg';
 import { type RadauTableau, radauTableau } from './radauTableau';
-import { PredictiveController, firstStep, stepFloor, stepTowards } from './stepSize';
-import type { Derivative, Stepper, StepperProblem } from './stepper';
-
-export interface RadauOptions {
-  readonly rtol: number;
-  readonly atol: number;
-  readonly maxStep?: number;
-  /** Steps of exactly this size, whatever the error estimate (order tests only). */
-  readonly fixedStep?: number;
-}
+import { type ImplicitOptions, ImplicitStepper } from './implicitStepper';
+import { stepFloor, stepTowards } from './stepSize';
+import type { Stepper, StepperProblem } from './stepper';
 
 /** Bounds on one step's change of size: RADAU5's 1/5 and 8. */
 const MIN_FACTOR = 0.2;
@@ -57,25 +50,11 @@ const enum Newton {
  * a step took, and Gustafsson's predictive controller. All storage is allocated in the
  * constructor; a step allocates nothing.
  */
-export class RadauIIA implements Stepper {
-  readonly n: number;
-  t = 0;
-  tOld = 0;
-  readonly y: Float64Array;
-  readonly yOld: Float64Array;
-  hLast = 0;
-  steps = 0;
-  rejected = 0;
-  evaluations = 0;
-  jacobians = 0;
-  factorizations = 0;
-  failure: string | null = null;
-
+export class RadauIIA extends ImplicitStepper implements Stepper {
   readonly tableau: RadauTableau;
   private readonly stages: number;
   private readonly size: number;
   private readonly source: JacobianSource;
-  private readonly derivative: Derivative;
   private readonly jacobian: Float64Array;
   private readonly system: Float64Array;
   private readonly systemLu: LuFactorization;
@@ -88,10 +67,7 @@ export class RadauIIA implements Stepper {
   /** Views of stageSlopes, one a stage, made once: a step allocates nothing. */
   private readonly stageSlopeViews: Float64Array[];
   private readonly slope: Float64Array;
-  private readonly argument: Float64Array;
   private readonly errorVector: Float64Array;
-  private readonly fStart: Float64Array;
-  private readonly fEnd: Float64Array;
   /**
    * The last step's collocation polynomial as u(θ) = y0 + θ (Z_s + (θ − 1) q(θ)), exact at both
    * ends: `increment` is Z_s = y1 − y0, and `quotient` holds q's s − 1 coefficients, power m at m·n.
@@ -99,10 +75,8 @@ export class RadauIIA implements Stepper {
   private readonly increment: Float64Array;
   private readonly quotient: Float64Array;
   private havePolynomial = false;
-  private readonly controller: PredictiveController;
   private readonly newtonTolerance: number;
   private readonly maxNewton: number;
-  private hNext = 0;
   /** A Jacobian to iterate with, and whether it was formed at this step's start. */
   private jacobianValid = false;
   private jacobianFresh = false;
@@ -119,8 +93,9 @@ export class RadauIIA implements Stepper {
     readonly name: MethodName,
     stages: number,
     problem: StepperProblem,
-    private readonly options: RadauOptions,
+    options: ImplicitOptions,
   ) {
+    super(problem, options, stages, { min: MIN_FACTOR, max: MAX_FACTOR });
     const n = problem.n;
     const size = stages * n;
     if (n > radauMaxStates(stages))
@@ -132,8 +107,6 @@ export class RadauIIA implements Stepper {
     this.tableau = radauTableau(stages);
     this.stages = stages;
     this.size = size;
-    this.n = n;
-    this.derivative = problem.derivative;
     this.source = jacobianOf(problem, Math.max(options.atol, 1e-200));
     this.jacobian = new Float64Array(n * n);
     this.system = new Float64Array(size * size);
@@ -145,58 +118,15 @@ export class RadauIIA implements Stepper {
     this.stageSlopes = new Float64Array(size);
     this.stageSlopeViews = Array.from({ length: stages }, (_, s) => this.stageSlopes.subarray(s * n, (s + 1) * n));
     this.slope = new Float64Array(n);
-    this.argument = new Float64Array(n);
     this.errorVector = new Float64Array(n);
-    this.fStart = new Float64Array(n);
-    this.fEnd = new Float64Array(n);
     this.increment = new Float64Array(n);
     this.quotient = new Float64Array(size - n);
-    this.y = new Float64Array(n);
-    this.yOld = new Float64Array(n);
-    this.controller = new PredictiveController(stages, MIN_FACTOR, MAX_FACTOR);
     // RADAU5's stopping test for Newton, and its iteration limit, longer for more stages.
     this.newtonTolerance = Math.max((10 * Number.EPSILON) / options.rtol, Math.min(0.03, Math.sqrt(options.rtol)));
     this.maxNewton = 7 + Math.floor(2.5 * (stages - 3));
   }
 
-  reset(t0: number, y0: Float64Array): void {
-    this.steps = 0;
-    this.rejected = 0;
-    this.evaluations = 0;
-    this.jacobians = 0;
-    this.factorizations = 0;
-    this.failure = null;
-    this.restart(t0, y0);
-    const { rtol, atol, maxStep, fixedStep } = this.options;
-    if (fixedStep !== undefined) {
-      this.hNext = fixedStep;
-      return;
-    }
-    this.hNext = firstStep({
-      derivative: this.derivative,
-      n: this.n,
-      t: t0,
-      y: this.y,
-      f0: this.fEnd,
-      scratch: this.argument,
-      slope: this.errorVector,
-      rtol,
-      atol,
-      errorOrder: this.stages,
-      ...(maxStep !== undefined ? { maxStep } : {}),
-    });
-    this.evaluations++;
-  }
-
-  restart(t: number, y: Float64Array): void {
-    this.t = t;
-    this.tOld = t;
-    this.hLast = 0;
-    this.y.set(y);
-    this.yOld.set(y);
-    this.derivative(t, this.y, this.fEnd);
-    this.fStart.set(this.fEnd);
-    this.evaluations++;
+  protected forgetHistory(): void {
     this.havePolynomial = false;
     this.jacobianValid = false;
     // The state jumped: what the controller and Newton learnt before the jump no longer holds.
@@ -259,18 +189,6 @@ export class RadauIIA implements Stepper {
       this.hNext = h * (this.firstAttempt ? FIRST_STEP_CUT : this.controller.factorFor(error, safety));
       if (!this.jacobianFresh) this.jacobianValid = false;
     }
-  }
-
-  get slopeAtStart(): Float64Array {
-    return this.fStart;
-  }
-
-  get slopeAtEnd(): Float64Array {
-    return this.fEnd;
-  }
-
-  denseAt(time: number, out: Float64Array): void {
-    this.denseAtOffset(time - this.tOld, out);
   }
 
   denseAtOffset(offset: number, out: Float64Array): void {

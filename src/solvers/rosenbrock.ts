@@ -2,8 +2,9 @@ import { ParamError } from '../core/params';
 import type { MethodName } from '../core/model';
 import { type JacobianSource, jacobianOf } from './jacobian';
 import { LuFactorization } from './linalg';
-import { PredictiveController, firstStep, stepFloor, stepTowards } from './stepSize';
-import type { Derivative, Stepper, StepperProblem } from './stepper';
+import { type ImplicitOptions, ImplicitStepper } from './implicitStepper';
+import { stepFloor, stepTowards } from './stepSize';
+import type { Stepper, StepperProblem } from './stepper';
 
 /**
  * A stiffly accurate Rosenbrock method in Hairer & Wanner's transformed form (Solving ODEs II,
@@ -29,14 +30,6 @@ export interface RosenbrockTableau {
   readonly H: readonly (readonly number[])[];
 }
 
-export interface RosenbrockOptions {
-  readonly rtol: number;
-  readonly atol: number;
-  readonly maxStep?: number;
-  /** Steps of exactly this size, whatever the error estimate (order tests only). */
-  readonly fixedStep?: number;
-}
-
 /** Bounds on one step's change of size (Hairer's RODAS uses 1/5 and 6). */
 const MIN_FACTOR = 0.2;
 const MAX_FACTOR = 6;
@@ -57,22 +50,8 @@ const SINGULAR_RETRIES = 8;
  * so non-autonomous problems (a driven system) keep the method's order. All storage is allocated
  * in the constructor; a step allocates nothing.
  */
-export class Rosenbrock implements Stepper {
-  readonly n: number;
-  t = 0;
-  tOld = 0;
-  readonly y: Float64Array;
-  readonly yOld: Float64Array;
-  hLast = 0;
-  steps = 0;
-  rejected = 0;
-  evaluations = 0;
-  jacobians = 0;
-  factorizations = 0;
-  failure: string | null = null;
-
+export class Rosenbrock extends ImplicitStepper implements Stepper {
   private readonly source: JacobianSource;
-  private readonly derivative: Derivative;
   private readonly jacobian: Float64Array;
   private readonly iteration: Float64Array;
   private readonly lu: LuFactorization;
@@ -80,28 +59,23 @@ export class Rosenbrock implements Stepper {
   private readonly stageData: Float64Array;
   /** Views of stageData, one a stage, made once: a step allocates nothing. */
   private readonly stages: Float64Array[];
-  private readonly argument: Float64Array;
   private readonly stageSlope: Float64Array;
   private readonly yNew: Float64Array;
   private readonly timeDerivative: Float64Array;
-  /** f(tOld, yOld) and f(t, y): the engine's event models use both. */
-  private readonly fStart: Float64Array;
-  private readonly fEnd: Float64Array;
   /** K_r of the dense output, one row a term. */
   private readonly denseRows: Float64Array[];
   private denseReady = false;
   /** The Jacobian (and ∂f/∂t) belong to the current (t, y): kept across a rejected step. */
   private jacobianCurrent = false;
-  private hNext = 0;
-  private readonly controller: PredictiveController;
   private readonly a: Float64Array[];
   private readonly C: Float64Array[];
 
   constructor(
     readonly tableau: RosenbrockTableau,
     problem: StepperProblem,
-    private readonly options: RosenbrockOptions,
+    options: ImplicitOptions,
   ) {
+    super(problem, options, tableau.errorOrder, { min: MIN_FACTOR, max: MAX_FACTOR });
     const n = problem.n;
     if (n > ROSENBROCK_MAX_STATES)
       throw new ParamError(
@@ -109,8 +83,6 @@ export class Rosenbrock implements Stepper {
         tableau.name,
         `an explicit method for ${n} states: ${tableau.name}'s dense Jacobian allows at most ${ROSENBROCK_MAX_STATES}`,
       );
-    this.n = n;
-    this.derivative = problem.derivative;
     // Increments on the scale of atol (but not below the smallest normal numbers' reach).
     this.source = jacobianOf(problem, Math.max(options.atol, 1e-200));
     this.jacobian = new Float64Array(n * n);
@@ -118,59 +90,15 @@ export class Rosenbrock implements Stepper {
     this.lu = new LuFactorization(n, 0);
     this.stageData = new Float64Array(tableau.stages * n);
     this.stages = Array.from({ length: tableau.stages }, (_, i) => this.stageData.subarray(i * n, (i + 1) * n));
-    this.argument = new Float64Array(n);
     this.stageSlope = new Float64Array(n);
     this.yNew = new Float64Array(n);
     this.timeDerivative = new Float64Array(n);
-    this.fStart = new Float64Array(n);
-    this.fEnd = new Float64Array(n);
-    this.y = new Float64Array(n);
-    this.yOld = new Float64Array(n);
     this.denseRows = tableau.H.map(() => new Float64Array(n));
     this.a = tableau.a.map((row) => Float64Array.from(row));
     this.C = tableau.C.map((row) => Float64Array.from(row));
-    this.controller = new PredictiveController(tableau.errorOrder, MIN_FACTOR, MAX_FACTOR);
   }
 
-  reset(t0: number, y0: Float64Array): void {
-    this.steps = 0;
-    this.rejected = 0;
-    this.evaluations = 0;
-    this.jacobians = 0;
-    this.factorizations = 0;
-    this.failure = null;
-    this.controller.reset();
-    this.restart(t0, y0);
-    const { rtol, atol, maxStep, fixedStep } = this.options;
-    if (fixedStep !== undefined) {
-      this.hNext = fixedStep;
-      return;
-    }
-    this.hNext = firstStep({
-      derivative: this.derivative,
-      n: this.n,
-      t: t0,
-      y: this.y,
-      f0: this.fEnd,
-      scratch: this.argument,
-      slope: this.stageSlope,
-      rtol,
-      atol,
-      errorOrder: this.tableau.errorOrder,
-      ...(maxStep !== undefined ? { maxStep } : {}),
-    });
-    this.evaluations++;
-  }
-
-  restart(t: number, y: Float64Array): void {
-    this.t = t;
-    this.tOld = t;
-    this.hLast = 0;
-    this.y.set(y);
-    this.yOld.set(y);
-    this.derivative(t, this.y, this.fEnd);
-    this.fStart.set(this.fEnd);
-    this.evaluations++;
+  protected forgetHistory(): void {
     this.jacobianCurrent = false;
     this.denseReady = false;
   }
@@ -217,18 +145,6 @@ export class Rosenbrock implements Stepper {
       rejectedBefore = true;
       this.hNext = h * this.controller.factorFor(error);
     }
-  }
-
-  get slopeAtStart(): Float64Array {
-    return this.fStart;
-  }
-
-  get slopeAtEnd(): Float64Array {
-    return this.fEnd;
-  }
-
-  denseAt(time: number, out: Float64Array): void {
-    this.denseAtOffset(time - this.tOld, out);
   }
 
   denseAtOffset(offset: number, out: Float64Array): void {

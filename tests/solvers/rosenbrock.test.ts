@@ -1,10 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import { rodas5p } from '../../src/solvers/rodas5p';
-import { Rosenbrock, type RosenbrockOptions } from '../../src/solvers/rosenbrock';
+import type { ImplicitOptions } from '../../src/solvers/implicitStepper';
+import { Rosenbrock } from '../../src/solvers/rosenbrock';
 import type { JacobianFunction } from '../../src/solvers/stepper';
 import { type Problem, ROBERTSON_40, expSin, kepler, maxError, robertson, robertsonJacobian } from './problems';
 
-function stepper(problem: Pick<Problem, 'n' | 'derivative'>, options: RosenbrockOptions, jacobian?: JacobianFunction) {
+function stepper(problem: Pick<Problem, 'n' | 'derivative'>, options: ImplicitOptions, jacobian?: JacobianFunction) {
   return new Rosenbrock(
     rodas5p,
     { n: problem.n, derivative: problem.derivative, ...(jacobian ? { jacobian } : {}) },
