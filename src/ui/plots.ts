@@ -829,6 +829,9 @@ function layout(
       title: { text: xTitle, font: axisFont },
       zeroline: false,
       nticks: 7,
+      // Plotly measures every tick label on every redraw to hide one past the figure's edge (a fifth
+      // of a redraw's time); the fixed margins keep them inside already.
+      ticklabeloverflow: 'allow',
       range: [...ranges.x],
       ...(logX(spec)
         ? {
@@ -844,6 +847,7 @@ function layout(
       zeroline: false,
       exponentformat: 'e',
       nticks: 7,
+      ticklabeloverflow: 'allow',
       ...(logY(spec)
         ? { type: 'log', dtick: decadesPerTick(ranges.y, (size.height - top - margin.b) / scale, LOG_LABEL_HEIGHT) }
         : {}),
