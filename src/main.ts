@@ -1,5 +1,6 @@
 import 'katex/dist/katex.min.css';
 import './ui/style.css';
+import { discardPreparedWorker, prepareWorker } from './engine/simClient';
 import { findEntry, findModel, loadedModel } from './models/registry';
 import { parseQuery } from './store/urlState';
 import { h } from './ui/dom';
@@ -14,6 +15,7 @@ const query = new URLSearchParams(window.location.search);
 // The theme first, so that the first paint is already in it.
 const presentation = new Presentation(document.documentElement, query);
 const unavailable = (title: string, error: unknown) => {
+  discardPreparedWorker();
   const reason = error instanceof Error ? error.message : String(error);
   root.replaceChildren(h('p', { role: 'alert', text: strings.pageUnavailable(title, reason) }));
 };
@@ -26,9 +28,11 @@ const unavailable = (title: string, error: unknown) => {
 async function start(): Promise<unknown> {
   const loaded = new Promise((resolve) => window.addEventListener('load', resolve, { once: true }));
   // A model whose code loads apart (ModelInfo.load) has it before its values are read from the link.
+  // Its worker loads the same code meanwhile (prepareWorker), so the two set-ups overlap.
   const named = query.getAll('model');
-  if (named.length === 1)
+  if (named.length === 1 && findModel(named[0]!)?.load)
     try {
+      prepareWorker(named[0]!);
       await loadedModel(named[0]!);
     } catch (error) {
       unavailable(findModel(named[0]!)!.title, error);
@@ -37,6 +41,7 @@ async function start(): Promise<unknown> {
   const { state, errors } = parseQuery(window.location.search, findModel);
   const entry = state?.modelId ? findEntry(state.modelId) : undefined;
   if (!state || !entry) {
+    discardPreparedWorker();
     mountGallery(root, [...errors, ...presentation.errors], presentation);
     return loaded;
   }

@@ -7,7 +7,16 @@ import type { EventRecord, Interaction, ParamValues, RunStatus, SolverSettings }
  * and advance is numbered too (`request`) and answered exactly once, in order: the page knows what
  * the worker is busy with and since when, so it can tell a worker that is stuck or gone.
  */
-export type ToWorker = LoadMessage | InteractMessage | AdvanceMessage;
+export type ToWorker = PrepareMessage | LoadMessage | InteractMessage | AdvanceMessage;
+
+/**
+ * Loads a model's code (ModelInfo.load) ahead of its run, while the page is still being built;
+ * answered by nothing. A load that fails here is tried again, and reported, by the `load` after it.
+ */
+export interface PrepareMessage {
+  readonly kind: 'prepare';
+  readonly modelId: string;
+}
 
 /** Starts a new run (and its companions); answered by `loaded` or `error`. */
 export interface LoadMessage {

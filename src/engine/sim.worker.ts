@@ -2,7 +2,7 @@
 import type { CompanionRun, SimulationRun } from '../core/model';
 import { findModel } from '../models/registry';
 import { createRun } from './createRun';
-import type { AdvanceMessage, FromWorker, LoadMessage, ToWorker } from './protocol';
+import type { AdvanceMessage, FromWorker, LoadMessage, PrepareMessage, ToWorker } from './protocol';
 
 /**
  * The worker owns the running simulation and its companions; the page only asks for frames and
@@ -136,7 +136,7 @@ function advance(message: AdvanceMessage): void {
 }
 
 /** A message that failed: the run is over, and the page is told why. */
-function refuse(message: ToWorker, error: unknown): void {
+function refuse(message: Exclude<ToWorker, PrepareMessage>, error: unknown): void {
   post({
     kind: 'error',
     run: message.run,
@@ -156,14 +156,16 @@ function receive(message: ToWorker): void {
     waiting.push(message);
     return;
   }
-  const model = message.kind === 'load' ? findModel(message.modelId) : undefined;
+  const model = message.kind === 'load' || message.kind === 'prepare' ? findModel(message.modelId) : undefined;
   if (!model?.load) return handle(message);
   waiting = [];
   void model
     .load()
     .then(
       () => handle(message),
-      (error: unknown) => refuse(message, error),
+      (error: unknown) => {
+        if (message.kind !== 'prepare') refuse(message, error);
+      },
     )
     .finally(() => {
       const queued = waiting ?? [];
@@ -177,6 +179,9 @@ scope.onmessage = (event: MessageEvent<ToWorker>) => receive(event.data);
 function handle(message: ToWorker): void {
   try {
     switch (message.kind) {
+      case 'prepare':
+        // The model's code is loaded (`receive`): its run comes with the `load` after this.
+        return;
       case 'load':
         load(message);
         return;
@@ -190,7 +195,7 @@ function handle(message: ToWorker): void {
         unhandled(message);
     }
   } catch (error) {
-    refuse(message, error);
+    if (message.kind !== 'prepare') refuse(message, error);
   }
 }
 

@@ -67,8 +67,57 @@ interface Replay {
 
 let workerCount = 0;
 
+/** A worker's name: its life lock's too (see `watchLife`), unique across the tabs of the lab. */
+const workerName = () =>
+  `simlab-sim-${Date.now().toString(36)}-${++workerCount}-${Math.random().toString(36).slice(2)}`;
+
 function startWorker(name: string): Worker {
   return new Worker(new URL('./sim.worker.ts', import.meta.url), { type: 'module', name });
+}
+
+/**
+ * A worker started before its page was built (`prepareWorker`), with what it posted before a
+ * SimClient took it: a Worker's messages with no listener would be lost.
+ */
+interface PreparedWorker {
+  readonly worker: Worker;
+  readonly name: string;
+  readonly early: Event[];
+}
+let prepared: PreparedWorker | null = null;
+
+/**
+ * Starts the page's simulation worker before the page is built, and has it load the code of the
+ * model the link names (ModelInfo.load) while the page loads the same code on its own thread: the
+ * two set-ups overlap (reaction-kinetics's mathjs takes about a quarter of a second each here).
+ * The first SimClient takes this worker; `discardPreparedWorker` ends it when no page will.
+ */
+export function prepareWorker(modelId: string): void {
+  discardPreparedWorker();
+  const name = workerName();
+  const worker = startWorker(name);
+  const early: Event[] = [];
+  worker.onmessage = (event) => void early.push(event);
+  // Kept for the SimClient, which tells the reader in the page, not in the console.
+  worker.onerror = (event) => {
+    event.preventDefault();
+    early.push(event);
+  };
+  worker.postMessage({ kind: 'prepare', modelId } satisfies ToWorker);
+  prepared = { worker, name, early };
+}
+
+export function discardPreparedWorker(): void {
+  prepared?.worker.terminate();
+  prepared = null;
+}
+
+/** The prepared worker, once, for a SimClient that starts its workers the usual way. */
+function takePrepared(createWorker: (name: string) => Worker): PreparedWorker | null {
+  if (createWorker !== startWorker || !prepared) return null;
+  const taken = prepared;
+  prepared = null;
+  return taken;
 }
 
 const seconds = (ms: number) => `${(ms / 1000).toFixed(ms < 10_000 ? 1 : 0)} s`;
@@ -201,20 +250,26 @@ export class SimClient {
   }
 
   private spawn(): void {
-    const name = `simlab-sim-${Date.now().toString(36)}-${++workerCount}-${Math.random().toString(36).slice(2)}`;
-    const worker = this.createWorker(name);
+    const taken = takePrepared(this.createWorker);
+    const name = taken?.name ?? workerName();
+    const worker = taken?.worker ?? this.createWorker(name);
     this.worker = worker;
     this.started = false;
     this.broken = false;
     this.lastHeard = performance.now();
-    worker.onmessage = (event: MessageEvent<FromWorker>) => {
+    const onMessage = (event: MessageEvent<FromWorker>) => {
       if (worker === this.worker) this.receive(event.data, name);
     };
-    worker.onerror = (event: ErrorEvent) => {
+    const onError = (event: ErrorEvent) => {
       // Handled here: the reader is told in the page, not in the console.
       event.preventDefault();
       if (worker === this.worker) this.workerFailed(event.message || 'an unknown error');
     };
+    worker.onmessage = onMessage;
+    worker.onerror = onError;
+    for (const event of taken?.early ?? [])
+      if (event instanceof MessageEvent) onMessage(event as MessageEvent<FromWorker>);
+      else onError(event as ErrorEvent);
   }
 
   private stopWorker(): void {

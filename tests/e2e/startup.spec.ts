@@ -46,3 +46,16 @@ test('Reset all puts every parameter, the solver and the speed back to the defau
   await expect(page).toHaveURL(/speed=1&/);
   await waitForTime(page, 0.1);
 });
+
+test('a model whose code loads apart has its worker load that code while the page does: the worker is asked for before the view', async ({
+  page,
+}) => {
+  await page.goto('./?model=reaction-kinetics');
+  await waitForTime(page, 1e-3);
+  const started = await page.evaluate(() => {
+    const first = (pattern: RegExp) =>
+      performance.getEntriesByType('resource').find((entry) => pattern.test(entry.name))?.startTime ?? Number.NaN;
+    return { worker: first(/sim\.worker[^/]*\.js$/), view: first(/\/view[^/]*\.js$/) };
+  });
+  expect(started.worker).toBeLessThan(started.view);
+});
