@@ -22,12 +22,17 @@ function watchFrames() {
   ).observe({
     entryTypes: ['longtask'],
   });
-  // The first frame whose time readout is past 0: the canvas shows the run moving (ms since navigation).
+  // The first frame whose time readout is past 0: the canvas shows the run moving (ms since
+  // navigation). A table (finite-difference) has no clock: its first frame is the one with its rows.
   window.benchFirstMotion = null;
+  const runShown = () => {
+    const clock = document.querySelector('[data-testid="sim-time"]');
+    if (clock) return Number(clock.textContent) > 0;
+    return Number(document.querySelector('.plots')?.dataset.samples ?? 0) > 0 && !document.querySelector('.transport');
+  };
   const count = () => {
     window.benchFrames++;
-    if (window.benchFirstMotion === null && Number(document.querySelector('[data-testid="sim-time"]')?.textContent) > 0)
-      window.benchFirstMotion = performance.now();
+    if (window.benchFirstMotion === null && runShown()) window.benchFirstMotion = performance.now();
     requestAnimationFrame(count);
   };
   requestAnimationFrame(count);
@@ -119,7 +124,8 @@ await withBuiltSite(
       await page.close();
     }
     // Every model of the registry (as the gallery lists it): the first moving frame of its default
-    // link, as a reader meets it, then the frame rate at speed 1 once every plot has been drawn.
+    // link, as a reader meets it, then the frame rate at speed 1 once every plot has been drawn, and
+    // at speed max.
     const gallery = await browser.newPage();
     await gallery.goto(BASE);
     const ids = await gallery.$$eval('[data-testid^="model-"]', (links) =>
@@ -138,10 +144,13 @@ await withBuiltSite(
       );
       await page.waitForTimeout(1000);
       const { fps, longTasks, simRate } = await measure(page, 3000);
-      console.log(
-        `  ${id}: first moving frame ${firstMotion.toFixed(0)} ms from the gallery = ${(firstMotion / galleryPaint).toFixed(1)}× the gallery's first paint (${coldMotion.toFixed(0)} ms in a fresh browser profile); at speed 1 with its plots drawn ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle, ${longTasks.length} long tasks, ${simRate.toFixed(2)} simulated s per s`,
-      );
       await page.close();
+      const fastest = await openWarm(browser, `?model=${id}&speed=max`, null);
+      const atMax = await measure(fastest, 3000);
+      await fastest.close();
+      console.log(
+        `  ${id}: first moving frame ${firstMotion.toFixed(0)} ms from the gallery = ${(firstMotion / galleryPaint).toFixed(1)}× the gallery's first paint (${coldMotion.toFixed(0)} ms in a fresh browser profile); at speed 1 with its plots drawn ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle, ${longTasks.length} long tasks, ${simRate.toFixed(2)} simulated s per s; at speed max ${atMax.fps.toFixed(1)} fps = ${(atMax.fps / baseline).toFixed(2)}× idle, ${atMax.longTasks.length} long tasks, ${atMax.simRate.toFixed(2)} simulated s per s`,
+      );
     }
     const cores = await (await browser.newPage()).evaluate(() => navigator.hardwareConcurrency);
     if (cores >= 2 && !process.env.FRAMES_MODELS) {
