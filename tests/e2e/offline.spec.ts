@@ -63,7 +63,7 @@ test('a new version waits: a page says so in one line and reloads into it when a
   page,
   context,
 }) => {
-  test.setTimeout(180_000);
+  test.setTimeout(120_000);
   await page.goto('./?model=pendulum&omega0=3');
   await waitForServiceWorker(page);
   const slide = await context.newPage();
@@ -86,7 +86,8 @@ test('a new version waits: a page says so in one line and reloads into it when a
     await waitForTime(page, before + 0.2);
     await expect(slide.getByTestId('update-notice')).toHaveCount(0);
 
-    const reloaded = page.waitForEvent('load');
+    // Seconds on a busy machine; a reload that has not come in 30 would not come (CI saw one hang).
+    const reloaded = page.waitForEvent('load', { timeout: 30_000 });
     await page.getByTestId('update-reload').click();
     await reloaded;
     expect(new URL(page.url()).searchParams.get('omega0')).toBe('3');
