@@ -13,5 +13,9 @@ export default defineConfig({
     // Two files at a time, whatever the core count: many tests wait on a child process (the command
     // line, python3, octave), so a second file runs while one waits. Vitest's default on two cores is one.
     maxWorkers: 2,
+    // The files of a worker share their modules: each file would otherwise load every model's code
+    // (mathjs among it) again, half of the whole run's time (253 s isolated, 124 s shared, on two
+    // cores). The tests hold no state between files: no mocks, no stubbed globals.
+    isolate: false,
   },
 });
