@@ -27,8 +27,9 @@ function watchFrames() {
   window.benchFirstMotion = null;
   const runShown = () => {
     const clock = document.querySelector('[data-testid="sim-time"]');
-    if (clock) return Number(clock.textContent) > 0;
-    return Number(document.querySelector('.plots')?.dataset.samples ?? 0) > 0 && !document.querySelector('.transport');
+    // A table's page hides its transport: no clock shows.
+    if (clock?.offsetParent) return Number(clock.textContent) > 0;
+    return Boolean(clock) && Number(document.querySelector('.plots')?.dataset.samples ?? 0) > 0;
   };
   const count = () => {
     window.benchFrames++;

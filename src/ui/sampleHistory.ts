@@ -21,11 +21,17 @@ export class SampleHistory {
   push(samples: Float64Array, sampleWidth: number): void {
     if (sampleWidth !== this.width) return;
     const rows = samples.length / sampleWidth;
-    for (let r = 0; r < rows; r++) {
+    // Each row takes the slot after the newest, so a frame's rows fill consecutive slots up to the
+    // ring's end: one copy a stretch, not a view a row (a frame at speed max brings thousands).
+    for (let r = 0; r < rows; ) {
       const slot = (this.start + this.length) % this.capacity;
-      this.data.set(samples.subarray(r * sampleWidth, (r + 1) * sampleWidth), slot * sampleWidth);
-      if (this.length < this.capacity) this.length++;
-      else this.start = (this.start + 1) % this.capacity;
+      const stretch = Math.min(rows - r, this.capacity - slot);
+      this.data.set(samples.subarray(r * sampleWidth, (r + stretch) * sampleWidth), slot * sampleWidth);
+      // The first rows of the stretch lengthen the history; once it is full, each drops the oldest.
+      const added = Math.min(stretch, this.capacity - this.length);
+      this.length += added;
+      this.start = (this.start + stretch - added) % this.capacity;
+      r += stretch;
     }
   }
 

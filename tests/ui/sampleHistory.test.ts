@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
 import { SampleHistory } from '../../src/ui/sampleHistory';
 
 /** A history of t and one value column, filled with rows (t_i, f(t_i)). */
@@ -40,5 +41,34 @@ describe('SampleHistory.extremes: thinning that keeps spikes', () => {
     const line = history.extremes('t', (row) => history.at(row, column), 100, 600);
     expect(line.x).toEqual(times.slice(-100));
     expect(line.y).toEqual(times.slice(-100));
+  });
+});
+
+describe('SampleHistory.push', () => {
+  it('keeps the newest rows in order, whatever the frames and the ring size (against a plain list)', () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 1, max: 40 }),
+        fc.array(fc.integer({ min: 0, max: 90 }), { maxLength: 12 }),
+        (capacity, frames) => {
+          const history = new SampleHistory(['t', 'v'], capacity);
+          const all: number[] = [];
+          for (const rows of frames) {
+            const first = all.length;
+            const frame = Float64Array.from({ length: 2 * rows }, (_, k) =>
+              k % 2 === 0 ? first + k / 2 : -(first + (k - 1) / 2),
+            );
+            for (let row = 0; row < rows; row++) all.push(first + row);
+            history.push(frame, 2);
+          }
+          const kept = all.slice(-capacity);
+          expect(history.length).toBe(kept.length);
+          kept.forEach((t, row) => {
+            expect(history.at(row, 0)).toBe(t);
+            expect(history.at(row, 1)).toBe(-t);
+          });
+        },
+      ),
+    );
   });
 });
