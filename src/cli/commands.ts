@@ -25,6 +25,7 @@ import {
   runSweepJob,
   samplesInWindow,
   sweepQuantities,
+  sweepValues,
 } from '../engine/sweep';
 import { samplesTo, samplingText } from '../engine/sampling';
 import { type SweepPort, SweepPool } from '../engine/sweepPool';
@@ -596,10 +597,7 @@ async function sweep(
     { name: '--vary count', label: 'count', unit: '', kind: 'integer', min: 2, max: MAX_SWEEP_VALUES, default: 20 },
     rawCount,
   ) as number;
-  const values = Array.from({ length: count }, (_, i) => {
-    const value = from + ((to - from) * i) / (count - 1);
-    return spec.kind === 'integer' ? Math.round(value) : value;
-  });
+  const values = sweepValues(spec.kind, from, to, count);
   const distinct = new Set(values).size;
   if (distinct < count)
     throw new UsageError(

@@ -1,4 +1,4 @@
-import type { Model, ParamValues, SolverSettings } from '../core/model';
+import type { Model, ParamSpec, ParamValues, SolverSettings } from '../core/model';
 import { loadedModel } from '../models/registry';
 import { createRun } from './createRun';
 import { type RunBudget, advanceWithin } from './run';
@@ -19,6 +19,20 @@ export function sweepQuantities(model: Model): readonly string[] {
   return model.stateNamesFor || model.compactColumns
     ? model.observableNames
     : [...model.observableNames, ...model.stateNames];
+}
+
+/**
+ * The values of a sweep from `from` to `to` in `count` even steps, whole numbers for an integer
+ * parameter. The steps between the ends are rounded to 15 significant digits: 0.1:0.8:8 runs at
+ * 0.3, the value meant, not at 0.30000000000000004, which the sum would give (and print).
+ */
+export function sweepValues(kind: ParamSpec['kind'], from: number, to: number, count: number): number[] {
+  return Array.from({ length: count }, (_, i) => {
+    if (i === 0) return from;
+    if (i === count - 1) return to;
+    const value = from + ((to - from) * i) / (count - 1);
+    return kind === 'integer' ? Math.round(value) : Number(value.toPrecision(15));
+  });
 }
 
 /** One run of a parameter sweep: the statistics of one observable (or state variable) over the end of the run. */

@@ -6,6 +6,7 @@ import {
   type SweepStat,
   samplesInWindow,
   sweepQuantities,
+  sweepValues,
 } from '../engine/sweep';
 import { SweepPool, browserSweepWorker } from '../engine/sweepPool';
 import { ParamControl } from './controls';
@@ -205,10 +206,7 @@ export function sweepPanel(lab: Lab, hook: SweepHook): SweepPanel {
     const samples = samplesInWindow(tEnd / 2, tEnd, every);
     if (samples < 2) return showError(strings.sweep.tooFewSamples(stat, tEnd, every, samples));
     const params = lab.params;
-    const values = Array.from({ length: count }, (_, i) => {
-      const value = from + ((to - from) * i) / (count - 1);
-      return spec.kind === 'integer' ? Math.round(value) : value;
-    });
+    const values = sweepValues(spec.kind, from, to, count);
     const jobs: SweepJob[] = values.map((value) => ({
       modelId: model.id,
       params: { ...params, [spec.name]: value },

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { defaultParams } from '../../src/core/params';
-import { WindowAccumulator, runSweepJob } from '../../src/engine/sweep';
+import { WindowAccumulator, runSweepJob, sweepValues } from '../../src/engine/sweep';
 import { findModel } from '../../src/models/registry';
 
 /** The statistics of the values, as the accumulator gives them. */
@@ -86,5 +86,20 @@ describe('sweep statistics over a window', () => {
       ),
       { numRuns: 20 },
     );
+  });
+});
+
+describe('sweepValues', () => {
+  it('steps evenly from end to end, each value the decimal meant (0.3, not 0.1 + 2·0.1)', () => {
+    expect(sweepValues('number', 0.1, 0.8, 8)).toEqual([0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]);
+    expect(sweepValues('number', 5, 60, 111)[1]).toBe(5.5);
+    // Ends are kept to the bit, whatever their digits.
+    expect(sweepValues('number', Math.PI, Math.E, 3)).toEqual(
+      [Math.PI, (Math.PI + Math.E) / 2, Math.E].map((v, i) => (i === 1 ? Number(v.toPrecision(15)) : v)),
+    );
+  });
+
+  it('gives whole numbers for an integer parameter', () => {
+    expect(sweepValues('integer', 1, 10, 4)).toEqual([1, 4, 7, 10]);
   });
 });
