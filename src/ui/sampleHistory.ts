@@ -23,7 +23,7 @@ export class SampleHistory {
     const rows = samples.length / sampleWidth;
     // Each row takes the slot after the newest, so a frame's rows fill consecutive slots up to the
     // ring's end: one copy a stretch, not a view a row (a frame at speed max brings thousands).
-    for (let r = 0; r < rows; ) {
+    for (let r = 0; r < rows;) {
       const slot = (this.start + this.length) % this.capacity;
       const stretch = Math.min(rows - r, this.capacity - slot);
       this.data.set(samples.subarray(r * sampleWidth, (r + stretch) * sampleWidth), slot * sampleWidth);
