@@ -423,6 +423,7 @@ export class PlotPanel {
         plotTraces,
         this.sizeOf(spec),
         this.timeUnit,
+        spec.kind === 'drift' ? startedAtZero(spec.columns, data.initial) : 'none',
       ),
     );
   }
@@ -588,7 +589,9 @@ function traces(spec: Exclude<PlotSpec, { kind: 'events' }>, data: PlotData, the
         return {
           type: 'scatter',
           mode: 'lines',
-          name: spec.labels?.[i] ?? `Δ${name}/|${name}₀|`,
+          name:
+            spec.labels?.[i] ??
+            (spec.absolute === undefined && initial === 0 ? strings.plots.driftFromZero(name) : `Δ${name}/|${name}₀|`),
           ...history.extremes(
             't',
             (row) => (history.at(row, column) - initial) / scale,
@@ -599,6 +602,12 @@ function traces(spec: Exclude<PlotSpec, { kind: 'events' }>, data: PlotData, the
         };
       });
   }
+}
+
+/** Which of the invariants started at 0: a drift relative to 0 means nothing, so theirs is drawn absolute. */
+function startedAtZero(columns: readonly string[], initial: ReadonlyMap<string, number>): 'none' | 'some' | 'all' {
+  const zero = columns.filter((name) => initial.get(name) === 0).length;
+  return zero === 0 ? 'none' : zero === columns.length ? 'all' : 'some';
 }
 
 /** Whether a plot's x axis is logarithmic (time, or a custom plot's variable). */
@@ -771,6 +780,8 @@ function layout(
   plotTraces: readonly object[],
   size: FigureSize,
   timeUnit: string,
+  /** For a drift plot: the invariants that started at 0, whose drift is drawn absolute. */
+  fromZero: 'none' | 'some' | 'all' = 'none',
 ): object {
   const scale = theme.textScale;
   const family = theme.font.drawing;
@@ -786,7 +797,7 @@ function layout(
       : spec.xLabel;
   const yTitle =
     spec.kind === 'drift'
-      ? (spec.absolute ?? strings.plots.relativeDrift)
+      ? (spec.absolute ?? strings.plots.driftTitle[fromZero])
       : spec.kind === 'difference'
         ? strings.plots.absoluteDifference
         : spec.yLabel;

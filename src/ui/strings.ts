@@ -263,7 +263,13 @@ export const strings = {
   plots: {
     closedForm: 'Difference from the closed form',
     time: (unit: string) => `t (${unit})`,
-    relativeDrift: 'relative drift',
+    /** A drift plot's axis: relative, unless an invariant started at 0 (then its drift is absolute). */
+    driftTitle: {
+      none: 'relative drift',
+      some: 'relative drift (absolute from 0)',
+      all: 'drift (absolute: it started at 0)',
+    },
+    driftFromZero: (name: string) => `Δ${name} (from 0)`,
     absoluteDifference: 'absolute difference',
     exact: (label: string) => `${label} exact`,
     /** A mode's frequency beside its drawing (the shear building, the two carts). */

@@ -1,3 +1,4 @@
+import { strings } from '../../src/ui/strings';
 import { expect, test, waitForTime } from './fixtures';
 
 test.describe('the preset menu', () => {
@@ -125,10 +126,17 @@ test.describe('readouts', () => {
     // Absolute from 0: the drift is the energy itself, to the digits shown.
     expect(energy).toBeGreaterThan(0);
     expect(Math.abs(shown - energy)).toBeLessThanOrEqual(0.01 * energy);
+    // The drift plot's axis says the same.
+    await expect(page.getByTestId('plot-drift').locator('.ytitle')).toHaveText(strings.plots.driftTitle.all, {
+      timeout: 20_000,
+    });
 
     await page.goto('./?model=pulley-chaos');
     await waitForTime(page, 0.1);
     await expect(page.getByTestId('drift-label-H')).toHaveText('ΔH/|H₀| (relative)');
+    await expect(page.getByTestId('plot-drift').locator('.ytitle')).toHaveText(strings.plots.driftTitle.none, {
+      timeout: 20_000,
+    });
   });
 
   test('give the heat plate’s mean temperature drift in °C, whatever T_mean₀ is', async ({ page }) => {
