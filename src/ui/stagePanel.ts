@@ -140,6 +140,7 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
       const pointerEvent = event as PointerEvent;
       const latest = lab.latest;
       if (drag?.keyboard) endDrag(false);
+      releaseCursor();
       const grab =
         latest && view.grab
           ? view.grab({
@@ -206,6 +207,14 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
     cursor.y = (world.yMin + world.yMax) / 2;
   };
   centreCursor();
+  /** The cursor is pressed on the stage, from Space or Enter until the next (or Escape, or the focus leaving). */
+  let cursorPressed = false;
+  const releaseCursor = () => {
+    if (!cursorPressed) return;
+    cursorPressed = false;
+    sendPointer('up', cursor);
+    description.announce(strings.access.letGo);
+  };
   const keyStep = (fine: boolean) =>
     KEY_STEP * Math.min(world.xMax - world.xMin, world.yMax - world.yMin) * (fine ? FINE_STEP : 1);
   /** "θ(0) = 0.62 rad, ω(0) = 0 rad/s": the values a held body would start from, as the controls name them. */
@@ -262,15 +271,29 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
       key.preventDefault();
       return;
     }
+    const x = formatNumber(cursor.x, 3);
+    const y = formatNumber(cursor.y, 3);
     if (arrow) {
       const step = keyStep(key.shiftKey);
       cursor.x = Math.min(world.xMax, Math.max(world.xMin, cursor.x + arrow[0] * step));
       cursor.y = Math.min(world.yMax, Math.max(world.yMin, cursor.y + arrow[1] * step));
-      description.announce(strings.access.cursorAt(formatNumber(cursor.x, 3), formatNumber(cursor.y, 3)));
-    } else if (press) {
-      sendPointer('down', cursor);
-      sendPointer('up', cursor);
-    } else return;
+      const at = [formatNumber(cursor.x, 3), formatNumber(cursor.y, 3)] as const;
+      if (cursorPressed) sendPointer('move', cursor);
+      // While pressed, the running description waits: it would talk over where the cursor is.
+      description.announce(
+        cursorPressed ? strings.access.draggedTo(...at) : strings.access.cursorAt(...at),
+        cursorPressed,
+      );
+    } else if (cursorPressed && (press || key.key === 'Escape')) releaseCursor();
+    else if (press) {
+      // Pressed and held, as a finger is: the arrow keys then paint a stroke or drag what it took.
+      cursorPressed = sendPointer('down', cursor);
+      description.announce(
+        cursorPressed ? strings.access.pressedAt(x, y) : strings.access.nothingAt(x, y),
+        cursorPressed,
+      );
+    } else if (!cursorPressed) return;
+    // While pressed, every key is the stage's, as while a body is held.
     key.preventDefault();
     drawnFrame = null;
   };
@@ -287,6 +310,7 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
     // Focus gone elsewhere (a click on a control): a body held from the keyboard is put back.
     lab.listen(canvas, 'blur', () => {
       if (drag?.keyboard) endDrag(false);
+      releaseCursor();
       drawnFrame = null;
     });
   } else canvas.setAttribute('role', 'img');
@@ -308,7 +332,8 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
     context.strokeStyle = theme.background;
     context.stroke();
     context.lineWidth = canvasLine(theme, 2.5);
-    context.setLineDash([5, 4]);
+    // Dashed where the keyboard points, solid while its cursor is pressed.
+    if (!cursorPressed) context.setLineDash([5, 4]);
     context.strokeStyle = theme.ink;
     context.stroke();
     context.restore();
@@ -325,7 +350,10 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
     world = view.world(state.params);
     stage.setWorld(world);
     canvas.dataset.keyStep = String(keyStep(false));
-    if (keyboardMode === 'cursor') centreCursor();
+    if (keyboardMode === 'cursor') {
+      releaseCursor();
+      centreCursor();
+    }
     showWarnings(state);
   });
 

@@ -198,11 +198,17 @@ export const strings = {
     stageKeysGrab:
       'Enter or Space picks up a body; then the arrow keys move it (Shift: finer steps), Tab takes the next body, Enter or Space sets it and Escape puts it back.',
     stageKeysCursor:
-      'The arrow keys move the cursor (Shift: finer steps); Space or Enter acts there as a click or a tap would (paints, or places the probe line).',
+      'The arrow keys move the cursor (Shift: finer steps). Space or Enter presses there and holds, as a finger would (paints, takes the probe line or a particle); the arrow keys then paint or drag, and Space, Enter or Escape lets go.',
     holding: (body: string, values: string) =>
       `Holding ${body}${values ? `: ${values}` : ''}. Arrow keys move it, Tab takes the next body, Enter sets it, Escape puts it back.`,
     putBack: 'Put back where it was.',
     cursorAt: (x: string, y: string) => `Cursor at x = ${x}, y = ${y}.`,
+    /** The keyboard's cursor pressed on the stage and held, or pressed where nothing takes it. */
+    pressedAt: (x: string, y: string) =>
+      `Pressed at x = ${x}, y = ${y}. The arrow keys paint or drag; Space, Enter or Escape lets go.`,
+    draggedTo: (x: string, y: string) => `Held at x = ${x}, y = ${y}.`,
+    letGo: 'Let go.',
+    nothingAt: (x: string, y: string) => `Nothing to take at x = ${x}, y = ${y}.`,
     /** A page opened with prefers-reduced-motion: reduce waits for the reader to start it. */
     reducedMotion: 'Paused because your system asks for reduced motion: Play (or Space) starts the run.',
     keysTitle: 'Keys',
@@ -213,9 +219,12 @@ export const strings = {
       ['?', 'open this list'],
       [
         'Tab',
-        'to the stage: then Enter picks up a body (or, on the heat plate, the arrow keys move a cursor and Space paints)',
+        'to the stage: then Enter picks up a body (or, on the heat plate and the fluid, the arrow keys move a cursor and Space presses there until the next Space)',
       ],
-      ['Arrow keys', 'on the stage, move what it holds (Shift: finer steps); Enter sets it, Escape puts it back'],
+      [
+        'Arrow keys',
+        'on the stage, move what it holds (Shift: finer steps); Enter sets it, Escape puts it back or lets go',
+      ],
     ] as readonly (readonly [string, string])[],
   },
 

@@ -148,21 +148,38 @@ for (const { model } of entries)
     expect([...bodies].every((text) => text.startsWith('Holding '))).toBe(true);
   });
 
-test('the heat plate: the arrow keys move a cursor and Space paints there', async ({ page }) => {
+test('the heat plate: the arrow keys move a cursor, Space presses there, the arrows paint a stroke, and Space lets go', async ({
+  page,
+}) => {
   await openPaused(page, 'model=heat-plate');
   await page.getByTestId('paint-mode').selectOption('paint-temperature');
   const centre = page.getByTestId('observable-T_center');
   await expect.poll(async () => Number(await centre.textContent())).toBeLessThan(100);
   const stage = page.getByTestId('stage');
+  const description = page.getByTestId('stage-description');
   await stage.focus();
-  // The cursor starts at the middle of the stage, right of the plate's centre (the colour bar takes room): left to it.
+  // The cursor starts at the middle of the stage, right of the plate's centre (the colour bar takes room).
+  // It goes to x = 0.2, well left of the centre, presses, and paints a stroke right to the centre.
   const step = Number(await stage.getAttribute('data-key-step'));
   const world = JSON.parse((await stage.getAttribute('data-world'))!) as { xMin: number };
   const middle = (world.xMin + 1.28) / 2;
-  for (let i = 0; i < Math.round((middle - 0.5) / step); i++) await page.keyboard.press('ArrowLeft');
-  await expect(page.getByTestId('stage-description')).toHaveText(/^Cursor at x = 0\.5/);
+  // Right of the plate, over the colour bar, there is nothing to paint.
+  for (let i = 0; i < Math.ceil((1.28 - middle) / step); i++) await page.keyboard.press('ArrowRight');
   await page.keyboard.press(' ');
+  await expect(description).toHaveText(/^Nothing to take at x = 1\.28/);
+  const toStart = Math.round((1.28 - 0.2) / step);
+  for (let i = 0; i < toStart; i++) await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press(' ');
+  await expect(description).toHaveText(/^Pressed at x = 0\.[12]/);
+  expect(Number(await centre.textContent())).toBeLessThan(100);
+  for (let i = 0; i < Math.round(0.3 / step); i++) await page.keyboard.press('ArrowRight');
+  await expect(description).toHaveText(/^Held at x = 0\.[45]/);
   await expect.poll(async () => Number(await centre.textContent())).toBeGreaterThan(400);
+  // While pressed, the page's keys are the stage's: r does not reset the painting away.
+  await page.keyboard.press('r');
+  await page.keyboard.press(' ');
+  await expect(description).toHaveText('Let go.');
+  expect(Number(await centre.textContent())).toBeGreaterThan(400);
   await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
 });
 

@@ -47,6 +47,25 @@ test('a particle dragged with the pointer is pulled on its spring by the worker,
   await expect(page.getByTestId('error')).toBeHidden();
 });
 
+test('from the keyboard, Space takes the particle under the cursor, the arrow keys pull it, and Space lets go', async ({
+  page,
+}) => {
+  await page.goto('./?model=lennard-jones&play=0');
+  const stage = page.getByTestId('stage');
+  const description = page.getByTestId('stage-description');
+  await expect(description).toContainText('density 0.5');
+  await stage.focus();
+  // The stage's middle is the lattice's: a particle sits within a finger's reach of it.
+  await page.keyboard.press(' ');
+  await expect(description).toHaveText(/^Pressed at/);
+  for (let i = 0; i < 4; i++) await page.keyboard.press('ArrowRight');
+  await expect(description).toHaveText(/^Held at/);
+  await page.keyboard.press('Escape');
+  await expect(description).toHaveText('Let go.');
+  await page.getByTestId('export-menu').click();
+  await expect(page.getByTestId('export-note')).toContainText('do not reproduce it');
+});
+
 test('20,000 particles draw and run, and g(r) and the speed histogram fill in', async ({ page }) => {
   await page.goto('./?model=lennard-jones&N=20000');
   await waitForTime(page, 0.5);
