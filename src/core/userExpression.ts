@@ -3,6 +3,7 @@ import {
   type FunctionNode,
   type MathNode,
   type SimplifyContext,
+  type SimplifyRule,
   create,
   derivativeDependencies,
   parseDependencies,
@@ -22,13 +23,36 @@ import { acos, asin, atan, atan2, cos, cosh, exp, log, log10, pow, sin, sinh, ta
  * built from the factories parse and derivative need (no evaluate, no compile) and stays private.
  */
 
-// mathjs declares each …Dependencies as an entry of a Record, so tsc takes it for possibly undefined.
-const math = create({
+/** mathjs's factories by name, gathered from its nested …Dependencies records. */
+function factoriesOf(records: readonly object[], into: Record<string, unknown> = {}): Record<string, unknown> {
+  for (const record of records)
+    for (const [key, value] of Object.entries(record)) {
+      if (typeof value === 'function' && (value as { isFactory?: boolean }).isFactory) into[key] = value;
+      else if (typeof value === 'object' && value !== null) factoriesOf([value], into);
+    }
+  return into;
+}
+
+/**
+ * parse, derivative and simplify, without the Unit class. SymbolNode takes a Unit only where there
+ * is one ('?Unit' in its dependencies); formulas here have no units (the whitelist refuses them),
+ * and building Unit, with the pow, inv and det it needs, was most of the first parse's cost: 45 ms
+ * with it and 16 ms without, in Node on this machine, and the page's and worker's first frame wait for it.
+ */
+const factories = factoriesOf([
   parseDependencies,
   derivativeDependencies,
   simplifyDependencies,
   simplifyCoreDependencies,
-} as FactoryFunctionMap);
+] as object[]);
+// Checked at load, as the simplify rules below: a mathjs that renamed it is an upgrade to look at.
+if (!factories.createUnitClass) throw new Error('mathjs no longer names its Unit factory createUnitClass');
+delete factories.createUnitClass;
+const math = create(factories as FactoryFunctionMap);
+// mathjs builds its parser on the first parse. Built as this module loads (a model's `load`,
+// which a worker started ahead of its page runs while the page builds itself), not at the first
+// formula, which in the worker is on the way to the first frame.
+math.parse('0');
 
 /** A formula that does not read: where (1-based column in the text) and what would have read. */
 export class ExpressionError extends Error {
@@ -641,41 +665,51 @@ function ownDerivative(f: FunctionNode, variable: string): MathNode {
   return divide(f.fn.name === 'min' ? subtract(sum, kink) : add(sum, kink), new math.ConstantNode(2));
 }
 
-/**
- * mathjs's context for real numbers (missing from its types). Its default context takes every
- * operation for total and rewrites (x^2)^0.5 to x, whose derivative 1 is wrong for x < 0; this
- * one also writes rate laws' derivatives shorter: k/(A + 1)^2 for k*A/(1+A).
- */
-const REAL_CONTEXT = (math.simplify as typeof math.simplify & { realContext: SimplifyContext }).realContext;
-
 /** mathjs's rule that expands a power of a product, (n1·n2)^n3 → n1^n3·n2^n3, found by its text. */
 const POWER_OF_PRODUCT = '(n1*n2)^n3 -> n1^n3 * n2^n3';
 
+interface RealSimplify {
+  readonly rules: SimplifyRule[];
+  readonly context: SimplifyContext;
+}
+let realSimplify: RealSimplify | null = null;
+
 /**
- * mathjs's simplify rules without the expansion of a power of a product, which is wrong for real
- * numbers ((−1·−1)^½ is 1, (−1)^½·(−1)^½ is not real) and, with n/n1 → n·n1^−1 and n^−1 → 1/n,
- * sends simplify round a loop that never ends: (a/b)^(−x), the derivative of any (c/2)^(x − 3),
- * froze the page. Checked at load: a rule list that no longer holds it is a mathjs upgrade to look at.
+ * How `differentiate` simplifies, made on its first call: mathjs builds simplify and the arithmetic
+ * it needs lazily, and that costs a tenth of a second or more here, which a page's first frame (and
+ * every run that needs no derivative) should not wait for.
+ *
+ * - The context is mathjs's for real numbers (missing from its types). Its default context takes
+ *   every operation for total and rewrites (x^2)^0.5 to x, whose derivative 1 is wrong for x < 0;
+ *   this one also writes rate laws' derivatives shorter: k/(A + 1)^2 for k*A/(1+A).
+ * - The rules are mathjs's without the expansion of a power of a product, which is wrong for real
+ *   numbers ((−1·−1)^½ is 1, (−1)^½·(−1)^½ is not real) and, with n/n1 → n·n1^−1 and n^−1 → 1/n,
+ *   sends simplify round a loop that never ends: (a/b)^(−x), the derivative of any (c/2)^(x − 3),
+ *   froze the page. A rule list that no longer holds it once is a mathjs upgrade to look at.
  */
-const SIMPLIFY_RULES = (() => {
+function simplifyForReals(): RealSimplify {
+  if (realSimplify) return realSimplify;
   const rules = math.simplify.rules.filter(
     (rule) => !(typeof rule === 'object' && 's' in rule && rule.s === POWER_OF_PRODUCT),
   );
   if (rules.length !== math.simplify.rules.length - 1)
     throw new Error(`mathjs's simplify rules no longer hold '${POWER_OF_PRODUCT}' once`);
-  return rules;
-})();
+  const context = (math.simplify as typeof math.simplify & { realContext: SimplifyContext }).realContext;
+  realSimplify = { rules, context };
+  return realSimplify;
+}
 
 /**
  * ∂expr/∂variable, simplified by mathjs's rules as its derivative does by default, though for real
- * numbers (REAL_CONTEXT, SIMPLIFY_RULES), and only by its cheap simplifyCore where the full rules would be slow.
+ * numbers (simplifyForReals), and only by its cheap simplifyCore where the full rules would be slow.
  * In nodes compileExpression compiles.
  */
 export function differentiate(expr: UserExpression | MathNode, variable: string): MathNode {
   const core = math.simplifyCore(derive(math.isNode(expr) ? expr : expr.node, variable));
   if (core.filter(() => true).length > MAX_SIMPLIFIED) return core;
+  const { rules, context } = simplifyForReals();
   try {
-    return math.simplify(core, SIMPLIFY_RULES, {}, { context: REAL_CONTEXT });
+    return math.simplify(core, rules, {}, { context });
   } catch {
     // simplify folds a constant such as (-1)^0.5 into a complex number, then cannot write it as a node
     return core;

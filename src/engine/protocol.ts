@@ -7,15 +7,25 @@ import type { EventRecord, Interaction, ParamValues, RunStatus, SolverSettings }
  * and advance is numbered too (`request`) and answered exactly once, in order: the page knows what
  * the worker is busy with and since when, so it can tell a worker that is stuck or gone.
  */
-export type ToWorker = PrepareMessage | LoadMessage | InteractMessage | AdvanceMessage;
+export type ToWorker = LoadMessage | InteractMessage | AdvanceMessage;
+
+/** Between a worker's unique name and the model it prepares: no model id or unique name holds it. */
+const PREPARE = ' prepare:';
 
 /**
- * Loads a model's code (ModelInfo.load) ahead of its run, while the page is still being built;
- * answered by nothing. A load that fails here is tried again, and reported, by the `load` after it.
+ * A worker's name: `unique` (it names the worker's life lock too) and, for a worker started before
+ * its page is built, the model whose code it loads at once (ModelInfo.load), ahead of its run.
+ * A name, not a message: what is posted to a worker that has not started yet waits for the page's
+ * thread to hand it on, and a page building itself kept it waiting a sixth of a second here.
  */
-export interface PrepareMessage {
-  readonly kind: 'prepare';
-  readonly modelId: string;
+export function workerName(unique: string, prepare: string | null): string {
+  return prepare === null ? unique : `${unique}${PREPARE}${prepare}`;
+}
+
+/** The model a worker's name asks it to load at once, or null. */
+export function modelToPrepare(name: string): string | null {
+  const at = name.indexOf(PREPARE);
+  return at < 0 ? null : name.slice(at + PREPARE.length);
 }
 
 /** Starts a new run (and its companions); answered by `loaded` or `error`. */

@@ -2,7 +2,7 @@
 import type { CompanionRun, SimulationRun } from '../core/model';
 import { findModel } from '../models/registry';
 import { createRun } from './createRun';
-import type { AdvanceMessage, FromWorker, LoadMessage, PrepareMessage, ToWorker } from './protocol';
+import { type AdvanceMessage, type FromWorker, type LoadMessage, type ToWorker, modelToPrepare } from './protocol';
 
 /**
  * The worker owns the running simulation and its companions; the page only asks for frames and
@@ -136,7 +136,7 @@ function advance(message: AdvanceMessage): void {
 }
 
 /** A message that failed: the run is over, and the page is told why. */
-function refuse(message: Exclude<ToWorker, PrepareMessage>, error: unknown): void {
+function refuse(message: ToWorker, error: unknown): void {
   post({
     kind: 'error',
     run: message.run,
@@ -156,17 +156,20 @@ function receive(message: ToWorker): void {
     waiting.push(message);
     return;
   }
-  const model = message.kind === 'load' || message.kind === 'prepare' ? findModel(message.modelId) : undefined;
+  const model = message.kind === 'load' ? findModel(message.modelId) : undefined;
   if (!model?.load) return handle(message);
+  loadThen(
+    model.load.bind(model),
+    () => handle(message),
+    (error) => refuse(message, error),
+  );
+}
+
+/** Loads a model's code (ModelInfo.load), then goes on: the messages that come meanwhile wait. */
+function loadThen(load: () => Promise<void>, loaded: () => void, failed: (error: unknown) => void): void {
   waiting = [];
-  void model
-    .load()
-    .then(
-      () => handle(message),
-      (error: unknown) => {
-        if (message.kind !== 'prepare') refuse(message, error);
-      },
-    )
+  void load()
+    .then(loaded, failed)
     .finally(() => {
       const queued = waiting ?? [];
       waiting = null;
@@ -174,14 +177,21 @@ function receive(message: ToWorker): void {
     });
 }
 
+// A worker started ahead of its page loads the model's code at once (see workerName). A failure
+// here is not reported: the page's `load` tries again and says why.
+const preparing = findModel(modelToPrepare(scope.name) ?? '');
+if (preparing?.load)
+  loadThen(
+    preparing.load.bind(preparing),
+    () => undefined,
+    () => undefined,
+  );
+
 scope.onmessage = (event: MessageEvent<ToWorker>) => receive(event.data);
 
 function handle(message: ToWorker): void {
   try {
     switch (message.kind) {
-      case 'prepare':
-        // The model's code is loaded (`receive`): its run comes with the `load` after this.
-        return;
       case 'load':
         load(message);
         return;
@@ -195,7 +205,7 @@ function handle(message: ToWorker): void {
         unhandled(message);
     }
   } catch (error) {
-    if (message.kind !== 'prepare') refuse(message, error);
+    refuse(message, error);
   }
 }
 

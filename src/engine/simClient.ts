@@ -1,6 +1,14 @@
 import type { Sampling } from './sampling';
 import type { Interaction, ParamValues, SolverSettings } from '../core/model';
-import type { AdvanceMessage, CompanionColumns, Frame, FromWorker, LoadMessage, ToWorker } from './protocol';
+import {
+  type AdvanceMessage,
+  type CompanionColumns,
+  type Frame,
+  type FromWorker,
+  type LoadMessage,
+  type ToWorker,
+  workerName,
+} from './protocol';
 
 export interface SimClientHandlers {
   /** A run started: its columns, then its companions, whose columns follow in each sample row. */
@@ -67,8 +75,8 @@ interface Replay {
 
 let workerCount = 0;
 
-/** A worker's name: its life lock's too (see `watchLife`), unique across the tabs of the lab. */
-const workerName = () =>
+/** A worker's name, unique across the tabs of the lab: its life lock's too (see `watchLife`). */
+const uniqueName = () =>
   `simlab-sim-${Date.now().toString(36)}-${++workerCount}-${Math.random().toString(36).slice(2)}`;
 
 function startWorker(name: string): Worker {
@@ -94,7 +102,7 @@ let prepared: PreparedWorker | null = null;
  */
 export function prepareWorker(modelId: string): void {
   discardPreparedWorker();
-  const name = workerName();
+  const name = workerName(uniqueName(), modelId);
   const worker = startWorker(name);
   const early: Event[] = [];
   worker.onmessage = (event) => void early.push(event);
@@ -103,7 +111,6 @@ export function prepareWorker(modelId: string): void {
     event.preventDefault();
     early.push(event);
   };
-  worker.postMessage({ kind: 'prepare', modelId } satisfies ToWorker);
   prepared = { worker, name, early };
 }
 
@@ -251,7 +258,7 @@ export class SimClient {
 
   private spawn(): void {
     const taken = takePrepared(this.createWorker);
-    const name = taken?.name ?? workerName();
+    const name = taken?.name ?? workerName(uniqueName(), null);
     const worker = taken?.worker ?? this.createWorker(name);
     this.worker = worker;
     this.started = false;

@@ -47,15 +47,26 @@ test('Reset all puts every parameter, the solver and the speed back to the defau
   await waitForTime(page, 0.1);
 });
 
-test('a model whose code loads apart has its worker load that code while the page does: the worker is asked for before the view', async ({
+test('a model whose code loads apart has its worker load that code while the page builds itself: before the stage exists', async ({
   page,
 }) => {
+  // When the stage is added to the page, on the clock both threads share (timeOrigin + now).
+  await page.addInitScript(() => {
+    new MutationObserver((_, observer) => {
+      if (!document.querySelector('[data-testid="stage"]')) return;
+      (window as Window & { stageAt?: number }).stageAt = performance.timeOrigin + performance.now();
+      observer.disconnect();
+    }).observe(document, { childList: true, subtree: true });
+  });
+  const workerStarted = page.waitForEvent('worker');
   await page.goto('./?model=reaction-kinetics');
   await waitForTime(page, 1e-3);
-  const started = await page.evaluate(() => {
-    const first = (pattern: RegExp) =>
-      performance.getEntriesByType('resource').find((entry) => pattern.test(entry.name))?.startTime ?? Number.NaN;
-    return { worker: first(/sim\.worker[^/]*\.js$/), view: first(/\/view[^/]*\.js$/) };
+  const worker = await workerStarted;
+  // The worker's own fetch of the model's code, which a worker that waited for the page's `load` would start only after the stage.
+  const modelCodeAt = await worker.evaluate(() => {
+    const entry = performance.getEntriesByType('resource').find((candidate) => /\/kinetics[^/]*\.js$/.test(candidate.name));
+    return entry ? performance.timeOrigin + entry.startTime : Number.NaN;
   });
-  expect(started.worker).toBeLessThan(started.view);
+  const stageAt = await page.evaluate(() => (window as Window & { stageAt?: number }).stageAt ?? Number.NaN);
+  expect(modelCodeAt).toBeLessThan(stageAt);
 });
