@@ -64,7 +64,9 @@ test('a model whose code loads apart has its worker load that code while the pag
   const worker = await workerStarted;
   // The worker's own fetch of the model's code, which a worker that waited for the page's `load` would start only after the stage.
   const modelCodeAt = await worker.evaluate(() => {
-    const entry = performance.getEntriesByType('resource').find((candidate) => /\/kinetics[^/]*\.js$/.test(candidate.name));
+    const entry = performance
+      .getEntriesByType('resource')
+      .find((candidate) => /\/kinetics[^/]*\.js$/.test(candidate.name));
     return entry ? performance.timeOrigin + entry.startTime : Number.NaN;
   });
   const stageAt = await page.evaluate(() => (window as Window & { stageAt?: number }).stageAt ?? Number.NaN);
