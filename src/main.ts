@@ -1,6 +1,7 @@
+import './engine/startWorkerEarly';
 import 'katex/dist/katex.min.css';
 import './ui/style.css';
-import { discardPreparedWorker, prepareWorker } from './engine/simClient';
+import { discardPreparedWorker } from './engine/simClient';
 import { findEntry, findModel, loadedModel } from './models/registry';
 import { parseQuery } from './store/urlState';
 import { h } from './ui/dom';
@@ -28,12 +29,11 @@ const unavailable = (title: string, error: unknown) => {
 async function start(): Promise<unknown> {
   const loaded = new Promise((resolve) => window.addEventListener('load', resolve, { once: true }));
   // A model whose code loads apart (ModelInfo.load) has it before its values are read from the link.
-  // Its worker loads the same code meanwhile (prepareWorker), so the two set-ups overlap, and the
-  // view's code is fetched alongside (the page asks for it again once built, and finds it loaded).
+  // Its worker, started ahead (startWorkerEarly), loads the same code meanwhile, and the view's code
+  // is fetched alongside (the page asks for it again once built, and finds it loaded).
   const named = query.getAll('model');
   if (named.length === 1 && findModel(named[0]!)?.load)
     try {
-      prepareWorker(named[0]!);
       // A view that fails to load is reported when the page asks for it.
       findEntry(named[0]!)
         ?.loadView()

@@ -95,10 +95,10 @@ interface PreparedWorker {
 let prepared: PreparedWorker | null = null;
 
 /**
- * Starts the page's simulation worker before the page is built, and has it load the code of the
- * model the link names (ModelInfo.load) while the page loads the same code on its own thread: the
- * two set-ups overlap (reaction-kinetics's mathjs takes about a quarter of a second each here).
- * The first SimClient takes this worker; `discardPreparedWorker` ends it when no page will.
+ * Starts the page's simulation worker before the page is built. The worker starts up while the
+ * page does, and loads the code of a model that loads apart (ModelInfo.load) while the page loads
+ * the same code on its own thread (reaction-kinetics's mathjs takes about a fifth of a second on
+ * each here). The first SimClient takes this worker; `discardPreparedWorker` ends it when no page will.
  */
 export function prepareWorker(modelId: string): void {
   discardPreparedWorker();
