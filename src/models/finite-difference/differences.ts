@@ -67,9 +67,14 @@ export interface Differentiated {
   readonly text: string;
   /** f at x. */
   readonly f: (x: number) => number;
-  /** f^(k) at x, f′ first, up to f⁽⁵⁾ or the last derivative small enough to take (MAX_DERIVATIVE_NODES). */
-  readonly derivative: readonly ((x: number) => number)[];
-  /** The derivatives as a student reads them: f′ first. */
+  /**
+   * f^(order) at x, for order 1 (f′) to 5, or null past the last derivative small enough to take
+   * (MAX_DERIVATIVE_NODES). Each is differentiated when first asked for: the table and its check
+   * read f′ and f″, and only the analysis's truncation terms read f‴ to f⁽⁵⁾, which cost a page's
+   * and a worker's first frame three more passes of mathjs's simplify.
+   */
+  readonly derivative: (order: number) => ((x: number) => number) | null;
+  /** f′ and f″ as a student reads them. */
   readonly formulas: readonly string[];
 }
 
@@ -93,17 +98,24 @@ export function differentiated(text: string): Differentiated {
   const known = cache.get(text);
   if (known) return known;
   const expression = parseUserExpression(text, ['x']);
+  // nodes[k − 1] is f^(k), taken in order as far as asked, and not past one too large to take further.
   const nodes: MathNode[] = [];
-  let node: MathNode = expression.node;
-  for (let k = 1; k <= HIGHEST_ORDER; k++) {
-    node = differentiate(node, 'x');
-    nodes.push(node);
-    if (node.filter(() => true).length > MAX_DERIVATIVE_NODES) break;
-  }
+  const compiled: ((x: number) => number)[] = [];
+  const derivative = (order: number) => {
+    while (nodes.length < Math.min(order, HIGHEST_ORDER)) {
+      const last = nodes.at(-1) ?? expression.node;
+      if (nodes.length > 0 && last.filter(() => true).length > MAX_DERIVATIVE_NODES) break;
+      const next = differentiate(last, 'x');
+      nodes.push(next);
+      compiled.push(atX(compileExpression(next, ['x'])));
+    }
+    return compiled[order - 1] ?? null;
+  };
+  derivative(2);
   const result: Differentiated = {
     text,
     f: atX(compileExpression(expression, ['x'])),
-    derivative: nodes.map((derivative) => atX(compileExpression(derivative, ['x']))),
+    derivative,
     formulas: nodes.slice(0, 2).map(formatExpression),
   };
   if (cache.size >= CACHE_SIZE) cache.delete(cache.keys().next().value!);
@@ -180,7 +192,7 @@ export function problemOf(text: string, x0: number, perDecade: number): string |
     [0, 'f′'],
     [1, 'f″'],
   ] as const) {
-    const value = derivative[k]?.(x0) ?? Number.NaN;
+    const value = derivative(k + 1)?.(x0) ?? Number.NaN;
     if (!Number.isFinite(value))
       return `${name}(x0) of f=${text} is ${value} at x0=${at(x0)}: the exact derivatives must be finite there`;
   }
@@ -210,8 +222,8 @@ export function errorTable(text: string, x0: number, perDecade: number): readonl
   const key = keyOf(text, x0, perDecade);
   if (lastTable?.key === key) return lastTable.rows;
   const { f, derivative } = differentiated(text);
-  const exact = derivative[0]!(x0);
-  const exact2 = derivative[1]!(x0);
+  const exact = derivative(1)!(x0);
+  const exact2 = derivative(2)!(x0);
   const rows = Array.from(steps(perDecade), (h) => {
     const q = quotients(f, x0, h);
     return Float64Array.of(h, ...SCHEMES.map((scheme) => Math.abs(q[scheme] - exactOf(scheme, exact, exact2))));
@@ -263,8 +275,8 @@ export function differenceAnalysis(text: string, x0: number, perDecade: number):
 
 function analysed(text: string, x0: number, perDecade: number): DifferenceAnalysis {
   const { f, derivative, formulas } = differentiated(text);
-  const exact = derivative[0]!(x0);
-  const exact2 = derivative[1]!(x0);
+  const exact = derivative(1)!(x0);
+  const exact2 = derivative(2)!(x0);
   const rows = errorTable(text, x0, perDecade);
   const arguments_ = Math.abs(x0) * Math.abs(exact);
   const scale = Math.abs(f(x0)) + arguments_;
@@ -302,7 +314,7 @@ function analysed(text: string, x0: number, perDecade: number): DifferenceAnalys
 
   const h_opt = per((scheme) => {
     const model = ERROR_MODEL[scheme];
-    const high = derivative[model.derivative - 1]?.(x0);
+    const high = derivative(model.derivative)?.(x0);
     if (high === undefined || !Number.isFinite(high) || high === 0 || scale === 0) return null;
     // d/dh [c·|f^(k)|·h^p + r·u·F/h^q] = 0, with p = order and q = power: h^(p+q) = q·r·u·F / (p·c·|f^(k)|).
     const p = ORDERS[scheme];

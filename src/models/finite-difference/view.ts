@@ -39,7 +39,7 @@ export const createView: ViewFactory<DifferenceParams, DifferenceAnalysis> = ({ 
       const context = stage.begin(theme.background);
       const { f, derivative } = loaded().differentiated(params.f);
       const x0 = params.x0;
-      const slope = derivative[0]!(x0);
+      const slope = derivative(1)!(x0);
       const here = f(x0);
       // f over [x0 − 1, x0 + 1], every point the table reads, scaled into the world.
       const xs = Array.from({ length: CURVE_POINTS + 1 }, (_, i) => x0 - 1 + (2 * i) / CURVE_POINTS);
