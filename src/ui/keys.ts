@@ -11,16 +11,25 @@ const TYPING = 'input, select, textarea, [contenteditable]:not([contenteditable=
 const PRESSABLE = 'button, a[href], summary, [role="button"], [role="application"], [tabindex]:not([tabindex="-1"])';
 
 /**
- * Space plays and pauses, → steps, r resets, ? opens the list of keys: except while typing in a
- * field, and except for a key the focused control uses itself (Space on a button presses it; Enter
- * is never the page's), or that a part has already handled (the stage, while it holds a body).
+ * Space plays and pauses, → steps, r resets (a run's keys: a table has none), ? opens the list of
+ * keys: except while typing in a field, and except for a key the focused control uses itself
+ * (Space on a button presses it; Enter is never the page's), or that a part has already handled
+ * (the stage, while it holds a body).
  */
 export function bindKeys(lab: Lab): void {
+  // A table is computed at once: it has no run to play, step or reset.
+  const timed = lab.model.kind !== 'table';
   lab.listen(document, 'keydown', (event) => {
     const key = event as KeyboardEvent;
     const target = key.target instanceof Element ? key.target : null;
     if (key.defaultPrevented || key.ctrlKey || key.metaKey || key.altKey || target?.closest(TYPING)) return;
-    if (key.key === ' ') {
+    if (key.key === '?') {
+      const help = document.querySelector<HTMLDetailsElement>(`[data-testid="${KEYS_HELP}"]`);
+      if (!help) return;
+      help.open = true;
+      help.querySelector('summary')!.focus();
+    } else if (!timed) return;
+    else if (key.key === ' ') {
       if (target?.closest(PRESSABLE)) return;
       key.preventDefault();
       lab.togglePlaying();
@@ -28,21 +37,19 @@ export function bindKeys(lab: Lab): void {
       key.preventDefault();
       lab.step();
     } else if (key.key === 'r' || key.key === 'R') lab.reset();
-    else if (key.key === '?') {
-      const help = document.querySelector<HTMLDetailsElement>(`[data-testid="${KEYS_HELP}"]`);
-      if (!help) return;
-      help.open = true;
-      help.querySelector('summary')!.focus();
-    }
   });
 }
 
 const KEYS_HELP = 'keys-help';
 
-/** The list of keys, folded under the stage: "Keys", opened by a click or by ?. */
-export function keysHelp(): HTMLDetailsElement {
+/**
+ * The list of keys, folded under the stage: "Keys", opened by a click or by ?. It names the keys
+ * this page has: a run's (not a table's), and the stage's where the keyboard works it.
+ */
+export function keysHelp(page: { readonly timed: boolean; readonly stageKeys: boolean }): HTMLDetailsElement {
+  const { run, page: always, stage } = strings.access.keys;
   const list = h('dl', {});
-  for (const [key, action] of strings.access.keys)
+  for (const [key, action] of [...(page.timed ? run : []), ...always, ...(page.stageKeys ? stage : [])])
     list.append(h('dt', {}, h('kbd', { text: key })), h('dd', { text: action }));
   return h(
     'details',

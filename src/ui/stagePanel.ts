@@ -394,6 +394,11 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
   });
   return {
     stage: frame,
-    notices: [tools, warning, motionNote, keysHelp()].filter((element): element is HTMLElement => element !== null),
+    notices: [
+      tools,
+      warning,
+      motionNote,
+      keysHelp({ timed: model.kind !== 'table', stageKeys: keyboardMode !== null }),
+    ].filter((element): element is HTMLElement => element !== null),
   };
 }

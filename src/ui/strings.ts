@@ -212,20 +212,25 @@ export const strings = {
     /** A page opened with prefers-reduced-motion: reduce waits for the reader to start it. */
     reducedMotion: 'Paused because your system asks for reduced motion: Play (or Space) starts the run.',
     keysTitle: 'Keys',
-    keys: [
-      ['Space', 'play or pause (on a focused button: press the button)'],
-      ['→', 'advance one frame'],
-      ['r', 'start again from t = 0'],
-      ['?', 'open this list'],
-      [
-        'Tab',
-        'to the stage: then Enter picks up a body (or, on the heat plate and the fluid, the arrow keys move a cursor and Space presses there until the next Space)',
+    /** The keys of a run in time (a table has none), of every page, and of a stage worked from the keyboard. */
+    keys: {
+      run: [
+        ['Space', 'play or pause (on a focused button: press the button)'],
+        ['→', 'advance one frame'],
+        ['r', 'start again from t = 0'],
       ],
-      [
-        'Arrow keys',
-        'on the stage, move what it holds (Shift: finer steps); Enter sets it, Escape puts it back or lets go',
+      page: [['?', 'open this list']],
+      stage: [
+        [
+          'Tab',
+          'to the stage: then Enter picks up a body (or, on the heat plate and the fluid, the arrow keys move a cursor and Space presses there until the next Space)',
+        ],
+        [
+          'Arrow keys',
+          'on the stage, move what it holds (Shift: finer steps); Enter sets it, Escape puts it back or lets go',
+        ],
       ],
-    ] as readonly (readonly [string, string])[],
+    } as Readonly<Record<'run' | 'page' | 'stage', readonly (readonly [string, string])[]>>,
   },
 
   /** The page's frame: its regions, the crumb over a model's title, the window's title. */

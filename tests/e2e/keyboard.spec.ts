@@ -123,13 +123,21 @@ test('a body held from the keyboard while playing pauses the run; Escape puts it
 
 /** Every model whose bodies a pointer drags: the keyboard takes each one and moves it, and the link follows. */
 for (const { model } of entries)
-  test(`${model.id}: every pointer action on the stage has a keyboard alternative`, async ({ page }) => {
+  test(`${model.id}: every pointer action on the stage has a keyboard alternative, and the list of keys names the page's own`, async ({
+    page,
+  }) => {
     await openPaused(page, `model=${model.id}`, model);
     const stage = page.getByTestId('stage');
     const mode = await stage.getAttribute('data-keyboard');
     const pointerCursor = await stage.evaluate((canvas) => canvas.style.touchAction);
     // A stage that takes the pointer (its touch-action is none) is worked from the keyboard too.
     expect(mode !== null).toBe(pointerCursor === 'none');
+    // The list of keys names the keys this page has: a run's (a table has none), and the stage's.
+    await expect(page.getByTestId('keys-help').locator('kbd')).toHaveText([
+      ...(model.kind === 'table' ? [] : ['Space', '→', 'r']),
+      '?',
+      ...(mode === null ? [] : ['Tab', 'Arrow keys']),
+    ]);
     if (mode !== 'grab') return;
     await stage.focus();
     await page.keyboard.press('Enter');
