@@ -73,14 +73,19 @@ async function openWarm(browser, query, ready) {
 }
 
 /**
- * Milliseconds from navigation to the first frame that shows the model's default link moving: as a
- * reader meets it, from the gallery (a tab whose cache holds the lab's shared code), or `cold`, in a
- * fresh browser profile (a new renderer process, nothing cached).
+ * Milliseconds from navigation to the first frame that shows the model's default link moving, as a
+ * reader meets it:
+ * - `settled`: from the gallery, once it has settled (its offline copy installed; the lab's code is
+ *   then in the browser's caches, as for any reader who has looked at the gallery for a moment);
+ * - `at-once`: from the gallery the moment it has loaded, while it downloads its offline copy (4 MB
+ *   on a first visit, which the model page shares the machine with);
+ * - `cold`: in a fresh browser profile (a new renderer process, nothing cached).
  */
-async function firstMovingFrame(browser, id, cold) {
+async function firstMovingFrame(browser, id, mode) {
   const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
   const page = await context.newPage();
-  if (!cold) await page.goto(BASE);
+  if (mode !== 'cold') await page.goto(BASE);
+  if (mode === 'settled') await page.evaluate(() => navigator.serviceWorker.ready.then(() => undefined));
   await page.addInitScript(watchFrames);
   await page.goto(`${BASE}?model=${id}`);
   await page.waitForFunction(() => window.benchFirstMotion !== null, null, { timeout: 30_000 });
@@ -135,8 +140,9 @@ await withBuiltSite(
     await gallery.close();
     const wanted = process.env.FRAMES_MODELS?.split(',');
     for (const id of ids.filter((model) => !wanted || wanted.includes(model))) {
-      const firstMotion = await firstMovingFrame(browser, id, false);
-      const coldMotion = await firstMovingFrame(browser, id, true);
+      const settled = await firstMovingFrame(browser, id, 'settled');
+      const atOnce = await firstMovingFrame(browser, id, 'at-once');
+      const cold = await firstMovingFrame(browser, id, 'cold');
       const page = await openWarm(browser, `?model=${id}&speed=1`, null);
       await page.waitForFunction(
         () => [...document.querySelectorAll('.plot-area')].every((plot) => plot.querySelector('.main-svg')),
@@ -150,7 +156,7 @@ await withBuiltSite(
       const atMax = await measure(fastest, 3000);
       await fastest.close();
       console.log(
-        `  ${id}: first moving frame ${firstMotion.toFixed(0)} ms from the gallery = ${(firstMotion / galleryPaint).toFixed(1)}× the gallery's first paint (${coldMotion.toFixed(0)} ms in a fresh browser profile); at speed 1 with its plots drawn ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle, ${longTasks.length} long tasks, ${simRate.toFixed(2)} simulated s per s; at speed max ${atMax.fps.toFixed(1)} fps = ${(atMax.fps / baseline).toFixed(2)}× idle, ${atMax.longTasks.length} long tasks, ${atMax.simRate.toFixed(2)} simulated s per s`,
+        `  ${id}: first moving frame ${settled.toFixed(0)} ms from the settled gallery = ${(settled / galleryPaint).toFixed(1)}× the gallery's first paint (${atOnce.toFixed(0)} ms from the gallery at once, ${cold.toFixed(0)} ms in a fresh browser profile); at speed 1 with its plots drawn ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle, ${longTasks.length} long tasks, ${simRate.toFixed(2)} simulated s per s; at speed max ${atMax.fps.toFixed(1)} fps = ${(atMax.fps / baseline).toFixed(2)}× idle, ${atMax.longTasks.length} long tasks, ${atMax.simRate.toFixed(2)} simulated s per s`,
       );
     }
     const cores = await (await browser.newPage()).evaluate(() => navigator.hardwareConcurrency);
