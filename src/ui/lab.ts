@@ -71,6 +71,11 @@ export class Lab {
   private advised = false;
   /** The simulated time the page asks the worker to reach. */
   private clock = 0;
+  /**
+   * A pointer action on a paused run asked for a frame to show it while one was still on its way:
+   * the next tick asks again, or the later actions of a quick stroke would show only at Play.
+   */
+  private frameOwed = false;
   private readonly client: SimClient;
   private readonly listeners: Listeners = {
     restart: new Set(),
@@ -349,7 +354,7 @@ export class Lab {
   /** Sends a pointer action to the run; paused, it asks for a frame at once so the change shows. */
   interact(action: Interaction): void {
     this.client.interact(action);
-    if (!this.playing && this.latest) this.client.requestFrame(this.latest.t, FRAME_BUDGET_MS);
+    if (!this.playing && this.latest) this.frameOwed = !this.client.requestFrame(this.latest.t, FRAME_BUDGET_MS);
   }
 
   /** Hook for the export panel: the pointer actions that changed the current run, and when (see SimClient). */
@@ -421,7 +426,8 @@ export class Lab {
     if (running) {
       this.clock += speed * elapsed;
       this.client.requestFrame(this.clock, FRAME_BUDGET_MS);
-    }
+    } else if (this.frameOwed && this.latest)
+      this.frameOwed = !this.client.requestFrame(this.latest.t, FRAME_BUDGET_MS);
     if (now - this.paceWindowStart > PACE_WINDOW_MS) {
       const pace =
         running && Number.isFinite(speed) ? this.pacedSim / (speed * ((now - this.paceWindowStart) / 1000)) : 1;

@@ -180,7 +180,15 @@ test('the heat plate: the arrow keys move a cursor, Space presses there, the arr
   await page.keyboard.press(' ');
   await expect(description).toHaveText(/^Pressed at x = 0\.[12]/);
   expect(Number(await centre.textContent())).toBeLessThan(100);
-  for (let i = 0; i < Math.round(0.3 / step); i++) await page.keyboard.press('ArrowRight');
+  // The stroke's keys in one go, as a key held down repeats them: the frame asked for by the first
+  // is still on its way when the last come, and the centre is reached only by the last few.
+  await stage.evaluate(
+    (canvas, presses) => {
+      for (let i = 0; i < presses; i++)
+        canvas.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true, cancelable: true }));
+    },
+    Math.round(0.3 / step),
+  );
   await expect(description).toHaveText(/^Held at x = 0\.[45]/);
   await expect.poll(async () => Number(await centre.textContent())).toBeGreaterThan(400);
   // While pressed, the page's keys are the stage's: r does not reset the painting away.
