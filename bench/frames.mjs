@@ -75,17 +75,26 @@ async function openWarm(browser, query, ready) {
 /**
  * Milliseconds from navigation to the first frame that shows the model's default link moving, as a
  * reader meets it:
- * - `settled`: from the gallery, once it has settled (its offline copy installed; the lab's code is
- *   then in the browser's caches, as for any reader who has looked at the gallery for a moment);
- * - `at-once`: from the gallery the moment it has loaded, while it downloads its offline copy (4 MB
- *   on a first visit, which the model page shares the machine with);
+ * - `settled`: from the gallery, once its offline copy is installed (any reader who has had the
+ *   lab open a few seconds before): the model page's code then comes from that copy, which the
+ *   browser compiled as it stored it;
+ * - `at-once`: from the gallery the moment it has loaded, before its offline copy is installed:
+ *   the model page's own code comes from the network and is compiled afresh;
  * - `cold`: in a fresh browser profile (a new renderer process, nothing cached).
  */
 async function firstMovingFrame(browser, id, mode) {
   const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
   const page = await context.newPage();
   if (mode !== 'cold') await page.goto(BASE);
-  if (mode === 'settled') await page.evaluate(() => navigator.serviceWorker.ready.then(() => undefined));
+  if (mode === 'settled') {
+    const installed = await page.evaluate(() =>
+      Promise.race([
+        navigator.serviceWorker.ready.then(() => true),
+        new Promise((resolve) => setTimeout(() => resolve(false), 30_000)),
+      ]),
+    );
+    if (!installed) throw new Error("the gallery's offline copy (its service worker) did not install within 30 s");
+  }
   await page.addInitScript(watchFrames);
   await page.goto(`${BASE}?model=${id}`);
   await page.waitForFunction(() => window.benchFirstMotion !== null, null, { timeout: 30_000 });

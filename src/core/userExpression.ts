@@ -20,17 +20,28 @@ import { acos, asin, atan, atan2, cos, cosh, exp, log, log10, pow, sin, sinh, ta
  * itself. So user text only ever goes to `parse`; the tree is then held to a whitelist (numbers,
  * the symbols the caller names, pi, e, + − * / ^ and a few elementary functions) and compiled by
  * the walker below into closures over libm, the same bits in every engine. The mathjs instance is
- * built from the factories parse and derivative need (no evaluate, no compile) and stays private.
+ * built from the factories parse, derivative and simplify need (no evaluate, no compile, and no
+ * Unit: see below) and stays private.
  */
 
-/** mathjs's factories by name, gathered from its nested …Dependencies records. */
-function factoriesOf(records: readonly object[], into: Record<string, unknown> = {}): Record<string, unknown> {
-  for (const record of records)
-    for (const [key, value] of Object.entries(record)) {
-      if (typeof value === 'function' && (value as { isFactory?: boolean }).isFactory) into[key] = value;
-      else if (typeof value === 'object' && value !== null) factoriesOf([value], into);
+/**
+ * mathjs's factories by name, gathered from its …Dependencies records. They nest and share
+ * (every record holds the records of what it needs): each is read once, or the walk visits about
+ * 170,000 entries for 66 factories.
+ */
+function factoriesOf(records: readonly object[]): Record<string, unknown> {
+  const factories: Record<string, unknown> = {};
+  const seen = new Set<object>();
+  const visit = (record: object) => {
+    if (seen.has(record)) return;
+    seen.add(record);
+    for (const [key, value] of Object.entries(record) as [string, unknown][]) {
+      if (typeof value === 'function' && (value as { isFactory?: boolean }).isFactory) factories[key] = value;
+      else if (typeof value === 'object' && value !== null) visit(value);
     }
-  return into;
+  };
+  records.forEach(visit);
+  return factories;
 }
 
 /**
@@ -45,7 +56,7 @@ const factories = factoriesOf([
   simplifyDependencies,
   simplifyCoreDependencies,
 ] as object[]);
-// Checked at load, as the simplify rules below: a mathjs that renamed it is an upgrade to look at.
+// A mathjs that renamed it is an upgrade to look at: checked at load.
 if (!factories.createUnitClass) throw new Error('mathjs no longer names its Unit factory createUnitClass');
 delete factories.createUnitClass;
 const math = create(factories as FactoryFunctionMap);

@@ -9,7 +9,7 @@ import type { EventRecord, Interaction, ParamValues, RunStatus, SolverSettings }
  */
 export type ToWorker = LoadMessage | InteractMessage | AdvanceMessage;
 
-/** Between a worker's unique name and the model it prepares: no model id or unique name holds it. */
+/** Between a worker's unique name and the model it prepares: no unique name holds it, and the id is all after it. */
 const PREPARE = ' prepare:';
 
 /**

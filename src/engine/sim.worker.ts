@@ -168,7 +168,9 @@ function receive(message: ToWorker): void {
 /** Loads a model's code (ModelInfo.load), then goes on: the messages that come meanwhile wait. */
 function loadThen(load: () => Promise<void>, loaded: () => void, failed: (error: unknown) => void): void {
   waiting = [];
-  void load()
+  // From a resolved promise, so that a load that throws at once still ends in `finally`.
+  void Promise.resolve()
+    .then(load)
     .then(loaded, failed)
     .finally(() => {
       const queued = waiting ?? [];

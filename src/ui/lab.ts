@@ -252,6 +252,7 @@ export class Lab {
     this.initial = new Map();
     this.events = [];
     this.latest = null;
+    this.frameOwed = false;
     this.failure = null;
     this.advised = false;
     this.clock = 0;

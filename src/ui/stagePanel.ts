@@ -168,6 +168,8 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
         }
         return;
       }
+      // The keyboard's cursor holds the view's press: a mouse passing over must not paint or pull.
+      if (cursorPressed) return;
       if (sendPointer('move', worldPoint(pointerEvent))) return;
       if (view.grab && lab.latest) {
         const over = view.grab({
@@ -190,14 +192,14 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
         }
         return;
       }
-      sendPointer('up', worldPoint(pointerEvent));
+      if (!cursorPressed) sendPointer('up', worldPoint(pointerEvent));
     });
     // The browser took the pointer (a system gesture, a lost capture): the drag is dropped, not applied.
     lab.listen(canvas, 'pointercancel', () => endDrag(false));
   }
 
   // The keyboard does what the pointer does: it holds a body at its handle and moves it by steps,
-  // or moves a cursor and clicks there. The canvas then takes the focus, and the keys while it has it.
+  // or moves a cursor, presses there and drags. The canvas then takes the focus, and the keys while it has it.
   const handles = view.handles?.bind(view) ?? null;
   const keyboardMode = view.grab && handles ? 'grab' : pointer ? 'cursor' : null;
   /** The cursor of a view that takes clicks (the heat plate's brush), in world coordinates. */
@@ -214,6 +216,7 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
     cursorPressed = false;
     sendPointer('up', cursor);
     description.announce(strings.access.letGo);
+    drawnFrame = null;
   };
   const keyStep = (fine: boolean) =>
     KEY_STEP * Math.min(world.xMax - world.xMin, world.yMax - world.yMin) * (fine ? FINE_STEP : 1);
@@ -271,17 +274,15 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
       key.preventDefault();
       return;
     }
-    const x = formatNumber(cursor.x, 3);
-    const y = formatNumber(cursor.y, 3);
+    const at = () => [formatNumber(cursor.x, 3), formatNumber(cursor.y, 3)] as const;
     if (arrow) {
       const step = keyStep(key.shiftKey);
       cursor.x = Math.min(world.xMax, Math.max(world.xMin, cursor.x + arrow[0] * step));
       cursor.y = Math.min(world.yMax, Math.max(world.yMin, cursor.y + arrow[1] * step));
-      const at = [formatNumber(cursor.x, 3), formatNumber(cursor.y, 3)] as const;
       if (cursorPressed) sendPointer('move', cursor);
       // While pressed, the running description waits: it would talk over where the cursor is.
       description.announce(
-        cursorPressed ? strings.access.draggedTo(...at) : strings.access.cursorAt(...at),
+        cursorPressed ? strings.access.draggedTo(...at()) : strings.access.cursorAt(...at()),
         cursorPressed,
       );
     } else if (cursorPressed && (press || key.key === 'Escape')) releaseCursor();
@@ -289,7 +290,7 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
       // Pressed and held, as a finger is: the arrow keys then paint a stroke or drag what it took.
       cursorPressed = sendPointer('down', cursor);
       description.announce(
-        cursorPressed ? strings.access.pressedAt(x, y) : strings.access.nothingAt(x, y),
+        cursorPressed ? strings.access.pressedAt(...at()) : strings.access.nothingAt(...at()),
         cursorPressed,
       );
     } else if (!cursorPressed) return;

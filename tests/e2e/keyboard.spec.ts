@@ -180,6 +180,20 @@ test('the heat plate: the arrow keys move a cursor, Space presses there, the arr
   await page.keyboard.press(' ');
   await expect(description).toHaveText(/^Pressed at x = 0\.[12]/);
   expect(Number(await centre.textContent())).toBeLessThan(100);
+  // A mouse passing over the plate meanwhile paints nothing: the press is the keyboard's. Swept
+  // over half the plate's width, it would raise the mean by tens of degrees; one key step adds about 2.
+  const mean = page.getByTestId('observable-T_mean');
+  await expect.poll(async () => Number(await mean.textContent())).toBeGreaterThan(0);
+  const meanPressed = Number(await mean.textContent());
+  for (let i = 0; i <= 10; i++) {
+    const point = await stagePoint(page, [0.4 + i * 0.05, 0.85]);
+    await page.mouse.move(point.x, point.y);
+  }
+  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('ArrowDown');
+  await expect(description).toHaveText(/^Held at x = 0\.[12]/);
+  await expect.poll(async () => Number(await mean.textContent())).not.toBe(meanPressed);
+  expect(Number(await mean.textContent())).toBeLessThan(meanPressed + 10);
   // The stroke's keys in one go, as a key held down repeats them: the frame asked for by the first
   // is still on its way when the last come, and the centre is reached only by the last few.
   await stage.evaluate(
@@ -195,6 +209,9 @@ test('the heat plate: the arrow keys move a cursor, Space presses there, the arr
   await page.keyboard.press('r');
   await page.keyboard.press(' ');
   await expect(description).toHaveText('Let go.');
+  // A step's frame comes after any a reset would have made: the painted heat is still there.
+  await page.getByTestId('step').click();
+  await expect.poll(() => simTime(page)).toBeGreaterThan(0);
   expect(Number(await centre.textContent())).toBeGreaterThan(400);
   await expect(page.getByTestId('play')).toHaveAttribute('aria-pressed', 'false');
 });

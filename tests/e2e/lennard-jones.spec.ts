@@ -63,6 +63,8 @@ test('from the keyboard, Space takes the particle under the cursor, the arrow ke
   await page.keyboard.press('Escape');
   await expect(description).toHaveText('Let go.');
   await page.getByTestId('export-menu').click();
+  // What reached the run: the grab, a pull for each of the four steps, and the release.
+  await expect(page.getByTestId('export-note')).toContainText('Changed by hand 6 times');
   await expect(page.getByTestId('export-note')).toContainText('do not reproduce it');
 });
 

@@ -106,8 +106,10 @@ export function differentiated(text: string): Differentiated {
       const last = nodes.at(-1) ?? expression.node;
       if (nodes.length > 0 && last.filter(() => true).length > MAX_DERIVATIVE_NODES) break;
       const next = differentiate(last, 'x');
+      // Compiled before either list grows: a derivative that does not compile leaves them in step.
+      const atXOfNext = atX(compileExpression(next, ['x']));
       nodes.push(next);
-      compiled.push(atX(compileExpression(next, ['x'])));
+      compiled.push(atXOfNext);
     }
     return compiled[order - 1] ?? null;
   };
