@@ -18,11 +18,11 @@ const PREPARE = ' prepare:';
  * A name, not a message: what is posted to a worker that has not started yet waits for the page's
  * thread to hand it on, and a page building itself kept it waiting a sixth of a second here.
  */
-export function workerName(unique: string, prepare: string | null): string {
-  return prepare === null ? unique : `${unique}${PREPARE}${prepare}`;
+export function workerName(unique: string, prepare: string): string {
+  return `${unique}${PREPARE}${prepare}`;
 }
 
-/** The model a worker's name asks it to load at once, or null. */
+/** The model a worker's name asks it to load at once, or null (a plain unique name). */
 export function modelToPrepare(name: string): string | null {
   const at = name.indexOf(PREPARE);
   return at < 0 ? null : name.slice(at + PREPARE.length);

@@ -258,7 +258,7 @@ export class SimClient {
 
   private spawn(): void {
     const taken = takePrepared(this.createWorker);
-    const name = taken?.name ?? workerName(uniqueName(), null);
+    const name = taken?.name ?? uniqueName();
     const worker = taken?.worker ?? this.createWorker(name);
     this.worker = worker;
     this.started = false;

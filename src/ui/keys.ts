@@ -46,10 +46,13 @@ const KEYS_HELP = 'keys-help';
  * The list of keys, folded under the stage: "Keys", opened by a click or by ?. It names the keys
  * this page has: a run's (not a table's), and the stage's where the keyboard works it.
  */
-export function keysHelp(page: { readonly timed: boolean; readonly stageKeys: boolean }): HTMLDetailsElement {
-  const { run, page: always, stage } = strings.access.keys;
+export function keysHelp(page: {
+  readonly timed: boolean;
+  readonly stage: 'grab' | 'cursor' | null;
+}): HTMLDetailsElement {
+  const { keys } = strings.access;
   const list = h('dl', {});
-  for (const [key, action] of [...(page.timed ? run : []), ...always, ...(page.stageKeys ? stage : [])])
+  for (const [key, action] of [...(page.timed ? keys.run : []), ...keys.page, ...(page.stage ? keys[page.stage] : [])])
     list.append(h('dt', {}, h('kbd', { text: key })), h('dd', { text: action }));
   return h(
     'details',

@@ -395,11 +395,8 @@ export function stagePanel(lab: Lab, view: ModelView): StagePanel {
   });
   return {
     stage: frame,
-    notices: [
-      tools,
-      warning,
-      motionNote,
-      keysHelp({ timed: model.kind !== 'table', stageKeys: keyboardMode !== null }),
-    ].filter((element): element is HTMLElement => element !== null),
+    notices: [tools, warning, motionNote, keysHelp({ timed: model.kind !== 'table', stage: keyboardMode })].filter(
+      (element): element is HTMLElement => element !== null,
+    ),
   };
 }

@@ -220,17 +220,23 @@ export const strings = {
         ['r', 'start again from t = 0'],
       ],
       page: [['?', 'open this list']],
-      stage: [
-        [
-          'Tab',
-          'to the stage: then Enter picks up a body (or, on the heat plate and the fluid, the arrow keys move a cursor and Space presses there until the next Space)',
-        ],
+      /** A stage whose bodies the keyboard picks up and sets. */
+      grab: [
+        ['Tab', 'to the stage: then Enter picks up a body'],
         [
           'Arrow keys',
-          'on the stage, move what it holds (Shift: finer steps); Enter sets it, Escape puts it back or lets go',
+          'on the stage, move the body held (Shift: finer steps); Tab takes the next, Enter sets it, Escape puts it back',
         ],
       ],
-    } as Readonly<Record<'run' | 'page' | 'stage', readonly (readonly [string, string])[]>>,
+      /** A stage the keyboard presses on with a cursor (painting, pulling). */
+      cursor: [
+        ['Tab', 'to the stage: then the arrow keys move a cursor, and Space or Enter presses there until the next'],
+        [
+          'Arrow keys',
+          'on the stage, move the cursor (Shift: finer steps); while pressed they paint or drag, and Escape lets go',
+        ],
+      ],
+    } as Readonly<Record<'run' | 'page' | 'grab' | 'cursor', readonly (readonly [string, string])[]>>,
   },
 
   /** The page's frame: its regions, the crumb over a model's title, the window's title. */

@@ -47,7 +47,7 @@ test('a particle dragged with the pointer is pulled on its spring by the worker,
   await expect(page.getByTestId('error')).toBeHidden();
 });
 
-test('from the keyboard, Space takes the particle under the cursor, the arrow keys pull it, and Space lets go', async ({
+test('from the keyboard, Space takes the particle under the cursor, the arrow keys pull it, and Escape lets go', async ({
   page,
 }) => {
   await page.goto('./?model=lennard-jones&play=0');
