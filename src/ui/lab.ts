@@ -401,7 +401,8 @@ export class Lab {
     // A stiff problem on an explicit method is slow for a reason the reader can fix: said once a run.
     if (frame.cutShort && frame.advice && !this.advised) {
       this.advised = true;
-      this.report([strings.run.advice(frame.advice)]);
+      // Beside what is shown, not over it: a value just refused must stay named.
+      this.addMessages([strings.run.advice(frame.advice)]);
     }
     const stopped = frame.status !== 'running';
     if (stopped) this.setPlaying(false);
