@@ -60,6 +60,37 @@ function contentSecurityPolicy(): Plugin {
   };
 }
 
+/** The entry that starts the lab page's simulation worker (see startWorkerFirst). */
+const EARLY_ENTRY = 'start-worker';
+
+/**
+ * Gives the built lab page a second, async module script ahead of its main one: a chunk of a few
+ * hundred bytes (src/engine/startWorkerEarly.ts) that starts the simulation worker as soon as it
+ * arrives. Imported from main.ts alone, the worker would start only once the main chunk (about
+ * 300 kB) had been fetched and compiled, and the worker's own start-up (its chunk, a model's code,
+ * mathjs) is what a model page's first frame waits for. main.ts still imports the module, for the
+ * dev server, and the bundler shares it between the two chunks, so it runs once.
+ */
+function startWorkerFirst(): Plugin {
+  return {
+    name: 'simlab-start-worker-first',
+    apply: 'build',
+    transformIndexHtml: {
+      order: 'post',
+      handler: (_html, { path, bundle }) => {
+        if (path !== '/index.html' || !bundle) return [];
+        const chunk = Object.values(bundle).find(
+          (output) => output.type === 'chunk' && output.isEntry && output.name === EARLY_ENTRY,
+        );
+        if (!chunk) throw new Error(`the build has no chunk for the entry ${EARLY_ENTRY}`);
+        // async: run on arrival, not after the document and the main script, in order.
+        const attrs = { type: 'module', async: true, crossorigin: true, src: `./${chunk.fileName}` };
+        return [{ tag: 'script', attrs, injectTo: 'head' }];
+      },
+    },
+  };
+}
+
 const MANIFEST_FILE = 'manifest.webmanifest';
 
 /**
@@ -119,13 +150,15 @@ function offline(): Plugin[] {
 // Relative base: the built site works from any sub-path of a static host and inside an iframe.
 export default defineConfig({
   base: './',
-  plugins: [contentSecurityPolicy(), offline()],
+  plugins: [contentSecurityPolicy(), startWorkerFirst(), offline()],
   worker: { format: 'es' },
   build: {
     target: 'es2022',
     chunkSizeWarningLimit: 5000,
     // The example slide deck (docs/embedding.md) is a second page of the site: docs/deck/index.html.
-    rolldownOptions: { input: { main: 'index.html', deck: 'docs/deck/index.html' } },
+    rolldownOptions: {
+      input: { main: 'index.html', deck: 'docs/deck/index.html', [EARLY_ENTRY]: 'src/engine/startWorkerEarly.ts' },
+    },
   },
   // The preview serves the policy as a header too, the form that also covers the workers' scripts.
   preview: {

@@ -1,7 +1,7 @@
 import './engine/startWorkerEarly';
 import 'katex/dist/katex.min.css';
 import './ui/style.css';
-import { discardPreparedWorker } from './engine/simClient';
+import { discardPreparedWorker } from './engine/preparedWorker';
 import { findEntry, findModel, loadedModel } from './models/registry';
 import { parseQuery } from './store/urlState';
 import { h } from './ui/dom';

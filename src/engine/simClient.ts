@@ -7,8 +7,8 @@ import {
   type FromWorker,
   type LoadMessage,
   type ToWorker,
-  workerName,
 } from './protocol';
+import { startWorker, takePrepared, uniqueName } from './preparedWorker';
 
 export interface SimClientHandlers {
   /** A run started: its columns, then its companions, whose columns follow in each sample row. */
@@ -71,60 +71,6 @@ interface Replay {
   readonly reason: string;
   /** The frame the page had asked for when the worker was lost, asked for again once restored. */
   readonly resume: Pending | null;
-}
-
-let workerCount = 0;
-
-/** A worker's name, unique across the tabs of the lab: its life lock's too (see `watchLife`). */
-const uniqueName = () =>
-  `simlab-sim-${Date.now().toString(36)}-${++workerCount}-${Math.random().toString(36).slice(2)}`;
-
-function startWorker(name: string): Worker {
-  return new Worker(new URL('./sim.worker.ts', import.meta.url), { type: 'module', name });
-}
-
-/**
- * A worker started before its page was built (`prepareWorker`), with what it posted before a
- * SimClient took it: a Worker's messages with no listener would be lost.
- */
-interface PreparedWorker {
-  readonly worker: Worker;
-  readonly name: string;
-  readonly early: Event[];
-}
-let prepared: PreparedWorker | null = null;
-
-/**
- * Starts the page's simulation worker before the page is built. The worker starts up while the
- * page does, and loads the code of a model that loads apart (ModelInfo.load) while the page loads
- * the same code on its own thread (reaction-kinetics's mathjs takes about a fifth of a second on
- * each here). The first SimClient takes this worker; `discardPreparedWorker` ends it when no page will.
- */
-export function prepareWorker(modelId: string): void {
-  discardPreparedWorker();
-  const name = workerName(uniqueName(), modelId);
-  const worker = startWorker(name);
-  const early: Event[] = [];
-  worker.onmessage = (event) => void early.push(event);
-  // Kept for the SimClient, which tells the reader in the page, not in the console.
-  worker.onerror = (event) => {
-    event.preventDefault();
-    early.push(event);
-  };
-  prepared = { worker, name, early };
-}
-
-export function discardPreparedWorker(): void {
-  prepared?.worker.terminate();
-  prepared = null;
-}
-
-/** The prepared worker, once, for a SimClient that starts its workers the usual way. */
-function takePrepared(createWorker: (name: string) => Worker): PreparedWorker | null {
-  if (createWorker !== startWorker || !prepared) return null;
-  const taken = prepared;
-  prepared = null;
-  return taken;
 }
 
 const seconds = (ms: number) => `${(ms / 1000).toFixed(ms < 10_000 ? 1 : 0)} s`;

@@ -72,3 +72,49 @@ test('a model whose code loads apart has its worker load that code while the pag
   const stageAt = await page.evaluate(() => (window as Window & { stageAt?: number }).stageAt ?? Number.NaN);
   expect(modelCodeAt).toBeLessThan(stageAt);
 });
+
+test('a model link starts its simulation worker from a small first script, before the main one has arrived', async ({
+  page,
+}) => {
+  let release: () => void = () => undefined;
+  const held = new Promise<void>((resolve) => (release = resolve));
+  // The main chunk is held back: a worker started from it (main.ts) could not be on its way meanwhile.
+  await page.route(/\/assets\/main-[^/]*\.js$/, async (route) => {
+    await held;
+    await route.continue();
+  });
+  const workerStarted = page.waitForEvent('worker', { timeout: 15_000 });
+  const navigation = page.goto('./?model=pulley-chaos');
+  const worker = await workerStarted;
+  expect(worker.url()).toMatch(/sim\.worker-[^/]*\.js$/);
+  release();
+  await navigation;
+  // The page takes that worker for its run: one simulation worker, and the run moves.
+  await waitForTime(page, 0.1);
+  expect(page.workers().filter((running) => /sim\.worker/.test(running.url()))).toHaveLength(1);
+});
+
+test("a page's first frame past t = 0 gets a longer budget, once: a fresh worker's code is still being compiled", async ({
+  page,
+}) => {
+  await page.addInitScript(() => {
+    const budgets: number[] = [];
+    (window as Window & { advanceBudgets?: number[] }).advanceBudgets = budgets;
+    const post = Object.getOwnPropertyDescriptor(Worker.prototype, 'postMessage')!.value as (
+      this: Worker,
+      ...args: unknown[]
+    ) => void;
+    Worker.prototype.postMessage = function (this: Worker, ...args: unknown[]) {
+      const advance = args[0] as { kind?: string; target?: number; budgetMs?: number };
+      if (advance.kind === 'advance' && (advance.target ?? 0) > 0) budgets.push(advance.budgetMs ?? Number.NaN);
+      post.apply(this, args);
+    };
+  });
+  await page.goto('./?model=reaction-kinetics');
+  await waitForTime(page, 0.3);
+  const budgets = await page.evaluate(() => (window as Window & { advanceBudgets?: number[] }).advanceBudgets ?? []);
+  expect(budgets.length).toBeGreaterThan(3);
+  // The first asks for more than the rest, which all ask for the same.
+  expect(budgets[0]).toBeGreaterThan(budgets[1]!);
+  expect(new Set(budgets.slice(1)).size).toBe(1);
+});
