@@ -14,7 +14,8 @@ const PREPARE = ' prepare:';
 
 /**
  * A worker's name: `unique` (it names the worker's life lock too) and, for a worker started before
- * its page is built, the model whose code it loads at once (ModelInfo.load), ahead of its run.
+ * its page is built, the model whose code it loads at once (its folder, and ModelInfo.load), ahead
+ * of its run.
  * A name, not a message: what is posted to a worker that has not started yet waits for the page's
  * thread to hand it on, and a page building itself kept it waiting a sixth of a second here.
  */

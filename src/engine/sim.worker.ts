@@ -1,8 +1,8 @@
 /// <reference lib="webworker" />
 import type { CompanionRun, SimulationRun } from '../core/model';
-import { findModel } from '../models/registry';
 import { createRun } from './createRun';
 import { type AdvanceMessage, type FromWorker, type LoadMessage, type ToWorker, modelToPrepare } from './protocol';
+import { loadWorkerModel, workerModel } from './workerModels';
 
 /**
  * The worker owns the running simulation and its companions; the page only asks for frames and
@@ -64,7 +64,7 @@ function load(message: LoadMessage): void {
   simulation = null;
   companions = [];
   run = message.run;
-  const model = findModel(message.modelId);
+  const model = workerModel(message.modelId);
   if (!model) throw new Error(`unknown model ${message.modelId}`);
   const built = createRun(model, message.params, {
     solver: message.solver,
@@ -156,17 +156,17 @@ function receive(message: ToWorker): void {
     waiting.push(message);
     return;
   }
-  const model = message.kind === 'load' ? findModel(message.modelId) : undefined;
-  if (!model?.load) return handle(message);
+  if (message.kind !== 'load' || workerModel(message.modelId)) return handle(message);
+  const { modelId } = message;
   loadThen(
-    model.load.bind(model),
+    () => loadWorkerModel(modelId),
     () => handle(message),
     (error) => refuse(message, error),
   );
 }
 
-/** Loads a model's code (ModelInfo.load), then goes on: the messages that come meanwhile wait. */
-function loadThen(load: () => Promise<void>, loaded: () => void, failed: (error: unknown) => void): void {
+/** Loads a model's code (loadWorkerModel), then goes on: the messages that come meanwhile wait. */
+function loadThen(load: () => Promise<unknown>, loaded: () => void, failed: (error: unknown) => void): void {
   waiting = [];
   // From a resolved promise, so that a load that throws at once still ends in `finally`.
   void Promise.resolve()
@@ -181,10 +181,10 @@ function loadThen(load: () => Promise<void>, loaded: () => void, failed: (error:
 
 // A worker started ahead of its page loads the model's code at once (see workerName). A failure
 // here is not reported: the page's `load` tries again and says why.
-const preparing = findModel(modelToPrepare(scope.name) ?? '');
-if (preparing?.load)
+const preparing = modelToPrepare(scope.name);
+if (preparing)
   loadThen(
-    preparing.load.bind(preparing),
+    () => loadWorkerModel(preparing),
     () => undefined,
     () => undefined,
   );

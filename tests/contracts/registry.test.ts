@@ -4,6 +4,7 @@ import { runCommand } from '../../src/cli/commands';
 import type { MethodName, Model, ParamValues } from '../../src/core/model';
 import { applyPreset, defaultParams, parseParam } from '../../src/core/params';
 import { createRun } from '../../src/engine/createRun';
+import { loadWorkerModel } from '../../src/engine/workerModels';
 import { entries } from '../../src/models/registry';
 import { methodTable } from '../../src/solvers/methods';
 import { pulleyChaos } from '../../src/models/pulley-chaos/model';
@@ -90,8 +91,19 @@ describe('parameter names stay out of the link’s own keys', () => {
   });
 });
 
+describe('the simulation worker finds a model by its folder', () => {
+  it('refuses an id that no folder has', async () => {
+    await expect(loadWorkerModel('no-such-model')).rejects.toThrow('unknown model no-such-model');
+    await expect(loadWorkerModel('../registry')).rejects.toThrow('unknown model');
+  });
+});
+
 describe.each(entries.map((entry) => [entry.model.id, entry] as const))('%s', (_id, entry) => {
   const { model } = entry;
+
+  it('is what the simulation worker loads for its id: its folder is named by it', async () => {
+    expect(await loadWorkerModel(model.id)).toBe(model);
+  });
 
   it('names no parameter like a key of the link', () => {
     for (const spec of model.params) {
