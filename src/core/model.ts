@@ -257,8 +257,9 @@ export interface ModelInfo<P = ParamValues, A extends object = Analysis> {
   readonly defaults: RunDefaults;
   /**
    * Loads the code the model needs before anything reads its values (the mathjs parser of typed
-   * formulas, too large for the first script of every page). Every runner awaits it through
-   * `loadedModel`: the page, the workers, the command line, the tests' setup.
+   * formulas, too large for the first script of every page). Every runner awaits it: through
+   * `loadedModel` the page, the sweep and export workers, the command line and the tests' setup;
+   * the simulation worker through `loadWorkerModel`, which fetches the model's folder first.
    */
   load?(): Promise<void>;
   /** Figures computed from the parameters alone (critical values, grid spacing), for the page and the command line. */

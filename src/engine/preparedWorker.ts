@@ -29,9 +29,9 @@ let prepared: PreparedWorker | null = null;
 
 /**
  * Starts the page's simulation worker before the page is built. The worker starts up while the
- * page does, and loads the code of a model that loads apart (ModelInfo.load) while the page loads
- * the same code on its own thread (reaction-kinetics's mathjs takes about a fifth of a second on
- * each here). The first SimClient takes this worker; `discardPreparedWorker` ends it when no page will.
+ * page does, and loads the model's code (its folder, and what ModelInfo.load brings in) while the
+ * page loads the same code on its own thread (reaction-kinetics's mathjs takes about a fifth of a
+ * second on each here). The first SimClient takes this worker; `discardPreparedWorker` ends it when no page will.
  */
 export function prepareWorker(modelId: string): void {
   discardPreparedWorker();

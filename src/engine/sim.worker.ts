@@ -56,14 +56,19 @@ function collect(t: number, state: Float64Array, observables: Float64Array): voi
   }
 }
 
+/** Ends the current run for the page's next one, whether or not that one loads. */
+function dropRun(next: number): void {
+  simulation = null;
+  companions = [];
+  run = next;
+}
+
 /**
  * Builds the whole run (simulation, companions, sample layout) before it replaces anything, so a
  * load that throws leaves no half-made run. The old run is dropped either way: the page has moved on.
  */
 function load(message: LoadMessage): void {
-  simulation = null;
-  companions = [];
-  run = message.run;
+  dropRun(message.run);
   const model = workerModel(message.modelId);
   if (!model) throw new Error(`unknown model ${message.modelId}`);
   const built = createRun(model, message.params, {
@@ -146,7 +151,7 @@ function refuse(message: ToWorker, error: unknown): void {
 }
 
 /**
- * Messages that came while a model's code was loading (ModelInfo.load): handled in order once it
+ * Messages that came while a model's code was loading (loadWorkerModel): handled in order once it
  * has, so an advance never overtakes the load it follows. Null while nothing loads.
  */
 let waiting: ToWorker[] | null = null;
@@ -157,6 +162,8 @@ function receive(message: ToWorker): void {
     return;
   }
   if (message.kind !== 'load' || workerModel(message.modelId)) return handle(message);
+  // The page has moved on: the old run is over even if this model's code fails to load.
+  dropRun(message.run);
   const { modelId } = message;
   loadThen(
     () => loadWorkerModel(modelId),

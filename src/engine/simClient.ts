@@ -38,6 +38,13 @@ const REPLAY_BUDGET_MS = 100;
 const WAIT_NOTICE_MS = 1000;
 /** Replacements in a row without a frame in between, before the client gives the run up. */
 const MAX_RESTORES = 2;
+/**
+ * Wall time of a fresh worker's first advance past t = 0, if it was asked for less. The worker's
+ * code is compiled as it first runs, so a fresh worker's first frames of the page's 10 ms reached
+ * microseconds of simulated time each: reaction-kinetics's first three came cut short, and the
+ * canvas stood still a tenth of a second longer. One longer frame reaches the first frame's time.
+ */
+export const COLD_WORKER_BUDGET_MS = 60;
 
 type RunRecipe = Omit<LoadMessage, 'request'>;
 
@@ -92,6 +99,8 @@ export class SimClient {
   private lifeWatch: AbortController | null = null;
   /** The current worker has started (a worker that fails before that cannot start at all). */
   private started = false;
+  /** The current worker has run no advance past t = 0 yet (COLD_WORKER_BUDGET_MS). */
+  private coldWorker = true;
   private readonly createWorker: (name: string) => Worker;
   private readonly locks: LockManager | null;
   private run = 0;
@@ -207,6 +216,7 @@ export class SimClient {
     const name = taken?.name ?? uniqueName();
     const worker = taken?.worker ?? this.createWorker(name);
     this.worker = worker;
+    this.coldWorker = true;
     this.started = false;
     this.broken = false;
     this.lastHeard = performance.now();
@@ -278,7 +288,10 @@ export class SimClient {
     this.send({ ...this.recipe, request });
   }
 
-  private sendAdvance(target: number, budgetMs: number, replay: boolean): void {
+  private sendAdvance(target: number, asked: number, replay: boolean): void {
+    // A fresh worker's first advance past t = 0 (of a run, a replay or a step) runs its code cold.
+    const budgetMs = this.coldWorker && target > 0 ? Math.max(asked, COLD_WORKER_BUDGET_MS) : asked;
+    if (target > 0) this.coldWorker = false;
     const request = ++this.request;
     const recycled = replay ? [] : this.spent.splice(0, this.spent.length);
     this.pending.push({ request, kind: 'advance', run: this.run, sentAt: performance.now(), budgetMs, target, replay });

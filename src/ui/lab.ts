@@ -12,13 +12,6 @@ import type { Theme } from './theme';
 
 /** Wall time the worker may spend on one frame; the rest of the 16.7 ms frame is the page's. */
 export const FRAME_BUDGET_MS = 10;
-/**
- * Wall time of the page's first frame past t = 0. The worker's code is compiled as it first runs,
- * so a fresh worker's first frames of FRAME_BUDGET_MS reached microseconds of simulated time each:
- * reaction-kinetics's first three came cut short, and the canvas stood still a tenth of a second
- * longer. One longer frame, once a page, reaches the first frame's time.
- */
-const FIRST_FRAME_BUDGET_MS = 60;
 const HISTORY_ROWS = 20000;
 /**
  * Wall time of one frame while the lab runs to a start time (t= in the link): longer than a frame
@@ -83,8 +76,6 @@ export class Lab {
    * the next tick asks again, or the later actions of a quick stroke would show only at Play.
    */
   private frameOwed = false;
-  /** The page's first frame past t = 0 is still to be asked for (FIRST_FRAME_BUDGET_MS). */
-  private firstAdvance = true;
   private readonly client: SimClient;
   private readonly listeners: Listeners = {
     restart: new Set(),
@@ -436,8 +427,7 @@ export class Lab {
     const running = playing && this.latest !== null && this.latest.status === 'running';
     if (running) {
       this.clock += speed * elapsed;
-      const budget = this.firstAdvance ? FIRST_FRAME_BUDGET_MS : FRAME_BUDGET_MS;
-      if (this.client.requestFrame(this.clock, budget)) this.firstAdvance = false;
+      this.client.requestFrame(this.clock, FRAME_BUDGET_MS);
     } else if (this.frameOwed && this.latest)
       this.frameOwed = !this.client.requestFrame(this.latest.t, FRAME_BUDGET_MS);
     if (now - this.paceWindowStart > PACE_WINDOW_MS) {

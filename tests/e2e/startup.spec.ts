@@ -79,7 +79,9 @@ test('a model link starts its simulation worker from a small first script, befor
   let release: () => void = () => undefined;
   const held = new Promise<void>((resolve) => (release = resolve));
   // The main chunk is held back: a worker started from it (main.ts) could not be on its way meanwhile.
+  let mainHeld = false;
   await page.route(/\/assets\/main-[^/]*\.js$/, async (route) => {
+    mainHeld = true;
     await held;
     await route.continue();
   });
@@ -87,6 +89,8 @@ test('a model link starts its simulation worker from a small first script, befor
   const navigation = page.goto('./?model=pulley-chaos');
   const worker = await workerStarted;
   expect(worker.url()).toMatch(/sim\.worker-[^/]*\.js$/);
+  // Held indeed: a main chunk named otherwise would pass by the route, and prove nothing.
+  expect(mainHeld).toBe(true);
   release();
   await navigation;
   // The page takes that worker for its run: one simulation worker, and the run moves.
@@ -94,7 +98,7 @@ test('a model link starts its simulation worker from a small first script, befor
   expect(page.workers().filter((running) => /sim\.worker/.test(running.url()))).toHaveLength(1);
 });
 
-test("a page's first frame past t = 0 gets a longer budget, once: a fresh worker's code is still being compiled", async ({
+test("a fresh worker's first frame past t = 0 gets a longer budget, once: its code is still being compiled", async ({
   page,
 }) => {
   await page.addInitScript(() => {
@@ -111,9 +115,10 @@ test("a page's first frame past t = 0 gets a longer budget, once: a fresh worker
     };
   });
   await page.goto('./?model=reaction-kinetics');
-  await waitForTime(page, 0.3);
-  const budgets = await page.evaluate(() => (window as Window & { advanceBudgets?: number[] }).advanceBudgets ?? []);
-  expect(budgets.length).toBeGreaterThan(3);
+  const advanceBudgets = () =>
+    page.evaluate(() => (window as Window & { advanceBudgets?: number[] }).advanceBudgets ?? []);
+  await expect.poll(async () => (await advanceBudgets()).length, { timeout: 30_000 }).toBeGreaterThan(3);
+  const budgets = await advanceBudgets();
   // The first asks for more than the rest, which all ask for the same.
   expect(budgets[0]).toBeGreaterThan(budgets[1]!);
   expect(new Set(budgets.slice(1)).size).toBe(1);

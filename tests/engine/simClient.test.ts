@@ -2,7 +2,7 @@ import { afterEach, describe, expect, test, vi } from 'vitest';
 import type { Interaction } from '../../src/core/model';
 import { defaultParams } from '../../src/core/params';
 import type { Frame } from '../../src/engine/protocol';
-import { SimClient } from '../../src/engine/simClient';
+import { COLD_WORKER_BUDGET_MS, SimClient } from '../../src/engine/simClient';
 import { findModel } from '../../src/models/registry';
 
 /**
@@ -69,7 +69,12 @@ class FakeWorker {
     });
   }
 
+  /** The budget of each advance past t = 0 the worker was sent, in order. */
+  readonly budgets: number[] = [];
+
   postMessage(message: unknown): void {
+    const advance = message as { kind: string; target?: number; budgetMs?: number };
+    if (advance.kind === 'advance' && advance.target! > 0) this.budgets.push(advance.budgetMs!);
     this.inbox.push(structuredClone(message));
     setTimeout(() => this.drain());
   }
@@ -182,6 +187,23 @@ describe('SimClient', () => {
       Array.from({ length: frame.samples.length / frame.sampleWidth }, (_, i) => frame.samples[i * frame.sampleWidth]!),
     );
     for (let i = 1; i < times.length; i++) expect(times[i]).toBeGreaterThan(times[i - 1]!);
+  });
+
+  test("a fresh worker's first advance past t = 0 has a longer budget, once: its code is compiled as it first runs", async () => {
+    const r = recorder();
+    r.client.load('heat-plate', plateParams, null, 2);
+    for (const target of [0, 10, 20, 30]) {
+      const count = r.frames.length;
+      await until(() => r.client.requestFrame(target, 10));
+      await until(() => r.frames.length > count);
+    }
+    expect(r.workers[0]!.budgets).toEqual([COLD_WORKER_BUDGET_MS, 10, 10]);
+    // A worker that replaces it is as cold: its replay's first advance, and what follows as asked.
+    r.workers[0]!.kill();
+    await until(() => r.notices.some((notice) => notice.includes('goes on from there')));
+    await frameAt(r, 40);
+    expect(r.workers[1]!.budgets[0]).toBeGreaterThanOrEqual(COLD_WORKER_BUDGET_MS);
+    expect(r.workers[1]!.budgets.at(-1)).toBe(60_000);
   });
 
   test('a load that fails is one error of that run, and the run asks for nothing more', async () => {
