@@ -39,24 +39,35 @@ function watchFrames() {
   requestAnimationFrame(count);
 }
 
-/** Frames per second, long tasks and simulated seconds over the next `ms` milliseconds. */
+/**
+ * Frames per second, long tasks and simulated seconds over the next `ms` milliseconds. The pace is
+ * said in words where there is none to give: a table has no clock, and a run that reached its end
+ * within the window stopped, and says why (reaction-kinetics at speed max: 20 s in its first second).
+ */
 async function measure(page, ms) {
   const read = () =>
-    page.evaluate(() => ({
-      frames: window.benchFrames,
-      time: performance.now(),
-      longTasks: window.benchLongTasks.splice(0),
-      simTime: Number(document.querySelector('[data-testid="sim-time"]')?.textContent ?? 0),
-    }));
+    page.evaluate(() => {
+      const clock = document.querySelector('[data-testid="sim-time"]');
+      return {
+        frames: window.benchFrames,
+        time: performance.now(),
+        longTasks: window.benchLongTasks.splice(0),
+        simTime: Number(clock?.textContent ?? 0),
+        clockShown: Boolean(clock?.offsetParent),
+        stopped: document.querySelector('[data-testid="status"]')?.textContent ?? '',
+      };
+    });
   const start = await read();
   await page.waitForTimeout(ms);
   const end = await read();
   const seconds = (end.time - start.time) / 1000;
-  return {
-    fps: (end.frames - start.frames) / seconds,
-    longTasks: end.longTasks,
-    simRate: (end.simTime - start.simTime) / seconds,
-  };
+  const rate = (end.simTime - start.simTime) / seconds;
+  const pace = !end.clockShown
+    ? 'no clock (a table)'
+    : end.stopped
+      ? `stopped at t = ${end.simTime} within the window ("${end.stopped}")`
+      : `${rate.toFixed(2)} simulated s per s`;
+  return { fps: (end.frames - start.frames) / seconds, longTasks: end.longTasks, pace };
 }
 
 /**
@@ -131,10 +142,10 @@ await withBuiltSite(
     );
     for (const { title, query, ready, ms } of process.env.FRAMES_MODELS ? [] : PAGES) {
       const page = await openWarm(browser, query, ready);
-      const { fps, longTasks, simRate } = await measure(page, ms);
+      const { fps, longTasks, pace } = await measure(page, ms);
       const longest = longTasks.length > 0 ? `, longest ${Math.max(...longTasks).toFixed(0)} ms` : '';
       console.log(
-        `  ${title}: ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle; ${longTasks.length} long tasks${longest}; ${simRate.toFixed(1)} simulated s per s`,
+        `  ${title}: ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle; ${longTasks.length} long tasks${longest}; ${pace}`,
       );
       await page.close();
     }
@@ -159,13 +170,13 @@ await withBuiltSite(
         { timeout: 30_000 },
       );
       await page.waitForTimeout(1000);
-      const { fps, longTasks, simRate } = await measure(page, 3000);
+      const { fps, longTasks, pace } = await measure(page, 3000);
       await page.close();
       const fastest = await openWarm(browser, `?model=${id}&speed=max`, null);
       const atMax = await measure(fastest, 3000);
       await fastest.close();
       console.log(
-        `  ${id}: first moving frame ${settled.toFixed(0)} ms from the settled gallery = ${(settled / galleryPaint).toFixed(1)}× the gallery's first paint (${atOnce.toFixed(0)} ms from the gallery at once, ${cold.toFixed(0)} ms in a fresh browser profile); at speed 1 with its plots drawn ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle, ${longTasks.length} long tasks, ${simRate.toFixed(2)} simulated s per s; at speed max ${atMax.fps.toFixed(1)} fps = ${(atMax.fps / baseline).toFixed(2)}× idle, ${atMax.longTasks.length} long tasks, ${atMax.simRate.toFixed(2)} simulated s per s`,
+        `  ${id}: first moving frame ${settled.toFixed(0)} ms from the settled gallery = ${(settled / galleryPaint).toFixed(1)}× the gallery's first paint (${atOnce.toFixed(0)} ms from the gallery at once, ${cold.toFixed(0)} ms in a fresh browser profile); at speed 1 with its plots drawn ${fps.toFixed(1)} fps = ${(fps / baseline).toFixed(2)}× idle, ${longTasks.length} long tasks, ${pace}; at speed max ${atMax.fps.toFixed(1)} fps = ${(atMax.fps / baseline).toFixed(2)}× idle, ${atMax.longTasks.length} long tasks, ${atMax.pace}`,
       );
     }
     const cores = await (await browser.newPage()).evaluate(() => navigator.hardwareConcurrency);
