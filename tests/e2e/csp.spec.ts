@@ -98,4 +98,7 @@ test('a page on another origin may embed the lab in an iframe', async ({ page, b
   await expect
     .poll(async () => Number(await frame.getByTestId('sim-time').textContent()), { timeout: 20_000 })
     .toBeGreaterThan(0.2);
+  // The lab goes on loading its plots and equations: the requests in flight are answered (their
+  // headers checked) before the routes go, or the test ends under them.
+  await page.unrouteAll({ behavior: 'wait' });
 });

@@ -199,6 +199,8 @@ test('the built site works from a sub-path and inside an iframe', async ({ page 
     .poll(async () => Number(await frame.getByTestId('sim-time').textContent()), { timeout: 20_000 })
     .toBeGreaterThan(1);
   await expect(frame.locator('.topbar')).toBeHidden();
+  // The lab goes on loading its plots and equations: the requests in flight are answered first.
+  await page.unrouteAll({ behavior: 'wait' });
 });
 
 test('when the physics cannot keep up, the clock slows and the page says so', async ({ page }) => {
