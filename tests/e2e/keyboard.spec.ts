@@ -175,16 +175,20 @@ test('the heat plate: the arrow keys move a cursor, Space presses there, the arr
   for (let i = 0; i < Math.ceil((1.28 - middle) / step); i++) await page.keyboard.press('ArrowRight');
   await page.keyboard.press(' ');
   await expect(description).toHaveText(/^Nothing to take at x = 1\.28/);
+  const mean = page.getByTestId('observable-T_mean');
+  await expect.poll(async () => Number(await mean.textContent())).toBeGreaterThan(0);
+  const meanUnpainted = Number(await mean.textContent());
   const toStart = Math.round((1.28 - 0.2) / step);
   for (let i = 0; i < toStart; i++) await page.keyboard.press('ArrowLeft');
   await page.keyboard.press(' ');
   await expect(description).toHaveText(/^Pressed at x = 0\.[12]/);
   expect(Number(await centre.textContent())).toBeLessThan(100);
+  // The press paints a disc, in one frame: the mean is read once that shows (the readouts update a
+  // few times a second, and one read before it counted the disc as the later moves' heat).
+  await expect.poll(async () => Number(await mean.textContent())).toBeGreaterThan(meanUnpainted);
+  const meanPressed = Number(await mean.textContent());
   // A mouse passing over the plate meanwhile paints nothing: the press is the keyboard's. Swept
   // over half the plate's width, it would raise the mean by tens of degrees; one key step adds about 2.
-  const mean = page.getByTestId('observable-T_mean');
-  await expect.poll(async () => Number(await mean.textContent())).toBeGreaterThan(0);
-  const meanPressed = Number(await mean.textContent());
   for (let i = 0; i <= 10; i++) {
     const point = await stagePoint(page, [0.4 + i * 0.05, 0.85]);
     await page.mouse.move(point.x, point.y);
