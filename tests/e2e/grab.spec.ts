@@ -6,7 +6,8 @@ const bob = (theta: number): [number, number] => [Math.sin(theta), -Math.cos(the
 test('dragging the bob sets θ0 in the controls and the link, and the run starts there', async ({ page }) => {
   await page.goto('./?model=pendulum&play=0');
   await expect(page.getByTestId('stage')).toHaveAttribute('data-world', /scale/);
-  await expect.poll(() => page.getByTestId('sim-time').textContent()).not.toBe('');
+  // The first frame is drawn: before it there is no bob to take (the clock reads 0.000 from the start).
+  await expect(page.getByTestId('stage-description')).toHaveText(/^t = 0 s/, { timeout: 30_000 });
   await dragOnStage(page, bob(1), bob(-0.5));
   await expect(page).toHaveURL(/theta0=-0\.5(&|$)/);
   await expect(page.getByTestId('param-theta0')).toHaveValue('-0.5');
